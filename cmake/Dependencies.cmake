@@ -1,0 +1,36 @@
+# Every third-party lookup of the project, in one place.
+# Debian 12 packages: scripts/install-deps.sh installs them.
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(Simbody 3.7 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# urdfdom's config defines urdfdom::urdfdom_model but its include dirs come as a variable
+if(NOT TARGET urdfdom::urdfdom_model)
+  message(FATAL_ERROR "urdfdom found but target urdfdom::urdfdom_model is missing")
+endif()
+add_library(wearplace_urdfdom INTERFACE)
+target_link_libraries(wearplace_urdfdom INTERFACE urdfdom::urdfdom_model ${console_bridge_LIBRARIES})
+target_include_directories(wearplace_urdfdom SYSTEM INTERFACE ${urdfdom_INCLUDE_DIRS})
+
+if(WEARPLACE_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  # KDL: test oracle only; no imported target (DESIGN.md, traps)
+  find_package(orocos_kdl REQUIRED)
+  add_library(wearplace_kdl INTERFACE)
+  target_link_libraries(wearplace_kdl INTERFACE ${orocos_kdl_LIBRARIES})
+  target_include_directories(wearplace_kdl SYSTEM INTERFACE ${orocos_kdl_INCLUDE_DIRS})
+endif()
+if(WEARPLACE_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  if(NOT TARGET wearplace_kdl)
+    find_package(orocos_kdl REQUIRED)
+    add_library(wearplace_kdl INTERFACE)
+    target_link_libraries(wearplace_kdl INTERFACE ${orocos_kdl_LIBRARIES})
+    target_include_directories(wearplace_kdl SYSTEM INTERFACE ${orocos_kdl_INCLUDE_DIRS})
+  endif()
+endif()

@@ -1,0 +1,38 @@
+# One static library per stage (DESIGN.md, Layout); the command is a thin main on top.
+wearplace_module(core
+  SOURCES core/error.cpp core/diagnostics.cpp core/text.cpp core/spatial.cpp
+  PUBLIC Eigen3::Eigen fmt::fmt)
+
+wearplace_module(io
+  SOURCES io/yaml.cpp io/csv.cpp
+  PUBLIC wearplace_core
+  PRIVATE yaml-cpp)
+
+set(_ur3 ${PROJECT_SOURCE_DIR}/assets/robots/ur3/ur3.urdf)
+embed_text_file(${PROJECT_BINARY_DIR}/generated/builtin_ur3.cpp builtin_ur3_urdf ${_ur3})
+wearplace_module(robot
+  SOURCES robot/robot_model.cpp robot/urdf_loader.cpp robot/builtin_robots.cpp
+          ${PROJECT_BINARY_DIR}/generated/builtin_ur3.cpp
+  PUBLIC wearplace_core
+  PRIVATE wearplace_urdfdom)
+
+wearplace_module(kinematics
+  SOURCES kinematics/forward_kinematics.cpp
+  PUBLIC wearplace_robot)
+
+wearplace_module(dynamics
+  SOURCES dynamics/inverse_dynamics.cpp
+  PUBLIC wearplace_robot
+  PRIVATE SimTKsimbody)
+# Debian's Simbody is built without NDEBUG and its State layout depends on it (DESIGN.md, traps):
+# every translation unit that includes Simbody headers is compiled with NDEBUG undefined.
+set_source_files_properties(dynamics/inverse_dynamics.cpp PROPERTIES COMPILE_OPTIONS "-UNDEBUG")
+
+wearplace_module(app
+  SOURCES app/cli.cpp app/torques_command.cpp
+  PUBLIC wearplace_core
+  PRIVATE wearplace_io wearplace_robot wearplace_kinematics wearplace_dynamics CLI11::CLI11 spdlog::spdlog)
+
+add_executable(wearplace app/main.cpp)
+target_link_libraries(wearplace PRIVATE wearplace_app wearplace_options)
+set_target_properties(wearplace PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

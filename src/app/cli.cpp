@@ -1,0 +1,74 @@
+#include "app/cli.hpp"
+
+#include <ostream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "app/torques_command.hpp"
+#include "core/error.hpp"
+#include "wearplace_version.hpp"
+
+namespace wearplace::app {
+
+namespace {
+
+void print_diagnostics(const Diagnostics& diagnostics, std::ostream& err) {
+  for (const Diagnostic& d : diagnostics.items()) err << d.to_string() << '\n';
+}
+
+}  // namespace
+
+int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
+  CLI::App cli{"wearplace: find where to mount a robot arm so that its joints wear least along a tool path.",
+               "wearplace"};
+  cli.set_version_flag("--version", fmt::format("wearplace {} (git {})", WEARPLACE_VERSION, WEARPLACE_GIT_REVISION));
+  cli.require_subcommand(1);
+  cli.footer("Run `wearplace SUBCOMMAND --help` for the options of a subcommand.");
+
+  // torques
+  TorquesRequest torques;
+  std::string gravity_text, com_text;
+  CLI::App* torques_cmd = cli.add_subcommand(
+      "torques", "Joint torques by inverse dynamics for a CSV of joint states (q1..qN, qd1..qdN, qdd1..qddN).");
+  torques_cmd->footer(
+      "Example: wearplace torques --robot ur3 --states examples/torques/ur3_states.csv > tau.csv\n"
+      "Output: CSV with header tau1..tauN (N m for revolute, N for prismatic joints), one row per input row.");
+  torques_cmd->add_option("--robot", torques.robot, "URDF file, or a built-in robot name (ur3)")->required();
+  torques_cmd->add_option("--tip", torques.tip, "Tip frame (a URDF link) ending the chain")->capture_default_str();
+  torques_cmd->add_option("--package-path", torques.package_paths,
+                          "Directory searched for package:// mesh URIs (repeatable; ROS_PACKAGE_PATH is searched too)");
+  torques_cmd->add_option("--gravity", gravity_text, "Gravity in the robot's root frame, m/s^2 (default 0,0,-9.81)");
+  torques_cmd->add_option("--payload-mass", torques.payload_mass, "Payload mass at the tip, kg (default 0)");
+  torques_cmd->add_option("--payload-com", com_text, "Payload centre of mass in the tip frame, m (default 0,0,0)");
+  torques_cmd->add_option("--states", torques.states_csv, "CSV of joint states, radians and SI units")
+      ->required();
+
+  Diagnostics diagnostics;
+  try {
+    try {
+      cli.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      // --help and --version arrive here too, with exit code 0; help is the selected subcommand's
+      const int code = cli.exit(e, out, err);
+      return code == 0 ? static_cast<int>(ExitCode::kSuccess) : static_cast<int>(ExitCode::kBadInput);
+    }
+    if (torques_cmd->parsed()) {
+      if (!gravity_text.empty()) torques.gravity = parse_vector3(gravity_text, "--gravity");
+      if (!com_text.empty()) torques.payload_com = parse_vector3(com_text, "--payload-com");
+      run_torques(torques, out, diagnostics);
+    }
+    print_diagnostics(diagnostics, err);
+    return static_cast<int>(ExitCode::kSuccess);
+  } catch (const Error& e) {
+    print_diagnostics(diagnostics, err);
+    err << "error: " << e.what() << '\n';
+    return static_cast<int>(e.exit_code());
+  } catch (const std::exception& e) {
+    err << "internal error: " << e.what()
+        << "\nThis is a bug in wearplace. Please report it with the command line and the input files.\n";
+    return static_cast<int>(ExitCode::kUnexpected);
+  }
+}
+
+}  // namespace wearplace::app

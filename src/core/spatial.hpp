@@ -1,0 +1,44 @@
+#pragma once
+// Spatial vocabulary shared by every module: poses, rotations from roll-pitch-yaw, wrenches.
+// Monogram notation (Drake): X_AB is the pose of frame B in frame A, p_AB the position of B's origin
+// in A, R_AB the rotation. SI units, radians.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace wearplace {
+
+using Vector3 = Eigen::Vector3d;
+using Matrix3 = Eigen::Matrix3d;
+using Pose = Eigen::Isometry3d;
+using VectorX = Eigen::VectorXd;
+
+// Rotation from fixed-axis roll, pitch, yaw (rad): R = Rz(yaw) Ry(pitch) Rx(roll), the URDF convention.
+Matrix3 rotation_from_rpy(double roll, double pitch, double yaw);
+inline Matrix3 rotation_from_rpy(const Vector3& rpy) { return rotation_from_rpy(rpy.x(), rpy.y(), rpy.z()); }
+
+// Pose from a translation (m) and roll-pitch-yaw (rad).
+Pose make_pose(const Vector3& p, const Vector3& rpy = Vector3::Zero());
+
+// A force and a moment acting on a body, both expressed in one frame, the moment about one point.
+struct Wrench {
+  Vector3 force = Vector3::Zero();   // N
+  Vector3 torque = Vector3::Zero();  // N m
+  bool is_zero() const { return force.isZero(0.0) && torque.isZero(0.0); }
+};
+
+// Mass properties of a rigid body in its own frame B.
+struct MassProperties {
+  double mass = 0.0;                   // kg
+  Vector3 p_BoBcm = Vector3::Zero();   // centre of mass in B (m)
+  Matrix3 I_Bcm = Matrix3::Zero();     // inertia about the centre of mass, B's axes (kg m^2)
+
+  // inertia about B's origin, B's axes (parallel-axis theorem)
+  Matrix3 inertia_about_origin() const;
+  // the same body seen from frame A, given X_AB
+  MassProperties expressed_in(const Pose& X_AB) const;
+  // two bodies in one frame as one
+  MassProperties combined_with(const MassProperties& other) const;
+};
+
+}  // namespace wearplace

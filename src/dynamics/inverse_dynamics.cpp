@@ -1,0 +1,197 @@
+// Simbody model of a RobotModel. This file is compiled with NDEBUG undefined (src/CMakeLists.txt):
+// Debian's Simbody is built without NDEBUG and its State's layout depends on it.
+#include "dynamics/inverse_dynamics.hpp"
+
+#include <Simbody.h>
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+
+namespace wearplace {
+
+namespace {
+
+SimTK::Vec3 to_simtk(const Vector3& v) { return {v.x(), v.y(), v.z()}; }
+
+SimTK::Rotation to_simtk(const Matrix3& R) {
+  SimTK::Mat33 m;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) m(r, c) = R(r, c);
+  return SimTK::Rotation(m);
+}
+
+SimTK::Transform to_simtk(const Pose& X) { return {to_simtk(Matrix3(X.linear())), to_simtk(Vector3(X.translation()))}; }
+
+// a rotation whose column `column` (0 = x, 2 = z) is the unit vector `axis`
+Matrix3 frame_with_axis(const Vector3& axis, int column) {
+  const Vector3 a = axis.normalized();
+  const Vector3 helper = std::abs(a.x()) < 0.9 ? Vector3::UnitX() : Vector3::UnitY();
+  const Vector3 b = a.cross(helper).normalized();
+  const Vector3 c = a.cross(b);
+  Matrix3 R;
+  if (column == 2) {
+    R << b, c, a;  // x = b, y = c, z = a: right-handed since b x c = a
+  } else {
+    R << a, b, c;  // x = a, y = b, z = c: right-handed since a x b = c
+  }
+  return R;
+}
+
+SimTK::MassProperties to_simtk(const MassProperties& mp) {
+  const Matrix3 I = mp.inertia_about_origin();  // Simbody wants inertia about the body origin
+  return SimTK::MassProperties(mp.mass, to_simtk(mp.p_BoBcm),
+                               SimTK::Inertia(I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)));
+}
+
+void check_payload(const Payload& p) {
+  const SourceLocation where{{}, 0, 0, "payload"};
+  if (!std::isfinite(p.mass) || p.mass < 0.0)
+    throw InputError(Problem{where, fmt::format("payload mass {} kg is not a mass", p.mass), "give a mass >= 0"});
+  if (!p.p_TipCom.allFinite() || !p.I_com.allFinite())
+    throw InputError(Problem{where, "payload centre of mass or inertia is not finite", "check the values"});
+  if (!p.I_com.isApprox(p.I_com.transpose(), 1e-12))
+    throw InputError(Problem{where, "payload inertia is not symmetric", "give a symmetric inertia"});
+  if (!SimTK::Inertia::isValidInertiaMatrix(SimTK::SymMat33(p.I_com(0, 0), p.I_com(1, 0), p.I_com(1, 1), p.I_com(2, 0),
+                                                             p.I_com(2, 1), p.I_com(2, 2))))
+    throw InputError(Problem{where, "payload inertia is not physically possible",
+                             "the inertia about the centre of mass must satisfy the triangle inequality"});
+}
+
+}  // namespace
+
+// ---- model ----------------------------------------------------------------------------------------
+
+struct DynamicsModel::Impl {
+  DynamicsOptions options;
+  int dof = 0;
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter{system};
+  SimTK::GeneralForceSubsystem forces{system};
+  SimTK::Force::Gravity gravity;
+  std::vector<SimTK::MobilizedBody> mobods;  // chain bodies 1..dof (index 0 of the chain is Ground)
+  SimTK::MobilizedBodyIndex tool_index;
+  SimTK::Transform X_ToolTcp;  // TCP in the last body's frame
+  SimTK::State default_state;
+};
+
+DynamicsModel::DynamicsModel(const RobotModel& robot, const DynamicsOptions& options) : impl_(std::make_unique<Impl>()) {
+  check_payload(options.payload);
+  Impl& m = *impl_;
+  m.options = options;
+  m.dof = robot.dof();
+  m.gravity = SimTK::Force::Gravity(m.forces, m.matter, to_simtk(options.gravity_R));
+
+  // the payload merges into the body that carries the tip frame
+  const Frame& tip = robot.tip();
+  const Pose X_ToolTip = tip.X_BF;
+  const MassProperties payload = MassProperties{options.payload.mass, options.payload.p_TipCom, options.payload.I_com}
+                                     .expressed_in(X_ToolTip);
+
+  // one mobilizer per joint; Pin turns about z of its frames, Slider moves along x
+  SimTK::MobilizedBody parent = m.matter.Ground();
+  for (int i = 0; i < robot.dof(); ++i) {
+    const Joint& joint = robot.joints[static_cast<std::size_t>(i)];
+    MassProperties mp = robot.bodies[static_cast<std::size_t>(i) + 1].mass_properties;
+    if (i + 1 == tip.body) mp = mp.combined_with(payload);
+    const Matrix3 R_JM = frame_with_axis(joint.axis_J, joint.is_revolute() ? 2 : 0);
+    Pose X_PF = joint.X_PJ;
+    X_PF.linear() = joint.X_PJ.linear() * R_JM;
+    Pose X_BM = Pose::Identity();
+    X_BM.linear() = R_JM;
+    const SimTK::Body::Rigid body(to_simtk(mp));
+    if (joint.is_revolute()) {
+      m.mobods.push_back(SimTK::MobilizedBody::Pin(parent, to_simtk(X_PF), body, to_simtk(X_BM)));
+    } else {
+      m.mobods.push_back(SimTK::MobilizedBody::Slider(parent, to_simtk(X_PF), body, to_simtk(X_BM)));
+    }
+    parent = m.mobods.back();
+  }
+  m.tool_index = m.mobods[static_cast<std::size_t>(tip.body) - 1].getMobilizedBodyIndex();
+  m.X_ToolTcp = to_simtk(X_ToolTip * options.X_TipTcp);
+  m.system.realizeTopology();
+  m.default_state = m.system.getDefaultState();
+  m.system.realizeModel(m.default_state);
+}
+
+DynamicsModel::~DynamicsModel() = default;
+DynamicsModel::DynamicsModel(DynamicsModel&&) noexcept = default;
+DynamicsModel& DynamicsModel::operator=(DynamicsModel&&) noexcept = default;
+int DynamicsModel::dof() const { return impl_->dof; }
+const DynamicsOptions& DynamicsModel::options() const { return impl_->options; }
+
+// ---- per-thread data ------------------------------------------------------------------------------
+
+struct DynamicsData::Impl {
+  SimTK::State state;
+  SimTK::Vector no_mobility_forces;           // empty: no forces applied at the joints
+  SimTK::Vector udot;
+  SimTK::Vector tau;
+  SimTK::Vector_<SimTK::SpatialVec> body_forces;
+  SimTK::Vector_<SimTK::SpatialVec> body_accelerations;  // forward dynamics output
+};
+
+DynamicsData::DynamicsData(const DynamicsModel& model) : impl_(std::make_unique<Impl>()) {
+  const DynamicsModel::Impl& m = model.impl();
+  impl_->state = m.default_state;
+  m.system.realize(impl_->state, SimTK::Stage::Instance);
+  impl_->udot.resize(m.dof);
+  impl_->tau.resize(m.dof);
+  impl_->body_forces.resize(m.matter.getNumBodies());
+  impl_->body_accelerations.resize(m.matter.getNumBodies());
+}
+
+DynamicsData::~DynamicsData() = default;
+DynamicsData::DynamicsData(DynamicsData&&) noexcept = default;
+DynamicsData& DynamicsData::operator=(DynamicsData&&) noexcept = default;
+
+namespace {
+
+// write q and qd into the state, realize velocities, and gather gravity plus the process wrench
+void prepare(const DynamicsModel::Impl& m, DynamicsData::Impl& d, const Eigen::Ref<const VectorX>& q,
+             const Eigen::Ref<const VectorX>& qd, const Wrench& W_Tcp) {
+  SimTK::Vector& Q = d.state.updQ();
+  for (int i = 0; i < m.dof; ++i) Q[i] = q[i];
+  SimTK::Vector& U = d.state.updU();
+  for (int i = 0; i < m.dof; ++i) U[i] = qd[i];
+  m.system.realize(d.state, SimTK::Stage::Velocity);
+
+  const SimTK::Vector_<SimTK::SpatialVec>& gravity = m.gravity.getBodyForces(d.state);
+  for (int b = 0; b < gravity.size(); ++b) d.body_forces[b] = gravity[b];
+  if (!W_Tcp.is_zero()) {
+    // the wrench acts on the tool at the TCP; Simbody wants it in Ground, moment about the body origin
+    const SimTK::Transform& X_GTool = m.matter.getMobilizedBody(m.tool_index).getBodyTransform(d.state);
+    const SimTK::Rotation R_GTcp = X_GTool.R() * m.X_ToolTcp.R();
+    const SimTK::Vec3 p_ToolTcp_G = X_GTool.R() * m.X_ToolTcp.p();
+    const SimTK::Vec3 f_G = R_GTcp * to_simtk(W_Tcp.force);
+    const SimTK::Vec3 t_G = R_GTcp * to_simtk(W_Tcp.torque) + SimTK::cross(p_ToolTcp_G, f_G);
+    d.body_forces[m.tool_index] += SimTK::SpatialVec(t_G, f_G);
+  }
+}
+
+}  // namespace
+
+void calc_inverse_dynamics(const DynamicsModel& model, DynamicsData& data, const Eigen::Ref<const VectorX>& q,
+                           const Eigen::Ref<const VectorX>& qd, const Eigen::Ref<const VectorX>& qdd,
+                           Eigen::Ref<VectorX> tau, const Wrench& W_Tcp) {
+  const DynamicsModel::Impl& m = model.impl();
+  DynamicsData::Impl& d = data.impl();
+  prepare(m, d, q, qd, W_Tcp);
+  for (int i = 0; i < m.dof; ++i) d.udot[i] = qdd[i];
+  // residual = M qdd + c - applied: the joint forces that produce qdd
+  m.matter.calcResidualForceIgnoringConstraints(d.state, d.no_mobility_forces, d.body_forces, d.udot, d.tau);
+  for (int i = 0; i < m.dof; ++i) tau[i] = d.tau[i];
+}
+
+void calc_forward_dynamics(const DynamicsModel& model, DynamicsData& data, const Eigen::Ref<const VectorX>& q,
+                           const Eigen::Ref<const VectorX>& qd, const Eigen::Ref<const VectorX>& tau,
+                           Eigen::Ref<VectorX> qdd, const Wrench& W_Tcp) {
+  const DynamicsModel::Impl& m = model.impl();
+  DynamicsData::Impl& d = data.impl();
+  prepare(m, d, q, qd, W_Tcp);
+  m.system.realize(d.state, SimTK::Stage::Dynamics);
+  for (int i = 0; i < m.dof; ++i) d.tau[i] = tau[i];
+  m.matter.calcAccelerationIgnoringConstraints(d.state, d.tau, d.body_forces, d.udot, d.body_accelerations);
+  for (int i = 0; i < m.dof; ++i) qdd[i] = d.udot[i];
+}
+
+}  // namespace wearplace

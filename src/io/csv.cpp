@@ -1,0 +1,121 @@
+#include "io/csv.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "core/text.hpp"
+
+namespace wearplace::io {
+
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto first = s.find_first_not_of(" \t\r");
+  if (first == std::string::npos) return {};
+  const auto last = s.find_last_not_of(" \t\r");
+  return s.substr(first, last - first + 1);
+}
+
+// split on commas; `columns` gets the 1-based character column where each cell starts
+std::vector<std::string> split(const std::string& line, std::vector<int>& columns) {
+  std::vector<std::string> cells;
+  columns.clear();
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    columns.push_back(static_cast<int>(start) + 1);
+    cells.push_back(trim(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return cells;
+}
+
+std::string unquote(const std::string& s) {
+  if (s.size() >= 2 && s.front() == '"' && s.back() == '"') return s.substr(1, s.size() - 2);
+  return s;
+}
+
+}  // namespace
+
+int CsvTable::column(const std::string& name) const {
+  const auto it = std::find(header.begin(), header.end(), name);
+  return it == header.end() ? -1 : static_cast<int>(it - header.begin());
+}
+
+std::size_t CsvTable::require_column(const std::string& name) const {
+  const int c = column(name);
+  if (c < 0)
+    throw InputError(Problem{{file, 1, 0, {}},
+                             fmt::format("missing column '{}'{}", name, did_you_mean(name, header)),
+                             "columns found: " + quoted_list(header)});
+  return static_cast<std::size_t>(c);
+}
+
+CsvTable parse_numeric_csv(const std::string& text, const std::string& name) {
+  CsvTable table;
+  table.file = name;
+  std::istringstream in(text);
+  std::string line;
+  std::vector<int> columns;
+  int line_number = 0;
+  bool have_header = false;
+  while (std::getline(in, line)) {
+    ++line_number;
+    const std::string content = trim(line);
+    if (content.empty() || content.front() == '#') continue;
+    std::vector<std::string> cells = split(line, columns);
+    if (!have_header) {
+      for (std::size_t c = 0; c < cells.size(); ++c) {
+        std::string cell = unquote(cells[c]);
+        if (cell.empty())
+          throw InputError(Problem{{name, line_number, columns[c], {}}, fmt::format("header column {} has no name", c + 1),
+                                   "give every column a name"});
+        if (std::find(table.header.begin(), table.header.end(), cell) != table.header.end())
+          throw InputError(Problem{{name, line_number, columns[c], cell}, "column name given twice", "rename one of them"});
+        table.header.push_back(std::move(cell));
+      }
+      have_header = true;
+      continue;
+    }
+    if (cells.size() != table.header.size())
+      throw InputError(Problem{{name, line_number, 0, {}},
+                               fmt::format("row has {} cells, the header has {} columns", cells.size(), table.header.size()),
+                               "every row needs one value per header column"});
+    std::vector<double> row(cells.size());
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      const std::string& cell = cells[c];
+      const SourceLocation where{name, line_number, columns[c], table.header[c]};
+      if (cell.empty()) throw InputError(Problem{where, "empty cell", "write a number"});
+      errno = 0;
+      char* end = nullptr;
+      const double value = std::strtod(cell.c_str(), &end);
+      const bool decimal = cell.find_first_not_of("0123456789+-.eE") == std::string::npos;
+      if (end == cell.c_str() || *end != '\0' || !decimal)
+        throw InputError(Problem{where, fmt::format("'{}' is not a number", cell), "write a decimal number such as 0.25 or -1e-3"});
+      if (!std::isfinite(value) || errno == ERANGE)
+        throw InputError(Problem{where, fmt::format("'{}' is out of range", cell), "write a finite number"});
+      row[c] = value;
+    }
+    table.rows.push_back(std::move(row));
+    table.lines.push_back(line_number);
+  }
+  if (!have_header) throw InputError(Problem{{name, 0, 0, {}}, "the file is empty: no header row", "the first line names the columns"});
+  return table;
+}
+
+CsvTable read_numeric_csv(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(Problem{{path, 0, 0, {}}, "cannot open the file", "check the path and its permissions"});
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_numeric_csv(text.str(), path);
+}
+
+}  // namespace wearplace::io

@@ -1,0 +1,51 @@
+#include "kinematics/forward_kinematics.hpp"
+
+namespace wearplace {
+
+KinematicsData::KinematicsData(const RobotModel& model) : X_RB(model.bodies.size(), Pose::Identity()) {}
+
+Pose joint_motion(const Joint& joint, double q) {
+  Pose X = Pose::Identity();
+  if (joint.is_revolute()) {
+    X.linear() = Eigen::AngleAxisd(q, joint.axis_J).toRotationMatrix();
+  } else {
+    X.translation() = q * joint.axis_J;
+  }
+  return X;
+}
+
+void calc_forward_kinematics(const RobotModel& model, const Eigen::Ref<const VectorX>& q, KinematicsData& data) {
+  // body 0 is the root itself; body i + 1 = body i * X_PJ * motion(q_i)
+  data.X_RB[0].setIdentity();
+  for (int i = 0; i < model.dof(); ++i) {
+    const Joint& joint = model.joints[static_cast<std::size_t>(i)];
+    data.X_RB[static_cast<std::size_t>(i) + 1] =
+        data.X_RB[static_cast<std::size_t>(i)] * joint.X_PJ * joint_motion(joint, q[i]);
+  }
+  data.X_RTip = get_frame_pose(model, data, model.tip_index);
+}
+
+Pose get_frame_pose(const RobotModel& model, const KinematicsData& data, int frame_index) {
+  const Frame& frame = model.frames[static_cast<std::size_t>(frame_index)];
+  return data.X_RB[static_cast<std::size_t>(frame.body)] * frame.X_BF;
+}
+
+void calc_tip_jacobian(const RobotModel& model, const KinematicsData& data, const Vector3& p_TipP,
+                       Eigen::Ref<Jacobian> J) {
+  const Vector3 p_RP = data.X_RTip * p_TipP;
+  for (int i = 0; i < model.dof(); ++i) {
+    const Joint& joint = model.joints[static_cast<std::size_t>(i)];
+    // the child body's frame carries the axis and sits on it
+    const Pose& X_RC = data.X_RB[static_cast<std::size_t>(i) + 1];
+    const Vector3 axis_R = X_RC.linear() * joint.axis_J;
+    if (joint.is_revolute()) {
+      J.col(i).head<3>() = axis_R.cross(p_RP - X_RC.translation());
+      J.col(i).tail<3>() = axis_R;
+    } else {
+      J.col(i).head<3>() = axis_R;
+      J.col(i).tail<3>().setZero();
+    }
+  }
+}
+
+}  // namespace wearplace

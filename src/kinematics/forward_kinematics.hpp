@@ -1,0 +1,38 @@
+#pragma once
+// Forward kinematics of every body and frame, and the geometric Jacobian of a point on the tip.
+//
+// Model/data split: the RobotModel is shared and immutable; a KinematicsData is per thread and is
+// reused across calls without allocating.
+
+#include <vector>
+
+#include "core/spatial.hpp"
+#include "robot/robot_model.hpp"
+
+namespace wearplace {
+
+// 6 x N Jacobian: rows 0-2 map qdot to the linear velocity of a point, rows 3-5 to the angular velocity,
+// both expressed in the robot's root frame R.
+using Jacobian = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+
+struct KinematicsData {
+  explicit KinematicsData(const RobotModel& model);
+  std::vector<Pose, Eigen::aligned_allocator<Pose>> X_RB;  // pose of each body in the root frame
+  Pose X_RTip = Pose::Identity();                          // pose of the tip frame in the root frame
+};
+
+// Pose of joint i's child body relative to the joint frame J for position q_i.
+Pose joint_motion(const Joint& joint, double q);
+
+// Poses of every body and of the tip for joint positions q (rad, m).
+void calc_forward_kinematics(const RobotModel& model, const Eigen::Ref<const VectorX>& q, KinematicsData& data);
+
+// Pose of any frame (URDF link) in the root frame; needs calc_forward_kinematics first.
+Pose get_frame_pose(const RobotModel& model, const KinematicsData& data, int frame_index);
+
+// Geometric Jacobian of the point p_TipP (given in the tip frame) in the root frame; needs
+// calc_forward_kinematics first. J must be 6 x dof.
+void calc_tip_jacobian(const RobotModel& model, const KinematicsData& data, const Vector3& p_TipP,
+                       Eigen::Ref<Jacobian> J);
+
+}  // namespace wearplace

@@ -1,0 +1,88 @@
+#pragma once
+// The immutable model of a serial robot arm from its root link to a tip frame.
+//
+// Bodies: body 0 is the root link (fixed in the robot's base frame) and body i (1..dof) is moved by
+// joint i. Every link of the URDF that hangs on the chain through fixed joints (side branches, frames
+// past the tip, links between two moving joints) is merged into the body it hangs on: its mass
+// properties are added (parallel-axis theorem) and it remains addressable as a Frame.
+// All poses are in SI units; a body's frame is the frame of the link that starts it.
+
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/spatial.hpp"
+
+namespace wearplace {
+
+enum class JointType { kRevolute, kContinuous, kPrismatic };
+
+const char* to_string(JointType type);
+
+struct Joint {
+  std::string name;
+  JointType type = JointType::kRevolute;
+  // joint frame J in the parent body's frame at q = 0; the child body's frame is J moved by q
+  Pose X_PJ = Pose::Identity();
+  Vector3 axis_J = Vector3::UnitZ();  // unit axis in J (and in the child body's frame)
+  // position limits (rad or m); +-infinity for a continuous joint
+  double q_min = -std::numeric_limits<double>::infinity();
+  double q_max = std::numeric_limits<double>::infinity();
+  double velocity_limit = 0.0;  // URDF <limit velocity> (rad/s or m/s)
+  double effort_limit = 0.0;    // URDF <limit effort> (N m or N)
+  // wear normalisation (Kot et al., Table 1): default to the URDF effort and velocity limits
+  double tau_max = 0.0;
+  double omega_max = 0.0;
+
+  bool is_revolute() const { return type != JointType::kPrismatic; }
+};
+
+struct Geometry {
+  enum class Kind { kBox, kCylinder, kSphere, kMesh };
+  Kind kind = Kind::kBox;
+  std::string link;           // URDF link it came from
+  Pose X_BG = Pose::Identity();  // in the body frame (the cylinder's axis is z of G)
+  Vector3 box_size = Vector3::Zero();  // m
+  double radius = 0.0;        // cylinder, sphere (m)
+  double length = 0.0;        // cylinder (m)
+  std::string mesh_uri;       // as written in the URDF
+  std::string mesh_path;      // resolved file, empty when it could not be resolved
+  Vector3 mesh_scale = Vector3::Ones();
+};
+
+struct Body {
+  std::string name;  // the link that starts the body
+  MassProperties mass_properties;  // the merged links, in the body frame
+  std::vector<std::string> links;  // every URDF link merged into this body, the starting link first
+  std::vector<Geometry> collisions;
+  std::vector<Geometry> visuals;
+};
+
+// Any URDF link as a frame fixed on a body.
+struct Frame {
+  std::string name;
+  int body = 0;
+  Pose X_BF = Pose::Identity();
+};
+
+struct RobotModel {
+  std::string name;         // URDF robot name
+  std::string source;       // the file loaded, or "builtin:<name>"
+  std::string root_link;
+  std::string tip_frame;
+  std::vector<Joint> joints;  // chain order, root to tip; joint i moves body i + 1
+  std::vector<Body> bodies;   // dof() + 1
+  std::vector<Frame> frames;  // every link, in URDF order
+  int tip_index = 0;          // index into frames
+
+  int dof() const { return static_cast<int>(joints.size()); }
+  const Frame& tip() const { return frames[static_cast<std::size_t>(tip_index)]; }
+  // index of a frame by link name
+  std::optional<int> find_frame(const std::string& link) const;
+  std::vector<std::string> frame_names() const;
+  // total mass of the moving bodies (kg)
+  double moving_mass() const;
+};
+
+}  // namespace wearplace

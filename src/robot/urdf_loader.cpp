@@ -1,0 +1,357 @@
+#include "robot/urdf_loader.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
+#include <console_bridge/console.h>
+#include <fmt/format.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include "core/text.hpp"
+
+namespace wearplace {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// ---- conversions from urdfdom ---------------------------------------------------------------------
+
+Vector3 to_eigen(const urdf::Vector3& v) { return {v.x, v.y, v.z}; }
+
+Pose to_pose(const urdf::Pose& p) {
+  Pose X = Pose::Identity();
+  // urdfdom stores quaternions x, y, z, w; Eigen's constructor takes w, x, y, z
+  Eigen::Quaterniond q(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z);
+  X.linear() = q.normalized().toRotationMatrix();
+  X.translation() = to_eigen(p.position);
+  return X;
+}
+
+// ---- console_bridge capture: urdfdom reports parse errors there, not by exception ------------------
+
+class CapturedConsole : public console_bridge::OutputHandler {
+ public:
+  CapturedConsole() { console_bridge::useOutputHandler(this); }
+  ~CapturedConsole() override { console_bridge::restorePreviousOutputHandler(); }
+  CapturedConsole(const CapturedConsole&) = delete;
+  CapturedConsole& operator=(const CapturedConsole&) = delete;
+
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages_.push_back(text);
+  }
+  std::string joined() const {
+    std::string out;
+    for (const std::string& m : messages_) out += (out.empty() ? "" : "; ") + m;
+    return out;
+  }
+
+ private:
+  std::vector<std::string> messages_;
+};
+
+// ---- checks ---------------------------------------------------------------------------------------
+
+// Mass properties of one link must be physically possible. Tolerance: 1e-6 of the trace, for values
+// printed with a few significant digits (exact rods and discs sit on the triangle inequality).
+void check_inertial(const urdf::Link& link, const std::string& source) {
+  const urdf::Inertial& in = *link.inertial;
+  const Matrix3 I = (Matrix3() << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz).finished();
+  auto fail = [&](const std::string& what, const std::string& hint) {
+    throw InputError(Problem{{source, 0, 0, fmt::format("link '{}' <inertial>", link.name)}, what, hint});
+  };
+  if (!std::isfinite(in.mass) || !I.allFinite()) fail("mass or inertia is not a finite number", "check the values");
+  if (in.mass < 0.0) fail(fmt::format("negative mass {} kg", in.mass), "a mass is zero or positive");
+  const double trace = I.trace();
+  const double tol = 1e-6 * std::abs(trace);
+  if (in.mass == 0.0) {
+    if (I.cwiseAbs().maxCoeff() > 0.0)
+      fail(fmt::format("zero mass with a non-zero inertia (ixx={}, iyy={}, izz={}, ixy={}, ixz={}, iyz={})", in.ixx,
+                       in.iyy, in.izz, in.ixy, in.ixz, in.iyz),
+           "give the link its mass, or zero inertia for a massless frame");
+    return;
+  }
+  Eigen::SelfAdjointEigenSolver<Matrix3> solver(I, Eigen::EigenvaluesOnly);
+  const Vector3 moments = solver.eigenvalues();  // ascending
+  if (moments[0] < -tol)
+    fail(fmt::format("inertia is not positive semi-definite (principal moments {:.6g}, {:.6g}, {:.6g} kg m^2)",
+                     moments[0], moments[1], moments[2]),
+         "the inertia must be about the centre of mass; check signs of the products of inertia");
+  if (moments[0] + moments[1] < moments[2] - tol)
+    fail(fmt::format("principal moments {:.6g}, {:.6g}, {:.6g} kg m^2 break the triangle inequality (I1 + I2 >= I3)",
+                     moments[0], moments[1], moments[2]),
+         "no rigid body has such an inertia; check the values and their units (kg m^2)");
+}
+
+MassProperties link_mass_properties(const urdf::Link& link) {
+  if (!link.inertial) return {};
+  const urdf::Inertial& in = *link.inertial;
+  // URDF: inertia about the COM in the inertial frame, whose pose in the link is <inertial><origin>
+  const Matrix3 I_inertial = (Matrix3() << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz).finished();
+  const Pose X_LI = to_pose(in.origin);
+  const Matrix3 R = X_LI.linear();
+  return {in.mass, X_LI.translation(), R * I_inertial * R.transpose()};
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+bool looks_like_xacro(const std::string& name, const std::string& text) {
+  return ends_with(name, ".xacro") || text.find("xmlns:xacro") != std::string::npos ||
+         text.find("<xacro:") != std::string::npos;
+}
+
+std::vector<std::string> search_dirs(const RobotLoadOptions& options) {
+  std::vector<std::string> dirs = options.package_paths;
+  if (options.use_ros_package_path) {
+    if (const char* env = std::getenv("ROS_PACKAGE_PATH")) {
+      std::stringstream in(env);
+      std::string dir;
+      while (std::getline(in, dir, ':'))
+        if (!dir.empty()) dirs.push_back(dir);
+    }
+  }
+  return dirs;
+}
+
+Geometry to_geometry(const urdf::Geometry& g, const std::string& link, const Pose& X_BG, const std::string& base_dir,
+                     const std::vector<std::string>& dirs, const std::string& source, Diagnostics* diagnostics) {
+  Geometry out;
+  out.link = link;
+  out.X_BG = X_BG;
+  switch (g.type) {
+    case urdf::Geometry::BOX:
+      out.kind = Geometry::Kind::kBox;
+      out.box_size = to_eigen(static_cast<const urdf::Box&>(g).dim);
+      break;
+    case urdf::Geometry::CYLINDER:
+      out.kind = Geometry::Kind::kCylinder;
+      out.radius = static_cast<const urdf::Cylinder&>(g).radius;
+      out.length = static_cast<const urdf::Cylinder&>(g).length;
+      break;
+    case urdf::Geometry::SPHERE:
+      out.kind = Geometry::Kind::kSphere;
+      out.radius = static_cast<const urdf::Sphere&>(g).radius;
+      break;
+    case urdf::Geometry::MESH: {
+      const auto& mesh = static_cast<const urdf::Mesh&>(g);
+      out.kind = Geometry::Kind::kMesh;
+      out.mesh_uri = mesh.filename;
+      out.mesh_scale = to_eigen(mesh.scale);
+      out.mesh_path = resolve_mesh_uri(mesh.filename, base_dir, dirs);
+      if (out.mesh_path.empty() && diagnostics)
+        diagnostics->warn({source, 0, 0, fmt::format("link '{}' mesh", link)},
+                          fmt::format("cannot find mesh '{}'; add its package's parent directory with --package-path "
+                                      "(or ROS_PACKAGE_PATH)",
+                                      mesh.filename));
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string resolve_mesh_uri(const std::string& uri, const std::string& base_dir,
+                             const std::vector<std::string>& package_paths) {
+  auto existing = [](const fs::path& p) { return fs::is_regular_file(p) ? p.lexically_normal().string() : std::string(); };
+  const std::string package = "package://";
+  const std::string file = "file://";
+  if (uri.rfind(package, 0) == 0) {
+    const std::string rest = uri.substr(package.size());
+    const auto slash = rest.find('/');
+    if (slash == std::string::npos) return {};
+    const std::string pkg = rest.substr(0, slash);
+    const std::string rel = rest.substr(slash + 1);
+    for (const std::string& dir : package_paths) {
+      const fs::path d(dir);
+      for (const fs::path& candidate : {d / pkg / rel, d / "share" / pkg / rel}) {
+        if (std::string found = existing(candidate); !found.empty()) return found;
+      }
+      if (d.filename() == pkg || (d.filename().empty() && d.parent_path().filename() == pkg)) {
+        if (std::string found = existing(d / rel); !found.empty()) return found;
+      }
+    }
+    return {};
+  }
+  if (uri.rfind(file, 0) == 0) return existing(uri.substr(file.size()));
+  const fs::path p(uri);
+  return existing(p.is_absolute() ? p : fs::path(base_dir) / p);
+}
+
+RobotModel load_robot_from_string(const std::string& xml, const std::string& source, const std::string& base_dir,
+                                  const RobotLoadOptions& options, Diagnostics* diagnostics) {
+  auto fail = [&](const std::string& what, const std::string& hint) {
+    throw InputError(Problem{{source, 0, 0, {}}, what, hint});
+  };
+  if (looks_like_xacro(source, xml))
+    fail("this is a xacro file, not a plain URDF",
+         "expand it first: `xacro robot.urdf.xacro > robot.urdf` (ROS 2: `ros2 run xacro xacro ...`); Debian 12 ships "
+         "no xacro, so expand it on a ROS machine or in a ROS container and pass the .urdf");
+
+  // parse; urdfdom's own messages explain what is malformed
+  urdf::ModelInterfaceSharedPtr urdf_model;
+  {
+    CapturedConsole console;
+    urdf_model = urdf::parseURDF(xml);
+    if (!urdf_model) {
+      const std::string why = console.joined();
+      fail("not a valid URDF" + (why.empty() ? std::string() : ": " + why),
+           "check that the file is a complete URDF (<robot> with <link> and <joint> elements)");
+    }
+  }
+  const urdf::LinkConstSharedPtr root = urdf_model->getRoot();
+  if (!root) fail("the URDF has no root link", "a URDF needs one link that is nobody's child");
+
+  RobotModel model;
+  model.name = urdf_model->getName();
+  model.source = source;
+  model.root_link = root->name;
+  model.tip_frame = options.tip;
+
+  // the tip and the chain root -> tip
+  const urdf::LinkConstSharedPtr tip = urdf_model->getLink(options.tip);
+  if (!tip) {
+    std::vector<std::string> names;
+    for (const auto& kv : urdf_model->links_) names.push_back(kv.first);
+    throw InputError(Problem{{source, 0, 0, "tip"},
+                             fmt::format("tip frame '{}' is not a link of robot '{}'{}", options.tip, model.name,
+                                         did_you_mean(options.tip, names)),
+                             "frames in the model: " + quoted_list(names)});
+  }
+  std::vector<urdf::LinkConstSharedPtr> chain;  // root .. tip
+  for (urdf::LinkConstSharedPtr l = tip; l; l = l->getParent()) chain.insert(chain.begin(), l);
+  std::set<std::string> on_chain;
+  for (const auto& l : chain) on_chain.insert(l->name);
+
+  auto is_movable = [](int type) {
+    return type == urdf::Joint::REVOLUTE || type == urdf::Joint::CONTINUOUS || type == urdf::Joint::PRISMATIC;
+  };
+  auto type_name = [](int type) -> std::string {
+    switch (type) {
+      case urdf::Joint::REVOLUTE: return "revolute";
+      case urdf::Joint::CONTINUOUS: return "continuous";
+      case urdf::Joint::PRISMATIC: return "prismatic";
+      case urdf::Joint::FLOATING: return "floating";
+      case urdf::Joint::PLANAR: return "planar";
+      case urdf::Joint::FIXED: return "fixed";
+      default: return "unknown";
+    }
+  };
+
+  // bodies along the chain: body 0 is the root, every movable joint starts a new body
+  const std::vector<std::string> dirs = search_dirs(options);
+  model.bodies.push_back(Body{root->name, {}, {}, {}, {}});
+  std::map<std::string, std::pair<int, Pose>> placement;  // link -> (body, X_BodyLink)
+
+  // depth-first over the whole tree, in the order urdfdom lists children
+  std::function<void(const urdf::Link&, int, const Pose&)> visit = [&](const urdf::Link& link, int body,
+                                                                        const Pose& X_BL) {
+    placement[link.name] = {body, X_BL};
+    model.frames.push_back(Frame{link.name, body, X_BL});
+    Body& b = model.bodies[static_cast<std::size_t>(body)];
+    b.links.push_back(link.name);
+    if (link.inertial) {
+      check_inertial(link, source);
+      b.mass_properties = b.mass_properties.combined_with(link_mass_properties(link).expressed_in(X_BL));
+    }
+    for (const auto& c : link.collision_array)
+      if (c && c->geometry)
+        b.collisions.push_back(to_geometry(*c->geometry, link.name, X_BL * to_pose(c->origin), base_dir, dirs, source, diagnostics));
+    for (const auto& v : link.visual_array)
+      if (v && v->geometry)
+        b.visuals.push_back(to_geometry(*v->geometry, link.name, X_BL * to_pose(v->origin), base_dir, dirs, source, diagnostics));
+
+    for (const auto& child : link.child_links) {
+      const urdf::Joint& j = *child->parent_joint;
+      const Pose X_LJ = to_pose(j.parent_to_joint_origin_transform);
+      if (j.type == urdf::Joint::FIXED) {
+        visit(*child, body, X_BL * X_LJ);
+        continue;
+      }
+      if (!is_movable(j.type))
+        throw InputError(Problem{{source, 0, 0, fmt::format("joint '{}'", j.name)},
+                                 fmt::format("unsupported joint type '{}' (from '{}' to '{}')", type_name(j.type),
+                                             j.parent_link_name, j.child_link_name),
+                                 "wearplace models revolute, continuous, prismatic and fixed joints"});
+      if (on_chain.count(child->name) == 0)
+        throw InputError(Problem{{source, 0, 0, fmt::format("joint '{}'", j.name)},
+                                 fmt::format("movable joint '{}' ({}, from '{}' to '{}') is off the chain '{}' -> '{}'",
+                                             j.name, type_name(j.type), j.parent_link_name, j.child_link_name,
+                                             model.root_link, model.tip_frame),
+                                 "wearplace models the serial chain from the root to the tip only; choose a tip past "
+                                 "this joint with --tip, or make the joint fixed"});
+      Joint joint;
+      joint.name = j.name;
+      joint.type = j.type == urdf::Joint::REVOLUTE     ? JointType::kRevolute
+                   : j.type == urdf::Joint::CONTINUOUS ? JointType::kContinuous
+                                                       : JointType::kPrismatic;
+      joint.X_PJ = X_BL * X_LJ;
+      const Vector3 axis = to_eigen(j.axis);
+      if (!(axis.norm() > 1e-12))
+        throw InputError(Problem{{source, 0, 0, fmt::format("joint '{}' <axis>", j.name)}, "the axis is zero",
+                                 "give a non-zero axis, such as xyz=\"0 0 1\""});
+      joint.axis_J = axis.normalized();
+      if (j.limits) {
+        joint.velocity_limit = j.limits->velocity;
+        joint.effort_limit = j.limits->effort;
+        if (joint.type != JointType::kContinuous) {
+          joint.q_min = j.limits->lower;
+          joint.q_max = j.limits->upper;
+          if (!(joint.q_min <= joint.q_max))
+            throw InputError(Problem{{source, 0, 0, fmt::format("joint '{}' <limit>", j.name)},
+                                     fmt::format("lower limit {} is above upper limit {}", joint.q_min, joint.q_max),
+                                     "swap them"});
+        }
+      }
+      joint.tau_max = joint.effort_limit;
+      joint.omega_max = joint.velocity_limit;
+      if (diagnostics && (!(joint.effort_limit > 0.0) || !(joint.velocity_limit > 0.0)))
+        diagnostics->warn({source, 0, 0, fmt::format("joint '{}' <limit>", j.name)},
+                          fmt::format("effort limit {} and velocity limit {}: wear needs both positive; set "
+                                      "robot.limits tau_max / omega_max",
+                                      joint.effort_limit, joint.velocity_limit));
+      model.joints.push_back(joint);
+      model.bodies.push_back(Body{child->name, {}, {}, {}, {}});
+      visit(*child, static_cast<int>(model.bodies.size()) - 1, Pose::Identity());
+    }
+  };
+  visit(*root, 0, Pose::Identity());
+
+  if (model.joints.empty())
+    fail(fmt::format("no movable joint between root '{}' and tip '{}'", model.root_link, model.tip_frame),
+         "choose a tip frame at the end of the arm, such as tool0");
+  model.tip_index = *model.find_frame(options.tip);
+  return model;
+}
+
+RobotModel load_robot(const std::string& urdf, const RobotLoadOptions& options, Diagnostics* diagnostics) {
+  const bool plain_name = urdf.find('/') == std::string::npos && fs::path(urdf).extension().empty();
+  if (plain_name && is_builtin_robot(urdf))
+    return load_robot_from_string(builtin_robot_urdf(urdf), "builtin:" + urdf, ".", options, diagnostics);
+  if (!fs::exists(urdf)) {
+    std::string hint = "give a path to a .urdf file, or a built-in robot: " + quoted_list(builtin_robot_names());
+    if (plain_name) hint = fmt::format("no such file either{}; {}", did_you_mean(urdf, builtin_robot_names()), hint);
+    throw InputError(Problem{{urdf, 0, 0, {}}, plain_name ? "is not a built-in robot" : "no such file", hint});
+  }
+  if (fs::is_directory(urdf))
+    throw InputError(Problem{{urdf, 0, 0, {}}, "is a directory, not a URDF file", "give the path of the .urdf file"});
+  const std::string text = read_file(urdf);
+  if (text.empty()) throw InputError(Problem{{urdf, 0, 0, {}}, "the file is empty or cannot be read", "check the file"});
+  const std::string base_dir = fs::path(urdf).parent_path().string();
+  return load_robot_from_string(text, urdf, base_dir.empty() ? "." : base_dir, options, diagnostics);
+}
+
+}  // namespace wearplace

@@ -1,0 +1,43 @@
+#pragma once
+// Loading a RobotModel from a URDF file or a built-in robot (urdfdom stays inside this module).
+
+#include <string>
+#include <vector>
+
+#include "core/diagnostics.hpp"
+#include "robot/robot_model.hpp"
+
+namespace wearplace {
+
+struct RobotLoadOptions {
+  std::string tip = "tool0";               // tip frame (a link name)
+  std::vector<std::string> package_paths;  // directories searched for package://NAME/... mesh URIs
+  bool use_ros_package_path = true;        // also search $ROS_PACKAGE_PATH
+};
+
+// Load a robot from `urdf`: a path to a .urdf file, or the name of a built-in robot ("ur3").
+// A name without a '/' and without a file extension that matches a built-in robot means the built-in,
+// even if a file of that name exists in the working directory.
+// Throws InputError for a missing or malformed file, a tip frame not in the model, a movable joint off
+// the chain, an unsupported joint type, or invalid mass properties. Warnings (unresolved mesh URIs,
+// zero limits) go to `diagnostics` when given.
+RobotModel load_robot(const std::string& urdf, const RobotLoadOptions& options = {},
+                      Diagnostics* diagnostics = nullptr);
+
+// Load from URDF text; `source` names it in messages, `base_dir` resolves relative mesh paths.
+RobotModel load_robot_from_string(const std::string& xml, const std::string& source, const std::string& base_dir,
+                                  const RobotLoadOptions& options = {}, Diagnostics* diagnostics = nullptr);
+
+// Built-in robots, compiled into the binary.
+std::vector<std::string> builtin_robot_names();
+bool is_builtin_robot(const std::string& name);
+// the URDF text of a built-in robot; InputError if there is none of that name
+const std::string& builtin_robot_urdf(const std::string& name);
+
+// Where a mesh URI points: package://PKG/rel through the package paths (DIR/PKG/rel, DIR/share/PKG/rel,
+// or DIR/rel when DIR is itself named PKG), file:///abs, or a path relative to base_dir.
+// Returns "" when no such file exists.
+std::string resolve_mesh_uri(const std::string& uri, const std::string& base_dir,
+                             const std::vector<std::string>& package_paths);
+
+}  // namespace wearplace
