@@ -1,5 +1,6 @@
 #include "app/cli.hpp"
 
+#include <algorithm>
 #include <ostream>
 
 #include <CLI/CLI.hpp>
@@ -7,6 +8,7 @@
 
 #include "app/torques_command.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "wearplace_version.hpp"
 
 namespace wearplace::app {
@@ -46,6 +48,14 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
 
   Diagnostics diagnostics;
   try {
+    // a misspelt subcommand gets a suggestion (CLI11 would only say that one is required)
+    if (argc >= 2 && argv[1][0] != '-') {
+      std::vector<std::string> names;
+      for (const CLI::App* sub : cli.get_subcommands({})) names.push_back(sub->get_name());
+      if (std::find(names.begin(), names.end(), argv[1]) == names.end())
+        throw InputError(fmt::format("unknown command '{}'{}", argv[1], did_you_mean(argv[1], names)),
+                         "commands: " + quoted_list(names) + "; see wearplace --help");
+    }
     try {
       cli.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

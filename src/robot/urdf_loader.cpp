@@ -1,5 +1,6 @@
 #include "robot/urdf_loader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -239,6 +240,11 @@ RobotModel load_robot_from_string(const std::string& xml, const std::string& sou
   auto is_movable = [](int type) {
     return type == urdf::Joint::REVOLUTE || type == urdf::Joint::CONTINUOUS || type == urdf::Joint::PRISMATIC;
   };
+  if (std::none_of(chain.begin() + 1, chain.end(), [&](const urdf::LinkConstSharedPtr& l) {
+        return l->parent_joint && is_movable(l->parent_joint->type);
+      }))
+    fail(fmt::format("no movable joint between root '{}' and tip '{}'", model.root_link, model.tip_frame),
+         "choose a tip frame at the end of the arm, such as tool0");
   auto type_name = [](int type) -> std::string {
     switch (type) {
       case urdf::Joint::REVOLUTE: return "revolute";
@@ -330,9 +336,6 @@ RobotModel load_robot_from_string(const std::string& xml, const std::string& sou
   };
   visit(*root, 0, Pose::Identity());
 
-  if (model.joints.empty())
-    fail(fmt::format("no movable joint between root '{}' and tip '{}'", model.root_link, model.tip_frame),
-         "choose a tip frame at the end of the arm, such as tool0");
   model.tip_index = *model.find_frame(options.tip);
   return model;
 }

@@ -1,0 +1,38 @@
+# Tests mirror src/: one test program per module, labelled `unit` (library, run under the sanitizers
+# too) or `integration` (runs the real binary). Benchmarks live in tests/bench.
+
+if(WEARPLACE_BUILD_TESTS)
+  include(GoogleTest)
+
+  # KDL oracle: test-only, built from urdfdom directly
+  add_library(wearplace_oracles STATIC oracles/kdl_oracle.cpp)
+  target_include_directories(wearplace_oracles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(wearplace_oracles PUBLIC Eigen3::Eigen PRIVATE wearplace_kdl wearplace_urdfdom wearplace_options)
+
+  function(wearplace_test name)
+    cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+    add_executable(${name} ${ARG_SOURCES})
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main wearplace_options)
+    target_compile_definitions(${name} PRIVATE
+      WEARPLACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      WEARPLACE_BINARY="$<TARGET_FILE:wearplace>")
+    gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+  endfunction()
+
+  wearplace_test(test_core LABEL unit SOURCES core/test_text.cpp core/test_error.cpp core/test_spatial.cpp
+    LIBS wearplace_core)
+  wearplace_test(test_io LABEL unit SOURCES io/test_yaml.cpp io/test_csv.cpp LIBS wearplace_io)
+  wearplace_test(test_robot LABEL unit SOURCES robot/test_urdf_loader.cpp LIBS wearplace_robot)
+  wearplace_test(test_kinematics LABEL unit SOURCES kinematics/test_forward_kinematics.cpp
+    LIBS wearplace_kinematics wearplace_oracles)
+  wearplace_test(test_dynamics LABEL unit SOURCES dynamics/test_inverse_dynamics.cpp
+    LIBS wearplace_dynamics wearplace_kinematics wearplace_oracles)
+  wearplace_test(test_app LABEL integration SOURCES app/test_torques_command.cpp
+    LIBS wearplace_io wearplace_robot wearplace_dynamics)
+  add_dependencies(test_app wearplace)
+endif()
+
+if(WEARPLACE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,32 @@
+#include "core/spatial.hpp"
+
+#include <gtest/gtest.h>
+
+namespace wearplace {
+namespace {
+
+TEST(Spatial, RpyIsFixedAxisXYZ) {
+  // URDF convention: roll about x first, then pitch about y, then yaw about z, all fixed axes
+  const Matrix3 R = rotation_from_rpy(0.0, 0.0, M_PI / 2);
+  EXPECT_TRUE((R * Vector3::UnitX()).isApprox(Vector3::UnitY(), 1e-15));
+  const Matrix3 R2 = rotation_from_rpy(M_PI / 2, 0.0, M_PI / 2);
+  // y -> (roll) z -> (yaw) z
+  EXPECT_TRUE((R2 * Vector3::UnitY()).isApprox(Vector3::UnitZ(), 1e-15));
+}
+
+TEST(Spatial, CombinedMassPropertiesMatchPointMassesByHand) {
+  // two 1 kg point masses at x = +-1: COM at 0, Iyy = Izz = 2, Ixx = 0
+  const MassProperties a{1.0, Vector3(1, 0, 0), Matrix3::Zero()};
+  const MassProperties b{1.0, Vector3(-1, 0, 0), Matrix3::Zero()};
+  const MassProperties c = a.combined_with(b);
+  EXPECT_DOUBLE_EQ(c.mass, 2.0);
+  EXPECT_TRUE(c.p_BoBcm.isZero(1e-15));
+  EXPECT_TRUE(c.I_Bcm.isApprox(Vector3(0, 2, 2).asDiagonal().toDenseMatrix(), 1e-15));
+  // moved by 0.5 along z: inertia about the origin grows by m d^2 off-axis
+  const MassProperties d = c.expressed_in(make_pose(Vector3(0, 0, 0.5)));
+  EXPECT_NEAR(d.inertia_about_origin()(0, 0), 0.5, 1e-15);
+  EXPECT_NEAR(d.inertia_about_origin()(1, 1), 2.5, 1e-15);
+}
+
+}  // namespace
+}  // namespace wearplace

@@ -1,0 +1,294 @@
+#include "dynamics/inverse_dynamics.hpp"
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include <gtest/gtest.h>
+
+#include "kinematics/forward_kinematics.hpp"
+#include "oracles/kdl_oracle.hpp"
+#include "robot/urdf_loader.hpp"
+#include "test_support.hpp"
+
+// ---- allocation counter: every operator new in this test program goes through here ---------------
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+}  // namespace
+void* operator new(std::size_t size) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace wearplace {
+namespace {
+
+using testing::KdlOracle;
+using testing::RandomStates;
+using testing::relative_error;
+
+std::vector<std::string> joint_names(const RobotModel& m) {
+  std::vector<std::string> names;
+  for (const Joint& j : m.joints) names.push_back(j.name);
+  return names;
+}
+
+struct Arm {
+  std::string urdf_text;
+  RobotModel model;
+};
+Arm ur3() { return {builtin_robot_urdf("ur3"), load_robot("ur3")}; }
+Arm tilted() {
+  const std::string path = testing::source_path("tests/data/tilted_arm.urdf");
+  return {testing::read_text(path), load_robot(path)};
+}
+
+VectorX tau_of(const DynamicsModel& model, const VectorX& q, const VectorX& qd, const VectorX& qdd,
+               const Wrench& w = {}) {
+  DynamicsData data(model);
+  VectorX tau(model.dof());
+  calc_inverse_dynamics(model, data, q, qd, qdd, tau, w);
+  return tau;
+}
+
+// ---- hand-derived values (../shared/robots/ur3-cb3.md) ---------------------------------------------
+
+TEST(InverseDynamics, Ur3HandDerivedValues) {
+  const RobotModel ur3 = load_robot("ur3");
+  const VectorX zero = VectorX::Zero(6);
+  const DynamicsModel bare(ur3);
+  VectorX expected(6);
+  expected << 0, -17.5828, -6.0972, 0, 0, 0;
+  EXPECT_LT((tau_of(bare, zero, zero, zero) - expected).cwiseAbs().maxCoeff(), 5e-5);
+
+  DynamicsOptions with_payload;
+  with_payload.payload.mass = 3.0;
+  const VectorX tau_payload = tau_of(DynamicsModel(ur3, with_payload), zero, zero, zero);
+  EXPECT_NEAR(tau_payload[1], -31.0293, 5e-5);
+  EXPECT_NEAR(tau_payload[2], -12.3732, 5e-5);
+
+  VectorX up(6);
+  up << 0, -M_PI / 2, 0, -M_PI / 2, 0, 0;
+  EXPECT_LT(tau_of(bare, up, zero, zero).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+// ---- KDL, an independent engine, on 1000 random states ---------------------------------------------
+
+TEST(InverseDynamics, AgreesWithKdlOnRandomStates) {
+  for (const Arm& arm : {ur3(), tilted()}) {
+    const int n = arm.model.dof();
+    const KdlOracle kdl(arm.urdf_text, joint_names(arm.model), "tool0");
+    const Vector3 g(0.4, -1.3, -9.7);  // tilted gravity: a wall or tilted mount
+    DynamicsOptions options;
+    options.gravity_R = g;
+    const DynamicsModel model(arm.model, options);
+    DynamicsData data(model);
+    VectorX tau(n);
+    RandomStates random(2021);
+    double worst = 0.0;
+    for (int s = 0; s < 1000; ++s) {
+      const VectorX q = random.uniform(n, M_PI);
+      const VectorX qd = random.uniform(n, 3.0);
+      const VectorX qdd = random.uniform(n, 10.0);
+      calc_inverse_dynamics(model, data, q, qd, qdd, tau);
+      worst = std::max(worst, relative_error(tau, kdl.inverse_dynamics(q, qd, qdd, g), 1e-3));
+    }
+    RecordProperty(arm.model.name + "_worst_relative_error", std::to_string(worst));
+    std::printf("[ figures  ] %s: worst relative difference to KDL over 1000 states: %.3g\n", arm.model.name.c_str(),
+                worst);
+    EXPECT_LT(worst, 1e-9) << arm.model.name;
+  }
+}
+
+TEST(InverseDynamics, ProcessWrenchAgreesWithKdlAndWithTheJacobianTranspose) {
+  for (const Arm& arm : {ur3(), tilted()}) {
+    const int n = arm.model.dof();
+    const KdlOracle kdl(arm.urdf_text, joint_names(arm.model), "tool0");
+    RandomStates random(5);
+    const Wrench W{Vector3(12.0, -4.0, 30.0), Vector3(0.5, 1.5, -0.8)};
+    // (1) at tool0 against KDL's external force on the tip segment
+    const DynamicsModel at_tip(arm.model);
+    // (2) at an offset TCP against -J^T W, J the Jacobian of the TCP point, W moved into the root frame
+    DynamicsOptions offset;
+    offset.X_TipTcp = make_pose(Vector3(0.02, -0.01, 0.15), Vector3(0.3, 0.2, -0.4));
+    const DynamicsModel at_tcp(arm.model, offset);
+    KinematicsData kin(arm.model);
+    Jacobian J(6, n);
+    for (int s = 0; s < 50; ++s) {
+      const VectorX q = random.uniform(n, M_PI), qd = random.uniform(n, 2.0), qdd = random.uniform(n, 5.0);
+      Eigen::Matrix<double, 6, 1> w;
+      w << W.force, W.torque;
+      const VectorX tau_kdl = kdl.inverse_dynamics(q, qd, qdd, Vector3(0, 0, -9.81), w);
+      EXPECT_LT(relative_error(tau_of(at_tip, q, qd, qdd, W), tau_kdl, 1e-3), 1e-9) << arm.model.name;
+
+      calc_forward_kinematics(arm.model, q, kin);
+      const Pose X_RTcp = kin.X_RTip * offset.X_TipTcp;
+      calc_tip_jacobian(arm.model, kin, offset.X_TipTcp.translation(), J);
+      Eigen::Matrix<double, 6, 1> W_R;
+      W_R << X_RTcp.linear() * W.force, X_RTcp.linear() * W.torque;
+      const VectorX expected = tau_of(at_tcp, q, qd, qdd) - J.transpose() * W_R;
+      EXPECT_LT(relative_error(tau_of(at_tcp, q, qd, qdd, W), expected, 1e-3), 1e-10) << arm.model.name;
+    }
+  }
+}
+
+TEST(InverseDynamics, PayloadAgreesWithKdlOnALinkFixedToTheTip) {
+  // the same payload once as our option, once as a URDF link fixed to tool0 for KDL
+  const Arm arm = ur3();
+  const std::string payload_link = R"(<link name="payload"><inertial><origin xyz="0.01 -0.02 0.06" rpy="0 0 0"/>
+    <mass value="2.5"/><inertia ixx="0.004" ixy="0.0002" ixz="0" iyy="0.005" iyz="-0.0001" izz="0.003"/></inertial></link>
+  <joint name="tool0-payload" type="fixed"><parent link="tool0"/><child link="payload"/></joint>
+</robot>)";
+  std::string with_payload = arm.urdf_text;
+  with_payload.replace(with_payload.rfind("</robot>"), 8, payload_link);
+  const KdlOracle kdl(with_payload, joint_names(arm.model), "tool0");
+  DynamicsOptions options;
+  options.payload.mass = 2.5;
+  options.payload.p_TipCom = Vector3(0.01, -0.02, 0.06);
+  options.payload.I_com << 0.004, 0.0002, 0, 0.0002, 0.005, -0.0001, 0, -0.0001, 0.003;
+  const DynamicsModel model(arm.model, options);
+  RandomStates random(9);
+  for (int s = 0; s < 200; ++s) {
+    const VectorX q = random.uniform(6, M_PI), qd = random.uniform(6, 3.0), qdd = random.uniform(6, 10.0);
+    EXPECT_LT(relative_error(tau_of(model, q, qd, qdd), kdl.inverse_dynamics(q, qd, qdd, Vector3(0, 0, -9.81)), 1e-3),
+              1e-9);
+  }
+}
+
+// ---- properties -----------------------------------------------------------------------------------
+
+TEST(InverseDynamics, TorqueIsAffineInPayloadMass) {
+  const RobotModel robot = load_robot(testing::source_path("tests/data/tilted_arm.urdf"));
+  RandomStates random(17);
+  for (int s = 0; s < 20; ++s) {
+    const VectorX q = random.uniform(6, M_PI), qd = random.uniform(6, 2.0), qdd = random.uniform(6, 4.0);
+    auto tau_with = [&](double mass) {
+      DynamicsOptions o;
+      o.payload.mass = mass;
+      o.payload.p_TipCom = Vector3(0.0, 0.05, 0.1);
+      return tau_of(DynamicsModel(robot, o), q, qd, qdd);
+    };
+    const VectorX t0 = tau_with(0.0), t1 = tau_with(1.0), t3 = tau_with(3.0);
+    EXPECT_LT(relative_error(t3 - t0, 3.0 * (t1 - t0), 1e-3), 1e-10);
+  }
+}
+
+TEST(InverseDynamics, GravityTermIsLinearInGravity) {
+  const RobotModel robot = load_robot(testing::source_path("tests/data/tilted_arm.urdf"));
+  RandomStates random(19);
+  const Vector3 g1(0, 0, -9.81), g2(3.0, -1.0, 0.5);
+  for (int s = 0; s < 20; ++s) {
+    const VectorX q = random.uniform(6, M_PI), qd = random.uniform(6, 2.0), qdd = random.uniform(6, 4.0);
+    auto tau_with = [&](const Vector3& g) {
+      DynamicsOptions o;
+      o.gravity_R = g;
+      return tau_of(DynamicsModel(robot, o), q, qd, qdd);
+    };
+    const VectorX t0 = tau_with(Vector3::Zero());
+    const VectorX sum = tau_with(g1 + 2.0 * g2) - t0;
+    EXPECT_LT(relative_error(sum, (tau_with(g1) - t0) + 2.0 * (tau_with(g2) - t0), 1e-3), 1e-10);
+  }
+}
+
+TEST(ForwardDynamics, RoundTripReproducesAccelerations) {
+  for (const Arm& arm : {ur3(), tilted()}) {
+    const int n = arm.model.dof();
+    DynamicsOptions options;
+    options.payload.mass = 1.0;
+    const DynamicsModel model(arm.model, options);
+    DynamicsData data(model);
+    VectorX tau(n), qdd_back(n);
+    RandomStates random(23);
+    const Wrench W{Vector3(5, 0, -3), Vector3(0, 0.2, 0)};
+    double worst = 0.0;
+    for (int s = 0; s < 300; ++s) {
+      const VectorX q = random.uniform(n, M_PI), qd = random.uniform(n, 3.0), qdd = random.uniform(n, 10.0);
+      calc_inverse_dynamics(model, data, q, qd, qdd, tau, W);
+      calc_forward_dynamics(model, data, q, qd, tau, qdd_back, W);
+      worst = std::max(worst, relative_error(qdd_back, qdd, 1e-3));
+    }
+    std::printf("[ figures  ] %s: worst relative round-trip error over 300 states: %.3g\n", arm.model.name.c_str(), worst);
+    EXPECT_LT(worst, 1e-9) << arm.model.name;
+  }
+}
+
+TEST(InverseDynamics, MasslessBodiesAreFine) {
+  // a massless link in the middle and a massless last link: inverse dynamics still agrees with KDL
+  const std::string urdf = R"(<robot name="massless">
+  <link name="base"/>
+  <link name="a"><inertial><origin xyz="0 0 0.1"/><mass value="2"/>
+    <inertia ixx="0.02" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.01"/></inertial></link>
+  <link name="b"/>
+  <link name="c"><inertial><origin xyz="0.2 0 0"/><mass value="1"/>
+    <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <link name="tool0"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="a"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" effort="10" velocity="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="a"/><child link="b"/><origin xyz="0 0 0.2"/><axis xyz="0 1 0"/>
+    <limit lower="-3" upper="3" effort="10" velocity="1"/></joint>
+  <joint name="j3" type="revolute"><parent link="b"/><child link="c"/><origin xyz="0.05 0 0"/><axis xyz="1 0 0"/>
+    <limit lower="-3" upper="3" effort="10" velocity="1"/></joint>
+  <joint name="j4" type="revolute"><parent link="c"/><child link="tool0"/><origin xyz="0.3 0 0"/><axis xyz="0 1 0"/>
+    <limit lower="-3" upper="3" effort="10" velocity="1"/></joint>
+</robot>)";
+  const RobotModel robot = load_robot_from_string(urdf, "massless.urdf", ".");
+  const KdlOracle kdl(urdf, joint_names(robot), "tool0");
+  const DynamicsModel model(robot);
+  RandomStates random(29);
+  for (int s = 0; s < 100; ++s) {
+    const VectorX q = random.uniform(4, M_PI), qd = random.uniform(4, 2.0), qdd = random.uniform(4, 5.0);
+    EXPECT_LT(relative_error(tau_of(model, q, qd, qdd), kdl.inverse_dynamics(q, qd, qdd, Vector3(0, 0, -9.81)), 1e-3),
+              1e-9);
+  }
+}
+
+TEST(InverseDynamics, InvalidPayloadIsAnInputError) {
+  const RobotModel robot = load_robot("ur3");
+  DynamicsOptions o;
+  o.payload.mass = -1.0;
+  try {
+    DynamicsModel model(robot, o);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("payload mass -1 kg"), std::string::npos) << e.what();
+  }
+  o.payload.mass = 1.0;
+  o.payload.I_com = Vector3(0.01, 0.01, 0.05).asDiagonal();
+  EXPECT_THROW(DynamicsModel(robot, o), InputError);
+}
+
+TEST(InverseDynamics, NoAllocationOfOursPerCall) {
+  // Our wrapper allocates nothing per call. Simbody 3.7's calcResidualForceIgnoringConstraints makes
+  // 11 temporaries of its own per call (seen with backtraces on the Debian build); its public API
+  // offers no way to pass them in. So: the count is Simbody's constant, the same with and without a
+  // wrench, and does not grow with the number of calls.
+  const RobotModel robot = load_robot("ur3");
+  const DynamicsModel model(robot);
+  DynamicsData data(model);
+  VectorX q = VectorX::Constant(6, 0.3), qd = VectorX::Constant(6, 0.2), qdd = VectorX::Constant(6, 0.1), tau(6);
+  const Wrench W{Vector3(1, 2, 3), Vector3(0.1, 0.2, 0.3)};
+  calc_inverse_dynamics(model, data, q, qd, qdd, tau, W);  // warm up the caches
+  auto count = [&](int calls, bool wrench) {
+    g_allocations = 0;
+    g_counting = true;
+    for (int s = 0; s < calls; ++s) {
+      q[0] = 0.01 * s;
+      calc_inverse_dynamics(model, data, q, qd, qdd, tau, wrench ? W : Wrench{});
+    }
+    g_counting = false;
+    return g_allocations.load();
+  };
+  const long plain = count(1, false);
+  const long with_wrench = count(1, true);
+  EXPECT_EQ(plain, with_wrench);
+  EXPECT_EQ(count(100, false), 100 * plain);
+  EXPECT_LE(plain, 11) << "allocations per call grew beyond Simbody's own temporaries";
+  std::printf("[ figures  ] allocations per inverse-dynamics call (all Simbody's): %ld\n", plain);
+}
+
+}  // namespace
+}  // namespace wearplace

@@ -1,0 +1,37 @@
+#pragma once
+// KDL as an independent oracle (test-only): a KDL::Tree built directly from urdfdom's parse of a URDF,
+// with KDL's own frame and inertia arithmetic, and KDL's recursive Newton-Euler on the whole tree
+// (side branches and frames past the tip included).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace wearplace::testing {
+
+class KdlOracle {
+ public:
+  // `joint_names`: the order of q used by the caller (our chain order)
+  KdlOracle(const std::string& urdf_text, const std::vector<std::string>& joint_names, const std::string& tip);
+  ~KdlOracle();
+
+  // tau for (q, qd, qdd) under gravity g (root frame); `wrench_tip` = (force, torque) acting on the
+  // tip link, expressed in the tip frame, moment about the tip origin
+  Eigen::VectorXd inverse_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                                   const Eigen::Vector3d& gravity, const Eigen::Matrix<double, 6, 1>& wrench_tip =
+                                                                        Eigen::Matrix<double, 6, 1>::Zero()) const;
+  // pose of the tip in the root frame
+  Eigen::Isometry3d tip_pose(const Eigen::VectorXd& q) const;
+  // 6 x n Jacobian of the tip origin, [linear; angular], root frame
+  Eigen::MatrixXd tip_jacobian(const Eigen::VectorXd& q) const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace wearplace::testing

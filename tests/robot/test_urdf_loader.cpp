@@ -1,0 +1,260 @@
+#include "robot/urdf_loader.hpp"
+
+#include <cmath>
+#include <functional>
+
+#include <gtest/gtest.h>
+
+#include "test_support.hpp"
+
+namespace wearplace {
+namespace {
+
+using testing::read_text;
+using testing::source_path;
+
+// a two-joint arm; `extra` is spliced into <robot>, `link1_inertial` replaces link1's inertial
+std::string small_arm(const std::string& extra = "", const std::string& link1_inertial =
+                                                          R"(<inertial><mass value="1"/>
+      <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>)") {
+  return R"(<?xml version="1.0"?>
+<robot name="small">
+  <link name="base"/>
+  <link name="link1">)" +
+         link1_inertial + R"(</link>
+  <link name="link2"><inertial><mass value="0.5"/>
+      <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial></link>
+  <link name="tool0"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="link1"/>
+    <origin xyz="0 0 0.1"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="10" velocity="2"/></joint>
+  <joint name="j2" type="revolute"><parent link="link1"/><child link="link2"/>
+    <origin xyz="0 0 0.2"/><axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="5" velocity="3"/></joint>
+  <joint name="flange" type="fixed"><parent link="link2"/><child link="tool0"/><origin xyz="0 0 0.1"/></joint>
+)" + extra +
+         "</robot>\n";
+}
+
+std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected an InputError";
+  return {};
+}
+
+std::string load_error(const std::string& xml, const std::string& tip = "tool0") {
+  RobotLoadOptions options;
+  options.tip = tip;
+  return message_of([&] { load_robot_from_string(xml, "arm.urdf", ".", options); });
+}
+
+TEST(UrdfLoader, BuiltinUr3HasTheChainLimitsAndMassesOfTheDatasheet) {
+  const RobotModel ur3 = load_robot("ur3");
+  EXPECT_EQ(ur3.name, "ur3");
+  EXPECT_EQ(ur3.source, "builtin:ur3");
+  ASSERT_EQ(ur3.dof(), 6);
+  const std::vector<std::string> names = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+                                          "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
+  const double tau[] = {56, 56, 28, 12, 12, 12};
+  const double omega[] = {M_PI, M_PI, M_PI, 2 * M_PI, 2 * M_PI, 2 * M_PI};
+  for (int i = 0; i < 6; ++i) {
+    const Joint& j = ur3.joints[static_cast<std::size_t>(i)];
+    EXPECT_EQ(j.name, names[static_cast<std::size_t>(i)]);
+    EXPECT_DOUBLE_EQ(j.tau_max, tau[i]);
+    EXPECT_NEAR(j.omega_max, omega[i], 1e-15);
+  }
+  EXPECT_EQ(ur3.joints[5].type, JointType::kContinuous);
+  EXPECT_TRUE(std::isinf(ur3.joints[5].q_max));
+  EXPECT_NEAR(ur3.joints[0].q_max, 2 * M_PI, 1e-15);
+  // base_link_inertia (2 kg) merges into the fixed root body; the side branch "base" is a frame on it
+  EXPECT_DOUBLE_EQ(ur3.bodies[0].mass_properties.mass, 2.0);
+  EXPECT_NEAR(ur3.moving_mass(), 2.0 + 3.42 + 1.26 + 0.8 + 0.8 + 0.35, 1e-12);
+  ASSERT_TRUE(ur3.find_frame("base"));
+  EXPECT_EQ(ur3.frames[static_cast<std::size_t>(*ur3.find_frame("base"))].body, 0);
+  EXPECT_EQ(ur3.tip().name, "tool0");
+  EXPECT_EQ(ur3.tip().body, 6);
+  for (const Body& b : ur3.bodies) {
+    if (b.name == "base_link") continue;
+    EXPECT_FALSE(b.collisions.empty()) << b.name;
+  }
+}
+
+TEST(UrdfLoader, Ur3FromTheAssetFileEqualsTheBuiltin) {
+  const RobotModel file = load_robot(source_path("assets/robots/ur3/ur3.urdf"));
+  const RobotModel builtin = load_robot("ur3");
+  ASSERT_EQ(file.dof(), builtin.dof());
+  for (int i = 0; i < file.dof(); ++i)
+    EXPECT_TRUE(file.joints[static_cast<std::size_t>(i)].X_PJ.isApprox(builtin.joints[static_cast<std::size_t>(i)].X_PJ));
+}
+
+TEST(UrdfLoader, FixedSubtreesMergeIntoTheBodyTheyHangOn) {
+  const RobotModel arm = load_robot(source_path("tests/data/tilted_arm.urdf"));
+  ASSERT_EQ(arm.dof(), 6);
+  EXPECT_EQ(arm.root_link, "world");
+  // pedestal (12 kg) is fixed to the root
+  EXPECT_DOUBLE_EQ(arm.bodies[0].mass_properties.mass, 12.0);
+  // link1 carries the camera mount and the camera
+  EXPECT_NEAR(arm.bodies[1].mass_properties.mass, 3.1 + 0.9 + 0.45, 1e-12);
+  EXPECT_EQ(arm.bodies[1].links, (std::vector<std::string>{"link1", "camera_mount", "camera"}));
+  // link2 carries the slide housing between j2 and j3
+  EXPECT_NEAR(arm.bodies[2].mass_properties.mass, 2.4 + 0.6, 1e-12);
+  // the last body carries the tip, the gripper past it and the massless marker
+  EXPECT_NEAR(arm.bodies[6].mass_properties.mass, 0.2 + 0.7, 1e-12);
+  EXPECT_EQ(arm.tip().body, 6);
+  // axes are normalised
+  for (const Joint& j : arm.joints) EXPECT_NEAR(j.axis_J.norm(), 1.0, 1e-15) << j.name;
+  EXPECT_EQ(arm.joints[2].type, JointType::kPrismatic);
+  EXPECT_TRUE(std::isinf(arm.joints[3].q_min));
+}
+
+TEST(UrdfLoader, MergedMassPropertiesMatchABruteForceSum) {
+  // body 1 of the tilted arm = link1 + camera_mount + camera; recompute COM and inertia here from the
+  // URDF numbers by composing the fixed-joint poses by hand
+  const RobotModel arm = load_robot(source_path("tests/data/tilted_arm.urdf"));
+  auto part = [](double m, Vector3 p, Vector3 rpy, Matrix3 I) {
+    const Matrix3 R = rotation_from_rpy(rpy);
+    return MassProperties{m, p, R * I * R.transpose()};
+  };
+  Matrix3 I1, I2, I3;
+  I1 << 0.021, 0.0012, -0.0008, 0.0012, 0.018, 0.0005, -0.0008, 0.0005, 0.012;
+  I2 << 0.002, 0.0003, 0, 0.0003, 0.003, 0.0001, 0, 0.0001, 0.0025;
+  I3 = Vector3(0.0004, 0.0003, 0.0005).asDiagonal();
+  const Pose X_1M = make_pose(Vector3(0.07, 0.12, 0.1), Vector3(0.5, 0, 1.0));
+  const Pose X_1C = X_1M * make_pose(Vector3(0.1, 0, 0.05), Vector3(0, -0.3, 0));
+  const std::vector<std::pair<MassProperties, Pose>> parts = {
+      {part(3.1, Vector3(0.02, 0.01, 0.08), Vector3(0.3, -0.2, 0.5), I1), Pose::Identity()},
+      {part(0.9, Vector3(0.05, 0, 0.02), Vector3(0, 0.4, 0), I2), X_1M},
+      {part(0.45, Vector3(0, 0.03, 0), Vector3::Zero(), I3), X_1C}};
+  // sum of inertias about the body origin equals the merged inertia about the origin
+  double m = 0;
+  Vector3 first_moment = Vector3::Zero();
+  Matrix3 I_origin = Matrix3::Zero();
+  for (const auto& [mp, X] : parts) {
+    const MassProperties in_body = mp.expressed_in(X);
+    m += in_body.mass;
+    first_moment += in_body.mass * in_body.p_BoBcm;
+    I_origin += in_body.inertia_about_origin();
+  }
+  const MassProperties& merged = arm.bodies[1].mass_properties;
+  EXPECT_NEAR(merged.mass, m, 1e-14);
+  EXPECT_TRUE(merged.p_BoBcm.isApprox(first_moment / m, 1e-14));
+  EXPECT_TRUE(merged.inertia_about_origin().isApprox(I_origin, 1e-13));
+}
+
+TEST(UrdfLoader, MissingFileNamesItAndTheBuiltins) {
+  const std::string msg = message_of([] { load_robot("/no/such/robot.urdf"); });
+  EXPECT_NE(msg.find("/no/such/robot.urdf: no such file"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'ur3'"), std::string::npos) << msg;
+  const std::string typo = message_of([] { load_robot("ur33"); });
+  EXPECT_NE(typo.find("ur33: is not a built-in robot"), std::string::npos) << typo;
+  EXPECT_NE(typo.find("did you mean 'ur3'?"), std::string::npos) << typo;
+}
+
+TEST(UrdfLoader, MalformedUrdfNamesTheFileAndWhy) {
+  testing::TempDir dir("urdf");
+  testing::write_text(dir.file("broken.urdf"), "<robot name=\"x\"><link name=\"a\"></robot>");
+  const std::string msg = message_of([&] { load_robot(dir.file("broken.urdf")); });
+  EXPECT_NE(msg.find(dir.file("broken.urdf") + ": not a valid URDF"), std::string::npos) << msg;
+  // a joint naming a link that does not exist: urdfdom's message is passed on
+  const std::string bad_link = load_error(small_arm(
+      R"(<joint name="jx" type="fixed"><parent link="link2"/><child link="nowhere"/></joint>)"));
+  EXPECT_NE(bad_link.find("not a valid URDF: "), std::string::npos) << bad_link;
+  EXPECT_NE(bad_link.find("nowhere"), std::string::npos) << bad_link;
+  EXPECT_NE(message_of([&] { load_robot(dir.path().string()); }).find("is a directory"), std::string::npos);
+}
+
+TEST(UrdfLoader, XacroGetsAnExpansionHint) {
+  testing::TempDir dir("xacro");
+  testing::write_text(dir.file("ur.urdf.xacro"),
+                      "<robot name=\"ur\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\"><xacro:include filename=\"x\"/></robot>");
+  const std::string msg = message_of([&] { load_robot(dir.file("ur.urdf.xacro")); });
+  EXPECT_NE(msg.find("xacro file"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("xacro robot.urdf.xacro > robot.urdf"), std::string::npos) << msg;
+}
+
+TEST(UrdfLoader, TipNotInTheModelListsTheFrames) {
+  const std::string msg = load_error(small_arm(), "tool");
+  EXPECT_NE(msg.find("tip frame 'tool' is not a link of robot 'small' (did you mean 'tool0'?)"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("frames in the model: 'base', 'link1', 'link2', 'tool0'"), std::string::npos) << msg;
+}
+
+TEST(UrdfLoader, MovableJointOffTheChainIsNamed) {
+  const std::string msg = load_error(small_arm(R"(<link name="finger"/>
+  <joint name="finger_joint" type="prismatic"><parent link="link2"/><child link="finger"/>
+    <axis xyz="1 0 0"/><limit lower="0" upper="0.04" effort="10" velocity="0.1"/></joint>)"));
+  EXPECT_NE(msg.find("movable joint 'finger_joint' (prismatic, from 'link2' to 'finger') is off the chain 'base' -> 'tool0'"),
+            std::string::npos)
+      << msg;
+}
+
+TEST(UrdfLoader, UnsupportedJointTypeIsNamed) {
+  const std::string msg = load_error(small_arm(R"(<link name="free"/>
+  <joint name="free_joint" type="floating"><parent link="link1"/><child link="free"/></joint>)"));
+  EXPECT_NE(msg.find("'joint 'free_joint'': unsupported joint type 'floating'"), std::string::npos) << msg;
+}
+
+TEST(UrdfLoader, InvalidMassPropertiesAreErrors) {
+  auto inertial = [](const std::string& mass, const std::string& diag, const std::string& off = "0 0 0") {
+    std::istringstream d(diag), o(off);
+    std::string ixx, iyy, izz, ixy, ixz, iyz;
+    d >> ixx >> iyy >> izz;
+    o >> ixy >> ixz >> iyz;
+    return "<inertial><mass value=\"" + mass + "\"/><inertia ixx=\"" + ixx + "\" iyy=\"" + iyy + "\" izz=\"" + izz +
+           "\" ixy=\"" + ixy + "\" ixz=\"" + ixz + "\" iyz=\"" + iyz + "\"/></inertial>";
+  };
+  const std::string negative = load_error(small_arm("", inertial("-1", "0.01 0.01 0.01")));
+  EXPECT_NE(negative.find("'link 'link1' <inertial>': negative mass -1 kg"), std::string::npos) << negative;
+  const std::string massless = load_error(small_arm("", inertial("0", "0.01 0.01 0.01")));
+  EXPECT_NE(massless.find("zero mass with a non-zero inertia"), std::string::npos) << massless;
+  const std::string not_psd = load_error(small_arm("", inertial("1", "0.01 0.01 0.01", "0.02 0 0")));
+  EXPECT_NE(not_psd.find("not positive semi-definite"), std::string::npos) << not_psd;
+  const std::string triangle = load_error(small_arm("", inertial("1", "0.01 0.01 0.05")));
+  EXPECT_NE(triangle.find("break the triangle inequality"), std::string::npos) << triangle;
+  // zero mass with zero inertia is a massless link, which is fine; so is a thin rod (on the boundary)
+  EXPECT_NO_THROW(load_robot_from_string(small_arm("", inertial("0", "0 0 0")), "a.urdf", "."));
+  EXPECT_NO_THROW(load_robot_from_string(small_arm("", inertial("1", "0.01 0.01 0")), "a.urdf", "."));
+}
+
+TEST(UrdfLoader, BadJointDataIsNamed) {
+  std::string swapped = small_arm();
+  swapped.replace(swapped.find("lower=\"-1\" upper=\"1\""), 20, "lower=\"1\" upper=\"-1\"");
+  EXPECT_NE(load_error(swapped).find("'joint 'j1' <limit>': lower limit 1 is above upper limit -1"), std::string::npos);
+  std::string zero_axis = small_arm();
+  zero_axis.replace(zero_axis.find("<axis xyz=\"0 0 1\"/>"), 19, "<axis xyz=\"0 0 0\"/>");
+  EXPECT_NE(load_error(zero_axis).find("'joint 'j1' <axis>': the axis is zero"), std::string::npos);
+  const std::string no_joint = load_error(small_arm(), "base");
+  EXPECT_NE(no_joint.find("no movable joint between root 'base' and tip 'base'"), std::string::npos) << no_joint;
+}
+
+TEST(UrdfLoader, PackageUrisResolveThroughPackagePaths) {
+  testing::TempDir dir("pkg");
+  std::filesystem::create_directories(dir.path() / "ws" / "my_robot" / "meshes");
+  testing::write_text((dir.path() / "ws" / "my_robot" / "meshes" / "link1.stl").string(), "solid x\nendsolid x\n");
+  const std::string xml = small_arm(R"(<link name="shell"><collision><geometry>
+      <mesh filename="package://my_robot/meshes/link1.stl" scale="0.001 0.001 0.001"/></geometry></collision>
+      <visual><geometry><mesh filename="package://other_robot/meshes/nope.dae"/></geometry></visual></link>
+  <joint name="shell_joint" type="fixed"><parent link="link1"/><child link="shell"/></joint>)");
+  RobotLoadOptions options;
+  options.package_paths = {(dir.path() / "ws").string()};
+  options.use_ros_package_path = false;
+  Diagnostics diagnostics;
+  const RobotModel arm = load_robot_from_string(xml, "arm.urdf", ".", options, &diagnostics);
+  ASSERT_EQ(arm.bodies[1].collisions.size(), 1u);
+  const Geometry& g = arm.bodies[1].collisions[0];
+  EXPECT_EQ(g.kind, Geometry::Kind::kMesh);
+  EXPECT_EQ(g.mesh_path, (dir.path() / "ws" / "my_robot" / "meshes" / "link1.stl").string());
+  EXPECT_DOUBLE_EQ(g.mesh_scale.x(), 0.001);
+  // the unresolved visual mesh is a warning, not an error
+  ASSERT_EQ(diagnostics.warning_count(), 1u);
+  EXPECT_NE(diagnostics.items()[0].message.find("cannot find mesh 'package://other_robot/meshes/nope.dae'"),
+            std::string::npos);
+  // the package folder itself as a search path also works
+  EXPECT_EQ(resolve_mesh_uri("package://my_robot/meshes/link1.stl", ".", {(dir.path() / "ws" / "my_robot").string()}),
+            g.mesh_path);
+  EXPECT_EQ(resolve_mesh_uri("meshes/link1.stl", (dir.path() / "ws" / "my_robot").string(), {}), g.mesh_path);
+}
+
+}  // namespace
+}  // namespace wearplace
