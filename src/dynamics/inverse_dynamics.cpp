@@ -2,7 +2,8 @@
 // Debian's Simbody is built without NDEBUG and its State's layout depends on it.
 #include "dynamics/inverse_dynamics.hpp"
 
-#include <Simbody.h>
+#include "dynamics/simbody_model.hpp"
+
 #include <fmt/format.h>
 
 #include "core/error.hpp"
@@ -61,18 +62,6 @@ void check_payload(const Payload& p) {
 
 // ---- model ----------------------------------------------------------------------------------------
 
-struct DynamicsModel::Impl {
-  DynamicsOptions options;
-  int dof = 0;
-  SimTK::MultibodySystem system;
-  SimTK::SimbodyMatterSubsystem matter{system};
-  SimTK::GeneralForceSubsystem forces{system};
-  SimTK::Force::Gravity gravity;
-  std::vector<SimTK::MobilizedBody> mobods;  // chain bodies 1..dof (index 0 of the chain is Ground)
-  SimTK::MobilizedBodyIndex tool_index;
-  SimTK::Transform X_ToolTcp;  // TCP in the last body's frame
-  SimTK::State default_state;
-};
 
 DynamicsModel::DynamicsModel(const RobotModel& robot, const DynamicsOptions& options) : impl_(std::make_unique<Impl>()) {
   check_payload(options.payload);
@@ -121,14 +110,6 @@ const DynamicsOptions& DynamicsModel::options() const { return impl_->options; }
 
 // ---- per-thread data ------------------------------------------------------------------------------
 
-struct DynamicsData::Impl {
-  SimTK::State state;
-  SimTK::Vector no_mobility_forces;           // empty: no forces applied at the joints
-  SimTK::Vector udot;
-  SimTK::Vector tau;
-  SimTK::Vector_<SimTK::SpatialVec> body_forces;
-  SimTK::Vector_<SimTK::SpatialVec> body_accelerations;  // forward dynamics output
-};
 
 DynamicsData::DynamicsData(const DynamicsModel& model) : impl_(std::make_unique<Impl>()) {
   const DynamicsModel::Impl& m = model.impl();

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include <kdl/chain.hpp>
+#include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 #include <kdl/tree.hpp>
@@ -123,6 +124,37 @@ Eigen::MatrixXd KdlOracle::tip_jacobian(const Eigen::VectorXd& q) const {
   for (unsigned r = 0; r < 6; ++r)
     for (unsigned c = 0; c < n; ++c) out(r, c) = J(r, c);
   return out;
+}
+
+struct KdlChainRne::Impl {
+  KDL::Chain chain;
+  KDL::ChainIdSolver_RNE solver;
+  KDL::JntArray q, qd, qdd, tau;
+  KDL::Wrenches f_ext;
+  Impl(const KDL::Chain& c, const Eigen::Vector3d& g)
+      : chain(c),
+        solver(chain, KDL::Vector(g.x(), g.y(), g.z())),
+        q(c.getNrOfJoints()),
+        qd(c.getNrOfJoints()),
+        qdd(c.getNrOfJoints()),
+        tau(c.getNrOfJoints()),
+        f_ext(c.getNrOfSegments(), KDL::Wrench::Zero()) {}
+};
+
+KdlChainRne::KdlChainRne(const KdlOracle& oracle, const Eigen::Vector3d& gravity)
+    : impl_(std::make_unique<Impl>(oracle.impl().chain, gravity)) {}
+KdlChainRne::~KdlChainRne() = default;
+
+void KdlChainRne::compute(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                          Eigen::VectorXd& tau) {
+  Impl& m = *impl_;
+  for (unsigned i = 0; i < m.q.rows(); ++i) {
+    m.q(i) = q[i];
+    m.qd(i) = qd[i];
+    m.qdd(i) = qdd[i];
+  }
+  m.solver.CartToJnt(m.q, m.qd, m.qdd, m.f_ext, m.tau);
+  for (unsigned i = 0; i < m.q.rows(); ++i) tau[i] = m.tau(i);
 }
 
 }  // namespace wearplace::testing

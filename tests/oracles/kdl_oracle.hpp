@@ -29,6 +29,21 @@ class KdlOracle {
   Eigen::MatrixXd tip_jacobian(const Eigen::VectorXd& q) const;
 
   struct Impl;
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+// KDL's chain recursive Newton-Euler with its buffers allocated once (for the benchmark). The chain
+// root -> tip leaves out side branches: use it on robots whose side branches are massless (UR3).
+class KdlChainRne {
+ public:
+  KdlChainRne(const KdlOracle& oracle, const Eigen::Vector3d& gravity);
+  ~KdlChainRne();
+  void compute(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd, Eigen::VectorXd& tau);
+
+  struct Impl;
 
  private:
   std::unique_ptr<Impl> impl_;

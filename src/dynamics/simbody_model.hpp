@@ -1,0 +1,38 @@
+#pragma once
+// Internal to src/dynamics (and its benchmark): the Simbody objects behind DynamicsModel and
+// DynamicsData. Including this header means including Simbody: compile with NDEBUG undefined.
+#ifdef NDEBUG
+#error "Simbody headers need NDEBUG undefined (Debian's Simbody is built without it): compile with -UNDEBUG"
+#endif
+
+#include <vector>
+
+#include <Simbody.h>
+
+#include "dynamics/inverse_dynamics.hpp"
+
+namespace wearplace {
+
+struct DynamicsModel::Impl {
+  DynamicsOptions options;
+  int dof = 0;
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter{system};
+  SimTK::GeneralForceSubsystem forces{system};
+  SimTK::Force::Gravity gravity;
+  std::vector<SimTK::MobilizedBody> mobods;  // chain bodies 1..dof (index 0 of the chain is Ground)
+  SimTK::MobilizedBodyIndex tool_index;
+  SimTK::Transform X_ToolTcp;  // TCP in the last body's frame
+  SimTK::State default_state;
+};
+
+struct DynamicsData::Impl {
+  SimTK::State state;
+  SimTK::Vector no_mobility_forces;           // empty: no forces applied at the joints
+  SimTK::Vector udot;
+  SimTK::Vector tau;
+  SimTK::Vector_<SimTK::SpatialVec> body_forces;
+  SimTK::Vector_<SimTK::SpatialVec> body_accelerations;  // forward dynamics output
+};
+
+}  // namespace wearplace

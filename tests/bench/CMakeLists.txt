@@ -1,0 +1,15 @@
+# Google Benchmark programs (off by default: -DWEARPLACE_BUILD_BENCHMARKS=ON). Results and the machine
+# they ran on go to docs/PERFORMANCE.md.
+if(NOT TARGET wearplace_oracles)
+  add_library(wearplace_oracles STATIC ../oracles/kdl_oracle.cpp)
+  target_include_directories(wearplace_oracles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  target_link_libraries(wearplace_oracles PUBLIC Eigen3::Eigen PRIVATE wearplace_kdl wearplace_urdfdom wearplace_options)
+endif()
+
+add_executable(bench_dynamics bench_dynamics.cpp)
+target_link_libraries(bench_dynamics PRIVATE wearplace_dynamics wearplace_kinematics wearplace_oracles
+  SimTKsimbody benchmark::benchmark wearplace_options)
+# the raw-Simbody baseline includes Simbody through src/dynamics/simbody_model.hpp
+set_source_files_properties(bench_dynamics.cpp PROPERTIES COMPILE_OPTIONS "-UNDEBUG")
+target_include_directories(bench_dynamics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(bench_dynamics PRIVATE WEARPLACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
