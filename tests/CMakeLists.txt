@@ -26,7 +26,7 @@ if(WEARPLACE_BUILD_TESTS)
   wearplace_test(test_robot LABEL unit SOURCES robot/test_urdf_loader.cpp LIBS wearplace_robot)
   wearplace_test(test_kinematics LABEL unit SOURCES kinematics/test_forward_kinematics.cpp
     LIBS wearplace_kinematics wearplace_oracles)
-  wearplace_test(test_dynamics LABEL unit SOURCES dynamics/test_inverse_dynamics.cpp
+  wearplace_test(test_dynamics LABEL unit SOURCES dynamics/test_inverse_dynamics.cpp support/allocation_counter.cpp
     LIBS wearplace_dynamics wearplace_kinematics wearplace_oracles)
   wearplace_test(test_app LABEL integration SOURCES app/test_torques_command.cpp
     LIBS wearplace_io wearplace_robot wearplace_dynamics)

@@ -1,28 +1,12 @@
 #include "dynamics/inverse_dynamics.hpp"
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include <gtest/gtest.h>
 
 #include "kinematics/forward_kinematics.hpp"
 #include "oracles/kdl_oracle.hpp"
 #include "robot/urdf_loader.hpp"
+#include "support/allocation_counter.hpp"
 #include "test_support.hpp"
-
-// ---- allocation counter: every operator new in this test program goes through here ---------------
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-void* operator new(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace wearplace {
 namespace {
@@ -273,14 +257,12 @@ TEST(InverseDynamics, NoAllocationOfOursPerCall) {
   const Wrench W{Vector3(1, 2, 3), Vector3(0.1, 0.2, 0.3)};
   calc_inverse_dynamics(model, data, q, qd, qdd, tau, W);  // warm up the caches
   auto count = [&](int calls, bool wrench) {
-    g_allocations = 0;
-    g_counting = true;
+    testing::start_counting_allocations();
     for (int s = 0; s < calls; ++s) {
       q[0] = 0.01 * s;
       calc_inverse_dynamics(model, data, q, qd, qdd, tau, wrench ? W : Wrench{});
     }
-    g_counting = false;
-    return g_allocations.load();
+    return testing::stop_counting_allocations();
   };
   const long plain = count(1, false);
   const long with_wrench = count(1, true);
