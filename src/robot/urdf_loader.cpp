@@ -163,6 +163,30 @@ Geometry to_geometry(const urdf::Geometry& g, const std::string& link, const Pos
   return out;
 }
 
+// tau_max / omega_max overrides by joint name; unknown names and non-positive values are errors
+void apply_limit_overrides(RobotModel& model, const RobotLoadOptions& options, const std::string& source) {
+  std::vector<std::string> names;
+  for (const Joint& j : model.joints) names.push_back(j.name);
+  std::vector<Problem> problems;
+  auto apply = [&](const std::map<std::string, double>& overrides, const char* what, double Joint::*field) {
+    for (const auto& [name, value] : overrides) {
+      const auto it = std::find(names.begin(), names.end(), name);
+      const SourceLocation where{source, 0, 0, fmt::format("{}.{}", what, name)};
+      if (it == names.end()) {
+        problems.push_back({where, fmt::format("no movable joint '{}' on the chain{}", name, did_you_mean(name, names)),
+                            "joints: " + quoted_list(names)});
+      } else if (!(value > 0.0) || !std::isfinite(value)) {
+        problems.push_back({where, fmt::format("{} must be a positive number, got {}", what, value), ""});
+      } else {
+        model.joints[static_cast<std::size_t>(it - names.begin())].*field = value;
+      }
+    }
+  };
+  apply(options.tau_max, "tau_max", &Joint::tau_max);
+  apply(options.omega_max, "omega_max", &Joint::omega_max);
+  if (!problems.empty()) throw InputError(std::move(problems));
+}
+
 }  // namespace
 
 std::string resolve_mesh_uri(const std::string& uri, const std::string& base_dir,
@@ -337,6 +361,7 @@ RobotModel load_robot_from_string(const std::string& xml, const std::string& sou
   visit(*root, 0, Pose::Identity());
 
   model.tip_index = *model.find_frame(options.tip);
+  apply_limit_overrides(model, options, source);
   return model;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Loading a RobotModel from a URDF file or a built-in robot (urdfdom stays inside this module).
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,9 @@ struct RobotLoadOptions {
   std::string tip = "tool0";               // tip frame (a link name)
   std::vector<std::string> package_paths;  // directories searched for package://NAME/... mesh URIs
   bool use_ros_package_path = true;        // also search $ROS_PACKAGE_PATH
+  // wear normalisation overrides by joint name (N m or N; rad/s or m/s); default: URDF effort, velocity
+  std::map<std::string, double> tau_max;
+  std::map<std::string, double> omega_max;
 };
 
 // Load a robot from `urdf`: a path to a .urdf file, or the name of a built-in robot ("ur3").

@@ -18,9 +18,11 @@ struct CommandResult {
   std::string out, err;
 };
 
-CommandResult run(const std::string& args) {
+// runs the binary with `args` in the working directory `cwd`
+CommandResult run_in(const std::string& cwd, const std::string& args) {
   testing::TempDir dir("cli");
-  const std::string cmd = std::string(WEARPLACE_BINARY) + " " + args + " >" + dir.file("out") + " 2>" + dir.file("err");
+  const std::string cmd = "cd '" + cwd + "' && " + std::string(WEARPLACE_BINARY) + " " + args + " >" + dir.file("out") +
+                          " 2>" + dir.file("err");
   const int status = std::system(cmd.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -28,6 +30,8 @@ CommandResult run(const std::string& args) {
   r.err = testing::read_text(dir.file("err"));
   return r;
 }
+
+CommandResult run(const std::string& args) { return run_in(".", args); }
 
 const std::string kSample = testing::source_path("examples/torques/ur3_states.csv");
 
@@ -52,6 +56,15 @@ TEST(TorquesCommand, PrintsTorquesThatMatchTheLibraryToTheLastDigit) {
     calc_inverse_dynamics(model, data, row.segment(0, 6), row.segment(6, 6), row.segment(12, 6), tau);
     for (int j = 0; j < 6; ++j) EXPECT_EQ(out.rows[r_i][static_cast<std::size_t>(j)], tau[j]) << "row " << r_i;  // 17 digits round-trip
   }
+}
+
+TEST(TorquesCommand, BuiltinRobotWorksFromAnyWorkingDirectory) {
+  testing::TempDir elsewhere("cwd");
+  const CommandResult from_here = run("torques --robot ur3 --states " + kSample);
+  const CommandResult from_there =
+      run_in(elsewhere.path().string(), "torques --robot ur3 --states " + kSample);
+  ASSERT_EQ(from_there.exit_code, 0) << from_there.err;
+  EXPECT_EQ(from_there.out, from_here.out);
 }
 
 TEST(TorquesCommand, GravityOptionIsUsed) {

@@ -228,6 +228,23 @@ TEST(UrdfLoader, BadJointDataIsNamed) {
   EXPECT_NE(no_joint.find("no movable joint between root 'base' and tip 'base'"), std::string::npos) << no_joint;
 }
 
+TEST(UrdfLoader, WearLimitsCanBeOverriddenByJointName) {
+  RobotLoadOptions options;
+  options.tau_max = {{"elbow_joint", 30.0}};
+  options.omega_max = {{"wrist_3_joint", 3.0}};
+  const RobotModel ur3 = load_robot("ur3", options);
+  EXPECT_DOUBLE_EQ(ur3.joints[2].tau_max, 30.0);
+  EXPECT_DOUBLE_EQ(ur3.joints[2].effort_limit, 28.0);  // the URDF's own limit is kept
+  EXPECT_DOUBLE_EQ(ur3.joints[5].omega_max, 3.0);
+  EXPECT_DOUBLE_EQ(ur3.joints[0].tau_max, 56.0);
+
+  RobotLoadOptions bad;
+  bad.tau_max = {{"elbow", 30.0}, {"wrist_1_joint", -1.0}};
+  const std::string msg = message_of([&] { load_robot("ur3", bad); });
+  EXPECT_NE(msg.find("'tau_max.elbow': no movable joint 'elbow' on the chain"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'tau_max.wrist_1_joint': tau_max must be a positive number, got -1"), std::string::npos) << msg;
+}
+
 TEST(UrdfLoader, PackageUrisResolveThroughPackagePaths) {
   testing::TempDir dir("pkg");
   std::filesystem::create_directories(dir.path() / "ws" / "my_robot" / "meshes");
