@@ -1,0 +1,255 @@
+#include "path/timed_path.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace wearplace {
+
+namespace {
+
+// quintic smootherstep h(u) = 10u^3 - 15u^4 + 6u^5: h' and h'' vanish at both ends, so the angular
+// velocity is continuous (zero at each waypoint) and the angular acceleration finite
+struct Smooth {
+  double h, dh, ddh;
+};
+Smooth smootherstep(double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  const double u2 = u * u, u3 = u2 * u;
+  return {u3 * (10.0 - 15.0 * u + 6.0 * u2), 30.0 * u2 * (1.0 - u) * (1.0 - u), 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u)};
+}
+constexpr double kMaxDh = 15.0 / 8.0;            // max h' at u = 1/2
+const double kMaxDdh = 10.0 / std::sqrt(3.0);    // max |h''| at u = 1/2 -+ sqrt(3)/6
+
+// second-order jets: value and first and second derivatives with respect to s (exact arithmetic)
+struct Jet {
+  double v = 0, d = 0, dd = 0;
+};
+Jet operator+(Jet a, Jet b) { return {a.v + b.v, a.d + b.d, a.dd + b.dd}; }
+Jet operator-(Jet a, Jet b) { return {a.v - b.v, a.d - b.d, a.dd - b.dd}; }
+Jet operator*(Jet a, Jet b) { return {a.v * b.v, a.d * b.v + a.v * b.d, a.dd * b.v + 2 * a.d * b.d + a.v * b.dd}; }
+Jet reciprocal_sqrt(Jet a) {
+  // f = a^(-1/2): f' = -a'/(2 a^(3/2)), f'' = 3 a'^2 / (4 a^(5/2)) - a'' / (2 a^(3/2))
+  const double f = 1.0 / std::sqrt(a.v);
+  const double f3 = f * f * f;
+  return {f, -0.5 * a.d * f3, 0.75 * a.d * a.d * f3 * f * f - 0.5 * a.dd * f3};
+}
+using JetVec = std::array<Jet, 3>;
+Jet dot(const JetVec& a, const JetVec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+JetVec cross(const JetVec& a, const JetVec& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+JetVec scale(const JetVec& a, Jet k) { return {a[0] * k, a[1] * k, a[2] * k}; }
+
+Vector3 vee_skew(const Matrix3& M) {
+  return {0.5 * (M(2, 1) - M(1, 2)), 0.5 * (M(0, 2) - M(2, 0)), 0.5 * (M(1, 0) - M(0, 1))};
+}
+
+// tool frame with x along the tangent and z as close to `down` as possible, with s-derivatives
+void follow_tangent(const PathPiece::Point& pt, const Vector3& down, Matrix3& R, Vector3& w_s, Vector3& dw_s) {
+  JetVec x, d;
+  for (int i = 0; i < 3; ++i) {
+    x[i] = {pt.d1[i], pt.d2[i], pt.d3[i]};
+    d[i] = {down[i], 0.0, 0.0};
+  }
+  const Jet dx = dot(d, x);
+  JetVec z_raw;
+  for (int i = 0; i < 3; ++i) z_raw[i] = d[i] - dx * x[i];
+  const JetVec z = scale(z_raw, reciprocal_sqrt(dot(z_raw, z_raw)));
+  const JetVec y = cross(z, x);
+  Matrix3 R0, R1, R2;
+  for (int i = 0; i < 3; ++i) {
+    R0.row(i) << x[i].v, y[i].v, z[i].v;
+    R1.row(i) << x[i].d, y[i].d, z[i].d;
+    R2.row(i) << x[i].dd, y[i].dd, z[i].dd;
+  }
+  R = R0;
+  w_s = vee_skew(R1 * R0.transpose());
+  dw_s = vee_skew(R2 * R0.transpose());  // (R' R^T)' = R'' R^T + R' R'^T, the second term symmetric
+}
+
+[[noreturn]] void fail(const SourceLocation& where, const std::string& what, const std::string& hint) {
+  throw InputError(Problem{where, what, hint});
+}
+
+}  // namespace
+
+GeometricPoint TimedPath::orientation_at(double s, const PathPiece::Point& point) const {
+  GeometricPoint g{point.p, point.d1, point.d2, Matrix3::Identity(), Vector3::Zero(), Vector3::Zero()};
+  if (windows_.empty()) {
+    follow_tangent(point, spec_.orientation.down_C, g.R, g.w_s, g.dw_s);
+    return g;
+  }
+  // the window that holds s (windows tile [0, L])
+  auto it = std::upper_bound(windows_.begin(), windows_.end(), s, [](double v, const Window& w) { return v < w.s_a; });
+  const Window& w = *(it == windows_.begin() ? it : it - 1);
+  const double span = w.s_b - w.s_a;
+  const Smooth h = smootherstep(span > 0 ? (s - w.s_a) / span : 1.0);
+  g.R = w.R_a * Eigen::AngleAxisd(w.theta * h.h, w.axis_T).toRotationMatrix();
+  if (w.theta != 0.0 && span > 0) {
+    const Vector3 axis_C = w.R_a * w.axis_T;  // a fixed axis, the same in C before and after
+    g.w_s = axis_C * (w.theta * h.dh / span);
+    g.dw_s = axis_C * (w.theta * h.ddh / (span * span));
+  }
+  return g;
+}
+
+TimedPath TimedPath::build(const PathSpec& spec, Diagnostics* diagnostics) {
+  TimedPath path;
+  path.spec_ = spec;
+  const TimingSpec& timing = spec.timing;
+  if (!(timing.speed > 0) || !(timing.accel > 0) || !(timing.angular_speed > 0) || !(timing.angular_accel > 0))
+    fail(spec.where, "speed, acceleration and angular limits must be positive", "check the 'timing' values");
+  path.geometry_ = build_geometry(spec);
+  const PathGeometry& g = path.geometry_;
+
+  // orientation: windows between consecutive waypoints, or the tangent
+  if (spec.orientation.kind == OrientationSpec::Kind::kFollowTangent) {
+    for (std::size_t k = 0; k < g.smooth_join.size(); ++k)
+      if (!g.smooth_join[k])
+        fail(spec.segments[static_cast<std::size_t>(g.pieces[k + 1].segment)].where,
+             "follow_tangent needs a tangent-continuous path, but the direction jumps where this segment starts",
+             "add a blend at the corner (blend_radius) or give the orientation explicitly");
+    for (const SegmentSpec& seg : spec.segments)
+      if (seg.R_end) fail(seg.where, "a waypoint orientation on a path that follows the tangent", "remove one of them");
+  } else {
+    if (spec.orientation.kind == OrientationSpec::Kind::kNone)
+      fail(spec.where, "no TCP orientation given",
+           "add 'orientation' with rpy_deg: [r, p, y], quaternion: [x, y, z, w], or follow_tangent: true");
+    Matrix3 R = spec.orientation.R_CT;
+    for (std::size_t i = 0; i < spec.segments.size(); ++i) {
+      Window w;
+      w.s_a = g.waypoint_s[i];
+      w.s_b = g.waypoint_s[i + 1];
+      w.R_a = R;
+      if (spec.segments[i].R_end) {
+        const Eigen::AngleAxisd turn(R.transpose() * *spec.segments[i].R_end);
+        w.theta = turn.angle();
+        w.axis_T = turn.axis();
+        R = *spec.segments[i].R_end;
+      }
+      path.windows_.push_back(w);
+    }
+  }
+
+  // limits per piece: nominal speed times the segment's fraction; reorientation limits bound the speed
+  // through |w| = |w_s| v and |alpha| <= |w_s'| v^2 + |w_s| a, each term held to half of the limit
+  std::vector<ProfileInterval> intervals;
+  for (std::size_t k = 0; k < g.pieces.size(); ++k) {
+    const PathPiece& piece = g.pieces[k];
+    double fraction = spec.segments[static_cast<std::size_t>(piece.segment)].speed_fraction;
+    if (piece.is_blend)
+      fraction = std::min(fraction, spec.segments[static_cast<std::size_t>(piece.segment) + 1].speed_fraction);
+    double w1 = 0.0, w2 = 0.0;  // bounds of |w_s| and |w_s'| over the piece
+    if (path.windows_.empty()) {
+      for (int i = 0; i <= 64; ++i) {
+        const double s = piece.s0 + piece.length * i / 64.0;
+        const GeometricPoint gp = path.at_s(s);
+        w1 = std::max(w1, gp.w_s.norm());
+        w2 = std::max(w2, gp.dw_s.norm());
+      }
+      w1 *= 1.05;
+      w2 *= 1.05;
+    } else {
+      for (const Window& w : path.windows_) {
+        const double span = w.s_b - w.s_a;
+        const bool overlaps = w.s_a < piece.s0 + piece.length && w.s_b > piece.s0;
+        if (!overlaps || w.theta == 0.0 || span <= 0) continue;
+        w1 = std::max(w1, w.theta * kMaxDh / span);
+        w2 = std::max(w2, w.theta * kMaxDdh / (span * span));
+      }
+    }
+    ProfileInterval iv;
+    iv.length = piece.length;
+    iv.max_speed = timing.speed * fraction;
+    iv.max_accel = timing.accel;
+    if (w1 > 0) {
+      iv.max_speed = std::min(iv.max_speed, timing.angular_speed / w1);
+      iv.max_accel = std::min(iv.max_accel, 0.5 * timing.angular_accel / w1);
+    }
+    if (w2 > 0) iv.max_speed = std::min(iv.max_speed, std::sqrt(0.5 * timing.angular_accel / w2));
+    iv.stop_after = k + 1 == g.pieces.size() || !g.smooth_join[k];
+    intervals.push_back(iv);
+  }
+  path.profile_ = plan_profile(intervals);
+
+  // summary and centripetal warnings
+  PathSummary& sum = path.summary_;
+  sum.length = g.length;
+  sum.duration = path.profile_.duration;
+  for (const ProfilePhase& p : path.profile_.phases) {
+    sum.max_speed = std::max({sum.max_speed, p.v0, p.v0 + p.a * p.duration});
+    sum.max_tangential_accel = std::max(sum.max_tangential_accel, std::abs(p.a));
+  }
+  for (std::size_t k = 0; k < g.pieces.size(); ++k) {
+    const PathPiece& piece = g.pieces[k];
+    if (piece.kind != PathPiece::Kind::kArc) continue;
+    // highest speed on the arc: at a phase end inside it, or at its ends
+    double v_max = 0.0;
+    for (const ProfilePhase& p : path.profile_.phases)
+      if (p.s0 < piece.s0 + piece.length && p.end_s() > piece.s0)
+        v_max = std::max({v_max, std::abs(p.v0), std::abs(p.v0 + p.a * p.duration)});
+    const double centripetal = v_max * v_max / piece.radius;
+    sum.max_centripetal_accel = std::max(sum.max_centripetal_accel, centripetal);
+    if (diagnostics && centripetal > timing.centripetal_warning)
+      diagnostics->warn(spec.segments[static_cast<std::size_t>(piece.segment)].where,
+                        fmt::format("centripetal acceleration v^2/r = {:.3g} m/s^2 on a{} of radius {:.4g} m at {:.3g} m/s "
+                                    "exceeds {:.3g} m/s^2",
+                                    centripetal, piece.is_blend ? " blend" : "n arc", piece.radius, v_max,
+                                    timing.centripetal_warning));
+  }
+  return path;
+}
+
+GeometricPoint TimedPath::at_s(double s) const { return orientation_at(s, geometry_.at(s)); }
+
+PathSample TimedPath::at(double t) const {
+  const SpeedProfile::State st = profile_.at(t);
+  const GeometricPoint g = at_s(st.s);
+  PathSample out;
+  out.t = t;
+  out.p = g.p;
+  out.q = Eigen::Quaterniond(g.R);
+  out.v = g.dp * st.sd;
+  out.a = g.ddp * (st.sd * st.sd) + g.dp * st.sdd;
+  out.w = g.w_s * st.sd;
+  out.alpha = g.dw_s * (st.sd * st.sd) + g.w_s * st.sdd;
+  out.s = st.s;
+  out.sd = st.sd;
+  out.sdd = st.sdd;
+  return out;
+}
+
+std::vector<PathSample> TimedPath::sample(double dt) const {
+  if (!(dt > 0)) throw InputError(Problem{{}, fmt::format("time step {} s is not positive", dt), "give dt > 0"});
+  const double T = duration();
+  std::vector<PathSample> out;
+  const auto steps = static_cast<long>(std::floor(T / dt + 1e-9));
+  out.reserve(static_cast<std::size_t>(steps) + 2);
+  for (long k = 0; k <= steps; ++k) out.push_back(at(std::min(k * dt, T)));
+  if (T - out.back().t > 1e-9) {
+    out.push_back(at(T));
+  } else {
+    out.back() = at(T);
+  }
+  // keep quaternion signs continuous
+  for (std::size_t k = 1; k < out.size(); ++k)
+    if (out[k].q.coeffs().dot(out[k - 1].q.coeffs()) < 0) out[k].q.coeffs() *= -1.0;
+  return out;
+}
+
+std::vector<double> TimedPath::breakpoints() const {
+  std::vector<double> times;
+  for (const ProfilePhase& p : profile_.phases) times.push_back(p.t0);
+  for (const PathPiece& piece : geometry_.pieces) times.push_back(profile_.time_at(piece.s0));
+  for (const Window& w : windows_) times.push_back(profile_.time_at(w.s_a));
+  times.push_back(duration());
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end(), [](double a, double b) { return std::abs(a - b) < 1e-12; }),
+              times.end());
+  return times;
+}
+
+}  // namespace wearplace
