@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "app/path_command.hpp"
 #include "app/torques_command.hpp"
 #include "core/error.hpp"
 #include "core/text.hpp"
@@ -46,6 +47,19 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   torques_cmd->add_option("--states", torques.states_csv, "CSV of joint states, radians and SI units")
       ->required();
 
+  // path
+  PathRequest path;
+  double speed = 0.0;
+  CLI::App* path_cmd = cli.add_subcommand(
+      "path", "Sample a tool path in time: TCP pose, twist and acceleration in the cell frame, as CSV.");
+  path_cmd->footer(
+      "Example: wearplace path examples/paths/A.yaml --speed 0.2 > A2.csv\n"
+      "Output: CSV t,x,y,z,qx,qy,qz,qw,vx,vy,vz,wx,wy,wz,ax,ay,az,alx,aly,alz,s,sd,sdd (SI units); a summary on stderr.\n"
+      "A .csv input (t,x,y,z,qx,qy,qz,qw or t,x,y,z,roll_deg,pitch_deg,yaw_deg) is imported as a timed pose list.");
+  path_cmd->add_option("file", path.file, "Path file (.yaml) or timed pose list (.csv)")->required();
+  CLI::Option* dt_option = path_cmd->add_option("--dt", path.dt, "Sample step, s (default 0.008)");
+  CLI::Option* speed_option = path_cmd->add_option("--speed", speed, "Nominal TCP speed, m/s (replaces the file's)");
+
   Diagnostics diagnostics;
   try {
     // a misspelt subcommand gets a suggestion (CLI11 would only say that one is required)
@@ -67,6 +81,11 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
       if (!gravity_text.empty()) torques.gravity = parse_vector3(gravity_text, "--gravity");
       if (!com_text.empty()) torques.payload_com = parse_vector3(com_text, "--payload-com");
       run_torques(torques, out, diagnostics);
+    }
+    if (path_cmd->parsed()) {
+      if (speed_option->count() > 0) path.speed = speed;
+      path.dt_given = dt_option->count() > 0;
+      run_path(path, out, err, diagnostics);
     }
     print_diagnostics(diagnostics, err);
     return static_cast<int>(ExitCode::kSuccess);
