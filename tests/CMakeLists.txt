@@ -24,6 +24,8 @@ if(WEARPLACE_BUILD_TESTS)
     LIBS wearplace_core)
   wearplace_test(test_io LABEL unit SOURCES io/test_yaml.cpp io/test_csv.cpp LIBS wearplace_io)
   wearplace_test(test_robot LABEL unit SOURCES robot/test_urdf_loader.cpp LIBS wearplace_robot)
+  wearplace_test(test_path LABEL unit SOURCES path/test_profile.cpp path/test_timed_path.cpp path/test_path_file.cpp
+    path/test_pose_csv.cpp LIBS wearplace_path)
   wearplace_test(test_kinematics LABEL unit SOURCES kinematics/test_forward_kinematics.cpp
     LIBS wearplace_kinematics wearplace_oracles)
   wearplace_test(test_dynamics LABEL unit SOURCES dynamics/test_inverse_dynamics.cpp support/allocation_counter.cpp

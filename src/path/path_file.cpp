@@ -117,7 +117,7 @@ PathSpec read_path(const io::YamlNode& node) {
   spec.start = node.at("start").as_vector3();
 
   if (const auto o = node.find("orientation")) {
-    o->check_keys({"rpy_deg", "quaternion", "follow_tangent", "down"});
+    o->check_keys({"rpy_deg", "quaternion", "follow_tangent", "down", "tangent_ramp"});
     const bool tangent = o->get_bool("follow_tangent", false);
     const std::optional<Matrix3> R = read_rotation(*o);
     if (tangent && R) o->fail("follow_tangent and a fixed orientation exclude each other", "keep one");
@@ -126,6 +126,7 @@ PathSpec read_path(const io::YamlNode& node) {
       spec.orientation.down_C = o->get_vector3("down", Vector3(0, 0, -1));
       if (!(spec.orientation.down_C.norm() > 0)) o->at("down").fail("the direction is zero");
       spec.orientation.down_C.normalize();
+      spec.orientation.tangent_ramp = positive(*o, "tangent_ramp", spec.orientation.tangent_ramp, "m");
     } else if (R) {
       spec.orientation.kind = OrientationSpec::Kind::kFixed;
       spec.orientation.R_CT = *R;

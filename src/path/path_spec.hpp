@@ -17,6 +17,10 @@ struct OrientationSpec {
   Kind kind = Kind::kNone;
   Matrix3 R_CT = Matrix3::Identity();           // kFixed: the tool (TCP) axes in the cell frame
   Vector3 down_C = Vector3(0.0, 0.0, -1.0);     // kFollowTangent: tool z as close to this as possible
+  // kFollowTangent: on arcs, the turn rate of the tool ramps up and down over this length at both ends
+  // (at most a third of the arc), so that angular velocity is continuous where curvature jumps; the tool
+  // x axis is exact elsewhere and lags the tangent by at most 0.2 ramp / radius inside a ramp (m)
+  double tangent_ramp = 0.01;
 };
 
 struct SegmentSpec {

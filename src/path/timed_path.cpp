@@ -47,11 +47,44 @@ Vector3 vee_skew(const Matrix3& M) {
   return {0.5 * (M(2, 1) - M(1, 2)), 0.5 * (M(0, 2) - M(2, 0)), 0.5 * (M(1, 0) - M(0, 1))};
 }
 
-// tool frame with x along the tangent and z as close to `down` as possible, with s-derivatives
-void follow_tangent(const PathPiece::Point& pt, const Vector3& down, Matrix3& R, Vector3& w_s, Vector3& dw_s) {
+// Where on an arc of length L the tool's tangent is taken: sigma(s) = s between two ramps of length l;
+// in a ramp sigma' rises from 0 to 1 (f(x) = 18x^2 - 32x^3 + 15x^4, x = s / l, whose integral over [0, 1]
+// is 1, so sigma(l) = l; f' = 0 at both ends, so the angular acceleration is continuous too). The tool
+// x axis is exact between the ramps and lags the tangent by at most 0.2 l of arc length inside them;
+// the turn rate peaks at 1.51 times the arc's.
+struct Warp {
+  double sigma, d, dd;
+};
+Warp arc_warp(double s, double L, double l) {
+  auto ramp = [&](double u) {  // u: distance from the arc's nearer end, in [0, l]
+    const double x = u / l, x2 = x * x;
+    return Warp{l * x2 * x * (6.0 - 8.0 * x + 3.0 * x2), x2 * (18.0 - 32.0 * x + 15.0 * x2),
+                x * (36.0 - 96.0 * x + 60.0 * x2) / l};
+  };
+  if (s <= l) return ramp(std::max(s, 0.0));
+  if (s >= L - l) {
+    const Warp w = ramp(std::max(L - s, 0.0));
+    return {L - w.sigma, w.d, -w.dd};
+  }
+  return {s, 1.0, 0.0};
+}
+
+double ramp_length(const PathPiece& piece, double tangent_ramp) { return std::min(tangent_ramp, piece.length / 3.0); }
+
+// tool frame with x along the (ramped) tangent and z as close to `down` as possible, with s-derivatives
+void follow_tangent(const PathPiece& piece, double s_local, double tangent_ramp, const Vector3& down, Matrix3& R,
+                    Vector3& w_s, Vector3& dw_s) {
   JetVec x, d;
+  Vector3 t = piece.dir, dt = Vector3::Zero(), ddt = Vector3::Zero();
+  if (piece.kind == PathPiece::Kind::kArc) {
+    const Warp w = arc_warp(s_local, piece.length, ramp_length(piece, tangent_ramp));
+    const PathPiece::Point pt = piece.at(w.sigma);
+    t = pt.d1;
+    dt = pt.d2 * w.d;
+    ddt = pt.d3 * (w.d * w.d) + pt.d2 * w.dd;
+  }
   for (int i = 0; i < 3; ++i) {
-    x[i] = {pt.d1[i], pt.d2[i], pt.d3[i]};
+    x[i] = {t[i], dt[i], ddt[i]};
     d[i] = {down[i], 0.0, 0.0};
   }
   const Jet dx = dot(d, x);
@@ -79,7 +112,9 @@ void follow_tangent(const PathPiece::Point& pt, const Vector3& down, Matrix3& R,
 GeometricPoint TimedPath::orientation_at(double s, const PathPiece::Point& point) const {
   GeometricPoint g{point.p, point.d1, point.d2, Matrix3::Identity(), Vector3::Zero(), Vector3::Zero()};
   if (windows_.empty()) {
-    follow_tangent(point, spec_.orientation.down_C, g.R, g.w_s, g.dw_s);
+    const PathPiece& piece = geometry_.pieces[geometry_.piece_at(s)];
+    follow_tangent(piece, std::clamp(s - piece.s0, 0.0, piece.length), spec_.orientation.tangent_ramp,
+                   spec_.orientation.down_C, g.R, g.w_s, g.dw_s);
     return g;
   }
   // the window that holds s (windows tile [0, L])
@@ -144,14 +179,23 @@ TimedPath TimedPath::build(const PathSpec& spec, Diagnostics* diagnostics) {
       fraction = std::min(fraction, spec.segments[static_cast<std::size_t>(piece.segment) + 1].speed_fraction);
     double w1 = 0.0, w2 = 0.0;  // bounds of |w_s| and |w_s'| over the piece
     if (path.windows_.empty()) {
-      for (int i = 0; i <= 64; ++i) {
-        const double s = piece.s0 + piece.length * i / 64.0;
-        const GeometricPoint gp = path.at_s(s);
-        w1 = std::max(w1, gp.w_s.norm());
-        w2 = std::max(w2, gp.dw_s.norm());
+      if (piece.kind == PathPiece::Kind::kArc) {
+        // dense in the two ramps, where the turn rate changes, and across the middle
+        const double l = ramp_length(piece, spec.orientation.tangent_ramp);
+        std::vector<double> at;
+        for (int i = 0; i <= 32; ++i) {
+          at.push_back(l * i / 32.0);
+          at.push_back(piece.length - l * i / 32.0);
+          at.push_back(l + (piece.length - 2 * l) * i / 32.0);
+        }
+        for (double s_local : at) {
+          const GeometricPoint gp = path.at_s(piece.s0 + s_local);
+          w1 = std::max(w1, gp.w_s.norm());
+          w2 = std::max(w2, gp.dw_s.norm());
+        }
+        w1 *= 1.05;
+        w2 *= 1.05;
       }
-      w1 *= 1.05;
-      w2 *= 1.05;
     } else {
       for (const Window& w : path.windows_) {
         const double span = w.s_b - w.s_a;
@@ -186,11 +230,12 @@ TimedPath TimedPath::build(const PathSpec& spec, Diagnostics* diagnostics) {
   for (std::size_t k = 0; k < g.pieces.size(); ++k) {
     const PathPiece& piece = g.pieces[k];
     if (piece.kind != PathPiece::Kind::kArc) continue;
-    // highest speed on the arc: at a phase end inside it, or at its ends
-    double v_max = 0.0;
-    for (const ProfilePhase& p : path.profile_.phases)
-      if (p.s0 < piece.s0 + piece.length && p.end_s() > piece.s0)
-        v_max = std::max({v_max, std::abs(p.v0), std::abs(p.v0 + p.a * p.duration)});
+    // highest speed on the arc: at its two ends or at a phase change inside it
+    const double s_end = piece.s0 + piece.length;
+    const SpeedProfile& prof = path.profile_;
+    double v_max = std::max(prof.at(prof.time_at(piece.s0)).sd, prof.at(prof.time_at(s_end)).sd);
+    for (const ProfilePhase& p : prof.phases)
+      if (p.s0 > piece.s0 && p.s0 < s_end) v_max = std::max(v_max, std::abs(p.v0));
     const double centripetal = v_max * v_max / piece.radius;
     sum.max_centripetal_accel = std::max(sum.max_centripetal_accel, centripetal);
     if (diagnostics && centripetal > timing.centripetal_warning)

@@ -1,0 +1,101 @@
+#include "path/path_file.hpp"
+
+#include <functional>
+
+#include <gtest/gtest.h>
+
+#include "path/timed_path.hpp"
+#include "path_test_support.hpp"
+
+namespace wearplace {
+namespace {
+
+// the message of the InputError that loading (and building) the path raises
+std::string error_of(const std::string& yaml) {
+  testing::TempDir dir("pathfile");
+  const std::string file = dir.file("p.yaml");
+  testing::write_text(file, yaml);
+  try {
+    TimedPath::build(load_path_file(file));
+  } catch (const InputError& e) {
+    std::string msg = e.what();
+    // make messages independent of the temp folder
+    for (std::size_t at; (at = msg.find(file)) != std::string::npos;) msg.replace(at, file.size(), "p.yaml");
+    return msg;
+  }
+  ADD_FAILURE() << "expected an InputError for:\n" << yaml;
+  return {};
+}
+
+const std::string kHead = "start: [0, 0, 0]\norientation: {rpy_deg: [180, 0, 0]}\n";
+
+TEST(PathFile, ExamplesLoad) {
+  for (const std::string letter : {"A", "B", "C", "D", "E"}) {
+    const PathSpec spec = load_path_file(testing::source_path("examples/paths/" + letter + ".yaml"));
+    EXPECT_EQ(spec.name, letter);
+    EXPECT_TRUE(spec.closed);
+    EXPECT_NO_THROW(TimedPath::build(spec));
+  }
+}
+
+TEST(PathFile, EveryUnknownKeyIsReported) {
+  const std::string msg = error_of(kHead + "timing: {sped: 0.1, accell: 2}\nsegmnts: []\n");
+  EXPECT_NE(msg.find("p.yaml:3:10: 'timing.sped': unknown key 'sped' in 'timing' (did you mean 'speed'?"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'timing.accell': unknown key 'accell'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("p.yaml:4:1: 'segmnts': unknown key 'segmnts' at the top level (did you mean 'segments'?"), std::string::npos) << msg;
+}
+
+TEST(PathFile, ZeroLengthSegment) {
+  const std::string msg = error_of(kHead + "segments:\n  - line: [0.1, 0, 0]\n  - line: [0.1, 0, 0]\n");
+  EXPECT_NE(msg.find("p.yaml:5:11: 'segments[1].line': zero-length segment"), std::string::npos) << msg;
+}
+
+TEST(PathFile, CollinearArc) {
+  const std::string msg = error_of(kHead + "segments:\n  - arc: {via: [0.1, 0, 0], to: [0.2, 0, 0]}\n");
+  EXPECT_NE(msg.find("p.yaml:4:10: 'segments[0].arc': the arc's start, via and end points are collinear"), std::string::npos) << msg;
+}
+
+TEST(PathFile, BlendTooLarge) {
+  const std::string msg = error_of(kHead + "segments:\n  - line: {to: [0.1, 0, 0], blend_radius: 0.2}\n  - line: [0.1, 0.3, 0]\n");
+  EXPECT_NE(msg.find("'segments[0].line': the blend needs 0.2 m of each adjacent line"), std::string::npos) << msg;
+  const std::string both = error_of(kHead + "segments:\n  - line: {to: [0.1, 0, 0], blend_radius: 0.06}\n"
+                                           "  - line: {to: [0.1, 0.1, 0], blend_radius: 0.06}\n  - line: [0, 0.1, 0]\n");
+  EXPECT_NE(both.find("'segments[1].line': the blend needs 0.06 m of each adjacent line (radius 0.06 m, turn 90.0 deg) but "
+                      "only 0.04 m and 0.1 m are free"),
+            std::string::npos)
+      << both;
+}
+
+TEST(PathFile, NonPositiveTimingAndFractionAboveOne) {
+  EXPECT_NE(error_of(kHead + "timing: {speed: 0}\nsegments:\n  - line: [0.1, 0, 0]\n")
+                .find("p.yaml:3:17: 'timing.speed': must be a positive number of m/s, got 0"),
+            std::string::npos);
+  EXPECT_NE(error_of(kHead + "timing: {accel: -1}\nsegments:\n  - line: [0.1, 0, 0]\n")
+                .find("'timing.accel': must be a positive number of m/s^2, got -1"),
+            std::string::npos);
+  const std::string msg = error_of(kHead + "segments:\n  - line: {to: [0.1, 0, 0], speed_fraction: 1.5}\n");
+  EXPECT_NE(msg.find("p.yaml:4:45: 'segments[0].line.speed_fraction': speed_fraction must be in (0, 1], got 1.5"), std::string::npos) << msg;
+}
+
+TEST(PathFile, ClosedPathThatIsNot) {
+  const std::string msg = error_of("closed: true\n" + kHead + "segments:\n  - line: [0.1, 0, 0]\n");
+  EXPECT_NE(msg.find("the path is marked closed but ends 0.1 m from its start"), std::string::npos) << msg;
+}
+
+TEST(PathFile, NanAndTypos) {
+  EXPECT_NE(error_of(kHead + "segments:\n  - line: [0.1, .nan, 0]\n").find("'segments[0].line[1]': expected a number, got '.nan'"),
+            std::string::npos);
+  EXPECT_NE(error_of(kHead + "segments:\n  - lien: [0.1, 0, 0]\n").find("unknown segment type 'lien' (did you mean 'line'?)"),
+            std::string::npos);
+  EXPECT_NE(error_of("start: [0, 0, 0]\nsegments:\n  - line: [0.1, 0, 0]\n").find("no TCP orientation given"),
+            std::string::npos);
+}
+
+TEST(PathFile, FollowTangentNeedsBlendedCorners) {
+  const std::string msg = error_of("start: [0, 0, 0]\norientation: {follow_tangent: true}\n"
+                                   "segments:\n  - line: [0.1, 0, 0]\n  - line: [0.1, 0.1, 0]\n");
+  EXPECT_NE(msg.find("'segments[1].line': follow_tangent needs a tangent-continuous path"), std::string::npos) << msg;
+}
+
+}  // namespace
+}  // namespace wearplace
