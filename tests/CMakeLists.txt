@@ -9,8 +9,14 @@ if(WEARPLACE_BUILD_TESTS)
   target_include_directories(wearplace_oracles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(wearplace_oracles PUBLIC Eigen3::Eigen PRIVATE wearplace_kdl wearplace_urdfdom wearplace_options)
 
+  # every test program labelled `unit`, for the sanitizer build (`cmake --build ... --target unit_tests`)
+  add_custom_target(unit_tests)
+
   function(wearplace_test name)
     cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+    if(ARG_LABEL STREQUAL "unit")
+      add_dependencies(unit_tests ${name})
+    endif()
     add_executable(${name} ${ARG_SOURCES})
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main wearplace_options)
@@ -30,8 +36,8 @@ if(WEARPLACE_BUILD_TESTS)
     LIBS wearplace_kinematics wearplace_oracles)
   wearplace_test(test_dynamics LABEL unit SOURCES dynamics/test_inverse_dynamics.cpp support/allocation_counter.cpp
     LIBS wearplace_dynamics wearplace_kinematics wearplace_oracles)
-  wearplace_test(test_app LABEL integration SOURCES app/test_torques_command.cpp
-    LIBS wearplace_io wearplace_robot wearplace_dynamics)
+  wearplace_test(test_app LABEL integration SOURCES app/test_torques_command.cpp app/test_path_command.cpp
+    LIBS wearplace_io wearplace_robot wearplace_dynamics wearplace_path)
   add_dependencies(test_app wearplace)
 endif()
 

@@ -1,37 +1,17 @@
 // End-to-end tests of `wearplace torques` through the real binary.
-#include <sys/wait.h>
-
-#include <cstdlib>
-
 #include <gtest/gtest.h>
 
 #include "dynamics/inverse_dynamics.hpp"
 #include "io/csv.hpp"
 #include "robot/urdf_loader.hpp"
-#include "test_support.hpp"
+#include "app/run_binary.hpp"
 
 namespace wearplace {
 namespace {
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-// runs the binary with `args` in the working directory `cwd`
-CommandResult run_in(const std::string& cwd, const std::string& args) {
-  testing::TempDir dir("cli");
-  const std::string cmd = "cd '" + cwd + "' && " + std::string(WEARPLACE_BINARY) + " " + args + " >" + dir.file("out") +
-                          " 2>" + dir.file("err");
-  const int status = std::system(cmd.c_str());
-  CommandResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = testing::read_text(dir.file("out"));
-  r.err = testing::read_text(dir.file("err"));
-  return r;
-}
-
-CommandResult run(const std::string& args) { return run_in(".", args); }
+using testing::CommandResult;
+using testing::run;
+using testing::run_in;
 
 const std::string kSample = testing::source_path("examples/torques/ur3_states.csv");
 

@@ -38,6 +38,20 @@ TEST(PathFile, ExamplesLoad) {
   }
 }
 
+TEST(PathFile, ExampleArcsAreWideEnoughForTheFasterSpeed) {
+  // radii of arcs and blends at least v^2 / a_max = 0.04 m at 0.2 m/s, inside a 0.35 m cube
+  for (const std::string letter : {"A", "B", "C", "D", "E"}) {
+    const TimedPath path = TimedPath::build(load_path_file(testing::source_path("examples/paths/" + letter + ".yaml")));
+    Eigen::AlignedBox3d box;
+    for (const PathSample& s : path.sample(0.01)) box.extend(s.p);
+    EXPECT_LE(box.sizes().maxCoeff(), 0.35) << letter;
+    for (const PathPiece& piece : path.geometry().pieces)
+      if (piece.kind == PathPiece::Kind::kArc) {
+        EXPECT_GE(piece.radius, 0.04 - 1e-12) << letter;
+      }
+  }
+}
+
 TEST(PathFile, EveryUnknownKeyIsReported) {
   const std::string msg = error_of(kHead + "timing: {sped: 0.1, accell: 2}\nsegmnts: []\n");
   EXPECT_NE(msg.find("p.yaml:3:10: 'timing.sped': unknown key 'sped' in 'timing' (did you mean 'speed'?"), std::string::npos) << msg;
