@@ -2,12 +2,16 @@
 // Helpers shared by the tests: data files, seeded random joint states, temporary folders.
 
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
 
 #include <Eigen/Core>
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
 
 namespace wearplace::testing {
 
@@ -23,6 +27,17 @@ inline std::string read_text(const std::string& path) {
 inline void write_text(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
+}
+
+// the message of the InputError that f throws; a test failure if it throws none
+inline std::string input_error_message(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected an InputError";
+  return {};
 }
 
 // a fresh, empty folder under the system temp dir, removed with the object

@@ -6,6 +6,7 @@
 #include "oracles/kdl_oracle.hpp"
 #include "robot/urdf_loader.hpp"
 #include "support/allocation_counter.hpp"
+#include "test_arms.hpp"
 #include "test_support.hpp"
 
 namespace wearplace {
@@ -15,21 +16,10 @@ using testing::KdlOracle;
 using testing::RandomStates;
 using testing::relative_error;
 
-std::vector<std::string> joint_names(const RobotModel& m) {
-  std::vector<std::string> names;
-  for (const Joint& j : m.joints) names.push_back(j.name);
-  return names;
-}
-
-struct Arm {
-  std::string urdf_text;
-  RobotModel model;
-};
-Arm ur3() { return {builtin_robot_urdf("ur3"), load_robot("ur3")}; }
-Arm tilted() {
-  const std::string path = testing::source_path("tests/data/tilted_arm.urdf");
-  return {testing::read_text(path), load_robot(path)};
-}
+using testing::Arm;
+using testing::joint_names;
+using testing::tilted_arm;
+using testing::ur3_arm;
 
 VectorX tau_of(const DynamicsModel& model, const VectorX& q, const VectorX& qd, const VectorX& qdd,
                const Wrench& w = {}) {
@@ -37,6 +27,22 @@ VectorX tau_of(const DynamicsModel& model, const VectorX& q, const VectorX& qd, 
   VectorX tau(model.dof());
   calc_inverse_dynamics(model, data, q, qd, qdd, tau, w);
   return tau;
+}
+
+// worst relative difference (floor 1e-3 N m) to KDL over `count` seeded random states
+double worst_difference_to_kdl(const DynamicsModel& model, const KdlOracle& kdl, const Vector3& gravity, unsigned seed,
+                               int count) {
+  const int n = model.dof();
+  DynamicsData data(model);
+  VectorX tau(n);
+  RandomStates random(seed);
+  double worst = 0.0;
+  for (int s = 0; s < count; ++s) {
+    const VectorX q = random.uniform(n, M_PI), qd = random.uniform(n, 3.0), qdd = random.uniform(n, 10.0);
+    calc_inverse_dynamics(model, data, q, qd, qdd, tau);
+    worst = std::max(worst, relative_error(tau, kdl.inverse_dynamics(q, qd, qdd, gravity), 1e-3));
+  }
+  return worst;
 }
 
 // ---- hand-derived values (../shared/robots/ur3-cb3.md) ---------------------------------------------
@@ -63,24 +69,12 @@ TEST(InverseDynamics, Ur3HandDerivedValues) {
 // ---- KDL, an independent engine, on 1000 random states ---------------------------------------------
 
 TEST(InverseDynamics, AgreesWithKdlOnRandomStates) {
-  for (const Arm& arm : {ur3(), tilted()}) {
-    const int n = arm.model.dof();
+  for (const Arm& arm : {ur3_arm(), tilted_arm()}) {
     const KdlOracle kdl(arm.urdf_text, joint_names(arm.model), "tool0");
     const Vector3 g(0.4, -1.3, -9.7);  // tilted gravity: a wall or tilted mount
     DynamicsOptions options;
     options.gravity_R = g;
-    const DynamicsModel model(arm.model, options);
-    DynamicsData data(model);
-    VectorX tau(n);
-    RandomStates random(2021);
-    double worst = 0.0;
-    for (int s = 0; s < 1000; ++s) {
-      const VectorX q = random.uniform(n, M_PI);
-      const VectorX qd = random.uniform(n, 3.0);
-      const VectorX qdd = random.uniform(n, 10.0);
-      calc_inverse_dynamics(model, data, q, qd, qdd, tau);
-      worst = std::max(worst, relative_error(tau, kdl.inverse_dynamics(q, qd, qdd, g), 1e-3));
-    }
+    const double worst = worst_difference_to_kdl(DynamicsModel(arm.model, options), kdl, g, 2021, 1000);
     RecordProperty(arm.model.name + "_worst_relative_error", std::to_string(worst));
     std::printf("[ figures  ] %s: worst relative difference to KDL over 1000 states: %.3g\n", arm.model.name.c_str(),
                 worst);
@@ -89,7 +83,7 @@ TEST(InverseDynamics, AgreesWithKdlOnRandomStates) {
 }
 
 TEST(InverseDynamics, ProcessWrenchAgreesWithKdlAndWithTheJacobianTranspose) {
-  for (const Arm& arm : {ur3(), tilted()}) {
+  for (const Arm& arm : {ur3_arm(), tilted_arm()}) {
     const int n = arm.model.dof();
     const KdlOracle kdl(arm.urdf_text, joint_names(arm.model), "tool0");
     RandomStates random(5);
@@ -122,7 +116,7 @@ TEST(InverseDynamics, ProcessWrenchAgreesWithKdlAndWithTheJacobianTranspose) {
 
 TEST(InverseDynamics, PayloadAgreesWithKdlOnALinkFixedToTheTip) {
   // the same payload once as our option, once as a URDF link fixed to tool0 for KDL
-  const Arm arm = ur3();
+  const Arm arm = ur3_arm();
   const std::string payload_link = R"(<link name="payload"><inertial><origin xyz="0.01 -0.02 0.06" rpy="0 0 0"/>
     <mass value="2.5"/><inertia ixx="0.004" ixy="0.0002" ixz="0" iyy="0.005" iyz="-0.0001" izz="0.003"/></inertial></link>
   <joint name="tool0-payload" type="fixed"><parent link="tool0"/><child link="payload"/></joint>
@@ -134,13 +128,7 @@ TEST(InverseDynamics, PayloadAgreesWithKdlOnALinkFixedToTheTip) {
   options.payload.mass = 2.5;
   options.payload.p_TipCom = Vector3(0.01, -0.02, 0.06);
   options.payload.I_com << 0.004, 0.0002, 0, 0.0002, 0.005, -0.0001, 0, -0.0001, 0.003;
-  const DynamicsModel model(arm.model, options);
-  RandomStates random(9);
-  for (int s = 0; s < 200; ++s) {
-    const VectorX q = random.uniform(6, M_PI), qd = random.uniform(6, 3.0), qdd = random.uniform(6, 10.0);
-    EXPECT_LT(relative_error(tau_of(model, q, qd, qdd), kdl.inverse_dynamics(q, qd, qdd, Vector3(0, 0, -9.81)), 1e-3),
-              1e-9);
-  }
+  EXPECT_LT(worst_difference_to_kdl(DynamicsModel(arm.model, options), kdl, Vector3(0, 0, -9.81), 9, 200), 1e-9);
 }
 
 // ---- properties -----------------------------------------------------------------------------------
@@ -179,7 +167,7 @@ TEST(InverseDynamics, GravityTermIsLinearInGravity) {
 }
 
 TEST(ForwardDynamics, RoundTripReproducesAccelerations) {
-  for (const Arm& arm : {ur3(), tilted()}) {
+  for (const Arm& arm : {ur3_arm(), tilted_arm()}) {
     const int n = arm.model.dof();
     DynamicsOptions options;
     options.payload.mass = 1.0;
@@ -221,13 +209,7 @@ TEST(InverseDynamics, MasslessBodiesAreFine) {
 </robot>)";
   const RobotModel robot = load_robot_from_string(urdf, "massless.urdf", ".");
   const KdlOracle kdl(urdf, joint_names(robot), "tool0");
-  const DynamicsModel model(robot);
-  RandomStates random(29);
-  for (int s = 0; s < 100; ++s) {
-    const VectorX q = random.uniform(4, M_PI), qd = random.uniform(4, 2.0), qdd = random.uniform(4, 5.0);
-    EXPECT_LT(relative_error(tau_of(model, q, qd, qdd), kdl.inverse_dynamics(q, qd, qdd, Vector3(0, 0, -9.81)), 1e-3),
-              1e-9);
-  }
+  EXPECT_LT(worst_difference_to_kdl(DynamicsModel(robot), kdl, Vector3(0, 0, -9.81), 29, 100), 1e-9);
 }
 
 TEST(InverseDynamics, InvalidPayloadIsAnInputError) {

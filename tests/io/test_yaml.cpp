@@ -9,15 +9,7 @@
 namespace wearplace::io {
 namespace {
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return {};
-}
+const auto message_of = testing::input_error_message;
 
 const char* kStudy = R"(name: demo
 robot:

@@ -4,6 +4,7 @@
 
 #include "oracles/kdl_oracle.hpp"
 #include "robot/urdf_loader.hpp"
+#include "test_arms.hpp"
 #include "test_support.hpp"
 
 namespace wearplace {
@@ -12,22 +13,10 @@ namespace {
 using testing::KdlOracle;
 using testing::RandomStates;
 
-std::vector<std::string> joint_names(const RobotModel& m) {
-  std::vector<std::string> names;
-  for (const Joint& j : m.joints) names.push_back(j.name);
-  return names;
-}
-
-struct Arm {
-  std::string urdf_text;
-  RobotModel model;
-};
-
-Arm ur3() { return {builtin_robot_urdf("ur3"), load_robot("ur3")}; }
-Arm tilted() {
-  const std::string path = testing::source_path("tests/data/tilted_arm.urdf");
-  return {testing::read_text(path), load_robot(path)};
-}
+using testing::Arm;
+using testing::joint_names;
+using testing::tilted_arm;
+using testing::ur3_arm;
 
 TEST(ForwardKinematics, Ur3AtZeroMatchesTheHandDerivedFlangePosition) {
   const RobotModel model = load_robot("ur3");
@@ -44,7 +33,7 @@ TEST(ForwardKinematics, Ur3AtZeroMatchesTheHandDerivedFlangePosition) {
 }
 
 TEST(ForwardKinematics, TipPoseAndJacobianAgreeWithKdl) {
-  for (const Arm& arm : {ur3(), tilted()}) {
+  for (const Arm& arm : {ur3_arm(), tilted_arm()}) {
     const KdlOracle kdl(arm.urdf_text, joint_names(arm.model), "tool0");
     KinematicsData data(arm.model);
     Jacobian J(6, arm.model.dof());
@@ -66,7 +55,7 @@ TEST(ForwardKinematics, TipPoseAndJacobianAgreeWithKdl) {
 }
 
 TEST(ForwardKinematics, JacobianOfAnOffsetPointMatchesFiniteDifferences) {
-  for (const Arm& arm : {ur3(), tilted()}) {
+  for (const Arm& arm : {ur3_arm(), tilted_arm()}) {
     const int n = arm.model.dof();
     const Vector3 p_TipP(0.03, -0.02, 0.12);
     KinematicsData data(arm.model);
@@ -98,7 +87,7 @@ TEST(ForwardKinematics, JacobianOfAnOffsetPointMatchesFiniteDifferences) {
 }
 
 TEST(ForwardKinematics, FramesPastTheTipFollowTheirFixedJoints) {
-  const Arm arm = tilted();
+  const Arm arm = tilted_arm();
   KinematicsData data(arm.model);
   const VectorX q = RandomStates(3).uniform(6, 2.0);
   calc_forward_kinematics(arm.model, q, data);

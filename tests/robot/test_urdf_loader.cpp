@@ -34,15 +34,7 @@ std::string small_arm(const std::string& extra = "", const std::string& link1_in
          "</robot>\n";
 }
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return {};
-}
+const auto message_of = testing::input_error_message;
 
 std::string load_error(const std::string& xml, const std::string& tip = "tool0") {
   RobotLoadOptions options;
