@@ -13,3 +13,8 @@ target_link_libraries(bench_dynamics PRIVATE wearplace_dynamics wearplace_kinema
 set_source_files_properties(bench_dynamics.cpp PROPERTIES COMPILE_OPTIONS "-UNDEBUG")
 target_include_directories(bench_dynamics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(bench_dynamics PRIVATE WEARPLACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_path bench_path.cpp)
+target_link_libraries(bench_path PRIVATE wearplace_path benchmark::benchmark wearplace_options)
+target_include_directories(bench_path PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(bench_path PRIVATE WEARPLACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
