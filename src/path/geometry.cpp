@@ -135,7 +135,7 @@ PathGeometry build_geometry(const PathSpec& spec) {
     raw.push_back(piece);
   }
   if (spec.closed && (here - spec.start).norm() > 1e-9)
-    throw InputError(Problem{spec.where,
+    throw InputError(Problem{spec.closed_where.file.empty() ? spec.where : spec.closed_where,
                              fmt::format("the path is marked closed but ends {:.6g} m from its start", (here - spec.start).norm()),
                              "make the last segment end at the start point, or set closed: false"});
 

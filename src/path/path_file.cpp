@@ -113,7 +113,10 @@ PathSpec read_path(const io::YamlNode& node) {
   spec.where = node.location();
   spec.file = spec.where.file;
   spec.name = node.get_string("name", "");
-  spec.closed = node.get_bool("closed", false);
+  if (const auto closed = node.find("closed")) {
+    spec.closed = closed->as_bool();
+    spec.closed_where = closed->location();
+  }
   spec.start = node.at("start").as_vector3();
 
   if (const auto o = node.find("orientation")) {

@@ -55,6 +55,7 @@ struct PathSpec {
   OrientationSpec orientation;
   std::vector<SegmentSpec> segments;
   bool closed = false;  // start == end within 1e-9 m, checked
+  SourceLocation closed_where;  // the 'closed' key, for messages
   TimingSpec timing;
   SourceLocation where;
 };

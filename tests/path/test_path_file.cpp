@@ -93,7 +93,7 @@ TEST(PathFile, NonPositiveTimingAndFractionAboveOne) {
 
 TEST(PathFile, ClosedPathThatIsNot) {
   const std::string msg = error_of("closed: true\n" + kHead + "segments:\n  - line: [0.1, 0, 0]\n");
-  EXPECT_NE(msg.find("the path is marked closed but ends 0.1 m from its start"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("p.yaml:1:9: 'closed': the path is marked closed but ends 0.1 m from its start"), std::string::npos) << msg;
 }
 
 TEST(PathFile, NanAndTypos) {
