@@ -1,0 +1,286 @@
+#include "kinematics/inverse_kinematics.hpp"
+
+#include <cmath>
+#include <random>
+
+#include <Eigen/LU>
+
+namespace wearplace {
+
+namespace {
+
+constexpr double kPi = M_PI;
+
+double wrap(double a) {
+  a = std::remainder(a, 2.0 * kPi);  // [-pi, pi]
+  return a <= -kPi ? a + 2.0 * kPi : a;
+}
+
+Matrix3 rot(const Vector3& w, double angle) { return Eigen::AngleAxisd(angle, w).toRotationMatrix(); }
+
+// rotation of point p about the line through o along w
+Vector3 rotate_point(const Vector3& p, const Vector3& o, const Vector3& w, double angle) {
+  return o + rot(w, angle) * (p - o);
+}
+
+// the angle about unit w that turns vector a towards b (components along w ignored);
+// nullopt when either is (nearly) parallel to w
+std::optional<double> angle_between_about(const Vector3& a, const Vector3& b, const Vector3& w, double eps = 1e-9) {
+  const Vector3 ap = a - w * w.dot(a), bp = b - w * w.dot(b);
+  if (ap.norm() < eps || bp.norm() < eps) return std::nullopt;
+  return std::atan2(w.dot(ap.cross(bp)), ap.dot(bp));
+}
+
+// the solutions theta of A cos(theta) + B sin(theta) = C: phi +- psi, with phi = atan2(B, A)
+struct TrigRoots {
+  bool ok = false;
+  double phi = 0.0, psi = 0.0;
+};
+TrigRoots solve_trig(double A, double B, double C, double slack = 1e-10) {
+  const double R = std::hypot(A, B);
+  if (R < 1e-12) return {};
+  double ratio = C / R;
+  if (std::abs(ratio) > 1.0 + slack) return {};
+  ratio = std::clamp(ratio, -1.0, 1.0);
+  return {true, std::atan2(B, A), std::acos(ratio)};
+}
+
+// closest points of two lines (p + s u, q + t v); returns their midpoint and distance
+std::pair<Vector3, double> closest_midpoint(const Vector3& p, const Vector3& u, const Vector3& q, const Vector3& v) {
+  const Vector3 r = p - q;
+  const double a = u.dot(u), b = u.dot(v), c = v.dot(v), d = u.dot(r), e = v.dot(r);
+  const double den = a * c - b * b;
+  if (std::abs(den) < 1e-14) return {p, (r - u * (d / a)).norm()};
+  const double s = (b * e - c * d) / den, t = (a * e - b * d) / den;
+  const Vector3 P = p + s * u, Q = q + t * v;
+  return {0.5 * (P + Q), (P - Q).norm()};
+}
+
+Eigen::Matrix<double, 6, 1> newton_step_error(const RobotModel& model, KinematicsData& data, const Pose& X_target,
+                                              VectorX& q, Jacobian& J) {
+  calc_forward_kinematics(model, q, data);
+  const Eigen::Matrix<double, 6, 1> e = pose_error(X_target, data.X_RTip);
+  calc_tip_jacobian(model, data, Vector3::Zero(), J);
+  return e;
+}
+
+bool converged(const Eigen::Matrix<double, 6, 1>& e, const NumericIkOptions& o) {
+  return e.head<3>().norm() <= o.position_tolerance && e.tail<3>().norm() <= o.rotation_tolerance;
+}
+
+}  // namespace
+
+Eigen::Matrix<double, 6, 1> pose_error(const Pose& X_target, const Pose& X) {
+  Eigen::Matrix<double, 6, 1> e;
+  e.head<3>() = X_target.translation() - X.translation();
+  const Eigen::AngleAxisd aa(Matrix3(X_target.linear() * X.linear().transpose()));
+  e.tail<3>() = aa.axis() * aa.angle();
+  return e;
+}
+
+std::optional<UrGeometry> detect_ur_geometry(const RobotModel& model) {
+  if (model.dof() != 6) return std::nullopt;
+  for (const Joint& j : model.joints)
+    if (!j.is_revolute()) return std::nullopt;
+  KinematicsData data(model);
+  calc_forward_kinematics(model, VectorX::Zero(6), data);
+  UrGeometry g;
+  for (int i = 0; i < 6; ++i) {
+    const Pose& X = data.X_RB[static_cast<std::size_t>(i) + 1];
+    g.w[static_cast<std::size_t>(i)] = X.linear() * model.joints[static_cast<std::size_t>(i)].axis_J;
+    g.o[static_cast<std::size_t>(i)] = X.translation();
+  }
+  // axes 2, 3, 4 parallel (the same sense or opposite); axis 1 and axis 5 perpendicular to them
+  auto parallel_error = [](const Vector3& a, const Vector3& b) { return a.cross(b).norm(); };
+  auto perpendicular_error = [](const Vector3& a, const Vector3& b) { return std::abs(a.dot(b)); };
+  Vector3 n0 = g.w[1];
+  const Vector3 w3 = g.w[2].dot(n0) < 0 ? Vector3(-g.w[2]) : g.w[2];
+  const Vector3 w4 = g.w[3].dot(n0) < 0 ? Vector3(-g.w[3]) : g.w[3];
+  n0 = (n0 + w3 + w4).normalized();
+  double deviation = std::max({parallel_error(g.w[1], n0), parallel_error(g.w[2], n0), parallel_error(g.w[3], n0),
+                               perpendicular_error(g.w[0], n0), perpendicular_error(g.w[4], n0),
+                               perpendicular_error(g.w[5], g.w[4])});
+  if (deviation > kUrAngleTolerance) return std::nullopt;
+  // axis 1 meets axis 2; axes 5 and 6 meet at the wrist point W
+  const auto [p12, d12] = closest_midpoint(g.o[0], g.w[0], g.o[1], g.w[1]);
+  const auto [W, d56] = closest_midpoint(g.o[4], g.w[4], g.o[5], g.w[5]);
+  (void)p12;
+  if (d56 > kUrDistanceTolerance || d12 > kUrDistanceTolerance) return std::nullopt;
+  deviation = std::max({deviation, d56, d12});
+  g.n0 = n0;
+  g.X_RTip0 = data.X_RTip;
+  g.p_TipW = data.X_RTip.inverse() * W;
+  g.w6_Tip = data.X_RTip.linear().transpose() * g.w[5];
+  g.c = n0.dot(W - g.o[0]);
+  g.deviation = deviation;
+  g.exact = deviation < 1e-9;
+  return g;
+}
+
+std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& ur, const Pose& X_RTip, double q6_seed) {
+  std::vector<IkSolution> out;
+  // a calibrated model is solved on its nominal structure: allow the roots a little slack, then polish
+  const double slack = ur.exact ? 1e-10 : 1e-3;
+  const auto& w = ur.w;
+  const auto& o = ur.o;
+  const Vector3 n0 = ur.n0;
+  const Matrix3 R_target = X_RTip.linear();
+  const Vector3 W = X_RTip * ur.p_TipW;
+  const Vector3 z6 = R_target * ur.w6_Tip;
+  const Pose G = X_RTip * ur.X_RTip0.inverse();  // target times M^-1 (product of exponentials)
+
+  // q1: n(q1) . (W - o1) = c, n(q1) = Rot(w1, q1) n0, written A cos + B sin = C
+  const Vector3 r = W - o[0];
+  const double k1 = w[0].dot(n0) * w[0].dot(r);
+  const TrigRoots s1 = solve_trig(n0.dot(r) - k1, w[0].cross(n0).dot(r), ur.c - k1, slack);
+  if (!s1.ok) return out;
+  // names compare the two roots of each step (distinct names, swapping only where the roots meet):
+  // shoulder L: the wrist point further in front of the arm's plane; wrist N: the larger sin q5;
+  // elbow U: the elbow higher above the shoulder-wrist line along axis 1 (the base's up)
+  auto side_of = [&](double q1) { return w[0].cross(rot(w[0], q1) * n0).dot(r); };
+  const double side_plus = side_of(s1.phi + s1.psi), side_minus = side_of(s1.phi - s1.psi);
+  for (int shoulder = 0; shoulder < 2; ++shoulder) {
+    const double q1 = wrap(s1.phi + (shoulder == 0 ? s1.psi : -s1.psi));
+    const char shoulder_name = (shoulder == 0) == (side_plus >= side_minus) ? 'L' : 'R';
+    const Matrix3 R1 = rot(w[0], q1);
+    const Vector3 n1 = R1 * n0;
+    // q5: n1 . z6 = n0 . Rot(w5, q5) w6
+    const double m5 = n0.dot(w[4]) * w[4].dot(w[5]);
+    const TrigRoots s5 = solve_trig(n0.dot(w[5]) - m5, n0.dot(w[4].cross(w[5])), n1.dot(z6) - m5, slack);
+    if (!s5.ok) continue;
+    const bool plus_has_larger_sine = std::sin(s5.phi + s5.psi) >= std::sin(s5.phi - s5.psi);
+    for (int wrist = 0; wrist < 2; ++wrist) {
+      const double q5 = wrap(s5.phi + (wrist == 0 ? s5.psi : -s5.psi));
+      const char wrist_name = (wrist == 0) == plus_has_larger_sine ? 'N' : 'F';
+      const Matrix3 R5 = rot(w[4], q5);
+      // q6: Rot(w6, -q6) (R5^T n0) = R_tip0 R_target^T n1
+      const Vector3 a = R5.transpose() * n0;
+      const Vector3 b = ur.X_RTip0.linear() * R_target.transpose() * n1;
+      const std::optional<double> minus_q6 = angle_between_about(a, b, w[5], 1e-7);
+      const double q6 = minus_q6 ? wrap(-*minus_q6) : q6_seed;  // wrist singularity: keep the seed
+      const Matrix3 R6 = rot(w[5], q6);
+      // q2 + q3 + q4: the rotation left about n0
+      const Matrix3 R234 = R1.transpose() * R_target * ur.X_RTip0.linear().transpose() * R6.transpose() * R5.transpose();
+      const Vector3 e = n0.unitOrthogonal();
+      const double q234 = std::atan2(n0.dot(e.cross(R234 * e)), e.dot(R234 * e));  // about n0
+      // axes 2, 3, 4 may point along n0 or against it
+      const double s2 = w[1].dot(n0) >= 0 ? 1.0 : -1.0, s3 = w[2].dot(n0) >= 0 ? 1.0 : -1.0,
+                   s4 = w[3].dot(n0) >= 0 ? 1.0 : -1.0;
+      // the planar arm: e2 e3 o4 = T with T = e1^-1 G e6^-1 e5^-1 o4
+      const Vector3 p5 = rotate_point(o[3], o[4], w[4], -q5);
+      const Vector3 p6 = rotate_point(p5, o[5], w[5], -q6);
+      const Vector3 T = rotate_point(G * p6, o[0], w[0], -q1);
+      auto planar = [&](const Vector3& v) { return Vector3(v - n0 * n0.dot(v)); };
+      const Vector3 l = planar(o[2] - o[1]);
+      const Vector3 u = planar(o[3] - o[2]);
+      const double delta2 = planar(T - o[1]).squaredNorm();
+      const TrigRoots s3_roots =
+          solve_trig(l.dot(u), l.dot(n0.cross(u)), 0.5 * (delta2 - l.squaredNorm() - u.squaredNorm()), slack);
+      if (!s3_roots.ok) continue;
+      // elbow height above the shoulder-wrist line for either root (T is in the frame before q1, where
+      // heights along axis 1 are the same)
+      auto elbow_height = [&](double theta3) -> double {
+        const Vector3 P3 = rotate_point(o[3], o[2], n0, theta3);
+        const std::optional<double> t2 = angle_between_about(P3 - o[1], T - o[1], n0);
+        if (!t2) return 0.0;
+        const Vector3 E = rotate_point(o[2], o[1], n0, *t2);
+        const Vector3 line = planar(T - o[1]), to_elbow = planar(E - o[1]);  // in the arm's plane
+        const Vector3 off = to_elbow - line * (line.dot(to_elbow) / line.squaredNorm());
+        return off.dot(w[0]);
+      };
+      const bool plus_is_higher =
+          elbow_height(s3_roots.phi + s3_roots.psi) >= elbow_height(s3_roots.phi - s3_roots.psi);
+      for (int elbow = 0; elbow < 2; ++elbow) {
+        const char elbow_name = (elbow == 0) == plus_is_higher ? 'U' : 'D';
+        const double theta3 = s3_roots.phi + (elbow == 0 ? s3_roots.psi : -s3_roots.psi);  // about n0
+        const Vector3 P = rotate_point(o[3], o[2], n0, theta3);
+        const std::optional<double> theta2 = angle_between_about(P - o[1], T - o[1], n0);
+        if (!theta2) continue;
+        const double q2 = wrap(s2 * *theta2), q3 = wrap(s3 * theta3);
+        const double q4 = wrap(s4 * (q234 - *theta2 - theta3));
+        VectorX q(6);
+        q << q1, q2, q3, q4, q5, q6;
+
+        // calibrated models: damped Newton (Levenberg-Marquardt) steps on the true model from the
+        // closed form of the nominal structure; keep only what meets the tolerances
+        if (!ur.exact) {
+          NumericIkOptions polish;
+          polish.max_iterations = 30;
+          const std::optional<VectorX> polished = solve_numeric_ik(model, X_RTip, q, polish);
+          if (!polished) continue;
+          q = *polished;
+        } else {
+          KinematicsData data(model);
+          calc_forward_kinematics(model, q, data);
+          if (!converged(pose_error(X_RTip, data.X_RTip), NumericIkOptions{})) continue;
+        }
+        for (int i = 0; i < 6; ++i) q[i] = wrap(q[i]);
+
+        const std::string name{shoulder_name, elbow_name, wrist_name};
+        out.push_back({name, q});
+      }
+    }
+  }
+  return out;
+}
+
+std::optional<VectorX> solve_numeric_ik(const RobotModel& model, const Pose& X_RTip, const VectorX& seed,
+                                        const NumericIkOptions& options) {
+  const int n = model.dof();
+  KinematicsData data(model);
+  Jacobian J(6, n);
+  VectorX q = seed;
+  Eigen::Matrix<double, 6, 1> e = newton_step_error(model, data, X_RTip, q, J);
+  double lambda = 1e-3;
+  for (int it = 0; it < options.max_iterations; ++it) {
+    if (converged(e, options)) {
+      for (int i = 0; i < n; ++i)
+        if (model.joints[static_cast<std::size_t>(i)].is_revolute()) q[i] = wrap(q[i]);
+      return q;
+    }
+    // Levenberg-Marquardt: (J^T J + lambda diag) dq = J^T e, lambda adapted to the progress
+    const Eigen::MatrixXd JtJ = J.transpose() * J;
+    const VectorX g = J.transpose() * e;
+    Eigen::MatrixXd A = JtJ;
+    A.diagonal().array() += lambda * (1.0 + JtJ.diagonal().array());
+    const VectorX dq = A.ldlt().solve(g);
+    VectorX q_try = q + dq;
+    Jacobian J_try(6, n);
+    const Eigen::Matrix<double, 6, 1> e_try = newton_step_error(model, data, X_RTip, q_try, J_try);
+    if (e_try.squaredNorm() < e.squaredNorm()) {
+      q = q_try;
+      e = e_try;
+      J = J_try;
+      lambda = std::max(lambda * 0.1, 1e-12);
+    } else {
+      lambda *= 10.0;
+      if (lambda > 1e8) break;
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<IkSolution> solve_numeric_ik_all(const RobotModel& model, const Pose& X_RTip, int seeds,
+                                             const NumericIkOptions& options) {
+  std::vector<IkSolution> out;
+  std::mt19937_64 engine(12345);
+  std::uniform_real_distribution<double> angle(-kPi, kPi);
+  const int n = model.dof();
+  for (int s = 0; s < seeds; ++s) {
+    VectorX seed = VectorX::Zero(n);
+    if (s > 0)
+      for (int i = 0; i < n; ++i) seed[i] = angle(engine);
+    const std::optional<VectorX> q = solve_numeric_ik(model, X_RTip, seed, options);
+    if (!q) continue;
+    bool known = false;
+    for (const IkSolution& other : out) {
+      double d = 0.0;
+      for (int i = 0; i < n; ++i) d = std::max(d, std::abs(wrap((*q)[i] - other.q[i])));
+      known = known || d < 1e-6;
+    }
+    if (!known) out.push_back({"n" + std::to_string(out.size()), *q});
+  }
+  return out;
+}
+
+}  // namespace wearplace

@@ -1,0 +1,69 @@
+#pragma once
+// Inverse kinematics of the tip frame: the closed form of the UR family (all 8 branches) and a generic
+// numeric solver (Levenberg-Marquardt) for any other 6-axis arm, which also cross-checks the closed form.
+//
+// Branch names (DESIGN.md): three letters, shoulder L/R, elbow U/D, wrist F/N, e.g. "LUF"; numeric
+// solutions are "n0", "n1", ... in the order they are found.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kinematics/forward_kinematics.hpp"
+
+namespace wearplace {
+
+// The zero-configuration screw axes of a UR-type arm: axis 1 perpendicular to axes 2, 3 and 4, which are
+// parallel; axis 5 perpendicular to them; axes 5 and 6 intersecting. Detected from the model's joint
+// origins and axes, not from its name.
+struct UrGeometry {
+  std::array<Vector3, 6> w;  // axis directions at q = 0, root frame
+  std::array<Vector3, 6> o;  // a point on each axis at q = 0
+  Vector3 n0;                // the common direction of axes 2, 3, 4
+  Vector3 p_TipW;            // the wrist point W (axes 5 and 6 meet there) in the tip frame
+  Vector3 w6_Tip;            // axis 6 in the tip frame
+  double c = 0.0;            // n0 . (W - o1) at q = 0, the same in every configuration
+  Pose X_RTip0;              // tip pose at q = 0
+  double deviation = 0.0;    // how far the model is from the ideal structure (rad or m, the larger)
+  bool exact = false;        // deviation below 1e-9: the closed form is exact without Newton steps
+};
+
+// Tolerances of the detection: axes within kUrAngleTolerance of parallel or perpendicular, axes 5 and 6
+// within kUrDistanceTolerance of meeting. A calibrated URDF (mm-level offsets) passes and is solved by the
+// closed form on its nominal structure followed by Newton steps on the true model.
+inline constexpr double kUrAngleTolerance = 0.02;     // rad
+inline constexpr double kUrDistanceTolerance = 0.01;  // m
+
+std::optional<UrGeometry> detect_ur_geometry(const RobotModel& model);
+
+struct IkSolution {
+  std::string branch;  // "LUF", ... or "n0", ...
+  VectorX q;           // joint angles, each in (-pi, pi]
+};
+
+// All closed-form solutions for the tip pose X_RTip (up to 8; fewer where the pose is out of reach).
+// Near the wrist singularity (sin q5 ~ 0) joint 6 takes q6_seed. Calibrated models get up to two Newton
+// steps; a solution that then misses the pose by more than 1e-10 m / 1e-9 rad is dropped.
+std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& ur, const Pose& X_RTip,
+                                    double q6_seed = 0.0);
+
+struct NumericIkOptions {
+  double position_tolerance = 1e-10;  // m
+  double rotation_tolerance = 1e-9;   // rad
+  int max_iterations = 200;
+};
+
+// Levenberg-Marquardt from `seed`; nullopt when it does not converge to the tolerances.
+std::optional<VectorX> solve_numeric_ik(const RobotModel& model, const Pose& X_RTip, const VectorX& seed,
+                                        const NumericIkOptions& options = {});
+
+// Numeric solutions from several deterministic seeds (the zero pose, then seeded random poses), distinct
+// up to 2 pi per joint, named n0, n1, ... in the order found.
+std::vector<IkSolution> solve_numeric_ik_all(const RobotModel& model, const Pose& X_RTip, int seeds = 32,
+                                             const NumericIkOptions& options = {});
+
+// Pose error of X against the target: (position error, rotation vector) in the root frame.
+Eigen::Matrix<double, 6, 1> pose_error(const Pose& X_target, const Pose& X);
+
+}  // namespace wearplace
