@@ -11,8 +11,10 @@ namespace {
 
 constexpr double kPi = M_PI;
 
+// angle in (-pi, pi] (std::remainder is exact but several times slower)
 double wrap(double a) {
-  a = std::remainder(a, 2.0 * kPi);  // [-pi, pi]
+  if (a > -kPi && a <= kPi) return a;
+  a -= 2.0 * kPi * std::floor((a + kPi) / (2.0 * kPi));  // [-pi, pi)
   return a <= -kPi ? a + 2.0 * kPi : a;
 }
 
@@ -119,6 +121,8 @@ std::optional<UrGeometry> detect_ur_geometry(const RobotModel& model) {
 
 std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& ur, const Pose& X_RTip, double q6_seed) {
   std::vector<IkSolution> out;
+  out.reserve(8);
+  KinematicsData data(model);  // for checking each solution
   // a calibrated model is solved on its nominal structure: allow the roots a little slack, then polish
   const double slack = ur.exact ? 1e-10 : 1e-3;
   const auto& w = ur.w;
@@ -210,9 +214,11 @@ std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& u
           if (!polished) continue;
           q = *polished;
         } else {
-          KinematicsData data(model);
+          // a cheap check of the exact closed form: position, and |R - R_target|_F / sqrt(2) ~ angle
           calc_forward_kinematics(model, q, data);
-          if (!converged(pose_error(X_RTip, data.X_RTip), NumericIkOptions{})) continue;
+          const double dp = (data.X_RTip.translation() - X_RTip.translation()).norm();
+          const double dR = (data.X_RTip.linear() - R_target).norm() / std::sqrt(2.0);
+          if (!(dp <= 1e-10 && dR <= 1e-9)) continue;
         }
         for (int i = 0; i < 6; ++i) q[i] = wrap(q[i]);
 

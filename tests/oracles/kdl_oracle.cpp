@@ -5,6 +5,7 @@
 
 #include <kdl/chain.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
+#include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 #include <kdl/tree.hpp>
@@ -155,6 +156,33 @@ void KdlChainRne::compute(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, c
   }
   m.solver.CartToJnt(m.q, m.qd, m.qdd, m.f_ext, m.tau);
   for (unsigned i = 0; i < m.q.rows(); ++i) tau[i] = m.tau(i);
+}
+
+struct KdlLmaIk::Impl {
+  KDL::Chain chain;
+  KDL::ChainIkSolverPos_LMA solver;
+  KDL::JntArray seed, out;
+  Impl(const KDL::Chain& c, double eps, int iterations)
+      : chain(c),
+        solver(chain, Eigen::Matrix<double, 6, 1>::Ones(), eps, iterations),
+        seed(c.getNrOfJoints()),
+        out(c.getNrOfJoints()) {}
+};
+
+KdlLmaIk::KdlLmaIk(const KdlOracle& oracle, double eps, int max_iterations)
+    : impl_(std::make_unique<Impl>(oracle.impl().chain, eps, max_iterations)) {}
+KdlLmaIk::~KdlLmaIk() = default;
+
+bool KdlLmaIk::solve(const Eigen::VectorXd& seed, const Eigen::Isometry3d& X, Eigen::VectorXd& q_out) {
+  Impl& m = *impl_;
+  for (unsigned i = 0; i < m.seed.rows(); ++i) m.seed(i) = seed[i];
+  const KDL::Rotation R(X.linear()(0, 0), X.linear()(0, 1), X.linear()(0, 2), X.linear()(1, 0), X.linear()(1, 1),
+                        X.linear()(1, 2), X.linear()(2, 0), X.linear()(2, 1), X.linear()(2, 2));
+  const KDL::Frame F(R, KDL::Vector(X.translation().x(), X.translation().y(), X.translation().z()));
+  const int rc = m.solver.CartToJnt(m.seed, F, m.out);
+  q_out.resize(m.out.rows());
+  for (unsigned i = 0; i < m.out.rows(); ++i) q_out[i] = m.out(i);
+  return rc >= 0;
 }
 
 }  // namespace wearplace::testing

@@ -49,4 +49,19 @@ class KdlChainRne {
   std::unique_ptr<Impl> impl_;
 };
 
+// KDL's Levenberg-Marquardt position IK on the chain root -> tip (for the benchmark), with equal weights
+// on position and rotation and a tight tolerance (its default, 1e-5, is about 1 mrad).
+class KdlLmaIk {
+ public:
+  KdlLmaIk(const KdlOracle& oracle, double eps = 1e-10, int max_iterations = 500);
+  ~KdlLmaIk();
+  // true when KDL reports convergence; q_out gets its answer either way
+  bool solve(const Eigen::VectorXd& seed, const Eigen::Isometry3d& X_RTip, Eigen::VectorXd& q_out);
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
 }  // namespace wearplace::testing

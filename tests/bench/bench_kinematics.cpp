@@ -1,0 +1,77 @@
+// Inverse kinematics per pose on the UR3: the closed form (all 8 branches at once), our
+// Levenberg-Marquardt from a nearby seed (as when tracking a path), and KDL's LMA from the same seed with
+// the same tight tolerance. Poses come from forward kinematics of seeded random configurations.
+#include <benchmark/benchmark.h>
+
+#include "kinematics/inverse_kinematics.hpp"
+#include "oracles/kdl_oracle.hpp"
+#include "robot/urdf_loader.hpp"
+#include "test_arms.hpp"
+#include "test_support.hpp"
+
+namespace wearplace {
+namespace {
+
+struct Poses {
+  std::vector<Pose, Eigen::aligned_allocator<Pose>> X;
+  std::vector<VectorX> seed;
+  explicit Poses(const RobotModel& model) {
+    testing::RandomStates random(3);
+    KinematicsData data(model);
+    while (X.size() < 256) {
+      const VectorX q = random.uniform(6, M_PI);
+      if (std::abs(std::sin(q[4])) < 0.1 || std::abs(std::sin(q[2])) < 0.1) continue;
+      calc_forward_kinematics(model, q, data);
+      X.push_back(data.X_RTip);
+      seed.push_back(q + random.uniform(6, 0.02));  // one 125 Hz step away, roughly
+    }
+  }
+};
+
+void BM_UrClosedForm_AllBranches(benchmark::State& state) {
+  const testing::Arm arm = testing::ur3_arm();
+  const UrGeometry g = *detect_ur_geometry(arm.model);
+  const Poses poses(arm.model);
+  std::size_t i = 0, solutions = 0;
+  for (auto _ : state) {
+    const std::vector<IkSolution> s = solve_ur_ik(arm.model, g, poses.X[i], 0.0);
+    solutions += s.size();
+    benchmark::DoNotOptimize(s.data());
+    i = (i + 1) % poses.X.size();
+  }
+  state.counters["branches"] = static_cast<double>(solutions) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_UrClosedForm_AllBranches);
+
+void BM_NumericIk_FromNearbySeed(benchmark::State& state) {
+  const testing::Arm arm = testing::ur3_arm();
+  const Poses poses(arm.model);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::optional<VectorX> q = solve_numeric_ik(arm.model, poses.X[i], poses.seed[i]);
+    benchmark::DoNotOptimize(q);
+    i = (i + 1) % poses.X.size();
+  }
+}
+BENCHMARK(BM_NumericIk_FromNearbySeed);
+
+void BM_KdlLma_FromNearbySeed(benchmark::State& state) {
+  const testing::Arm arm = testing::ur3_arm();
+  const testing::KdlOracle oracle(arm.urdf_text, testing::joint_names(arm.model), "tool0");
+  testing::KdlLmaIk lma(oracle, 1e-10);
+  const Poses poses(arm.model);
+  std::size_t i = 0, converged = 0;
+  VectorX q(6);
+  for (auto _ : state) {
+    converged += lma.solve(poses.seed[i], poses.X[i], q) ? 1 : 0;
+    benchmark::DoNotOptimize(q.data());
+    i = (i + 1) % poses.X.size();
+  }
+  state.counters["converged"] = static_cast<double>(converged) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_KdlLma_FromNearbySeed);
+
+}  // namespace
+}  // namespace wearplace
+
+BENCHMARK_MAIN();
