@@ -1,0 +1,55 @@
+#include "kinematics/joint_rates.hpp"
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
+namespace wearplace {
+
+Vector6 calc_tip_bias_acceleration(const RobotModel& model, const KinematicsData& data,
+                                   const Eigen::Ref<const VectorX>& qd, const Vector3& p_TipP) {
+  // forward recursion with qddot = 0: angular velocity w, angular acceleration al, acceleration a of
+  // each body's origin; body i + 1 hangs on joint i, whose axis is fixed in both bodies
+  Vector3 w = Vector3::Zero(), al = Vector3::Zero(), a = Vector3::Zero();
+  Vector3 o_prev = data.X_RB[0].translation();
+  for (int i = 0; i < model.dof(); ++i) {
+    const Joint& joint = model.joints[static_cast<std::size_t>(i)];
+    const Pose& X = data.X_RB[static_cast<std::size_t>(i) + 1];
+    const Vector3 axis = X.linear() * joint.axis_J;
+    const Vector3 r = X.translation() - o_prev;
+    // the child origin as a point of the parent body ...
+    a += al.cross(r) + w.cross(w.cross(r));
+    if (joint.is_revolute()) {
+      // ... on the axis, so the joint adds no linear term; the axis turns with the parent
+      al += w.cross(axis * qd[i]);
+      w += axis * qd[i];
+    } else {
+      // ... sliding along an axis that turns with the parent: Coriolis
+      a += 2.0 * w.cross(axis * qd[i]);
+    }
+    o_prev = X.translation();
+  }
+  const Vector3 r = data.X_RTip * p_TipP - o_prev;
+  Vector6 bias;
+  bias << a + al.cross(r) + w.cross(w.cross(r)), al;
+  return bias;
+}
+
+double calc_singularity_measure(const Jacobian& J, double reach) {
+  Eigen::Matrix<double, 6, Eigen::Dynamic> scaled = J;
+  scaled.topRows<3>() /= reach;
+  return Eigen::JacobiSVD<Eigen::MatrixXd>(scaled).singularValues().minCoeff();
+}
+
+bool calc_joint_rates(const RobotModel& model, const KinematicsData& data, const Vector3& p_TipP, const Vector6& V,
+                      const Vector6& A, Eigen::Ref<VectorX> qd, Eigen::Ref<VectorX> qdd) {
+  Jacobian J(6, model.dof());
+  calc_tip_jacobian(model, data, p_TipP, J);
+  const Eigen::Matrix<double, 6, 6> J6 = J;
+  const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> lu(J6);
+  if (!(lu.rcond() > 1e-12)) return false;
+  qd = lu.solve(V);
+  qdd = lu.solve(A - calc_tip_bias_acceleration(model, data, qd, p_TipP));
+  return qd.allFinite() && qdd.allFinite();
+}
+
+}  // namespace wearplace

@@ -1,0 +1,72 @@
+#include "kinematics/joint_rates.hpp"
+
+#include <gtest/gtest.h>
+
+#include "test_arms.hpp"
+#include "test_support.hpp"
+
+namespace wearplace {
+namespace {
+
+using testing::RandomStates;
+
+TEST(JointRates, BiasAccelerationMatchesTheDerivativeOfJacobianTimesSpeed) {
+  // Jdot qdot = d/dt (J(q(t)) qdot) at qddot = 0: centred differences along q + qdot t
+  for (const testing::Arm& arm : {testing::ur3_arm(), testing::tilted_arm()}) {
+    const int n = arm.model.dof();
+    const Vector3 p_TipP(0.02, -0.03, 0.1);
+    KinematicsData data(arm.model);
+    Jacobian Jp(6, n), Jm(6, n);
+    RandomStates random(31);
+    for (int s = 0; s < 50; ++s) {
+      const VectorX q = random.uniform(n, M_PI), qd = random.uniform(n, 2.0);
+      const double h = 1e-6;
+      calc_forward_kinematics(arm.model, q + h * qd, data);
+      calc_tip_jacobian(arm.model, data, p_TipP, Jp);
+      calc_forward_kinematics(arm.model, q - h * qd, data);
+      calc_tip_jacobian(arm.model, data, p_TipP, Jm);
+      const Vector6 fd = (Jp - Jm) * qd / (2 * h);
+      calc_forward_kinematics(arm.model, q, data);
+      const Vector6 bias = calc_tip_bias_acceleration(arm.model, data, qd, p_TipP);
+      EXPECT_LT((bias - fd).norm(), 1e-6 * std::max(1.0, fd.norm())) << arm.model.name << " sample " << s;
+    }
+  }
+}
+
+TEST(JointRates, RatesReproduceTheTwistAndAcceleration) {
+  // choose q, qd, qdd; make V = J qd and A = J qdd + Jdot qd; recover qd and qdd
+  const testing::Arm arm = testing::ur3_arm();
+  KinematicsData data(arm.model);
+  Jacobian J(6, 6);
+  RandomStates random(37);
+  for (int s = 0; s < 100; ++s) {
+    const VectorX q = random.uniform(6, M_PI), qd = random.uniform(6, 2.0), qdd = random.uniform(6, 5.0);
+    calc_forward_kinematics(arm.model, q, data);
+    calc_tip_jacobian(arm.model, data, Vector3::Zero(), J);
+    if (calc_singularity_measure(J, 0.5) < 0.02) continue;
+    const Vector6 V = J * qd;
+    const Vector6 A = J * qdd + calc_tip_bias_acceleration(arm.model, data, qd, Vector3::Zero());
+    VectorX qd_out(6), qdd_out(6);
+    ASSERT_TRUE(calc_joint_rates(arm.model, data, Vector3::Zero(), V, A, qd_out, qdd_out));
+    EXPECT_LT((qd_out - qd).norm(), 1e-9);
+    EXPECT_LT((qdd_out - qdd).norm(), 1e-8);
+  }
+}
+
+TEST(JointRates, SingularityMeasureIsZeroAtTheWristSingularity) {
+  const testing::Arm arm = testing::ur3_arm();
+  KinematicsData data(arm.model);
+  Jacobian J(6, 6);
+  VectorX q(6);
+  q << 0.2, -1.0, 1.2, -0.5, 0.0, 0.3;  // q5 = 0: axes 4 and 6 line up
+  calc_forward_kinematics(arm.model, q, data);
+  calc_tip_jacobian(arm.model, data, Vector3::Zero(), J);
+  EXPECT_LT(calc_singularity_measure(J, 0.5), 1e-12);
+  q[4] = 0.5;
+  calc_forward_kinematics(arm.model, q, data);
+  calc_tip_jacobian(arm.model, data, Vector3::Zero(), J);
+  EXPECT_GT(calc_singularity_measure(J, 0.5), 0.01);
+}
+
+}  // namespace
+}  // namespace wearplace
