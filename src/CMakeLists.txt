@@ -17,7 +17,7 @@ wearplace_module(robot
   PRIVATE wearplace_urdfdom)
 
 wearplace_module(kinematics
-  SOURCES kinematics/forward_kinematics.cpp kinematics/inverse_kinematics.cpp kinematics/joint_rates.cpp
+  SOURCES kinematics/forward_kinematics.cpp kinematics/inverse_kinematics.cpp kinematics/joint_rates.cpp kinematics/path_kinematics.cpp
   PUBLIC wearplace_robot)
 
 wearplace_module(path

@@ -33,8 +33,8 @@ if(WEARPLACE_BUILD_TESTS)
   wearplace_test(test_path LABEL unit SOURCES path/test_profile.cpp path/test_timed_path.cpp path/test_path_file.cpp
     path/test_pose_csv.cpp LIBS wearplace_path)
   wearplace_test(test_kinematics LABEL unit SOURCES kinematics/test_forward_kinematics.cpp
-    kinematics/test_inverse_kinematics.cpp kinematics/test_joint_rates.cpp
-    LIBS wearplace_kinematics wearplace_oracles)
+    kinematics/test_inverse_kinematics.cpp kinematics/test_joint_rates.cpp kinematics/test_path_kinematics.cpp
+    LIBS wearplace_kinematics wearplace_oracles wearplace_path)
   wearplace_test(test_dynamics LABEL unit SOURCES dynamics/test_inverse_dynamics.cpp support/allocation_counter.cpp
     LIBS wearplace_dynamics wearplace_kinematics wearplace_oracles)
   wearplace_test(test_app LABEL integration SOURCES app/test_torques_command.cpp app/test_path_command.cpp

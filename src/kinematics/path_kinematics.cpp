@@ -1,0 +1,225 @@
+#include "kinematics/path_kinematics.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace wearplace {
+
+namespace {
+
+double wrap_angle(double a) { return a - 2.0 * M_PI * std::floor((a + M_PI) / (2.0 * M_PI)); }
+
+// IK solutions at one sample: the closed form, or numeric (all seeds at the first sample, one seed after)
+std::vector<IkSolution> solutions_at(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X,
+                                     const VectorX* seed) {
+  if (ur) return solve_ur_ik(model, *ur, X, seed ? (*seed)[5] : 0.0);
+  if (!seed) return solve_numeric_ik_all(model, X);
+  std::vector<IkSolution> out;
+  if (const std::optional<VectorX> q = solve_numeric_ik(model, X, *seed)) out.push_back({"", *q});
+  return out;
+}
+
+// the 2 pi offsets (revolute joints with limits) that put the swept range inside the limits; the first
+// failing sample when there is none
+std::optional<int> fit_position_limits(const RobotModel& model, BranchResult& b, std::string& detail) {
+  const int n = model.dof();
+  std::optional<int> first_bad;
+  for (int j = 0; j < n; ++j) {
+    const Joint& joint = model.joints[static_cast<std::size_t>(j)];
+    if (joint.type == JointType::kContinuous || !std::isfinite(joint.q_min) || !std::isfinite(joint.q_max)) continue;
+    double lo = 1e300, hi = -1e300;
+    for (const VectorX& q : b.q) {
+      lo = std::min(lo, q[j]);
+      hi = std::max(hi, q[j]);
+    }
+    double shift = 0.0;
+    bool fits = lo >= joint.q_min && hi <= joint.q_max;
+    if (!fits && joint.type == JointType::kRevolute) {
+      // integer m with lo + 2 pi m >= q_min and hi + 2 pi m <= q_max; the smallest |m| first
+      const double m_lo = std::ceil((joint.q_min - lo) / (2 * M_PI) - 1e-12);
+      const double m_hi = std::floor((joint.q_max - hi) / (2 * M_PI) + 1e-12);
+      if (m_lo <= m_hi) {
+        const double m = m_lo > 0 ? m_lo : (m_hi < 0 ? m_hi : 0.0);
+        shift = 2 * M_PI * m;
+        fits = true;
+      }
+    }
+    if (fits) {
+      for (VectorX& q : b.q) q[j] += shift;
+      continue;
+    }
+    for (std::size_t k = 0; k < b.q.size(); ++k) {
+      const double v = b.q[k][j];
+      if (v < joint.q_min || v > joint.q_max) {
+        if (!first_bad || static_cast<int>(k) < *first_bad) {
+          first_bad = static_cast<int>(k);
+          detail = fmt::format("joint {} ({}) sweeps [{:.4g}, {:.4g}] rad, more than its limits [{:.4g}, {:.4g}] allow",
+                               j + 1, joint.name, lo, hi, joint.q_min, joint.q_max);
+        }
+        break;
+      }
+    }
+  }
+  return first_bad;
+}
+
+}  // namespace
+
+const char* to_string(Rejection reason) {
+  switch (reason) {
+    case Rejection::kValid: return "valid";
+    case Rejection::kUnreachable: return "unreachable";
+    case Rejection::kPositionLimit: return "position limit";
+    case Rejection::kJump: return "jump";
+    case Rejection::kSpeedLimit: return "speed limit";
+    case Rejection::kSingularity: return "singularity";
+    case Rejection::kCollision: return "collision";
+    case Rejection::kTorqueLimit: return "torque limit";
+  }
+  return "?";
+}
+
+double arm_reach(const RobotModel& model) {
+  KinematicsData data(model);
+  calc_forward_kinematics(model, VectorX::Zero(model.dof()), data);
+  double reach = 0.0;
+  for (int i = 1; i < model.dof(); ++i) {
+    reach += (data.X_RB[static_cast<std::size_t>(i) + 1].translation() - data.X_RB[static_cast<std::size_t>(i)].translation()).norm();
+    const Joint& joint = model.joints[static_cast<std::size_t>(i)];
+    if (!joint.is_revolute()) reach += std::max(std::abs(joint.q_min), std::abs(joint.q_max));
+  }
+  return reach + (data.X_RTip.translation() - data.X_RB[static_cast<std::size_t>(model.dof())].translation()).norm();
+}
+
+bool passes_reach_screen(const RobotModel& model, double reach, const Pose& X_BaseTip) {
+  KinematicsData data(model);
+  calc_forward_kinematics(model, VectorX::Zero(model.dof()), data);
+  const Vector3 o1 = data.X_RB[1].translation();  // on joint 1's axis: the same for every q1
+  return (X_BaseTip.translation() - o1).norm() <= reach * (1.0 + 1e-9) + 1e-12;
+}
+
+std::vector<BranchResult> track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur,
+                                         const Pose& X_TipTcp, const std::vector<TcpSample>& samples,
+                                         const KinematicChecks& checks) {
+  const int n = model.dof();
+  const double reach = arm_reach(model);
+  const Pose X_TcpTip = X_TipTcp.inverse();
+  const Vector3 p_TipTcp = X_TipTcp.translation();
+  auto tip_pose = [&](std::size_t k) { return Pose(samples[k].X_BaseTcp * X_TcpTip); };
+  std::vector<BranchResult> out;
+  if (samples.empty()) return out;
+
+  for (const IkSolution& start : solutions_at(model, ur, tip_pose(0), nullptr)) {
+    BranchResult b;
+    b.name = start.branch;
+    b.min_singularity_measure = 1e300;
+    KinematicsData data(model);
+    Jacobian J(6, n);
+    VectorX q_prev = start.q, qd_prev = VectorX::Zero(n), qdd_prev = VectorX::Zero(n);
+    auto fail = [&](std::size_t k, Rejection why, std::string detail) {
+      b.status = why;
+      b.failed_sample = static_cast<int>(k);
+      b.failed_time = samples[k].t;
+      b.detail = std::move(detail);
+    };
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      // the solution nearest the prediction, unwrapped onto it
+      VectorX q = start.q;
+      if (k > 0) {
+        const double dt = samples[k].t - samples[k - 1].t;
+        const VectorX q_pred = q_prev + qd_prev * dt + 0.5 * qdd_prev * dt * dt;
+        const std::vector<IkSolution> found = solutions_at(model, ur, tip_pose(k), &q_prev);
+        if (found.empty()) {
+          fail(k, Rejection::kUnreachable, "no inverse kinematics solution");
+          break;
+        }
+        double best = 1e300;
+        for (const IkSolution& s : found) {
+          VectorX candidate = s.q;
+          double d = 0.0;
+          for (int j = 0; j < n; ++j) {
+            if (model.joints[static_cast<std::size_t>(j)].is_revolute())
+              candidate[j] = q_pred[j] + wrap_angle(s.q[j] - q_pred[j]);
+            d = std::max(d, std::abs(candidate[j] - q_pred[j]));
+          }
+          if (d < best) {
+            best = d;
+            q = candidate;
+          }
+        }
+      }
+      calc_forward_kinematics(model, q, data);
+      calc_tip_jacobian(model, data, p_TipTcp, J);
+      const double measure = calc_singularity_measure(J, reach);
+      b.min_singularity_measure = std::min(b.min_singularity_measure, measure);
+      VectorX qd(n), qdd(n);
+      if (!calc_joint_rates(model, data, p_TipTcp, samples[k].V, samples[k].A, qd, qdd)) {
+        fail(k, Rejection::kSingularity, fmt::format("Jacobian singular (measure {:.3g})", measure));
+        break;
+      }
+      // a jump: the step differs from what the joint speeds explain
+      if (k > 0) {
+        const double dt = samples[k].t - samples[k - 1].t;
+        std::string jump;
+        for (int j = 0; j < n && jump.empty(); ++j) {
+          const double expected = 0.5 * (qd_prev[j] + qd[j]) * dt;
+          const double dq = q[j] - q_prev[j];
+          if (std::abs(dq - expected) > std::max(1e-3, 0.1 * std::abs(expected)))
+            jump = fmt::format("joint {} steps {:.4g} rad where its speed gives {:.4g}", j + 1, dq, expected);
+        }
+        if (!jump.empty()) {
+          fail(k, Rejection::kJump, jump);
+          break;
+        }
+      }
+      if (checks.speed_limits) {
+        std::string over;
+        for (int j = 0; j < n && over.empty(); ++j) {
+          const Joint& joint = model.joints[static_cast<std::size_t>(j)];
+          if (joint.omega_max > 0 && std::abs(qd[j]) > joint.omega_max)
+            over = fmt::format("joint {} speed {:.4g} > {:.4g}", j + 1, std::abs(qd[j]), joint.omega_max);
+        }
+        if (!over.empty()) {
+          fail(k, Rejection::kSpeedLimit, over);
+          b.q.push_back(q);  // the sample counts for the position limits that come before it
+          break;
+        }
+      }
+      if (checks.singularity && measure < checks.singularity_threshold) {
+        fail(k, Rejection::kSingularity,
+             fmt::format("singularity measure {:.3g} < {:.3g}", measure, checks.singularity_threshold));
+        b.q.push_back(q);
+        break;
+      }
+      b.q.push_back(q);
+      b.qd.push_back(qd);
+      b.qdd.push_back(qdd);
+      q_prev = q;
+      qd_prev = qd;
+      qdd_prev = qdd;
+    }
+    // position limits over what was tracked: the 2 pi offsets that fit, or the first sample outside
+    if (checks.position_limits) {
+      std::string detail;
+      const std::optional<int> bad = fit_position_limits(model, b, detail);
+      if (bad && (b.status == Rejection::kValid || *bad <= b.failed_sample)) {
+        b.status = Rejection::kPositionLimit;
+        b.failed_sample = *bad;
+        b.failed_time = samples[static_cast<std::size_t>(*bad)].t;
+        b.detail = detail;
+      }
+    }
+    if (b.q.size() > b.qd.size()) b.q.resize(b.qd.size());  // keep only fully tracked samples
+    b.samples_done = b.status == Rejection::kValid ? static_cast<int>(samples.size()) : b.failed_sample;
+    if (b.status != Rejection::kValid) {
+      b.q.resize(std::min<std::size_t>(b.q.size(), static_cast<std::size_t>(b.failed_sample)));
+      b.qd.resize(b.q.size());
+      b.qdd.resize(b.q.size());
+    }
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+}  // namespace wearplace

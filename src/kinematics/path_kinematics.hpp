@@ -1,0 +1,59 @@
+#pragma once
+// Kinematics along a path for one base pose: every IK branch followed sample to sample, joint speeds
+// and accelerations, and why a branch fails when it does (DESIGN.md, Conventions: branch names and the
+// order of rejection reasons).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kinematics/inverse_kinematics.hpp"
+#include "kinematics/joint_rates.hpp"
+
+namespace wearplace {
+
+// Why a (base pose, branch) pair is invalid; declared in the tie-break order of DESIGN.md.
+enum class Rejection { kValid, kUnreachable, kPositionLimit, kJump, kSpeedLimit, kSingularity, kCollision, kTorqueLimit };
+const char* to_string(Rejection reason);
+
+// One sample of the TCP in the robot's base (root) frame: pose, twist and acceleration ([linear; angular]).
+struct TcpSample {
+  double t = 0.0;
+  Pose X_BaseTcp = Pose::Identity();
+  Vector6 V = Vector6::Zero();
+  Vector6 A = Vector6::Zero();
+};
+
+struct KinematicChecks {
+  bool position_limits = true;
+  bool speed_limits = true;
+  bool singularity = true;
+  // smallest singular value of J with its linear rows divided by the reach: below this is singular.
+  // 0.01 is about the wrist 0.6 degrees from aligned, or the wrist point 5 mm from axis 1, on a UR3
+  double singularity_threshold = 0.01;
+};
+
+struct BranchResult {
+  std::string name;
+  Rejection status = Rejection::kValid;
+  int failed_sample = -1;  // first failing sample (-1 when valid)
+  double failed_time = 0.0;
+  std::string detail;      // e.g. "joint 3 speed 3.3 rad/s > 3.14"
+  int samples_done = 0;    // samples tracked before the failure (all when valid)
+  std::vector<VectorX> q, qd, qdd;  // per tracked sample; q with the 2 pi offsets that fit the limits
+  double min_singularity_measure = 0.0;
+};
+
+// Reach of the arm from the origin of body 1 (on joint 1's axis, fixed in the base): the sum of the
+// distances between consecutive joint origins and to the tip, plus prismatic travel. Conservative: no
+// pose beyond it is reachable, and every reachable pose passes the screen.
+double arm_reach(const RobotModel& model);
+bool passes_reach_screen(const RobotModel& model, double reach, const Pose& X_BaseTip);
+
+// Follows every branch of the first sample along the samples. `ur`: the closed form when the robot is
+// of the UR family, else the numeric solver. X_TipTcp: the tool's TCP in the tip frame.
+std::vector<BranchResult> track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur,
+                                         const Pose& X_TipTcp, const std::vector<TcpSample>& samples,
+                                         const KinematicChecks& checks = {});
+
+}  // namespace wearplace

@@ -1,0 +1,219 @@
+#include "kinematics/path_kinematics.hpp"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "path/path_file.hpp"
+#include "path/timed_path.hpp"
+#include "robot/urdf_loader.hpp"
+#include "test_arms.hpp"
+#include "test_support.hpp"
+
+namespace wearplace {
+namespace {
+
+// the samples of a cell-frame path seen from a base at X_CellBase (the base does not move)
+std::vector<TcpSample> in_base_frame(const std::vector<PathSample>& path, const Pose& X_CellBase) {
+  const Pose X_BC = X_CellBase.inverse();
+  const Matrix3 R_BC = X_BC.linear();
+  std::vector<TcpSample> out;
+  for (const PathSample& s : path) {
+    TcpSample t;
+    t.t = s.t;
+    Pose X_CT = Pose::Identity();
+    X_CT.linear() = s.q.toRotationMatrix();
+    X_CT.translation() = s.p;
+    t.X_BaseTcp = X_BC * X_CT;
+    t.V << R_BC * s.v, R_BC * s.w;
+    t.A << R_BC * s.a, R_BC * s.alpha;
+    out.push_back(t);
+  }
+  return out;
+}
+
+std::vector<PathSample> example(const std::string& letter, double speed, double dt) {
+  PathSpec spec = load_path_file(testing::source_path("examples/paths/" + letter + ".yaml"));
+  spec.timing.speed = speed;
+  return TimedPath::build(spec).sample(dt);
+}
+
+const Pose kBase = make_pose(Vector3(0.0, -0.25, -0.05));  // a UR3 spot that reaches the example paths
+
+std::vector<BranchResult> track(const RobotModel& model, const std::vector<TcpSample>& samples,
+                                const KinematicChecks& checks = {}) {
+  return track_branches(model, detect_ur_geometry(model), Pose::Identity(), samples, checks);
+}
+
+const BranchResult* find(const std::vector<BranchResult>& branches, const std::string& name) {
+  for (const BranchResult& b : branches)
+    if (b.name == name) return &b;
+  return nullptr;
+}
+
+TEST(PathKinematics, TrackedBranchesFollowThePoseAndSpeedsMatchFiniteDifferences) {
+  const RobotModel ur3 = load_robot("ur3");
+  KinematicsData data(ur3);
+  PathSpec spec = load_path_file(testing::source_path("examples/paths/D.yaml"));
+  const TimedPath path = TimedPath::build(spec);
+  const std::vector<double> breaks = path.breakpoints();
+  double err_qd[2] = {0, 0}, err_qdd[2] = {0, 0};
+  int valid = 0;
+  for (int j = 0; j < 2; ++j) {
+    const double dt = j == 0 ? 0.004 : 0.002;
+    const std::vector<TcpSample> samples = in_base_frame(path.sample(dt), kBase);
+    const std::vector<BranchResult> branches = track(ur3, samples);
+    ASSERT_FALSE(branches.empty());
+    for (const BranchResult& b : branches) {
+      if (b.status != Rejection::kValid) continue;
+      if (j == 0) ++valid;
+      for (std::size_t k = 0; k < b.q.size(); ++k) {
+        calc_forward_kinematics(ur3, b.q[k], data);
+        ASSERT_LT((data.X_RTip.translation() - samples[k].X_BaseTcp.translation()).norm(), 1e-9) << b.name;
+      }
+      // centred differences of q against qdot and of qdot against qddot, at the same times for both
+      // steps, away from breakpoints (where accelerations jump)
+      for (std::size_t k = 1; k + 1 < b.q.size(); ++k) {
+        const double t = samples[k].t;
+        if (std::abs(std::remainder(t, 0.02)) > 1e-9) continue;
+        double near = 1e9;
+        for (double bp : breaks) near = std::min(near, std::abs(t - bp));
+        if (near < 0.01) continue;
+        err_qd[j] = std::max(err_qd[j], ((b.q[k + 1] - b.q[k - 1]) / (2 * dt) - b.qd[k]).lpNorm<Eigen::Infinity>());
+        err_qdd[j] = std::max(err_qdd[j], ((b.qd[k + 1] - b.qd[k - 1]) / (2 * dt) - b.qdd[k]).lpNorm<Eigen::Infinity>());
+      }
+    }
+  }
+  EXPECT_GT(valid, 0);
+  EXPECT_LT(err_qd[0], 1e-3);
+  EXPECT_LT(err_qd[1], err_qd[0] / 3 + 1e-10) << "errors fall like dt^2";
+  EXPECT_LT(err_qdd[0], 1e-2);
+  EXPECT_LT(err_qdd[1], err_qdd[0] / 3 + 1e-9) << "errors fall like dt^2";
+}
+
+TEST(PathKinematics, UnreachablePartOfAPathIsReportedAtItsFirstSample) {
+  const RobotModel ur3 = load_robot("ur3");
+  // from a base 0.45 m from the middle of path A, its far side is out of reach
+  const std::vector<TcpSample> samples = in_base_frame(example("A", 0.1, 0.008), make_pose(Vector3(-0.45, 0.0, -0.05)));
+  // near the edge of reach the joints race and the wrist straightens: with those checks on, a speed
+  // limit or singularity comes first; off, the edge itself is found
+  KinematicChecks edge_only;
+  edge_only.speed_limits = false;
+  edge_only.singularity = false;
+  const std::vector<BranchResult> branches = track(ur3, samples, edge_only);
+  ASSERT_FALSE(branches.empty());
+  for (const BranchResult& b : branches) {
+    EXPECT_TRUE(b.status == Rejection::kUnreachable || b.status == Rejection::kJump) << b.name << " " << b.detail;
+    EXPECT_GT(b.failed_sample, 0);
+    EXPECT_EQ(b.failed_time, samples[static_cast<std::size_t>(b.failed_sample)].t);
+  }
+  // and a base 2 m away: no solution even at the first sample, which the reach screen knew
+  const std::vector<TcpSample> far = in_base_frame(example("A", 0.1, 0.008), make_pose(Vector3(2.0, 0.0, 0.0)));
+  EXPECT_TRUE(track(ur3, far).empty());
+  EXPECT_FALSE(passes_reach_screen(ur3, arm_reach(ur3), far[0].X_BaseTcp));
+}
+
+TEST(PathKinematics, PositionLimitNamesTheJointAndTheFirstSampleOutside) {
+  std::string urdf = builtin_robot_urdf("ur3");
+  const std::string pan = "<limit lower=\"-6.283185307179586\" upper=\"6.283185307179586\" effort=\"56\" velocity=\"3.141592653589793\"/>";
+  urdf.replace(urdf.find(pan), pan.size(), "<limit lower=\"-0.3\" upper=\"0.3\" effort=\"56\" velocity=\"3.141592653589793\"/>");
+  const RobotModel tight = load_robot_from_string(urdf, "tight.urdf", ".");
+  const std::vector<TcpSample> samples = in_base_frame(example("A", 0.1, 0.008), kBase);
+  const std::vector<BranchResult> branches = track(tight, samples);
+  ASSERT_FALSE(branches.empty());
+  for (const BranchResult& b : branches) {
+    EXPECT_EQ(b.status, Rejection::kPositionLimit) << b.name;
+    EXPECT_NE(b.detail.find("joint 1 (shoulder_pan_joint)"), std::string::npos) << b.detail;
+  }
+  // the unconstrained UR3 follows the same path on some branch
+  int valid = 0;
+  for (const BranchResult& b : track(load_robot("ur3"), samples)) valid += b.status == Rejection::kValid;
+  EXPECT_GT(valid, 0);
+}
+
+TEST(PathKinematics, SpeedLimitOnlyAtTheFasterSpeed) {
+  const RobotModel ur3 = load_robot("ur3");
+  const std::vector<BranchResult> slow = track(ur3, in_base_frame(example("B", 0.1, 0.008), kBase));
+  const BranchResult* ok = nullptr;
+  for (const BranchResult& b : slow)
+    if (b.status == Rejection::kValid) ok = &b;
+  ASSERT_TRUE(ok);
+  // joint limits 1.5 times the peak speeds of that branch at 0.1 m/s: twice the speed breaks them
+  RobotLoadOptions options;
+  for (int j = 0; j < 6; ++j) {
+    double peak = 0.0;
+    for (const VectorX& qd : ok->qd) peak = std::max(peak, std::abs(qd[j]));
+    options.omega_max[ur3.joints[static_cast<std::size_t>(j)].name] = 1.5 * peak + 1e-9;
+  }
+  const RobotModel limited = load_robot("ur3", options);
+  const BranchResult* at_slow = find(track(limited, in_base_frame(example("B", 0.1, 0.008), kBase)), ok->name);
+  ASSERT_TRUE(at_slow);
+  EXPECT_EQ(at_slow->status, Rejection::kValid) << at_slow->detail;
+  const std::vector<BranchResult> fast_all = track(limited, in_base_frame(example("B", 0.2, 0.008), kBase));
+  const BranchResult* at_fast = find(fast_all, ok->name);
+  ASSERT_TRUE(at_fast);
+  EXPECT_EQ(at_fast->status, Rejection::kSpeedLimit);
+  EXPECT_NE(at_fast->detail.find("speed"), std::string::npos);
+}
+
+TEST(PathKinematics, PathThroughTheWristSingularity) {
+  const RobotModel ur3 = load_robot("ur3");
+  KinematicsData data(ur3);
+  VectorX q(6);
+  q << 0.3, -1.1, 1.3, -0.6, 0.0, 0.4;  // q5 = 0
+  calc_forward_kinematics(ur3, q, data);
+  const Pose X_s = data.X_RTip;
+  // a straight line through that pose at fixed orientation, 0.05 m on either side
+  const Vector3 d = Vector3(0.3, 0.5, -0.2).normalized();
+  const std::string yaml = fmt::format(
+      "start: [{}, {}, {}]\norientation: {{quaternion: [{}, {}, {}, {}]}}\nsegments:\n  - line: [{}, {}, {}]\n",
+      (X_s.translation() - 0.05 * d).x(), (X_s.translation() - 0.05 * d).y(), (X_s.translation() - 0.05 * d).z(),
+      Eigen::Quaterniond(X_s.linear()).x(), Eigen::Quaterniond(X_s.linear()).y(), Eigen::Quaterniond(X_s.linear()).z(),
+      Eigen::Quaterniond(X_s.linear()).w(), (X_s.translation() + 0.05 * d).x(), (X_s.translation() + 0.05 * d).y(),
+      (X_s.translation() + 0.05 * d).z());
+  const io::YamlDocument doc = io::YamlDocument::parse(yaml, "line.yaml");
+  const std::vector<PathSample> path = TimedPath::build(read_path(doc.root())).sample(0.008);
+  const std::vector<BranchResult> branches = track(ur3, in_base_frame(path, Pose::Identity()));
+  int singular = 0;
+  for (const BranchResult& b : branches) {
+    if (b.status != Rejection::kSingularity) continue;
+    ++singular;
+    // it fails before the middle, where q5 = 0, not at the start
+    EXPECT_GT(b.failed_time, 0.0);
+    EXPECT_LE(b.failed_time, path.back().t / 2 + 1e-9) << b.name;
+  }
+  EXPECT_GT(singular, 0);
+}
+
+TEST(PathKinematics, AStepTheSpeedsDoNotExplainIsAJump) {
+  const RobotModel ur3 = load_robot("ur3");
+  // the TCP moves 20 mm between two samples 8 ms apart while the samples say it stands still
+  std::vector<TcpSample> samples(2);
+  samples[0].X_BaseTcp = make_pose(Vector3(0.3, 0.1, 0.2), Vector3(M_PI, 0, 0));
+  samples[1] = samples[0];
+  samples[1].t = 0.008;
+  samples[1].X_BaseTcp.translation().x() += 0.02;
+  for (const BranchResult& b : track(ur3, samples)) {
+    EXPECT_EQ(b.status, Rejection::kJump) << b.name << " " << to_string(b.status);
+    EXPECT_EQ(b.failed_sample, 1);
+  }
+}
+
+TEST(PathKinematics, ReachScreenNeverRejectsASolvablePose) {
+  for (const testing::Arm& arm : {testing::ur3_arm(), testing::tilted_arm()}) {
+    const double reach = arm_reach(arm.model);
+    KinematicsData data(arm.model);
+    testing::RandomStates random(41);
+    for (int s = 0; s < 2000; ++s) {
+      VectorX q = random.uniform(arm.model.dof(), M_PI);
+      for (int j = 0; j < arm.model.dof(); ++j) {
+        const Joint& joint = arm.model.joints[static_cast<std::size_t>(j)];
+        if (!joint.is_revolute()) q[j] = joint.q_min + (joint.q_max - joint.q_min) * (q[j] + M_PI) / (2 * M_PI);
+      }
+      calc_forward_kinematics(arm.model, q, data);
+      EXPECT_TRUE(passes_reach_screen(arm.model, reach, data.X_RTip)) << arm.model.name;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace wearplace
