@@ -1,7 +1,7 @@
 #include "kinematics/joint_rates.hpp"
 
 #include <Eigen/LU>
-#include <Eigen/SVD>
+#include <Eigen/Eigenvalues>
 
 namespace wearplace {
 
@@ -37,7 +37,26 @@ Vector6 calc_tip_bias_acceleration(const RobotModel& model, const KinematicsData
 double calc_singularity_measure(const Jacobian& J, double reach) {
   Eigen::Matrix<double, 6, Eigen::Dynamic> scaled = J;
   scaled.topRows<3>() /= reach;
-  return Eigen::JacobiSVD<Eigen::MatrixXd>(scaled).singularValues().minCoeff();
+  // sigma_min = sqrt(lambda_min(J^T J)); the eigen solver of the normal matrix is several times
+  // cheaper than an SVD and exact enough for thresholds far above sqrt(machine epsilon)
+  if (J.cols() == 6) {
+    const Eigen::Matrix<double, 6, 6> J6 = scaled;
+    const Eigen::Matrix<double, 6, 6> normal = J6.transpose() * J6;
+    const double lambda =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>>(normal, Eigen::EigenvaluesOnly).eigenvalues()[0];
+    return std::sqrt(std::max(0.0, lambda));
+  }
+  const Eigen::MatrixXd normal = scaled.transpose() * scaled;
+  const double lambda = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(normal, Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
+  return std::sqrt(std::max(0.0, lambda));
+}
+
+void calc_joint_rates(const RobotModel& model, const KinematicsData& data, const Jacobian& J, const Vector3& p_TipP,
+                      const Vector6& V, const Vector6& A, Eigen::Ref<VectorX> qd, Eigen::Ref<VectorX> qdd) {
+  const Eigen::Matrix<double, 6, 6> J6 = J;
+  const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> lu(J6);
+  qd = lu.solve(V);
+  qdd = lu.solve(A - calc_tip_bias_acceleration(model, data, qd, p_TipP));
 }
 
 bool calc_joint_rates(const RobotModel& model, const KinematicsData& data, const Vector3& p_TipP, const Vector6& V,

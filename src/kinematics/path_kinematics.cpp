@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <Eigen/LU>
+
 #include <fmt/format.h>
 
 namespace wearplace {
@@ -110,37 +112,64 @@ std::vector<BranchResult> track_branches(const RobotModel& model, const std::opt
   std::vector<BranchResult> out;
   if (samples.empty()) return out;
 
-  for (const IkSolution& start : solutions_at(model, ur, tip_pose(0), nullptr)) {
+  // one tracker per branch of the first sample; samples outer, so that the closed form of a sample
+  // serves every branch
+  struct Tracker {
     BranchResult b;
-    b.name = start.branch;
-    b.min_singularity_measure = 1e300;
-    KinematicsData data(model);
-    Jacobian J(6, n);
-    VectorX q_prev = start.q, qd_prev = VectorX::Zero(n), qdd_prev = VectorX::Zero(n);
-    auto fail = [&](std::size_t k, Rejection why, std::string detail) {
-      b.status = why;
-      b.failed_sample = static_cast<int>(k);
-      b.failed_time = samples[k].t;
-      b.detail = std::move(detail);
-    };
-    for (std::size_t k = 0; k < samples.size(); ++k) {
-      // the solution nearest the prediction, unwrapped onto it
-      VectorX q = start.q;
-      if (k > 0) {
+    VectorX q_prev, qd_prev, qdd_prev;
+    bool live = true;
+  };
+  std::vector<Tracker> trackers;
+  for (const IkSolution& start : solutions_at(model, ur, tip_pose(0), nullptr)) {
+    Tracker t;
+    t.b.name = start.branch;
+    t.b.min_singularity_measure = 1e300;
+    t.q_prev = start.q;
+    t.qd_prev = VectorX::Zero(n);
+    t.qdd_prev = VectorX::Zero(n);
+    t.b.q.reserve(samples.size());
+    t.b.qd.reserve(samples.size());
+    t.b.qdd.reserve(samples.size());
+    trackers.push_back(std::move(t));
+  }
+  KinematicsData data(model);
+  Jacobian J(6, n);
+  VectorX q(n), qd(n), qdd(n), candidate(n);
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const Pose X_tip = tip_pose(k);
+    std::vector<IkSolution> common;
+    if (k > 0 && ur) common = solve_ur_ik(model, *ur, X_tip, 0.0);
+    for (Tracker& tr : trackers) {
+      if (!tr.live) continue;
+      BranchResult& b = tr.b;
+      auto fail = [&](Rejection why, std::string detail, bool counts_for_limits) {
+        b.status = why;
+        b.failed_sample = static_cast<int>(k);
+        b.failed_time = samples[k].t;
+        b.detail = std::move(detail);
+        if (counts_for_limits) b.q.push_back(q);  // position limits come first in the order of reasons
+        tr.live = false;
+      };
+      if (k == 0) {
+        q = tr.q_prev;
+      } else {
+        // the solution nearest the prediction, unwrapped onto it; near the wrist singularity the
+        // closed form needs this branch's own q6
         const double dt = samples[k].t - samples[k - 1].t;
-        const VectorX q_pred = q_prev + qd_prev * dt + 0.5 * qdd_prev * dt * dt;
-        const std::vector<IkSolution> found = solutions_at(model, ur, tip_pose(k), &q_prev);
+        const VectorX q_pred = tr.q_prev + tr.qd_prev * dt + 0.5 * tr.qdd_prev * dt * dt;
+        const bool own = !ur || std::abs(std::sin(tr.q_prev[4])) < 1e-3;
+        const std::vector<IkSolution> mine = own ? solutions_at(model, ur, X_tip, &tr.q_prev) : std::vector<IkSolution>{};
+        const std::vector<IkSolution>& found = own ? mine : common;
         if (found.empty()) {
-          fail(k, Rejection::kUnreachable, "no inverse kinematics solution");
-          break;
+          fail(Rejection::kUnreachable, "no inverse kinematics solution", false);
+          continue;
         }
         double best = 1e300;
         for (const IkSolution& s : found) {
-          VectorX candidate = s.q;
           double d = 0.0;
           for (int j = 0; j < n; ++j) {
-            if (model.joints[static_cast<std::size_t>(j)].is_revolute())
-              candidate[j] = q_pred[j] + wrap_angle(s.q[j] - q_pred[j]);
+            candidate[j] = model.joints[static_cast<std::size_t>(j)].is_revolute() ? q_pred[j] + wrap_angle(s.q[j] - q_pred[j])
+                                                                                 : s.q[j];
             d = std::max(d, std::abs(candidate[j] - q_pred[j]));
           }
           if (d < best) {
@@ -151,54 +180,72 @@ std::vector<BranchResult> track_branches(const RobotModel& model, const std::opt
       }
       calc_forward_kinematics(model, q, data);
       calc_tip_jacobian(model, data, p_TipTcp, J);
-      const double measure = calc_singularity_measure(J, reach);
-      b.min_singularity_measure = std::min(b.min_singularity_measure, measure);
-      VectorX qd(n), qdd(n);
-      if (!calc_joint_rates(model, data, p_TipTcp, samples[k].V, samples[k].A, qd, qdd)) {
-        fail(k, Rejection::kSingularity, fmt::format("Jacobian singular (measure {:.3g})", measure));
-        break;
+      // the exact measure (an eigen solve) only where it can matter: 1 / |J^-1|_F bounds sigma_min
+      // from below and sqrt(6) times that from above
+      double measure = 0.0;
+      {
+        Jacobian scaled = J;
+        scaled.topRows<3>() /= reach;
+        const Eigen::Matrix<double, 6, 6> S = scaled;
+        const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> lu(S);
+        const double inv_norm = lu.inverse().norm();
+        const double lower = std::isfinite(inv_norm) && inv_norm > 0 ? 1.0 / inv_norm : 0.0;
+        const bool decides = checks.singularity && lower < checks.singularity_threshold;
+        const bool may_be_minimum = std::sqrt(6.0) * lower < b.min_singularity_measure;
+        measure = decides || may_be_minimum ? calc_singularity_measure(J, reach) : std::sqrt(6.0) * lower;
+        if (decides || may_be_minimum) b.min_singularity_measure = std::min(b.min_singularity_measure, measure);
       }
-      // a jump: the step differs from what the joint speeds explain
+      if (!(measure > 1e-9)) {
+        fail(Rejection::kSingularity, fmt::format("Jacobian singular (measure {:.3g})", measure), false);
+        continue;
+      }
+      calc_joint_rates(model, data, J, p_TipTcp, samples[k].V, samples[k].A, qd, qdd);
+      // a jump: the step differs from what the joint speeds explain (trapezoid rule)
       if (k > 0) {
         const double dt = samples[k].t - samples[k - 1].t;
-        std::string jump;
-        for (int j = 0; j < n && jump.empty(); ++j) {
-          const double expected = 0.5 * (qd_prev[j] + qd[j]) * dt;
-          const double dq = q[j] - q_prev[j];
-          if (std::abs(dq - expected) > std::max(1e-3, 0.1 * std::abs(expected)))
-            jump = fmt::format("joint {} steps {:.4g} rad where its speed gives {:.4g}", j + 1, dq, expected);
+        int jumped = -1;
+        double dq = 0.0, expected = 0.0;
+        for (int j = 0; j < n && jumped < 0; ++j) {
+          expected = 0.5 * (tr.qd_prev[j] + qd[j]) * dt;
+          dq = q[j] - tr.q_prev[j];
+          if (std::abs(dq - expected) > std::max(1e-3, 0.1 * std::abs(expected))) jumped = j;
         }
-        if (!jump.empty()) {
-          fail(k, Rejection::kJump, jump);
-          break;
+        if (jumped >= 0) {
+          fail(Rejection::kJump, fmt::format("joint {} steps {:.4g} rad where its speed gives {:.4g}", jumped + 1, dq, expected),
+               false);
+          continue;
         }
       }
       if (checks.speed_limits) {
-        std::string over;
-        for (int j = 0; j < n && over.empty(); ++j) {
-          const Joint& joint = model.joints[static_cast<std::size_t>(j)];
-          if (joint.omega_max > 0 && std::abs(qd[j]) > joint.omega_max)
-            over = fmt::format("joint {} speed {:.4g} > {:.4g}", j + 1, std::abs(qd[j]), joint.omega_max);
+        int over = -1;
+        for (int j = 0; j < n && over < 0; ++j) {
+          const double limit = model.joints[static_cast<std::size_t>(j)].omega_max;
+          if (limit > 0 && std::abs(qd[j]) > limit) over = j;
         }
-        if (!over.empty()) {
-          fail(k, Rejection::kSpeedLimit, over);
-          b.q.push_back(q);  // the sample counts for the position limits that come before it
-          break;
+        if (over >= 0) {
+          fail(Rejection::kSpeedLimit,
+               fmt::format("joint {} speed {:.4g} > {:.4g}", over + 1, std::abs(qd[over]),
+                           model.joints[static_cast<std::size_t>(over)].omega_max),
+               true);
+          continue;
         }
       }
       if (checks.singularity && measure < checks.singularity_threshold) {
-        fail(k, Rejection::kSingularity,
-             fmt::format("singularity measure {:.3g} < {:.3g}", measure, checks.singularity_threshold));
-        b.q.push_back(q);
-        break;
+        fail(Rejection::kSingularity, fmt::format("singularity measure {:.3g} < {:.3g}", measure, checks.singularity_threshold),
+             true);
+        continue;
       }
       b.q.push_back(q);
       b.qd.push_back(qd);
       b.qdd.push_back(qdd);
-      q_prev = q;
-      qd_prev = qd;
-      qdd_prev = qdd;
+      tr.q_prev = q;
+      tr.qd_prev = qd;
+      tr.qdd_prev = qdd;
     }
+  }
+
+  for (Tracker& tr : trackers) {
+    BranchResult& b = tr.b;
     // position limits over what was tracked: the 2 pi offsets that fit, or the first sample outside
     if (checks.position_limits) {
       std::string detail;
@@ -210,13 +257,12 @@ std::vector<BranchResult> track_branches(const RobotModel& model, const std::opt
         b.detail = detail;
       }
     }
-    if (b.q.size() > b.qd.size()) b.q.resize(b.qd.size());  // keep only fully tracked samples
     b.samples_done = b.status == Rejection::kValid ? static_cast<int>(samples.size()) : b.failed_sample;
-    if (b.status != Rejection::kValid) {
-      b.q.resize(std::min<std::size_t>(b.q.size(), static_cast<std::size_t>(b.failed_sample)));
-      b.qd.resize(b.q.size());
-      b.qdd.resize(b.q.size());
-    }
+    // keep the fully tracked samples before the failure
+    const std::size_t keep = std::min(b.qd.size(), static_cast<std::size_t>(b.samples_done));
+    b.q.resize(keep);
+    b.qd.resize(keep);
+    b.qdd.resize(keep);
     out.push_back(std::move(b));
   }
   return out;

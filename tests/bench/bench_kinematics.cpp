@@ -4,6 +4,9 @@
 #include <benchmark/benchmark.h>
 
 #include "kinematics/inverse_kinematics.hpp"
+#include "kinematics/path_kinematics.hpp"
+#include "path/path_file.hpp"
+#include "path/timed_path.hpp"
 #include "oracles/kdl_oracle.hpp"
 #include "robot/urdf_loader.hpp"
 #include "test_arms.hpp"
@@ -70,6 +73,37 @@ void BM_KdlLma_FromNearbySeed(benchmark::State& state) {
   state.counters["converged"] = static_cast<double>(converged) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_KdlLma_FromNearbySeed);
+
+// the whole kinematics of a path for one base pose, per sample and branch: IK (shared between branches),
+// tracking, qdot and qddot, singularity measure and limit checks; path B at 0.1 m/s, dt = 0.008 s
+void BM_TrackBranches_PerSamplePerBranch(benchmark::State& state) {
+  const testing::Arm arm = testing::ur3_arm();
+  const std::optional<UrGeometry> g = detect_ur_geometry(arm.model);
+  PathSpec spec = load_path_file(testing::source_path("examples/paths/B.yaml"));
+  const std::vector<PathSample> path = TimedPath::build(spec).sample(0.008);
+  const Pose X_BC = make_pose(Vector3(0.0, -0.25, -0.05)).inverse();
+  std::vector<TcpSample> samples;
+  for (const PathSample& s : path) {
+    TcpSample t;
+    t.t = s.t;
+    Pose X_CT = Pose::Identity();
+    X_CT.linear() = s.q.toRotationMatrix();
+    X_CT.translation() = s.p;
+    t.X_BaseTcp = X_BC * X_CT;
+    t.V << X_BC.linear() * s.v, X_BC.linear() * s.w;
+    t.A << X_BC.linear() * s.a, X_BC.linear() * s.alpha;
+    samples.push_back(t);
+  }
+  double branch_samples = 0;
+  for (auto _ : state) {
+    const std::vector<BranchResult> r = track_branches(arm.model, g, Pose::Identity(), samples);
+    for (const BranchResult& b : r) branch_samples += b.samples_done;
+    benchmark::DoNotOptimize(r.data());
+  }
+  state.counters["per_branch_sample"] =
+      benchmark::Counter(branch_samples, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_TrackBranches_PerSamplePerBranch)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace wearplace

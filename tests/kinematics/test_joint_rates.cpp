@@ -61,7 +61,7 @@ TEST(JointRates, SingularityMeasureIsZeroAtTheWristSingularity) {
   q << 0.2, -1.0, 1.2, -0.5, 0.0, 0.3;  // q5 = 0: axes 4 and 6 line up
   calc_forward_kinematics(arm.model, q, data);
   calc_tip_jacobian(arm.model, data, Vector3::Zero(), J);
-  EXPECT_LT(calc_singularity_measure(J, 0.5), 1e-12);
+  EXPECT_LT(calc_singularity_measure(J, 0.5), 1e-7);  // sqrt of a rounded eigenvalue: ~sqrt(eps)
   q[4] = 0.5;
   calc_forward_kinematics(arm.model, q, data);
   calc_tip_jacobian(arm.model, data, Vector3::Zero(), J);

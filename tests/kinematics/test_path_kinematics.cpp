@@ -124,9 +124,19 @@ TEST(PathKinematics, PositionLimitNamesTheJointAndTheFirstSampleOutside) {
     EXPECT_EQ(b.status, Rejection::kPositionLimit) << b.name;
     EXPECT_NE(b.detail.find("joint 1 (shoulder_pan_joint)"), std::string::npos) << b.detail;
   }
-  // the unconstrained UR3 follows the same path on some branch
+  // the unconstrained UR3 follows the same path on some branch, and where its joint 1 first leaves
+  // [-0.3, 0.3] is the sample the tight robot reports
   int valid = 0;
-  for (const BranchResult& b : track(load_robot("ur3"), samples)) valid += b.status == Rejection::kValid;
+  for (const BranchResult& free : track(load_robot("ur3"), samples)) {
+    if (free.status != Rejection::kValid) continue;
+    ++valid;
+    const BranchResult* tight_branch = find(branches, free.name);
+    ASSERT_TRUE(tight_branch);
+    int first_out = -1;
+    for (std::size_t k = 0; k < free.q.size() && first_out < 0; ++k)
+      if (std::abs(free.q[k][0]) > 0.3) first_out = static_cast<int>(k);
+    EXPECT_EQ(tight_branch->failed_sample, first_out) << free.name;
+  }
   EXPECT_GT(valid, 0);
 }
 
