@@ -119,7 +119,8 @@ std::optional<UrGeometry> detect_ur_geometry(const RobotModel& model) {
   return g;
 }
 
-std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& ur, const Pose& X_RTip, double q6_seed) {
+std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& ur, const Pose& X_RTip, double q6_seed,
+                                    double q1_seed) {
   std::vector<IkSolution> out;
   out.reserve(8);
   KinematicsData data(model);  // for checking each solution
@@ -136,7 +137,9 @@ std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& u
   // q1: n(q1) . (W - o1) = c, n(q1) = Rot(w1, q1) n0, written A cos + B sin = C
   const Vector3 r = W - o[0];
   const double k1 = w[0].dot(n0) * w[0].dot(r);
-  const TrigRoots s1 = solve_trig(n0.dot(r) - k1, w[0].cross(n0).dot(r), ur.c - k1, slack);
+  TrigRoots s1 = solve_trig(n0.dot(r) - k1, w[0].cross(n0).dot(r), ur.c - k1, slack);
+  if (!s1.ok && std::hypot(n0.dot(r) - k1, w[0].cross(n0).dot(r)) < 1e-9 && std::abs(ur.c - k1) < 1e-9)
+    s1 = {true, q1_seed, 0.0};  // shoulder singularity: every q1 reaches; keep the seed
   if (!s1.ok) return out;
   // names compare the two roots of each step (distinct names, swapping only where the roots meet):
   // shoulder L: the wrist point further in front of the arm's plane; wrist N: the larger sin q5;

@@ -43,10 +43,11 @@ struct IkSolution {
 };
 
 // All closed-form solutions for the tip pose X_RTip (up to 8; fewer where the pose is out of reach).
-// Near the wrist singularity (sin q5 ~ 0) joint 6 takes q6_seed. Calibrated models get up to two Newton
-// steps; a solution that then misses the pose by more than 1e-10 m / 1e-9 rad is dropped.
+// At the wrist singularity (sin q5 ~ 0) joint 6 takes q6_seed; at the shoulder singularity (the wrist
+// point on axis 1) joint 1 takes q1_seed. Calibrated models are polished by Levenberg-Marquardt steps
+// on the true model; a solution that misses the pose by more than 1e-10 m / 1e-9 rad is dropped.
 std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& ur, const Pose& X_RTip,
-                                    double q6_seed = 0.0);
+                                    double q6_seed = 0.0, double q1_seed = 0.0);
 
 struct NumericIkOptions {
   double position_tolerance = 1e-10;  // m

@@ -15,7 +15,7 @@ double wrap_angle(double a) { return a - 2.0 * M_PI * std::floor((a + M_PI) / (2
 // IK solutions at one sample: the closed form, or numeric (all seeds at the first sample, one seed after)
 std::vector<IkSolution> solutions_at(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X,
                                      const VectorX* seed) {
-  if (ur) return solve_ur_ik(model, *ur, X, seed ? (*seed)[5] : 0.0);
+  if (ur) return solve_ur_ik(model, *ur, X, seed ? (*seed)[5] : 0.0, seed ? (*seed)[0] : 0.0);
   if (!seed) return solve_numeric_ik_all(model, X);
   std::vector<IkSolution> out;
   if (const std::optional<VectorX> q = solve_numeric_ik(model, X, *seed)) out.push_back({"", *q});

@@ -137,6 +137,40 @@ TEST(UrIk, WristSingularityKeepsTheSeedAndGivesNoNan) {
   EXPECT_TRUE(found) << "the seed's q6 reproduces the generating configuration";
 }
 
+TEST(UrIk, ShoulderSingularityGivesCoincidentRootsAndNoNan) {
+  // the wrist point on the cylinder of radius |c| about axis 1 (the shoulder offset): the two shoulder
+  // roots meet; build such a pose from the geometry and check every returned branch
+  const RobotModel model = ur("ur3");
+  const UrGeometry g = *detect_ur_geometry(model);
+  RandomStates random(13);
+  int checked = 0;
+  for (int s = 0; s < 400 && checked < 10; ++s) {
+    VectorX q = random.uniform(6, M_PI);
+    const Pose X = fk(model, q);
+    const Vector3 r = X * g.p_TipW - g.o[0];
+    const Vector3 radial = r - g.w[0] * g.w[0].dot(r);
+    if (std::abs(radial.norm() - std::abs(g.c)) > 1e-3) continue;  // want one near the cylinder
+    for (const IkSolution& sol : solve_ur_ik(model, g, X, q[5], q[0])) {
+      for (int i = 0; i < 6; ++i) ASSERT_TRUE(std::isfinite(sol.q[i]));
+      EXPECT_LT(pose_error(X, fk(model, sol.q)).norm(), 1e-9);
+    }
+    ++checked;
+  }
+  // and exactly on it: move a generic pose radially until the wrist point sits at radius |c|
+  VectorX q(6);
+  q << 0.2, -1.3, 1.0, -0.8, 0.9, 0.1;
+  Pose X = fk(model, q);
+  const Vector3 r = X * g.p_TipW - g.o[0];
+  const Vector3 radial = r - g.w[0] * g.w[0].dot(r);
+  X.translation() += radial.normalized() * (std::abs(g.c) - radial.norm());
+  const std::vector<IkSolution> on = solve_ur_ik(model, g, X, 0.1, 0.2);
+  ASSERT_FALSE(on.empty());
+  for (const IkSolution& sol : on) {
+    for (int i = 0; i < 6; ++i) ASSERT_TRUE(std::isfinite(sol.q[i]));
+    EXPECT_LT(pose_error(X, fk(model, sol.q)).norm(), 1e-9) << sol.branch;
+  }
+}
+
 TEST(UrIk, OutOfReachGivesNoSolution) {
   const RobotModel model = ur("ur3");
   const UrGeometry g = *detect_ur_geometry(model);
