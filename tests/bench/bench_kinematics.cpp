@@ -10,6 +10,7 @@
 #include "oracles/kdl_oracle.hpp"
 #include "robot/urdf_loader.hpp"
 #include "test_arms.hpp"
+#include "test_paths.hpp"
 #include "test_support.hpp"
 
 namespace wearplace {
@@ -81,19 +82,7 @@ void BM_TrackBranches_PerSamplePerBranch(benchmark::State& state) {
   const std::optional<UrGeometry> g = detect_ur_geometry(arm.model);
   PathSpec spec = load_path_file(testing::source_path("examples/paths/B.yaml"));
   const std::vector<PathSample> path = TimedPath::build(spec).sample(0.008);
-  const Pose X_BC = make_pose(Vector3(0.0, -0.25, -0.05)).inverse();
-  std::vector<TcpSample> samples;
-  for (const PathSample& s : path) {
-    TcpSample t;
-    t.t = s.t;
-    Pose X_CT = Pose::Identity();
-    X_CT.linear() = s.q.toRotationMatrix();
-    X_CT.translation() = s.p;
-    t.X_BaseTcp = X_BC * X_CT;
-    t.V << X_BC.linear() * s.v, X_BC.linear() * s.w;
-    t.A << X_BC.linear() * s.a, X_BC.linear() * s.alpha;
-    samples.push_back(t);
-  }
+  const std::vector<TcpSample> samples = testing::in_base_frame(path, make_pose(Vector3(0.0, -0.25, -0.05)));
   double branch_samples = 0;
   for (auto _ : state) {
     const std::vector<BranchResult> r = track_branches(arm.model, g, Pose::Identity(), samples);

@@ -7,29 +7,13 @@
 #include "path/timed_path.hpp"
 #include "robot/urdf_loader.hpp"
 #include "test_arms.hpp"
+#include "test_paths.hpp"
 #include "test_support.hpp"
 
 namespace wearplace {
 namespace {
 
-// the samples of a cell-frame path seen from a base at X_CellBase (the base does not move)
-std::vector<TcpSample> in_base_frame(const std::vector<PathSample>& path, const Pose& X_CellBase) {
-  const Pose X_BC = X_CellBase.inverse();
-  const Matrix3 R_BC = X_BC.linear();
-  std::vector<TcpSample> out;
-  for (const PathSample& s : path) {
-    TcpSample t;
-    t.t = s.t;
-    Pose X_CT = Pose::Identity();
-    X_CT.linear() = s.q.toRotationMatrix();
-    X_CT.translation() = s.p;
-    t.X_BaseTcp = X_BC * X_CT;
-    t.V << R_BC * s.v, R_BC * s.w;
-    t.A << R_BC * s.a, R_BC * s.alpha;
-    out.push_back(t);
-  }
-  return out;
-}
+using testing::in_base_frame;
 
 std::vector<PathSample> example(const std::string& letter, double speed, double dt) {
   PathSpec spec = load_path_file(testing::source_path("examples/paths/" + letter + ".yaml"));
