@@ -20,12 +20,10 @@ wearplace_module(kinematics
   SOURCES kinematics/forward_kinematics.cpp kinematics/inverse_kinematics.cpp kinematics/joint_rates.cpp kinematics/path_kinematics.cpp
   PUBLIC wearplace_robot)
 
+# path_file.hpp takes an io::YamlNode (our own type, not yaml-cpp's) for studies that inline a path
 wearplace_module(path
   SOURCES path/geometry.cpp path/profile.cpp path/timed_path.cpp path/path_file.cpp path/pose_csv.cpp
-  PUBLIC wearplace_core
-  PRIVATE wearplace_io)
-# path_file.hpp exposes io::YamlNode (our own type, not yaml-cpp's) for studies that inline a path
-target_link_libraries(wearplace_path PUBLIC wearplace_io)
+  PUBLIC wearplace_core wearplace_io)
 
 wearplace_module(dynamics
   SOURCES dynamics/inverse_dynamics.cpp

@@ -94,11 +94,10 @@ double arm_reach(const RobotModel& model) {
   return reach + (data.X_RTip.translation() - data.X_RB[static_cast<std::size_t>(model.dof())].translation()).norm();
 }
 
-bool passes_reach_screen(const RobotModel& model, double reach, const Pose& X_BaseTip) {
+ReachScreen make_reach_screen(const RobotModel& model) {
   KinematicsData data(model);
   calc_forward_kinematics(model, VectorX::Zero(model.dof()), data);
-  const Vector3 o1 = data.X_RB[1].translation();  // on joint 1's axis: the same for every q1
-  return (X_BaseTip.translation() - o1).norm() <= reach * (1.0 + 1e-9) + 1e-12;
+  return {data.X_RB[1].translation(), arm_reach(model)};
 }
 
 std::vector<BranchResult> track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur,

@@ -48,7 +48,15 @@ struct BranchResult {
 // distances between consecutive joint origins and to the tip, plus prismatic travel. Conservative: no
 // pose beyond it is reachable, and every reachable pose passes the screen.
 double arm_reach(const RobotModel& model);
-bool passes_reach_screen(const RobotModel& model, double reach, const Pose& X_BaseTip);
+
+struct ReachScreen {
+  Vector3 p_BaseO1 = Vector3::Zero();  // body 1's origin: the same for every q1
+  double reach = 0.0;                  // m
+  bool passes(const Pose& X_BaseTip) const {
+    return (X_BaseTip.translation() - p_BaseO1).norm() <= reach * (1.0 + 1e-9) + 1e-12;
+  }
+};
+ReachScreen make_reach_screen(const RobotModel& model);
 
 // Follows every branch of the first sample along the samples. `ur`: the closed form when the robot is
 // of the UR family, else the numeric solver. X_TipTcp: the tool's TCP in the tip frame.

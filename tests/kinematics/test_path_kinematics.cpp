@@ -93,7 +93,7 @@ TEST(PathKinematics, UnreachablePartOfAPathIsReportedAtItsFirstSample) {
   // and a base 2 m away: no solution even at the first sample, which the reach screen knew
   const std::vector<TcpSample> far = in_base_frame(example("A", 0.1, 0.008), make_pose(Vector3(2.0, 0.0, 0.0)));
   EXPECT_TRUE(track(ur3, far).empty());
-  EXPECT_FALSE(passes_reach_screen(ur3, arm_reach(ur3), far[0].X_BaseTcp));
+  EXPECT_FALSE(make_reach_screen(ur3).passes(far[0].X_BaseTcp));
 }
 
 TEST(PathKinematics, PositionLimitNamesTheJointAndTheFirstSampleOutside) {
@@ -194,7 +194,7 @@ TEST(PathKinematics, AStepTheSpeedsDoNotExplainIsAJump) {
 
 TEST(PathKinematics, ReachScreenNeverRejectsASolvablePose) {
   for (const testing::Arm& arm : {testing::ur3_arm(), testing::tilted_arm()}) {
-    const double reach = arm_reach(arm.model);
+    const ReachScreen screen = make_reach_screen(arm.model);
     KinematicsData data(arm.model);
     testing::RandomStates random(41);
     for (int s = 0; s < 2000; ++s) {
@@ -204,7 +204,7 @@ TEST(PathKinematics, ReachScreenNeverRejectsASolvablePose) {
         if (!joint.is_revolute()) q[j] = joint.q_min + (joint.q_max - joint.q_min) * (q[j] + M_PI) / (2 * M_PI);
       }
       calc_forward_kinematics(arm.model, q, data);
-      EXPECT_TRUE(passes_reach_screen(arm.model, reach, data.X_RTip)) << arm.model.name;
+      EXPECT_TRUE(screen.passes(data.X_RTip)) << arm.model.name;
     }
   }
 }
