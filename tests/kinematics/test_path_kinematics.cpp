@@ -139,7 +139,8 @@ TEST(PathKinematics, SpeedLimitOnlyAtTheFasterSpeed) {
     options.omega_max[ur3.joints[static_cast<std::size_t>(j)].name] = 1.5 * peak + 1e-9;
   }
   const RobotModel limited = load_robot("ur3", options);
-  const BranchResult* at_slow = find(track(limited, in_base_frame(example("B", 0.1, 0.008), kBase)), ok->name);
+  const std::vector<BranchResult> slow_all = track(limited, in_base_frame(example("B", 0.1, 0.008), kBase));
+  const BranchResult* at_slow = find(slow_all, ok->name);
   ASSERT_TRUE(at_slow);
   EXPECT_EQ(at_slow->status, Rejection::kValid) << at_slow->detail;
   const std::vector<BranchResult> fast_all = track(limited, in_base_frame(example("B", 0.2, 0.008), kBase));
