@@ -37,14 +37,16 @@ std::optional<double> angle_between_about(const Vector3& a, const Vector3& b, co
 struct TrigRoots {
   bool ok = false;
   double phi = 0.0, psi = 0.0;
+  bool clamped = false;  // |C / R| was a little above 1: the roots meet, with a small pose error
 };
 TrigRoots solve_trig(double A, double B, double C, double slack = 1e-10) {
   const double R = std::hypot(A, B);
   if (R < 1e-12) return {};
   double ratio = C / R;
   if (std::abs(ratio) > 1.0 + slack) return {};
+  const bool clamped = std::abs(ratio) > 1.0;
   ratio = std::clamp(ratio, -1.0, 1.0);
-  return {true, std::atan2(B, A), std::acos(ratio)};
+  return {true, std::atan2(B, A), std::acos(ratio), clamped};
 }
 
 // closest points of two lines (p + s u, q + t v); returns their midpoint and distance
@@ -216,8 +218,9 @@ std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& u
           const std::optional<VectorX> polished = solve_numeric_ik(model, X_RTip, q, polish);
           if (!polished) continue;
           q = *polished;
-        } else {
-          // a cheap check of the exact closed form: position, and |R - R_target|_F / sqrt(2) ~ angle
+        } else if (s1.clamped || s5.clamped || s3_roots.clamped || !minus_q6) {
+          // the exact closed form is exact but where a root was clamped at the edge of reach or the
+          // wrist is singular: check those by forward kinematics (position, |R - R_target|_F / sqrt(2))
           calc_forward_kinematics(model, q, data);
           const double dp = (data.X_RTip.translation() - X_RTip.translation()).norm();
           const double dR = (data.X_RTip.linear() - R_target).norm() / std::sqrt(2.0);

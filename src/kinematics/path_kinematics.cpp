@@ -179,26 +179,29 @@ std::vector<BranchResult> track_branches(const RobotModel& model, const std::opt
       }
       calc_forward_kinematics(model, q, data);
       calc_tip_jacobian(model, data, p_TipTcp, J);
-      // the exact measure (an eigen solve) only where it can matter: 1 / |J^-1|_F bounds sigma_min
-      // from below and sqrt(6) times that from above
-      double measure = 0.0;
-      {
-        Jacobian scaled = J;
-        scaled.topRows<3>() /= reach;
-        const Eigen::Matrix<double, 6, 6> S = scaled;
-        const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> lu(S);
-        const double inv_norm = lu.inverse().norm();
-        const double lower = std::isfinite(inv_norm) && inv_norm > 0 ? 1.0 / inv_norm : 0.0;
-        const bool decides = checks.singularity && lower < checks.singularity_threshold;
-        const bool may_be_minimum = std::sqrt(6.0) * lower < b.min_singularity_measure;
-        measure = decides || may_be_minimum ? calc_singularity_measure(J, reach) : std::sqrt(6.0) * lower;
-        if (decides || may_be_minimum) b.min_singularity_measure = std::min(b.min_singularity_measure, measure);
-      }
+      // one inverse of the scaled Jacobian S = D J (linear rows / reach) serves both the rates,
+      // J^-1 x = S^-1 D x, and the singularity bound: 1 / |S^-1|_F <= sigma_min <= sqrt(6) / |S^-1|_F;
+      // the exact measure (an eigen solve) only where the bound cannot decide
+      Jacobian scaled = J;
+      scaled.topRows<3>() /= reach;
+      const Eigen::Matrix<double, 6, 6> S = scaled;
+      const Eigen::Matrix<double, 6, 6> S_inv = Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>>(S).inverse();
+      const double inv_norm = S_inv.norm();
+      const double lower = std::isfinite(inv_norm) && inv_norm > 0 ? 1.0 / inv_norm : 0.0;
+      const bool decides = checks.singularity && lower < checks.singularity_threshold;
+      const bool may_be_minimum = std::sqrt(6.0) * lower < b.min_singularity_measure;
+      const double measure = decides || may_be_minimum ? calc_singularity_measure(J, reach) : std::sqrt(6.0) * lower;
+      if (decides || may_be_minimum) b.min_singularity_measure = std::min(b.min_singularity_measure, measure);
       if (!(measure > 1e-9)) {
         fail(Rejection::kSingularity, fmt::format("Jacobian singular (measure {:.3g})", measure), false);
         continue;
       }
-      calc_joint_rates(model, data, J, p_TipTcp, samples[k].V, samples[k].A, qd, qdd);
+      auto scale_rows = [&](Vector6 x) {
+        x.head<3>() /= reach;
+        return x;
+      };
+      qd = S_inv * scale_rows(samples[k].V);
+      qdd = S_inv * scale_rows(samples[k].A - calc_tip_bias_acceleration(model, data, qd, p_TipTcp));
       // a jump: the step differs from what the joint speeds explain (trapezoid rule)
       if (k > 0) {
         const double dt = samples[k].t - samples[k - 1].t;
