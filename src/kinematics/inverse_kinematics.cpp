@@ -125,7 +125,7 @@ std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& u
                                     double q1_seed) {
   std::vector<IkSolution> out;
   out.reserve(8);
-  KinematicsData data(model);  // for checking each solution
+  std::optional<KinematicsData> data;  // made only when a solution needs checking
   // a calibrated model is solved on its nominal structure: allow the roots a little slack, then polish
   const double slack = ur.exact ? 1e-10 : 1e-3;
   const auto& w = ur.w;
@@ -146,12 +146,12 @@ std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& u
   // names compare the two roots of each step (distinct names, swapping only where the roots meet):
   // shoulder L: the wrist point further in front of the arm's plane; wrist N: the larger sin q5;
   // elbow U: the elbow higher above the shoulder-wrist line along axis 1 (the base's up)
-  auto side_of = [&](double q1) { return w[0].cross(rot(w[0], q1) * n0).dot(r); };
-  const double side_plus = side_of(s1.phi + s1.psi), side_minus = side_of(s1.phi - s1.psi);
+  const Matrix3 R1_roots[2] = {rot(w[0], s1.phi + s1.psi), rot(w[0], s1.phi - s1.psi)};
+  const double side[2] = {w[0].cross(R1_roots[0] * n0).dot(r), w[0].cross(R1_roots[1] * n0).dot(r)};
   for (int shoulder = 0; shoulder < 2; ++shoulder) {
     const double q1 = wrap(s1.phi + (shoulder == 0 ? s1.psi : -s1.psi));
-    const char shoulder_name = (shoulder == 0) == (side_plus >= side_minus) ? 'L' : 'R';
-    const Matrix3 R1 = rot(w[0], q1);
+    const char shoulder_name = (shoulder == 0) == (side[0] >= side[1]) ? 'L' : 'R';
+    const Matrix3& R1 = R1_roots[shoulder];
     const Vector3 n1 = R1 * n0;
     // q5: n1 . z6 = n0 . Rot(w5, q5) w6
     const double m5 = n0.dot(w[4]) * w[4].dot(w[5]);
@@ -186,25 +186,25 @@ std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& u
       const TrigRoots s3_roots =
           solve_trig(l.dot(u), l.dot(n0.cross(u)), 0.5 * (delta2 - l.squaredNorm() - u.squaredNorm()), slack);
       if (!s3_roots.ok) continue;
-      // elbow height above the shoulder-wrist line for either root (T is in the frame before q1, where
-      // heights along axis 1 are the same)
-      auto elbow_height = [&](double theta3) -> double {
-        const Vector3 P3 = rotate_point(o[3], o[2], n0, theta3);
-        const std::optional<double> t2 = angle_between_about(P3 - o[1], T - o[1], n0);
-        if (!t2) return 0.0;
-        const Vector3 E = rotate_point(o[2], o[1], n0, *t2);
-        const Vector3 line = planar(T - o[1]), to_elbow = planar(E - o[1]);  // in the arm's plane
-        const Vector3 off = to_elbow - line * (line.dot(to_elbow) / line.squaredNorm());
-        return off.dot(w[0]);
-      };
-      const bool plus_is_higher =
-          elbow_height(s3_roots.phi + s3_roots.psi) >= elbow_height(s3_roots.phi - s3_roots.psi);
+      // both elbow roots: theta3 and theta2 about n0, and the elbow's height above the shoulder-wrist
+      // line in the arm's plane (T is in the frame before q1, where heights along axis 1 are the same)
+      double theta3_roots[2], theta2_roots[2], height[2];
+      bool has_theta2[2];
+      const Vector3 line = planar(T - o[1]);
+      for (int e3 = 0; e3 < 2; ++e3) {
+        theta3_roots[e3] = s3_roots.phi + (e3 == 0 ? s3_roots.psi : -s3_roots.psi);
+        const Vector3 P = rotate_point(o[3], o[2], n0, theta3_roots[e3]);
+        const std::optional<double> t2 = angle_between_about(P - o[1], T - o[1], n0);
+        has_theta2[e3] = t2.has_value();
+        theta2_roots[e3] = t2.value_or(0.0);
+        const Vector3 to_elbow = planar(rotate_point(o[2], o[1], n0, theta2_roots[e3]) - o[1]);
+        height[e3] = t2 ? (to_elbow - line * (line.dot(to_elbow) / line.squaredNorm())).dot(w[0]) : 0.0;
+      }
       for (int elbow = 0; elbow < 2; ++elbow) {
-        const char elbow_name = (elbow == 0) == plus_is_higher ? 'U' : 'D';
-        const double theta3 = s3_roots.phi + (elbow == 0 ? s3_roots.psi : -s3_roots.psi);  // about n0
-        const Vector3 P = rotate_point(o[3], o[2], n0, theta3);
-        const std::optional<double> theta2 = angle_between_about(P - o[1], T - o[1], n0);
-        if (!theta2) continue;
+        const char elbow_name = (elbow == 0) == (height[0] >= height[1]) ? 'U' : 'D';
+        if (!has_theta2[elbow]) continue;
+        const double theta3 = theta3_roots[elbow];
+        const std::optional<double> theta2 = theta2_roots[elbow];
         const double q2 = wrap(s2 * *theta2), q3 = wrap(s3 * theta3);
         const double q4 = wrap(s4 * (q234 - *theta2 - theta3));
         VectorX q(6);
@@ -221,9 +221,10 @@ std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& u
         } else if (s1.clamped || s5.clamped || s3_roots.clamped || !minus_q6) {
           // the exact closed form is exact but where a root was clamped at the edge of reach or the
           // wrist is singular: check those by forward kinematics (position, |R - R_target|_F / sqrt(2))
-          calc_forward_kinematics(model, q, data);
-          const double dp = (data.X_RTip.translation() - X_RTip.translation()).norm();
-          const double dR = (data.X_RTip.linear() - R_target).norm() / std::sqrt(2.0);
+          if (!data) data.emplace(model);
+          calc_forward_kinematics(model, q, *data);
+          const double dp = (data->X_RTip.translation() - X_RTip.translation()).norm();
+          const double dR = (data->X_RTip.linear() - R_target).norm() / std::sqrt(2.0);
           if (!(dp <= 1e-10 && dR <= 1e-9)) continue;
         }
         for (int i = 0; i < 6; ++i) q[i] = wrap(q[i]);

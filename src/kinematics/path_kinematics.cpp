@@ -132,8 +132,8 @@ std::vector<BranchResult> track_branches(const RobotModel& model, const std::opt
     trackers.push_back(std::move(t));
   }
   KinematicsData data(model);
-  Jacobian J(6, n);
-  VectorX q(n), qd(n), qdd(n), candidate(n);
+  Jacobian J(6, n), scaled(6, n);
+  VectorX q(n), qd(n), qdd(n), candidate(n), q_pred(n);
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const Pose X_tip = tip_pose(k);
     std::vector<IkSolution> common;
@@ -155,7 +155,7 @@ std::vector<BranchResult> track_branches(const RobotModel& model, const std::opt
         // the solution nearest the prediction, unwrapped onto it; near the wrist singularity the
         // closed form needs this branch's own q6
         const double dt = samples[k].t - samples[k - 1].t;
-        const VectorX q_pred = tr.q_prev + tr.qd_prev * dt + 0.5 * tr.qdd_prev * dt * dt;
+        q_pred = tr.q_prev + tr.qd_prev * dt + 0.5 * tr.qdd_prev * dt * dt;
         const bool own = !ur || std::abs(std::sin(tr.q_prev[4])) < 1e-3;
         const std::vector<IkSolution> mine = own ? solutions_at(model, ur, X_tip, &tr.q_prev) : std::vector<IkSolution>{};
         const std::vector<IkSolution>& found = own ? mine : common;
@@ -182,7 +182,7 @@ std::vector<BranchResult> track_branches(const RobotModel& model, const std::opt
       // one inverse of the scaled Jacobian S = D J (linear rows / reach) serves both the rates,
       // J^-1 x = S^-1 D x, and the singularity bound: 1 / |S^-1|_F <= sigma_min <= sqrt(6) / |S^-1|_F;
       // the exact measure (an eigen solve) only where the bound cannot decide
-      Jacobian scaled = J;
+      scaled = J;
       scaled.topRows<3>() /= reach;
       const Eigen::Matrix<double, 6, 6> S = scaled;
       const Eigen::Matrix<double, 6, 6> S_inv = Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>>(S).inverse();
