@@ -51,14 +51,6 @@ double calc_singularity_measure(const Jacobian& J, double reach) {
   return std::sqrt(std::max(0.0, lambda));
 }
 
-void calc_joint_rates(const RobotModel& model, const KinematicsData& data, const Jacobian& J, const Vector3& p_TipP,
-                      const Vector6& V, const Vector6& A, Eigen::Ref<VectorX> qd, Eigen::Ref<VectorX> qdd) {
-  const Eigen::Matrix<double, 6, 6> J6 = J;
-  const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> lu(J6);
-  qd = lu.solve(V);
-  qdd = lu.solve(A - calc_tip_bias_acceleration(model, data, qd, p_TipP));
-}
-
 bool calc_joint_rates(const RobotModel& model, const KinematicsData& data, const Vector3& p_TipP, const Vector6& V,
                       const Vector6& A, Eigen::Ref<VectorX> qd, Eigen::Ref<VectorX> qdd) {
   Jacobian J(6, model.dof());

@@ -27,9 +27,4 @@ double calc_singularity_measure(const Jacobian& J, double reach);
 bool calc_joint_rates(const RobotModel& model, const KinematicsData& data, const Vector3& p_TipP, const Vector6& V,
                       const Vector6& A, Eigen::Ref<VectorX> qd, Eigen::Ref<VectorX> qdd);
 
-// The same with the Jacobian J of p_TipP already computed, and no singularity test of its own (the
-// caller has the singularity measure).
-void calc_joint_rates(const RobotModel& model, const KinematicsData& data, const Jacobian& J, const Vector3& p_TipP,
-                      const Vector6& V, const Vector6& A, Eigen::Ref<VectorX> qd, Eigen::Ref<VectorX> qdd);
-
 }  // namespace wearplace
