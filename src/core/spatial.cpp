@@ -1,5 +1,7 @@
 #include "core/spatial.hpp"
 
+#include <cmath>
+
 namespace wearplace {
 
 Matrix3 rotation_from_rpy(double roll, double pitch, double yaw) {

@@ -3,6 +3,8 @@
 // Monogram notation (Drake): X_AB is the pose of frame B in frame A, p_AB the position of B's origin
 // in A, R_AB the rotation. SI units, radians.
 
+#include <cmath>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -16,6 +18,14 @@ using VectorX = Eigen::VectorXd;
 // Rotation from fixed-axis roll, pitch, yaw (rad): R = Rz(yaw) Ry(pitch) Rx(roll), the URDF convention.
 Matrix3 rotation_from_rpy(double roll, double pitch, double yaw);
 inline Matrix3 rotation_from_rpy(const Vector3& rpy) { return rotation_from_rpy(rpy.x(), rpy.y(), rpy.z()); }
+
+// An angle in (-pi, pi] (rad). Inline: it sits in the inner loops of inverse kinematics; std::remainder
+// is exact but several times slower.
+inline double wrap_to_pi(double a) {
+  if (a > -M_PI && a <= M_PI) return a;
+  a -= 2.0 * M_PI * std::floor((a + M_PI) / (2.0 * M_PI));  // [-pi, pi)
+  return a <= -M_PI ? a + 2.0 * M_PI : a;
+}
 
 // Pose from a translation (m) and roll-pitch-yaw (rad).
 Pose make_pose(const Vector3& p, const Vector3& rpy = Vector3::Zero());

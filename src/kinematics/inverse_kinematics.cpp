@@ -11,13 +11,6 @@ namespace {
 
 constexpr double kPi = M_PI;
 
-// angle in (-pi, pi] (std::remainder is exact but several times slower)
-double wrap(double a) {
-  if (a > -kPi && a <= kPi) return a;
-  a -= 2.0 * kPi * std::floor((a + kPi) / (2.0 * kPi));  // [-pi, pi)
-  return a <= -kPi ? a + 2.0 * kPi : a;
-}
-
 Matrix3 rot(const Vector3& w, double angle) { return Eigen::AngleAxisd(angle, w).toRotationMatrix(); }
 
 // rotation of point p about the line through o along w
@@ -149,7 +142,7 @@ std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& u
   const Matrix3 R1_roots[2] = {rot(w[0], s1.phi + s1.psi), rot(w[0], s1.phi - s1.psi)};
   const double side[2] = {w[0].cross(R1_roots[0] * n0).dot(r), w[0].cross(R1_roots[1] * n0).dot(r)};
   for (int shoulder = 0; shoulder < 2; ++shoulder) {
-    const double q1 = wrap(s1.phi + (shoulder == 0 ? s1.psi : -s1.psi));
+    const double q1 = wrap_to_pi(s1.phi + (shoulder == 0 ? s1.psi : -s1.psi));
     const char shoulder_name = (shoulder == 0) == (side[0] >= side[1]) ? 'L' : 'R';
     const Matrix3& R1 = R1_roots[shoulder];
     const Vector3 n1 = R1 * n0;
@@ -159,14 +152,14 @@ std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& u
     if (!s5.ok) continue;
     const bool plus_has_larger_sine = std::sin(s5.phi + s5.psi) >= std::sin(s5.phi - s5.psi);
     for (int wrist = 0; wrist < 2; ++wrist) {
-      const double q5 = wrap(s5.phi + (wrist == 0 ? s5.psi : -s5.psi));
+      const double q5 = wrap_to_pi(s5.phi + (wrist == 0 ? s5.psi : -s5.psi));
       const char wrist_name = (wrist == 0) == plus_has_larger_sine ? 'N' : 'F';
       const Matrix3 R5 = rot(w[4], q5);
       // q6: Rot(w6, -q6) (R5^T n0) = R_tip0 R_target^T n1
       const Vector3 a = R5.transpose() * n0;
       const Vector3 b = ur.X_RTip0.linear() * R_target.transpose() * n1;
       const std::optional<double> minus_q6 = angle_between_about(a, b, w[5], 1e-7);
-      const double q6 = minus_q6 ? wrap(-*minus_q6) : q6_seed;  // wrist singularity: keep the seed
+      const double q6 = minus_q6 ? wrap_to_pi(-*minus_q6) : q6_seed;  // wrist singularity: keep the seed
       const Matrix3 R6 = rot(w[5], q6);
       // q2 + q3 + q4: the rotation left about n0
       const Matrix3 R234 = R1.transpose() * R_target * ur.X_RTip0.linear().transpose() * R6.transpose() * R5.transpose();
@@ -205,8 +198,8 @@ std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& u
         if (!has_theta2[elbow]) continue;
         const double theta3 = theta3_roots[elbow];
         const std::optional<double> theta2 = theta2_roots[elbow];
-        const double q2 = wrap(s2 * *theta2), q3 = wrap(s3 * theta3);
-        const double q4 = wrap(s4 * (q234 - *theta2 - theta3));
+        const double q2 = wrap_to_pi(s2 * *theta2), q3 = wrap_to_pi(s3 * theta3);
+        const double q4 = wrap_to_pi(s4 * (q234 - *theta2 - theta3));
         VectorX q(6);
         q << q1, q2, q3, q4, q5, q6;
 
@@ -227,7 +220,7 @@ std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& u
           const double dR = (data->X_RTip.linear() - R_target).norm() / std::sqrt(2.0);
           if (!(dp <= 1e-10 && dR <= 1e-9)) continue;
         }
-        for (int i = 0; i < 6; ++i) q[i] = wrap(q[i]);
+        for (int i = 0; i < 6; ++i) q[i] = wrap_to_pi(q[i]);
 
         const std::string name{shoulder_name, elbow_name, wrist_name};
         out.push_back({name, q});
@@ -248,7 +241,7 @@ std::optional<VectorX> solve_numeric_ik(const RobotModel& model, const Pose& X_R
   for (int it = 0; it < options.max_iterations; ++it) {
     if (converged(e, options)) {
       for (int i = 0; i < n; ++i)
-        if (model.joints[static_cast<std::size_t>(i)].is_revolute()) q[i] = wrap(q[i]);
+        if (model.joints[static_cast<std::size_t>(i)].is_revolute()) q[i] = wrap_to_pi(q[i]);
       return q;
     }
     // Levenberg-Marquardt: (J^T J + lambda diag) dq = J^T e, lambda adapted to the progress
@@ -288,7 +281,7 @@ std::vector<IkSolution> solve_numeric_ik_all(const RobotModel& model, const Pose
     bool known = false;
     for (const IkSolution& other : out) {
       double d = 0.0;
-      for (int i = 0; i < n; ++i) d = std::max(d, std::abs(wrap((*q)[i] - other.q[i])));
+      for (int i = 0; i < n; ++i) d = std::max(d, std::abs(wrap_to_pi((*q)[i] - other.q[i])));
       known = known || d < 1e-6;
     }
     if (!known) out.push_back({"n" + std::to_string(out.size()), *q});

@@ -10,8 +10,6 @@ namespace wearplace {
 
 namespace {
 
-double wrap_angle(double a) { return a - 2.0 * M_PI * std::floor((a + M_PI) / (2.0 * M_PI)); }
-
 // IK solutions at one sample: the closed form, or numeric (all seeds at the first sample, one seed after)
 std::vector<IkSolution> solutions_at(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X,
                                      const VectorX* seed) {
@@ -167,7 +165,7 @@ std::vector<BranchResult> track_branches(const RobotModel& model, const std::opt
         for (const IkSolution& s : found) {
           double d = 0.0;
           for (int j = 0; j < n; ++j) {
-            candidate[j] = model.joints[static_cast<std::size_t>(j)].is_revolute() ? q_pred[j] + wrap_angle(s.q[j] - q_pred[j])
+            candidate[j] = model.joints[static_cast<std::size_t>(j)].is_revolute() ? q_pred[j] + wrap_to_pi(s.q[j] - q_pred[j])
                                                                                  : s.q[j];
             d = std::max(d, std::abs(candidate[j] - q_pred[j]));
           }

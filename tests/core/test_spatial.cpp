@@ -14,6 +14,15 @@ TEST(Spatial, RpyIsFixedAxisXYZ) {
   EXPECT_TRUE((R2 * Vector3::UnitY()).isApprox(Vector3::UnitZ(), 1e-15));
 }
 
+TEST(Spatial, WrapToPiKeepsTheHalfOpenRange) {
+  EXPECT_DOUBLE_EQ(wrap_to_pi(M_PI), M_PI);
+  EXPECT_DOUBLE_EQ(wrap_to_pi(-M_PI), M_PI);
+  EXPECT_NEAR(wrap_to_pi(3 * M_PI / 2), -M_PI / 2, 1e-15);
+  EXPECT_NEAR(wrap_to_pi(-7.0), -7.0 + 2 * M_PI, 1e-15);
+  EXPECT_NEAR(wrap_to_pi(20.0), 20.0 - 6 * M_PI, 1e-14);
+  EXPECT_EQ(wrap_to_pi(0.5), 0.5);
+}
+
 TEST(Spatial, CombinedMassPropertiesMatchPointMassesByHand) {
   // two 1 kg point masses at x = +-1: COM at 0, Iyy = Izz = 2, Ixx = 0
   const MassProperties a{1.0, Vector3(1, 0, 0), Matrix3::Zero()};
