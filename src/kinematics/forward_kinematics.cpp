@@ -1,5 +1,7 @@
 #include "kinematics/forward_kinematics.hpp"
 
+#include <cmath>
+
 namespace wearplace {
 
 KinematicsData::KinematicsData(const RobotModel& model) : X_RB(model.bodies.size(), Pose::Identity()) {}
@@ -16,11 +18,33 @@ Pose joint_motion(const Joint& joint, double q) {
 
 void calc_forward_kinematics(const RobotModel& model, const Eigen::Ref<const VectorX>& q, KinematicsData& data) {
   // body 0 is the root itself; body i + 1 = body i * X_PJ * motion(q_i)
+  // (rotation and translation composed by hand: the same product as X_P * X_PJ * motion(q), without
+  // the homogeneous 4 x 4 work of Eigen's Isometry product)
   data.X_RB[0].setIdentity();
   for (int i = 0; i < model.dof(); ++i) {
     const Joint& joint = model.joints[static_cast<std::size_t>(i)];
-    data.X_RB[static_cast<std::size_t>(i) + 1] =
-        data.X_RB[static_cast<std::size_t>(i)] * joint.X_PJ * joint_motion(joint, q[i]);
+    const Pose& X_RP = data.X_RB[static_cast<std::size_t>(i)];
+    Pose& X_RC = data.X_RB[static_cast<std::size_t>(i) + 1];
+    const Matrix3 R_RJ = X_RP.linear() * joint.X_PJ.linear();
+    const Vector3 p_RJ = X_RP.translation() + X_RP.linear() * joint.X_PJ.translation();
+    if (joint.is_revolute()) {
+      // Rodrigues: R = c I + s [k]x + (1 - c) k k^T
+      const Vector3& k = joint.axis_J;
+      const double c = std::cos(q[i]), s = std::sin(q[i]);
+      Matrix3 R = (1.0 - c) * (k * k.transpose());
+      R.diagonal().array() += c;
+      R(0, 1) -= s * k.z();
+      R(1, 0) += s * k.z();
+      R(0, 2) += s * k.y();
+      R(2, 0) -= s * k.y();
+      R(1, 2) -= s * k.x();
+      R(2, 1) += s * k.x();
+      X_RC.linear() = R_RJ * R;
+      X_RC.translation() = p_RJ;
+    } else {
+      X_RC.linear() = R_RJ;
+      X_RC.translation() = p_RJ + R_RJ * (q[i] * joint.axis_J);
+    }
   }
   data.X_RTip = get_frame_pose(model, data, model.tip_index);
 }

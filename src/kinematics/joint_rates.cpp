@@ -1,5 +1,7 @@
 #include "kinematics/joint_rates.hpp"
 
+#include <cmath>
+
 #include <Eigen/LU>
 #include <Eigen/Eigenvalues>
 
@@ -32,6 +34,35 @@ Vector6 calc_tip_bias_acceleration(const RobotModel& model, const KinematicsData
   Vector6 bias;
   bias << a + al.cross(r) + w.cross(w.cross(r)), al;
   return bias;
+}
+
+bool invert6(const Matrix6& A, Matrix6& inv) {
+  // row operations on [M | inv], row-major so that a row is contiguous
+  Eigen::Matrix<double, 6, 6, Eigen::RowMajor> M = A;
+  Eigen::Matrix<double, 6, 6, Eigen::RowMajor> R = Eigen::Matrix<double, 6, 6, Eigen::RowMajor>::Identity();
+  for (int c = 0; c < 6; ++c) {
+    int p = c;
+    for (int r = c + 1; r < 6; ++r)
+      if (std::abs(M(r, c)) > std::abs(M(p, c))) p = r;
+    const double pivot = M(p, c);
+    if (!(std::abs(pivot) > 0.0) || !std::isfinite(pivot)) return false;
+    if (p != c) {
+      M.row(p).swap(M.row(c));
+      R.row(p).swap(R.row(c));
+    }
+    const double s = 1.0 / pivot;
+    M.row(c) *= s;
+    R.row(c) *= s;
+    for (int r = 0; r < 6; ++r) {
+      if (r == c) continue;
+      const double f = M(r, c);
+      if (f == 0.0) continue;
+      M.row(r) -= f * M.row(c);
+      R.row(r) -= f * R.row(c);
+    }
+  }
+  inv = R;
+  return true;
 }
 
 double calc_singularity_measure(const Jacobian& J, double reach) {

@@ -18,6 +18,13 @@ using Vector6 = Eigen::Matrix<double, 6, 1>;
 Vector6 calc_tip_bias_acceleration(const RobotModel& model, const KinematicsData& data,
                                    const Eigen::Ref<const VectorX>& qd, const Vector3& p_TipP);
 
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
+
+// Inverse of a 6 x 6 matrix by Gauss-Jordan elimination with partial pivoting, in fixed-size loops
+// (Eigen's PartialPivLU::inverse() goes through its general blocked triangular solves, several times
+// slower at this size). Returns false, leaving `inv` unspecified, when a pivot is zero or not finite.
+bool invert6(const Matrix6& A, Matrix6& inv);
+
 // Smallest singular value of J with its linear rows divided by `reach` (m), so that both halves are
 // dimensionless; 0 at a singularity.
 double calc_singularity_measure(const Jacobian& J, double reach);

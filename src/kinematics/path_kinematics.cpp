@@ -182,15 +182,16 @@ std::vector<BranchResult> track_branches(const RobotModel& model, const std::opt
       // the exact measure (an eigen solve) only where the bound cannot decide
       scaled = J;
       scaled.topRows<3>() /= reach;
-      const Eigen::Matrix<double, 6, 6> S = scaled;
-      const Eigen::Matrix<double, 6, 6> S_inv = Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>>(S).inverse();
-      const double inv_norm = S_inv.norm();
+      const Matrix6 S = scaled;
+      Matrix6 S_inv;
+      const bool invertible = invert6(S, S_inv);
+      const double inv_norm = invertible ? S_inv.norm() : INFINITY;
       const double lower = std::isfinite(inv_norm) && inv_norm > 0 ? 1.0 / inv_norm : 0.0;
       const bool decides = checks.singularity && lower < checks.singularity_threshold;
       const bool may_be_minimum = std::sqrt(6.0) * lower < b.min_singularity_measure;
       const double measure = decides || may_be_minimum ? calc_singularity_measure(J, reach) : std::sqrt(6.0) * lower;
       if (decides || may_be_minimum) b.min_singularity_measure = std::min(b.min_singularity_measure, measure);
-      if (!(measure > 1e-9)) {
+      if (!invertible || !(measure > 1e-9)) {
         fail(Rejection::kSingularity, fmt::format("Jacobian singular (measure {:.3g})", measure), false);
         continue;
       }

@@ -53,6 +53,24 @@ TEST(JointRates, RatesReproduceTheTwistAndAcceleration) {
   }
 }
 
+TEST(JointRates, Invert6AgreesWithEigenAndRefusesASingularMatrix) {
+  RandomStates random(5);
+  for (int s = 0; s < 200; ++s) {
+    Matrix6 A;
+    for (int c = 0; c < 6; ++c) A.col(c) = random.uniform(6, 1.0);
+    if (s % 3 == 0) A.row(s % 6).setZero(), A(s % 6, (s + 1) % 6) = 1e-3;  // a small pivot, to be swapped
+    Matrix6 inv;
+    ASSERT_TRUE(invert6(A, inv));
+    const Matrix6 eigen = A.inverse();
+    EXPECT_LT((inv - eigen).norm() / eigen.norm(), 1e-11) << s;
+    EXPECT_LT((A * inv - Matrix6::Identity()).norm(), 1e-10 * eigen.norm()) << s;
+  }
+  Matrix6 singular = Matrix6::Identity();
+  singular.col(4) = singular.col(2);
+  Matrix6 inv;
+  EXPECT_FALSE(invert6(singular, inv));
+}
+
 TEST(JointRates, SingularityMeasureIsZeroAtTheWristSingularity) {
   const testing::Arm arm = testing::ur3_arm();
   KinematicsData data(arm.model);
