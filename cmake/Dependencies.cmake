@@ -8,6 +8,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(Simbody 3.7 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(embree 3 REQUIRED)
 
 # urdfdom's config defines urdfdom::urdfdom_model but its include dirs come as a variable
 if(NOT TARGET urdfdom::urdfdom_model)

@@ -4,7 +4,7 @@ wearplace_module(core
   PUBLIC Eigen3::Eigen fmt::fmt)
 
 wearplace_module(io
-  SOURCES io/yaml.cpp io/csv.cpp
+  SOURCES io/yaml.cpp io/csv.cpp io/pose_keys.cpp
   PUBLIC wearplace_core
   PRIVATE yaml-cpp)
 
@@ -24,6 +24,12 @@ wearplace_module(kinematics
 wearplace_module(path
   SOURCES path/geometry.cpp path/profile.cpp path/timed_path.cpp path/path_file.cpp path/pose_csv.cpp
   PUBLIC wearplace_core wearplace_io)
+
+# assimp (mesh.cpp) and Embree (clearance.cpp) stay inside this module
+wearplace_module(cell
+  SOURCES cell/distance.cpp cell/mesh.cpp cell/cell.cpp cell/collision_shapes.cpp cell/clearance.cpp
+  PUBLIC wearplace_core wearplace_io wearplace_robot wearplace_kinematics
+  PRIVATE assimp::assimp embree)
 
 wearplace_module(dynamics
   SOURCES dynamics/inverse_dynamics.cpp

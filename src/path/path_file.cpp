@@ -6,28 +6,13 @@
 #include <fmt/format.h>
 
 #include "core/text.hpp"
+#include "io/pose_keys.hpp"
 
 namespace wearplace {
 
 namespace {
 
-Matrix3 read_quaternion(const io::YamlNode& node) {
-  const std::vector<double> q = node.as_doubles(4);  // x, y, z, w
-  const Eigen::Quaterniond quat(q[3], q[0], q[1], q[2]);
-  if (std::abs(quat.norm() - 1.0) > 1e-3)
-    node.fail(fmt::format("quaternion [x, y, z, w] has norm {:.6g}, not 1", quat.norm()), "normalise it");
-  return quat.normalized().toRotationMatrix();
-}
-
-// rpy_deg or quaternion in `node`, if either is there
-std::optional<Matrix3> read_rotation(const io::YamlNode& node) {
-  const auto rpy = node.find("rpy_deg");
-  const auto quat = node.find("quaternion");
-  if (rpy && quat) quat->fail("give either rpy_deg or quaternion, not both");
-  if (rpy) return rotation_from_rpy(rpy->as_vector3());
-  if (quat) return read_quaternion(*quat);
-  return std::nullopt;
-}
+using io::read_rotation;
 
 double positive(const io::YamlNode& node, const std::string& key, double fallback, const std::string& unit) {
   const auto child = node.find(key);

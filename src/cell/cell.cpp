@@ -1,0 +1,229 @@
+#include "cell/cell.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "core/text.hpp"
+#include "io/pose_keys.hpp"
+
+namespace wearplace {
+
+const char* to_string(ObjectRole role) {
+  switch (role) {
+    case ObjectRole::kObstacle: return "obstacle";
+    case ObjectRole::kWorkpiece: return "workpiece";
+    case ObjectRole::kMount: return "mount";
+  }
+  return "?";
+}
+
+const char* to_string(ShapeKind kind) {
+  switch (kind) {
+    case ShapeKind::kMesh: return "mesh";
+    case ShapeKind::kBox: return "box";
+    case ShapeKind::kCylinder: return "cylinder";
+    case ShapeKind::kSphere: return "sphere";
+    case ShapeKind::kPlane: return "plane";
+  }
+  return "?";
+}
+
+std::size_t Cell::triangle_count() const {
+  std::size_t n = 0;
+  for (const CellObject& o : objects) n += o.mesh.size();
+  return n;
+}
+
+namespace {
+
+double positive_length(const io::YamlNode& node) {
+  const double v = node.as_double();
+  if (!(v > 0.0) || !std::isfinite(v)) node.fail(fmt::format("must be a positive length in metres, got {}", node.as_string()));
+  return v;
+}
+
+double non_negative_length(const io::YamlNode& node) {
+  const double v = node.as_double();
+  if (!(v >= 0.0) || !std::isfinite(v)) node.fail(fmt::format("must be a length >= 0 in metres, got {}", node.as_string()));
+  return v;
+}
+
+CellObjectSpec read_object(const io::YamlNode& item, const std::string& base_dir, std::size_t index) {
+  const std::vector<std::string> shapes = {"mesh", "box", "cylinder", "sphere", "plane"};
+  item.check_keys({"name", "role", "follows_base", "mesh", "box", "cylinder", "sphere", "plane", "units", "scale",
+                   "up_axis", "xyz", "rpy_deg", "quaternion"});
+  CellObjectSpec o;
+  o.where = item.location();
+  o.name = item.get_string("name", fmt::format("object{}", index + 1));
+  const std::string role = item.get_string("role", "obstacle");
+  const std::vector<std::string> roles = {"obstacle", "workpiece", "mount"};
+  if (role == "obstacle") o.role = ObjectRole::kObstacle;
+  else if (role == "workpiece") o.role = ObjectRole::kWorkpiece;
+  else if (role == "mount") o.role = ObjectRole::kMount;
+  else item.at("role").fail(fmt::format("unknown role '{}'{}", role, did_you_mean(role, roles)), "use obstacle, workpiece or mount");
+  o.follows_base = item.get_bool("follows_base", false);
+  if (o.follows_base && o.role != ObjectRole::kMount)
+    item.at("follows_base").fail("only a mount can follow the base", "set `role: mount` or remove follows_base");
+  o.X_PO = io::read_pose(item);
+
+  std::vector<std::string> given;
+  for (const std::string& s : shapes)
+    if (item.has(s)) given.push_back(s);
+  if (given.size() != 1)
+    item.fail(given.empty() ? "an object needs a shape" : fmt::format("an object has one shape, this one has {}", quoted_list(given)),
+              "give one of mesh: FILE, box: [x, y, z], cylinder: {radius, length}, sphere: {radius}, plane: true");
+  const std::string shape = given.front();
+  const io::YamlNode s = item.at(shape);
+  auto no_mesh_keys = [&]() {
+    for (const char* k : {"units", "scale", "up_axis"})
+      if (item.has(k)) item.at(k).fail(fmt::format("'{}' applies to a mesh, not to a {}", k, shape));
+  };
+  if (shape == "mesh") {
+    o.shape = ShapeKind::kMesh;
+    const std::filesystem::path file = s.as_string();
+    o.mesh.file = (file.is_relative() ? std::filesystem::path(base_dir) / file : file).lexically_normal().string();
+    o.mesh.where = s.location();
+    if (const auto u = item.find("units")) {
+      const std::string unit = u->as_string();
+      o.mesh.units = parse_length_unit(unit);
+      if (!o.mesh.units)
+        u->fail(fmt::format("unknown unit '{}'{}", unit, did_you_mean(unit, {"m", "mm", "cm", "in"})), "use m, mm, cm or in");
+    }
+    if (const auto sc = item.find("scale")) {
+      if (item.has("units")) sc->fail("give units or scale, not both");
+      if (sc->is_sequence()) o.mesh.scale = sc->as_vector3();
+      else o.mesh.scale = Vector3::Constant(sc->as_double());
+      if (!(o.mesh.scale->minCoeff() > 0.0) || !o.mesh.scale->allFinite()) sc->fail("scale factors must be positive");
+    }
+    if (const auto up = item.find("up_axis")) {
+      const std::string axis = up->as_string();
+      if (axis == "z") o.mesh.up_axis = UpAxis::kZ;
+      else if (axis == "y") o.mesh.up_axis = UpAxis::kY;
+      else up->fail(fmt::format("up_axis '{}' is neither z nor y", axis), "use z (CAD, STL) or y (glTF, many DCC tools)");
+    }
+  } else if (shape == "box") {
+    no_mesh_keys();
+    o.shape = ShapeKind::kBox;
+    o.size = s.as_vector3();
+    if (!(o.size.minCoeff() > 0.0) || !o.size.allFinite()) s.fail("box sizes [x, y, z] must be positive lengths in metres");
+  } else if (shape == "cylinder") {
+    no_mesh_keys();
+    o.shape = ShapeKind::kCylinder;
+    s.check_keys({"radius", "length"});
+    o.radius = positive_length(s.at("radius"));
+    o.length = positive_length(s.at("length"));
+  } else if (shape == "sphere") {
+    no_mesh_keys();
+    o.shape = ShapeKind::kSphere;
+    if (s.is_map()) {
+      s.check_keys({"radius"});
+      o.radius = positive_length(s.at("radius"));
+    } else {
+      o.radius = positive_length(s);
+    }
+  } else {
+    no_mesh_keys();
+    o.shape = ShapeKind::kPlane;
+    if (!s.as_bool()) s.fail("write `plane: true` (the plane z = 0 of the object frame, solid below)");
+  }
+  return o;
+}
+
+}  // namespace
+
+CellSpec read_cell(const io::YamlNode& node, const std::string& base_dir) {
+  node.check_keys({"objects", "margin", "self_margin", "horizon", "self_collision", "allowed_self_collisions",
+                   "self_collision_samples", "skip_by_displacement"});
+  CellSpec cell;
+  CollisionSettings& c = cell.collision;
+  if (const auto m = node.find("margin")) c.margin = non_negative_length(*m);
+  if (const auto m = node.find("self_margin")) c.self_margin = non_negative_length(*m);
+  if (const auto h = node.find("horizon")) c.horizon = positive_length(*h);
+  if (c.horizon <= c.margin)
+    node.fail(fmt::format("horizon {} m must be larger than the margin {} m", c.horizon, c.margin));
+  c.self_collision = node.get_bool("self_collision", true);
+  c.skip_by_displacement = node.get_bool("skip_by_displacement", true);
+  if (const auto n = node.find("self_collision_samples")) {
+    c.allowed_samples = static_cast<int>(n->as_int());
+    if (c.allowed_samples < 100 || c.allowed_samples > 10000000) n->fail("self_collision_samples must be between 100 and 10000000");
+  }
+  if (const auto pairs = node.find("allowed_self_collisions")) {
+    c.allowed_pairs.emplace();
+    for (std::size_t i = 0; i < pairs->size(); ++i) {
+      const io::YamlNode p = pairs->at(i);
+      if (!p.is_sequence() || p.size() != 2) p.fail("each allowed pair is [link_a, link_b]");
+      c.allowed_pairs->emplace_back(p.at(std::size_t{0}).as_string(), p.at(std::size_t{1}).as_string());
+    }
+  }
+  if (const auto objects = node.find("objects")) {
+    if (!objects->is_sequence()) objects->fail("objects is a list", "write '- name: table' items under objects:");
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < objects->size(); ++i) {
+      CellObjectSpec o = read_object(objects->at(i), base_dir, i);
+      if (!names.insert(o.name).second)
+        objects->at(i).at("name").fail(fmt::format("object name '{}' is used twice", o.name), "give every object its own name");
+      cell.objects.push_back(std::move(o));
+    }
+  }
+  return cell;
+}
+
+CellSpec load_cell_file(const std::string& file) {
+  const io::YamlDocument doc = io::YamlDocument::load_file(file);
+  CellSpec cell = read_cell(doc.root(), std::filesystem::path(file).parent_path().string());
+  doc.finish();
+  return cell;
+}
+
+Cell build_cell(const CellSpec& spec, Diagnostics& diagnostics) {
+  Cell cell;
+  cell.collision = spec.collision;
+  for (const CellObjectSpec& s : spec.objects) {
+    CellObject o;
+    o.spec = s;
+    switch (s.shape) {
+      case ShapeKind::kMesh: o.mesh = load_mesh(s.mesh, o.info, diagnostics); break;
+      case ShapeKind::kBox:
+        o.mesh = make_box_mesh(s.size);
+        o.info.watertight = true;
+        break;
+      case ShapeKind::kCylinder:
+        o.mesh = make_cylinder_mesh(s.radius, s.length);
+        o.info.watertight = true;
+        break;
+      case ShapeKind::kSphere:
+      case ShapeKind::kPlane: o.info.watertight = true; break;
+    }
+    o.info.format = s.shape == ShapeKind::kMesh ? o.info.format : to_string(s.shape);
+    o.mesh.transform(s.X_PO);
+    o.info.triangles = o.mesh.size();
+    o.bounds = o.mesh.bounds();
+    o.center = s.X_PO.translation();
+    o.normal = s.X_PO.linear().col(2);
+    if (s.shape == ShapeKind::kSphere) o.bounds = Eigen::AlignedBox3d(o.center.array() - s.radius, o.center.array() + s.radius);
+    const char* frame = s.follows_base ? "base frame, follows the base" : "cell frame";
+    if (s.shape == ShapeKind::kPlane) {
+      diagnostics.note(s.where, fmt::format("object '{}' ({}, plane): normal ({:.3g}, {:.3g}, {:.3g}) through ({:.4g}, {:.4g}, {:.4g}) m, {}",
+                                            s.name, to_string(s.role), o.normal.x(), o.normal.y(), o.normal.z(), o.center.x(),
+                                            o.center.y(), o.center.z(), frame));
+    } else {
+      diagnostics.note(s.where, fmt::format("object '{}' ({}, {}): {} triangles, scale {}, bounds [{:.4g}, {:.4g}, {:.4g}] to "
+                                            "[{:.4g}, {:.4g}, {:.4g}] m, {}",
+                                            s.name, to_string(s.role), o.info.format, o.info.triangles,
+                                            o.info.scale_source.empty() ? "1" : o.info.scale_source, o.bounds.min().x(),
+                                            o.bounds.min().y(), o.bounds.min().z(), o.bounds.max().x(), o.bounds.max().y(),
+                                            o.bounds.max().z(), frame));
+    }
+    if (!o.info.watertight)
+      diagnostics.warn(s.where, fmt::format("object '{}': the mesh is not closed (watertight), so a link entirely inside it reads "
+                                            "as clear; only its surface is an obstacle", s.name));
+    cell.objects.push_back(std::move(o));
+  }
+  return cell;
+}
+
+}  // namespace wearplace

@@ -1,0 +1,386 @@
+#include "cell/clearance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <embree3/rtcore.h>
+#include <fmt/format.h>
+
+#include "cell/distance.hpp"
+
+namespace wearplace {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Embree works in float: candidate spheres are grown by this much so that rounding never loses a triangle
+constexpr double kFloatSlack = 1e-4;  // m
+// a fixed, irrational-looking direction for the inside test (hits on edges have measure zero)
+const Vector3 kRayDirection = Vector3(0.5773502, 0.6172134, 0.5345225).normalized();
+
+struct EmbreeScene {
+  RTCScene scene = nullptr;
+  std::vector<int> object_of_geometry;  // geomID -> cell object index
+};
+
+}  // namespace
+
+struct ClearanceData {
+  KinematicsData fk;
+  std::vector<Vector3> a, b;  // capsule ends in the base frame
+  explicit ClearanceData(const RobotModel& model) : fk(model) {}
+};
+
+struct CollisionWorld::Impl {
+  const RobotModel& model;
+  Cell cell;
+  RobotShapes shapes;
+  RTCDevice device = nullptr;
+  EmbreeScene fixed, base;                           // cell frame; base frame (mounts that follow the base)
+  std::vector<std::vector<Triangle>> triangles;      // per object, double
+  std::vector<std::vector<char>> applies;            // [capsule][object]: the capsule must keep clear of it
+  std::vector<std::vector<double>> reach;            // [capsule][joint]: displacement per radian (or metre)
+  std::vector<int> analytic;                         // spheres and planes
+
+  Impl(const RobotModel& m, const Cell& cell_in, RobotShapes s) : model(m), cell(cell_in), shapes(std::move(s)) {
+    device = rtcNewDevice("threads=1");
+    if (!device) throw Error(ExitCode::kUnexpected, "Embree device could not be created");
+    fixed.scene = rtcNewScene(device);
+    base.scene = rtcNewScene(device);
+    for (RTCScene sc : {fixed.scene, base.scene}) {
+      rtcSetSceneFlags(sc, RTC_SCENE_FLAG_ROBUST);
+      rtcSetSceneBuildQuality(sc, RTC_BUILD_QUALITY_HIGH);
+    }
+    triangles.resize(cell.objects.size());
+    for (std::size_t o = 0; o < cell.objects.size(); ++o) {
+      const CellObject& obj = cell.objects[o];
+      if (obj.spec.shape == ShapeKind::kSphere || obj.spec.shape == ShapeKind::kPlane) {
+        analytic.push_back(static_cast<int>(o));
+        continue;
+      }
+      std::vector<Triangle>& tris = triangles[o];
+      tris.reserve(obj.mesh.size());
+      for (const auto& t : obj.mesh.triangles)
+        tris.push_back({obj.mesh.vertices[static_cast<std::size_t>(t[0])], obj.mesh.vertices[static_cast<std::size_t>(t[1])],
+                        obj.mesh.vertices[static_cast<std::size_t>(t[2])]});
+      EmbreeScene& target = obj.spec.follows_base ? base : fixed;
+      RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                            obj.mesh.vertices.size()));
+      for (std::size_t i = 0; i < obj.mesh.vertices.size(); ++i)
+        for (int k = 0; k < 3; ++k) v[3 * i + static_cast<std::size_t>(k)] = static_cast<float>(obj.mesh.vertices[i][k]);
+      auto* idx = static_cast<unsigned*>(
+          rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), obj.mesh.size()));
+      for (std::size_t i = 0; i < obj.mesh.size(); ++i)
+        for (int k = 0; k < 3; ++k) idx[3 * i + static_cast<std::size_t>(k)] = static_cast<unsigned>(obj.mesh.triangles[i][static_cast<std::size_t>(k)]);
+      rtcCommitGeometry(g);
+      const unsigned id = rtcAttachGeometry(target.scene, g);
+      rtcReleaseGeometry(g);
+      if (target.object_of_geometry.size() <= id) target.object_of_geometry.resize(id + 1, -1);
+      target.object_of_geometry[id] = static_cast<int>(o);
+    }
+    rtcCommitScene(fixed.scene);
+    rtcCommitScene(base.scene);
+
+    const int n = model.dof();
+    for (const Capsule& c : shapes.capsules) {
+      std::vector<char> row(cell.objects.size(), 0);
+      for (std::size_t o = 0; o < cell.objects.size(); ++o) {
+        switch (cell.objects[o].spec.role) {
+          case ObjectRole::kObstacle: row[o] = 1; break;
+          case ObjectRole::kWorkpiece: row[o] = !(c.tool || c.body == n); break;
+          case ObjectRole::kMount: row[o] = c.body != 0; break;
+        }
+      }
+      applies.push_back(std::move(row));
+      // a point of body i moves at most sum_j |dq_j| * (distance from axis j), bounded along the chain
+      std::vector<double> r(static_cast<std::size_t>(n), 0.0);
+      const double own = std::max(c.a.norm(), c.b.norm());
+      for (int j = 0; j < n && j + 1 <= c.body; ++j) {
+        if (!model.joints[static_cast<std::size_t>(j)].is_revolute()) {
+          r[static_cast<std::size_t>(j)] = 1.0;
+          continue;
+        }
+        double chain = own;
+        for (int k = j + 1; k < c.body; ++k) chain += model.joints[static_cast<std::size_t>(k)].X_PJ.translation().norm();
+        r[static_cast<std::size_t>(j)] = chain;
+      }
+      reach.push_back(std::move(r));
+    }
+  }
+
+  ~Impl() {
+    if (fixed.scene) rtcReleaseScene(fixed.scene);
+    if (base.scene) rtcReleaseScene(base.scene);
+    if (device) rtcReleaseDevice(device);
+  }
+
+  struct Query {
+    const Impl* impl;
+    const EmbreeScene* scene;
+    int capsule;
+    Vector3 p0, p1;    // the piece of the axis this query is responsible for
+    Vector3 centre;
+    double h;          // half length of the piece
+    double best;       // axis-to-surface distance so far
+    int best_object;
+  };
+
+  static bool on_candidate(RTCPointQueryFunctionArguments* args) {
+    Query& q = *static_cast<Query*>(args->userPtr);
+    if (args->geomID >= q.scene->object_of_geometry.size()) return false;
+    const int o = q.scene->object_of_geometry[args->geomID];
+    if (o < 0 || !q.impl->applies[static_cast<std::size_t>(q.capsule)][static_cast<std::size_t>(o)]) return false;
+    const Triangle& t = q.impl->triangles[static_cast<std::size_t>(o)][args->primID];
+    // cheap bound first: the piece is within h of its centre
+    const double d_centre = (q.centre - closest_point_on_triangle(q.centre, t)).norm();
+    if (d_centre - q.h >= q.best) return false;
+    const double d = segment_triangle_distance(q.p0, q.p1, t);
+    if (d < q.best) {
+      q.best = d;
+      q.best_object = o;
+      const float r = static_cast<float>(q.best + q.h + kFloatSlack);
+      if (r < args->query->radius) {
+        args->query->radius = r;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // the smallest axis-to-surface distance from the segment [A, B] to the triangles of `scene` that the
+  // capsule must keep clear of, searched up to `limit`; kInf beyond it
+  double mesh_distance(const EmbreeScene& scene, int capsule, const Vector3& A, const Vector3& B, double limit, int& object) const {
+    const double length = (B - A).norm();
+    const double r = shapes.capsules[static_cast<std::size_t>(capsule)].radius;
+    const int pieces = std::max(1, std::min(16, static_cast<int>(std::ceil(length / std::max(r, 0.01)))));
+    Query q{this, &scene, capsule, A, B, A, 0.0, limit, -1};
+    q.h = 0.5 * length / pieces;
+    RTCPointQueryContext context;
+    for (int i = 0; i < pieces; ++i) {
+      q.p0 = A + (B - A) * (static_cast<double>(i) / pieces);
+      q.p1 = A + (B - A) * (static_cast<double>(i + 1) / pieces);
+      q.centre = 0.5 * (q.p0 + q.p1);
+      RTCPointQuery pq;
+      pq.x = static_cast<float>(q.centre.x());
+      pq.y = static_cast<float>(q.centre.y());
+      pq.z = static_cast<float>(q.centre.z());
+      pq.time = 0.0f;
+      pq.radius = static_cast<float>(q.best + q.h + kFloatSlack);
+      rtcInitPointQueryContext(&context);
+      rtcPointQuery(scene.scene, &pq, &context, &Impl::on_candidate, &q);
+    }
+    object = q.best_object;
+    return q.best_object >= 0 ? q.best : kInf;
+  }
+
+  // the closed objects of `scene` (that the capsule must avoid) containing the point p: ray parity
+  int inside_object(const EmbreeScene& scene, bool base_frame, int capsule, const Vector3& p) const {
+    bool candidate = false;
+    for (std::size_t o = 0; o < cell.objects.size(); ++o) {
+      const CellObject& obj = cell.objects[o];
+      if (obj.spec.follows_base != base_frame || !obj.info.watertight || triangles[o].empty()) continue;
+      if (applies[static_cast<std::size_t>(capsule)][o] && obj.bounds.contains(p)) candidate = true;
+    }
+    if (!candidate) return -1;
+    std::vector<int> crossings(cell.objects.size(), 0);
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    float tnear = 0.0f;
+    for (int guard = 0; guard < 100000; ++guard) {
+      RTCRayHit rh;
+      rh.ray.org_x = static_cast<float>(p.x());
+      rh.ray.org_y = static_cast<float>(p.y());
+      rh.ray.org_z = static_cast<float>(p.z());
+      rh.ray.dir_x = static_cast<float>(kRayDirection.x());
+      rh.ray.dir_y = static_cast<float>(kRayDirection.y());
+      rh.ray.dir_z = static_cast<float>(kRayDirection.z());
+      rh.ray.tnear = tnear;
+      rh.ray.tfar = std::numeric_limits<float>::infinity();
+      rh.ray.mask = 0xFFFFFFFFu;
+      rh.ray.flags = 0;
+      rh.ray.time = 0.0f;
+      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;  // reset before each ray (DESIGN.md, traps)
+      rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+      rtcIntersect1(scene.scene, &context, &rh);
+      if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) break;
+      const int o = scene.object_of_geometry[rh.hit.geomID];
+      if (o >= 0) ++crossings[static_cast<std::size_t>(o)];
+      tnear = std::nextafter(rh.ray.tfar, std::numeric_limits<float>::infinity()) + 1e-7f;
+    }
+    for (std::size_t o = 0; o < cell.objects.size(); ++o) {
+      const CellObject& obj = cell.objects[o];
+      if (crossings[o] % 2 == 1 && obj.info.watertight && applies[static_cast<std::size_t>(capsule)][o] && obj.bounds.contains(p))
+        return static_cast<int>(o);
+    }
+    return -1;
+  }
+
+  // clearance (surface to surface) of capsule c to the cell, given its ends in the base frame;
+  // -infinity when inside a closed object. `object`: the nearest object (or -1).
+  double capsule_clearance(int c, const Vector3& a_B, const Vector3& b_B, const Pose& X_CB, int& object) const {
+    const Capsule& cap = shapes.capsules[static_cast<std::size_t>(c)];
+    const double limit = cell.collision.horizon + cap.radius;
+    const Vector3 a_C = X_CB * a_B, b_C = X_CB * b_B;
+    int o_fixed = -1, o_base = -1;
+    double best = mesh_distance(fixed, c, a_C, b_C, limit, o_fixed);
+    object = o_fixed;
+    const double d_base = mesh_distance(base, c, a_B, b_B, std::min(best, limit), o_base);
+    if (d_base < best) {
+      best = d_base;
+      object = o_base;
+    }
+    for (int o : analytic) {
+      if (!applies[static_cast<std::size_t>(c)][static_cast<std::size_t>(o)]) continue;
+      const CellObject& obj = cell.objects[static_cast<std::size_t>(o)];
+      const Vector3& A = obj.spec.follows_base ? a_B : a_C;
+      const Vector3& B = obj.spec.follows_base ? b_B : b_C;
+      double d;
+      if (obj.spec.shape == ShapeKind::kSphere) {
+        d = point_segment_distance(obj.center, A, B) - obj.spec.radius;
+      } else {
+        d = std::min(obj.normal.dot(A - obj.center), obj.normal.dot(B - obj.center));  // negative: below the plane
+      }
+      if (d < best) {
+        best = d;
+        object = o;
+      }
+    }
+    if (best - cap.radius < cell.collision.margin) return best - cap.radius;
+    // not touching any surface: inside a closed solid only if its end is
+    const int in_fixed = inside_object(fixed, false, c, a_C);
+    const int in = in_fixed >= 0 ? in_fixed : inside_object(base, true, c, a_B);
+    if (in >= 0) {
+      object = in;
+      return -kInf;
+    }
+    return best >= limit ? kInf : best - cap.radius;
+  }
+
+  std::string capsule_name(int c) const {
+    const Capsule& cap = shapes.capsules[static_cast<std::size_t>(c)];
+    return cap.tool ? std::string("tool") : cap.link;
+  }
+
+  std::string describe(int c, int object, double clearance) const {
+    const std::string name = object >= 0 ? cell.objects[static_cast<std::size_t>(object)].spec.name : "?";
+    if (clearance == -kInf) return fmt::format("{} inside '{}'", capsule_name(c), name);
+    return fmt::format("{} with '{}' (clearance {:.4g} m < margin {:.4g} m)", capsule_name(c), name, clearance, cell.collision.margin);
+  }
+
+  void place(const KinematicsData& fk, ClearanceData& data) const {
+    data.a.resize(shapes.capsules.size());
+    data.b.resize(shapes.capsules.size());
+    for (std::size_t i = 0; i < shapes.capsules.size(); ++i) {
+      const Pose& X = fk.X_RB[static_cast<std::size_t>(shapes.capsules[i].body)];
+      data.a[i] = X * shapes.capsules[i].a;
+      data.b[i] = X * shapes.capsules[i].b;
+    }
+  }
+
+  double pair_clearance(std::size_t p, const ClearanceData& data) const {
+    const auto [i, k] = shapes.checked[p];
+    return segment_segment_distance(data.a[static_cast<std::size_t>(i)], data.b[static_cast<std::size_t>(i)], data.a[static_cast<std::size_t>(k)],
+                                    data.b[static_cast<std::size_t>(k)]) -
+           shapes.capsules[static_cast<std::size_t>(i)].radius - shapes.capsules[static_cast<std::size_t>(k)].radius;
+  }
+
+  std::string describe_pair(std::size_t p, double clearance) const {
+    const auto [i, k] = shapes.checked[p];
+    return fmt::format("{} with {} (self-collision, clearance {:.4g} m < {:.4g} m)", capsule_name(i), capsule_name(k), clearance,
+                       cell.collision.self_margin);
+  }
+};
+
+CollisionWorld::CollisionWorld(const RobotModel& model, const Cell& cell, RobotShapes shapes)
+    : impl_(std::make_unique<Impl>(model, cell, std::move(shapes))) {}
+CollisionWorld::~CollisionWorld() = default;
+
+const RobotShapes& CollisionWorld::shapes() const { return impl_->shapes; }
+const Cell& CollisionWorld::cell() const { return impl_->cell; }
+std::unique_ptr<ClearanceData> CollisionWorld::make_data() const { return std::make_unique<ClearanceData>(impl_->model); }
+
+PoseClearance CollisionWorld::check_pose(const KinematicsData& fk, const Pose& X_CB, ClearanceData& data) const {
+  const Impl& w = *impl_;
+  w.place(fk, data);
+  PoseClearance out;
+  out.group_clearance.assign(w.shapes.group_names.size(), kInf);
+  out.min_clearance = kInf;
+  out.min_self_clearance = kInf;
+  for (std::size_t c = 0; c < w.shapes.capsules.size(); ++c) {
+    int object = -1;
+    const double d = w.capsule_clearance(static_cast<int>(c), data.a[c], data.b[c], X_CB, object);
+    double& g = out.group_clearance[static_cast<std::size_t>(w.shapes.group_of[c])];
+    g = std::min(g, d);
+    out.min_clearance = std::min(out.min_clearance, d);
+    if (d < w.cell.collision.margin && !out.collision) {
+      out.collision = true;
+      out.what = w.describe(static_cast<int>(c), object, d);
+    }
+  }
+  for (std::size_t p = 0; p < w.shapes.checked.size(); ++p) {
+    const double d = w.pair_clearance(p, data);
+    out.min_self_clearance = std::min(out.min_self_clearance, d);
+    if (d < w.cell.collision.self_margin && !out.collision) {
+      out.collision = true;
+      out.what = w.describe_pair(p, d);
+    }
+  }
+  return out;
+}
+
+TrajectoryClearance CollisionWorld::check_trajectory(const std::vector<VectorX>& q, const Pose& X_CB, ClearanceData& data) const {
+  const Impl& w = *impl_;
+  TrajectoryClearance out;
+  out.min_clearance = kInf;
+  const std::size_t nc = w.shapes.capsules.size(), np = w.shapes.checked.size();
+  const bool skip = w.cell.collision.skip_by_displacement;
+  const double margin = w.cell.collision.margin, self_margin = w.cell.collision.self_margin;
+  // cumulative displacement bound of each capsule since the start, and its value at the last check
+  std::vector<double> moved(nc, 0.0), moved_at_check(nc, 0.0), known(nc, 0.0);
+  std::vector<double> pair_moved_at_check(np, 0.0), pair_known(np, 0.0);
+  const int n = w.model.dof();
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    if (k > 0)
+      for (std::size_t c = 0; c < nc; ++c) {
+        double d = 0.0;
+        for (int j = 0; j < n; ++j) d += w.reach[c][static_cast<std::size_t>(j)] * std::abs(q[k][j] - q[k - 1][j]);
+        moved[c] += d;
+      }
+    calc_forward_kinematics(w.model, q[k], data.fk);
+    w.place(data.fk, data);
+    for (std::size_t c = 0; c < nc; ++c) {
+      ++out.capsule_checks_possible;
+      // clear of every surface by `known` at the last check and moved at most this much since
+      if (skip && k > 0 && known[c] - (moved[c] - moved_at_check[c]) >= margin) continue;
+      ++out.capsule_checks;
+      int object = -1;
+      const double d = w.capsule_clearance(static_cast<int>(c), data.a[c], data.b[c], X_CB, object);
+      out.min_clearance = std::min(out.min_clearance, d);
+      if (d < margin) {
+        out.first_collision = static_cast<int>(k);
+        out.what = w.describe(static_cast<int>(c), object, d);
+        return out;
+      }
+      known[c] = std::min(d, w.cell.collision.horizon);
+      moved_at_check[c] = moved[c];
+    }
+    for (std::size_t p = 0; p < np; ++p) {
+      const auto [i, j] = w.shapes.checked[p];
+      const double since = moved[static_cast<std::size_t>(i)] + moved[static_cast<std::size_t>(j)] - pair_moved_at_check[p];
+      if (skip && k > 0 && pair_known[p] - since >= self_margin) continue;
+      const double d = w.pair_clearance(p, data);
+      if (d < self_margin) {
+        out.first_collision = static_cast<int>(k);
+        out.what = w.describe_pair(p, d);
+        return out;
+      }
+      pair_known[p] = d;
+      pair_moved_at_check[p] = moved[static_cast<std::size_t>(i)] + moved[static_cast<std::size_t>(j)];
+    }
+  }
+  return out;
+}
+
+}  // namespace wearplace

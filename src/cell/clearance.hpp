@@ -1,0 +1,65 @@
+#pragma once
+// Clearance between the robot (capsules) and the cell, and between the robot's own links.
+//
+// Embree (float) proposes the triangles near each capsule; distances and verdicts are computed in double
+// on our own copy of the triangles (cell/distance.hpp). Spheres and planes are analytic. A capsule is
+// in collision with an object when its clearance (surface to surface) is below the margin, or when it is
+// inside a closed object (ray parity; meshes that are not closed only count by their surface).
+// Model/data split: a CollisionWorld is immutable and shared by threads; ClearanceData is per thread.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cell/cell.hpp"
+#include "cell/collision_shapes.hpp"
+#include "kinematics/forward_kinematics.hpp"
+
+namespace wearplace {
+
+struct ClearanceData;
+
+struct PoseClearance {
+  bool collision = false;
+  std::string what;  // "forearm_link with 'fence'", "wrist_1_link with upper_arm_link"
+  // per self-collision group (bodies, then the tool): the smallest clearance to the cell objects it must
+  // keep clear of, exact below the horizon; +infinity means "more than the horizon"
+  std::vector<double> group_clearance;
+  double min_clearance = 0.0;       // over the groups (to the cell)
+  double min_self_clearance = 0.0;  // over the checked pairs (+infinity when none)
+};
+
+struct TrajectoryClearance {
+  int first_collision = -1;  // sample index, -1 when clear
+  std::string what;
+  double min_clearance = 0.0;  // over the samples checked (+infinity: more than the horizon everywhere)
+  long capsule_checks = 0;     // capsule-to-cell evaluations done (for the skipping's statistics)
+  long capsule_checks_possible = 0;
+};
+
+class CollisionWorld {
+ public:
+  // `cell` and `shapes` are copied; the model must outlive the world.
+  CollisionWorld(const RobotModel& model, const Cell& cell, RobotShapes shapes);
+  ~CollisionWorld();
+  CollisionWorld(const CollisionWorld&) = delete;
+  CollisionWorld& operator=(const CollisionWorld&) = delete;
+
+  const RobotShapes& shapes() const;
+  const Cell& cell() const;
+  std::unique_ptr<ClearanceData> make_data() const;
+
+  // One pose: `fk` holds the forward kinematics at that pose (robot base frame); X_CB is the base in
+  // the cell frame.
+  PoseClearance check_pose(const KinematicsData& fk, const Pose& X_CB, ClearanceData& data) const;
+
+  // Every sample of a joint trajectory (base frame), or, with skip_by_displacement, only where a
+  // capsule may have moved as far as its last known clearance allows (docs/cell-format.md).
+  TrajectoryClearance check_trajectory(const std::vector<VectorX>& q, const Pose& X_CB, ClearanceData& data) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace wearplace

@@ -1,0 +1,241 @@
+#include "cell/mesh.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <tuple>
+
+#include <assimp/Importer.hpp>
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <fmt/format.h>
+
+#include "core/text.hpp"
+
+namespace wearplace {
+
+Eigen::AlignedBox3d TriangleMesh::bounds() const {
+  Eigen::AlignedBox3d box;
+  for (const Vector3& v : vertices) box.extend(v);
+  return box;
+}
+
+void TriangleMesh::transform(const Pose& X) {
+  for (Vector3& v : vertices) v = X * v;
+}
+
+void TriangleMesh::append(const TriangleMesh& other) {
+  const int offset = static_cast<int>(vertices.size());
+  vertices.insert(vertices.end(), other.vertices.begin(), other.vertices.end());
+  for (const auto& t : other.triangles) triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+}
+
+std::optional<double> parse_length_unit(const std::string& unit) {
+  if (unit == "m") return 1.0;
+  if (unit == "mm") return 0.001;
+  if (unit == "cm") return 0.01;
+  if (unit == "in") return 0.0254;
+  return std::nullopt;
+}
+
+const std::vector<std::string>& supported_mesh_formats() {
+  static const std::vector<std::string> formats = {"stl", "obj", "ply", "gltf", "glb", "dae", "3mf"};
+  return formats;
+}
+
+namespace {
+
+std::string lower_extension(const std::string& file) {
+  std::string ext = std::filesystem::path(file).extension().string();
+  if (!ext.empty() && ext[0] == '.') ext.erase(0, 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+[[noreturn]] void fail(const MeshImport& import, const std::string& what, const std::string& hint = {}) {
+  throw InputError(Problem{import.where, fmt::format("mesh '{}': {}", import.file, what), hint});
+}
+
+void flatten(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, TriangleMesh& out, std::size_t& skipped) {
+  const aiMatrix4x4 X = parent * node->mTransformation;
+  for (unsigned m = 0; m < node->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
+    const int offset = static_cast<int>(out.vertices.size());
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      const aiVector3D p = X * mesh->mVertices[v];
+      out.vertices.emplace_back(p.x, p.y, p.z);
+    }
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) {
+        ++skipped;  // points and lines have no surface
+        continue;
+      }
+      out.triangles.push_back({offset + static_cast<int>(face.mIndices[0]), offset + static_cast<int>(face.mIndices[1]),
+                               offset + static_cast<int>(face.mIndices[2])});
+    }
+  }
+  for (unsigned c = 0; c < node->mNumChildren; ++c) flatten(scene, node->mChildren[c], X, out, skipped);
+}
+
+}  // namespace
+
+std::size_t clean_mesh(TriangleMesh& mesh, const SourceLocation& where) {
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    if (!mesh.vertices[i].allFinite())
+      throw InputError(Problem{where, fmt::format("vertex {} is not finite ({}, {}, {})", i, mesh.vertices[i].x(),
+                                                  mesh.vertices[i].y(), mesh.vertices[i].z()),
+                               "repair or re-export the mesh"});
+  }
+  const std::size_t before = mesh.triangles.size();
+  mesh.triangles.erase(std::remove_if(mesh.triangles.begin(), mesh.triangles.end(),
+                                      [&](const std::array<int, 3>& t) {
+                                        const Vector3& a = mesh.vertices[static_cast<std::size_t>(t[0])];
+                                        const Vector3& b = mesh.vertices[static_cast<std::size_t>(t[1])];
+                                        const Vector3& c = mesh.vertices[static_cast<std::size_t>(t[2])];
+                                        return !((b - a).cross(c - a).squaredNorm() > 0.0);
+                                      }),
+                       mesh.triangles.end());
+  return before - mesh.triangles.size();
+}
+
+bool is_watertight(const TriangleMesh& mesh) {
+  if (mesh.triangles.empty()) return false;
+  // merge vertices at bit-identical positions (STL repeats every vertex), then count directed edges:
+  // a closed, consistently oriented surface has each edge once in each direction
+  std::map<std::tuple<double, double, double>, int> ids;
+  std::vector<int> id(mesh.vertices.size());
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const Vector3& v = mesh.vertices[i];
+    id[i] = ids.emplace(std::make_tuple(v.x(), v.y(), v.z()), static_cast<int>(ids.size())).first->second;
+  }
+  std::map<std::pair<int, int>, int> edges;
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) ++edges[{id[static_cast<std::size_t>(t[k])], id[static_cast<std::size_t>(t[(k + 1) % 3])]}];
+  for (const auto& [edge, count] : edges) {
+    if (count != 1) return false;
+    const auto back = edges.find({edge.second, edge.first});
+    if (back == edges.end() || back->second != 1) return false;
+  }
+  return true;
+}
+
+TriangleMesh load_mesh(const MeshImport& import, MeshInfo& info, Diagnostics& diagnostics) {
+  const std::string ext = lower_extension(import.file);
+  info.format = ext;
+  if (!std::filesystem::exists(import.file)) fail(import, "file not found", "check the path (relative paths start at the study file's folder)");
+  if (ext == "step" || ext == "stp" || ext == "igs" || ext == "iges")
+    fail(import, "STEP and IGES need the optional OpenCASCADE importer, which this build does not include",
+         fmt::format("export the part as STL (in mm or m) or one of: {}", quoted_list(supported_mesh_formats())));
+  const auto& formats = supported_mesh_formats();
+  if (std::find(formats.begin(), formats.end(), ext) == formats.end())
+    fail(import, fmt::format("format '{}' is not supported", ext), fmt::format("use one of: {}", quoted_list(formats)));
+
+  const bool has_units = import.units || import.scale;
+  if (!has_units && (ext == "stl" || ext == "obj" || ext == "ply"))
+    fail(import, fmt::format("{} files carry no unit", ext == "stl" ? "STL" : ext == "obj" ? "OBJ" : "PLY"),
+         "add `units: mm` (or m, cm, in) or an explicit `scale`");
+
+  Assimp::Importer importer;
+  // the up axis of a DAE file is applied by assimp (to y up) unless the study gives its own
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, import.up_axis.has_value());
+  // JoinIdenticalVertices would be 95 % of the load time, and collision does not need shared vertices
+  const aiScene* scene = importer.ReadFile(import.file, aiProcess_Triangulate);
+  if (!scene || !scene->mRootNode) {
+    fail(import, fmt::format("assimp could not read it: {}", importer.GetErrorString()),
+         "check that the file is complete and of the format its extension says");
+  }
+  TriangleMesh mesh;
+  std::size_t skipped = 0;
+  flatten(scene, scene->mRootNode, aiMatrix4x4(), mesh, skipped);
+  if (mesh.triangles.empty()) fail(import, "contains no triangles", "export the surfaces, not only curves or points");
+
+  // units: the file's own for DAE (applied by assimp from <unit>), mm for 3MF, metres for glTF
+  UpAxis file_up = UpAxis::kZ;
+  if (ext == "gltf" || ext == "glb" || ext == "dae") file_up = UpAxis::kY;  // DAE: assimp turned it to y up
+  info.scale = Vector3::Ones();
+  if (import.scale) {
+    info.scale = *import.scale;
+    info.scale_source = "scale";
+  } else if (import.units && ext != "dae") {
+    info.scale.setConstant(*import.units);
+    info.scale_source = fmt::format("units ({} m per unit)", *import.units);
+  } else if (ext == "dae") {
+    info.scale_source = "DAE <unit>";
+    if (import.units)
+      diagnostics.warn(import.where, fmt::format("'{}': DAE files carry their own unit, which assimp applies; `units` is "
+                                                 "ignored (use `scale` to rescale on top)", import.file));
+  } else if (ext == "3mf") {
+    info.scale.setConstant(0.001);
+    info.scale_source = "3MF default (mm)";
+  } else {
+    info.scale_source = "glTF (metres)";
+  }
+  if (import.up_axis) {
+    if (ext == "gltf" || ext == "glb" || ext == "dae")
+      diagnostics.warn(import.where, fmt::format("'{}': up_axis {} overrides the file's own up axis", import.file,
+                                                 *import.up_axis == UpAxis::kY ? "y" : "z"));
+    file_up = *import.up_axis;
+  }
+  info.up_axis = file_up;
+  for (Vector3& v : mesh.vertices) {
+    v = v.cwiseProduct(info.scale);
+    if (file_up == UpAxis::kY) v = Vector3(v.x(), -v.z(), v.y());  // y up -> z up
+  }
+  if (skipped > 0)
+    diagnostics.note(import.where, fmt::format("'{}': {} point or line primitive(s) ignored", import.file, skipped));
+  info.degenerate = clean_mesh(mesh, import.where);
+  if (info.degenerate > 0)
+    diagnostics.warn(import.where, fmt::format("'{}': {} degenerate (zero-area) triangle(s) dropped", import.file, info.degenerate));
+  if (mesh.triangles.empty()) fail(import, "has only degenerate triangles", "re-export the mesh");
+  const double diagonal = mesh.bounds().diagonal().norm();
+  if (diagonal > 100.0 || diagonal < 0.01) {
+    const bool big = diagonal > 100.0;
+    fail(import,
+         fmt::format("its bounding box diagonal is {:.4g} m after scaling ({}), {} for a cell object", diagonal,
+                     info.scale_source, big ? "too large" : "too small"),
+         big ? "is the file in millimetres? set `units: mm`" : "is the file in metres while `units` says mm? set `units: m`");
+  }
+  info.triangles = mesh.triangles.size();
+  info.watertight = is_watertight(mesh);
+  return mesh;
+}
+
+TriangleMesh make_box_mesh(const Vector3& size) {
+  TriangleMesh m;
+  const Vector3 h = 0.5 * size;
+  for (int i = 0; i < 8; ++i) m.vertices.emplace_back(i & 1 ? h.x() : -h.x(), i & 2 ? h.y() : -h.y(), i & 4 ? h.z() : -h.z());
+  // outward, counter-clockwise faces
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) {
+    m.triangles.push_back({q[0], q[1], q[2]});
+    m.triangles.push_back({q[0], q[2], q[3]});
+  }
+  return m;
+}
+
+TriangleMesh make_cylinder_mesh(double radius, double length, int sides) {
+  TriangleMesh m;
+  const double R = radius / std::cos(M_PI / sides);  // circumscribed polygon
+  for (int k = 0; k < sides; ++k) {
+    const double a = 2 * M_PI * k / sides;
+    m.vertices.emplace_back(R * std::cos(a), R * std::sin(a), -0.5 * length);
+    m.vertices.emplace_back(R * std::cos(a), R * std::sin(a), 0.5 * length);
+  }
+  const int bottom = static_cast<int>(m.vertices.size());
+  m.vertices.emplace_back(0.0, 0.0, -0.5 * length);
+  m.vertices.emplace_back(0.0, 0.0, 0.5 * length);
+  for (int k = 0; k < sides; ++k) {
+    const int a0 = 2 * k, a1 = 2 * k + 1, b0 = 2 * ((k + 1) % sides), b1 = b0 + 1;
+    m.triangles.push_back({a0, b0, b1});
+    m.triangles.push_back({a0, b1, a1});
+    m.triangles.push_back({bottom, b0, a0});
+    m.triangles.push_back({bottom + 1, a1, b1});
+  }
+  return m;
+}
+
+}  // namespace wearplace

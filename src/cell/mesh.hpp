@@ -1,0 +1,70 @@
+#pragma once
+// Triangle meshes of the cell: loading CAD files (assimp stays inside mesh.cpp), unit and up-axis
+// handling, primitives as meshes, and the checks every mesh passes (finite, not empty, sane size).
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/diagnostics.hpp"
+#include "core/spatial.hpp"
+
+namespace wearplace {
+
+struct TriangleMesh {
+  std::vector<Vector3> vertices;
+  std::vector<std::array<int, 3>> triangles;
+
+  std::size_t size() const { return triangles.size(); }
+  Eigen::AlignedBox3d bounds() const;
+  void transform(const Pose& X);  // moves every vertex
+  void append(const TriangleMesh& other);
+};
+
+enum class UpAxis { kZ, kY };
+
+struct MeshImport {
+  std::string file;              // resolved path
+  std::optional<double> units;   // metres per file unit (m 1, mm 0.001, in 0.0254), when given
+  std::optional<Vector3> scale;  // an explicit scale (replaces units)
+  std::optional<UpAxis> up_axis; // when given; else the format's own (glTF y, DAE its file's, others z)
+  SourceLocation where;          // the object's key, for messages
+};
+
+struct MeshInfo {
+  std::string format;          // "stl", "obj", ...
+  std::size_t triangles = 0;   // kept
+  std::size_t degenerate = 0;  // dropped (zero area)
+  Vector3 scale = Vector3::Ones();  // applied to the file's coordinates
+  std::string scale_source;    // "units: mm", "scale", "DAE <unit>", "3MF default (mm)", "glTF (metres)"
+  UpAxis up_axis = UpAxis::kZ; // of the file, as used
+  bool watertight = false;     // every edge shared by exactly two triangles (after merging equal vertices)
+};
+
+// Metres per unit for a `units` value ("m", "mm", "cm", "in"); nullopt for anything else.
+std::optional<double> parse_length_unit(const std::string& unit);
+
+// The file extensions assimp reads here (lower case, no dot), for messages.
+const std::vector<std::string>& supported_mesh_formats();
+
+// Loads a mesh file in metres, z up, in the object's own frame (node transforms flattened, the root's
+// included). InputError (exit code 2) for: a missing file, a format that does not load (STEP/IGES: the
+// optional OpenCASCADE importer), a corrupt file, a format without units given neither `units` nor
+// `scale`, an empty mesh, non-finite vertices, a size that suggests a unit mistake. Zero-area triangles
+// are dropped and counted.
+TriangleMesh load_mesh(const MeshImport& import, MeshInfo& info, Diagnostics& diagnostics);
+
+// Drops zero-area triangles (returns how many), checks for non-finite vertices (InputError at `where`).
+std::size_t clean_mesh(TriangleMesh& mesh, const SourceLocation& where);
+
+// Whether every edge is shared by exactly two triangles once vertices at equal positions are merged.
+bool is_watertight(const TriangleMesh& mesh);
+
+// Primitive solids as closed meshes, centred on their frame (cylinder axis z). The cylinder's polygon
+// circumscribes the circle, so its surface is never inside the true cylinder (at most
+// r (1 / cos(pi / sides) - 1) outside: 0.2 % of r with 48 sides).
+TriangleMesh make_box_mesh(const Vector3& size);
+TriangleMesh make_cylinder_mesh(double radius, double length, int sides = 48);
+
+}  // namespace wearplace
