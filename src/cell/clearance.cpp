@@ -26,12 +26,6 @@ struct EmbreeScene {
 
 }  // namespace
 
-struct ClearanceData {
-  KinematicsData fk;
-  std::vector<Vector3> a, b;  // capsule ends in the base frame
-  explicit ClearanceData(const RobotModel& model) : fk(model) {}
-};
-
 struct CollisionWorld::Impl {
   const RobotModel& model;
   Cell cell;

@@ -17,7 +17,12 @@
 
 namespace wearplace {
 
-struct ClearanceData;
+// Per-thread scratch of a CollisionWorld (make one with CollisionWorld::make_data()).
+struct ClearanceData {
+  KinematicsData fk;
+  std::vector<Vector3> a, b;  // capsule ends in the base frame
+  explicit ClearanceData(const RobotModel& model) : fk(model) {}
+};
 
 struct PoseClearance {
   bool collision = false;

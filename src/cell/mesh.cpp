@@ -83,10 +83,10 @@ void flatten(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
 
 }  // namespace
 
-std::size_t clean_mesh(TriangleMesh& mesh, const SourceLocation& where) {
+std::size_t clean_mesh(TriangleMesh& mesh, const std::string& name, const SourceLocation& where) {
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
     if (!mesh.vertices[i].allFinite())
-      throw InputError(Problem{where, fmt::format("vertex {} is not finite ({}, {}, {})", i, mesh.vertices[i].x(),
+      throw InputError(Problem{where, fmt::format("mesh '{}': vertex {} is not finite ({}, {}, {})", name, i, mesh.vertices[i].x(),
                                                   mesh.vertices[i].y(), mesh.vertices[i].z()),
                                "repair or re-export the mesh"});
   }
@@ -187,7 +187,7 @@ TriangleMesh load_mesh(const MeshImport& import, MeshInfo& info, Diagnostics& di
   }
   if (skipped > 0)
     diagnostics.note(import.where, fmt::format("'{}': {} point or line primitive(s) ignored", import.file, skipped));
-  info.degenerate = clean_mesh(mesh, import.where);
+  info.degenerate = clean_mesh(mesh, import.file, import.where);
   if (info.degenerate > 0)
     diagnostics.warn(import.where, fmt::format("'{}': {} degenerate (zero-area) triangle(s) dropped", import.file, info.degenerate));
   if (mesh.triangles.empty()) fail(import, "has only degenerate triangles", "re-export the mesh");

@@ -55,8 +55,9 @@ const std::vector<std::string>& supported_mesh_formats();
 // are dropped and counted.
 TriangleMesh load_mesh(const MeshImport& import, MeshInfo& info, Diagnostics& diagnostics);
 
-// Drops zero-area triangles (returns how many), checks for non-finite vertices (InputError at `where`).
-std::size_t clean_mesh(TriangleMesh& mesh, const SourceLocation& where);
+// Drops zero-area triangles (returns how many), checks for non-finite vertices (an InputError that
+// names `name` at `where`).
+std::size_t clean_mesh(TriangleMesh& mesh, const std::string& name, const SourceLocation& where);
 
 // Whether every edge is shared by exactly two triangles once vertices at equal positions are merged.
 bool is_watertight(const TriangleMesh& mesh);
