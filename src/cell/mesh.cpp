@@ -105,7 +105,8 @@ std::size_t clean_mesh(TriangleMesh& mesh, const std::string& name, const Source
 bool is_watertight(const TriangleMesh& mesh) {
   if (mesh.triangles.empty()) return false;
   // merge vertices at bit-identical positions (STL repeats every vertex), then count directed edges:
-  // a closed, consistently oriented surface has each edge once in each direction
+  // a closed, consistently oriented surface uses every edge as often in one direction as in the other
+  // (once each for a manifold; closed parts that touch along an edge share it, which ray parity allows)
   std::map<std::tuple<double, double, double>, int> ids;
   std::vector<int> id(mesh.vertices.size());
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
@@ -116,9 +117,8 @@ bool is_watertight(const TriangleMesh& mesh) {
   for (const auto& t : mesh.triangles)
     for (int k = 0; k < 3; ++k) ++edges[{id[static_cast<std::size_t>(t[k])], id[static_cast<std::size_t>(t[(k + 1) % 3])]}];
   for (const auto& [edge, count] : edges) {
-    if (count != 1) return false;
     const auto back = edges.find({edge.second, edge.first});
-    if (back == edges.end() || back->second != 1) return false;
+    if (back == edges.end() || back->second != count) return false;
   }
   return true;
 }

@@ -39,7 +39,8 @@ struct MeshInfo {
   Vector3 scale = Vector3::Ones();  // applied to the file's coordinates
   std::string scale_source;    // "units: mm", "scale", "DAE <unit>", "3MF default (mm)", "glTF (metres)"
   UpAxis up_axis = UpAxis::kZ; // of the file, as used
-  bool watertight = false;     // every edge shared by exactly two triangles (after merging equal vertices)
+  bool watertight = false;     // closed and consistently oriented: every edge used as often in each
+                               // direction (after merging equal vertices), so ray parity is sound
 };
 
 // Metres per unit for a `units` value ("m", "mm", "cm", "in"); nullopt for anything else.
@@ -59,7 +60,8 @@ TriangleMesh load_mesh(const MeshImport& import, MeshInfo& info, Diagnostics& di
 // names `name` at `where`).
 std::size_t clean_mesh(TriangleMesh& mesh, const std::string& name, const SourceLocation& where);
 
-// Whether every edge is shared by exactly two triangles once vertices at equal positions are merged.
+// Whether the surface is closed and consistently oriented: once vertices at equal positions are merged,
+// every edge is used as often in one direction as in the other.
 bool is_watertight(const TriangleMesh& mesh);
 
 // Primitive solids as closed meshes, centred on their frame (cylinder axis z). The cylinder's polygon

@@ -137,6 +137,19 @@ TEST(Mesh, PrimitivesAreClosedAndOutward) {
                     m.vertices[static_cast<std::size_t>(t[1])].cross(m.vertices[static_cast<std::size_t>(t[2])])) / 6.0;
     EXPECT_GT(volume, 0.0);
   }
+  // one face turned inside out, or one missing: not closed
+  TriangleMesh flipped = make_box_mesh(Vector3::Ones());
+  std::swap(flipped.triangles[3][1], flipped.triangles[3][2]);
+  EXPECT_FALSE(is_watertight(flipped));
+  TriangleMesh open = make_box_mesh(Vector3::Ones());
+  open.triangles.pop_back();
+  EXPECT_FALSE(is_watertight(open));
+  // two closed boxes sharing an edge are still closed
+  TriangleMesh pair = make_box_mesh(Vector3::Ones());
+  TriangleMesh other = make_box_mesh(Vector3::Ones());
+  other.transform(make_pose(Vector3(1, 1, 0)));
+  pair.append(other);
+  EXPECT_TRUE(is_watertight(pair));
   // the cylinder's polygon circumscribes: its faces never come inside the true radius
   const TriangleMesh c = make_cylinder_mesh(0.1, 0.5, 48);
   for (const Vector3& v : c.vertices) {
