@@ -33,6 +33,11 @@ struct CollisionWorld::Impl {
   RTCDevice device = nullptr;
   EmbreeScene fixed, base;                           // cell frame; base frame (mounts that follow the base)
   std::vector<std::vector<Triangle>> triangles;      // per object, double
+  struct Sphere {
+    Vector3 centre;
+    double radius;
+  };
+  std::vector<std::vector<Sphere>> spheres;          // per object: a sphere around each triangle
   std::vector<std::vector<char>> applies;            // [capsule][object]: the capsule must keep clear of it
   std::vector<std::vector<double>> reach;            // [capsule][joint]: displacement per radian (or metre)
   std::vector<int> analytic;                         // spheres and planes
@@ -47,6 +52,7 @@ struct CollisionWorld::Impl {
       rtcSetSceneBuildQuality(sc, RTC_BUILD_QUALITY_HIGH);
     }
     triangles.resize(cell.objects.size());
+    spheres.resize(cell.objects.size());
     for (std::size_t o = 0; o < cell.objects.size(); ++o) {
       const CellObject& obj = cell.objects[o];
       if (obj.spec.shape == ShapeKind::kSphere || obj.spec.shape == ShapeKind::kPlane) {
@@ -58,6 +64,10 @@ struct CollisionWorld::Impl {
       for (const auto& t : obj.mesh.triangles)
         tris.push_back({obj.mesh.vertices[static_cast<std::size_t>(t[0])], obj.mesh.vertices[static_cast<std::size_t>(t[1])],
                         obj.mesh.vertices[static_cast<std::size_t>(t[2])]});
+      for (const Triangle& t : tris) {
+        const Vector3 mid = (t.a + t.b + t.c) / 3.0;
+        spheres[o].push_back({mid, std::max({(t.a - mid).norm(), (t.b - mid).norm(), (t.c - mid).norm()})});
+      }
       EmbreeScene& target = obj.spec.follows_base ? base : fixed;
       RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
       auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
@@ -126,10 +136,10 @@ struct CollisionWorld::Impl {
     if (args->geomID >= q.scene->object_of_geometry.size()) return false;
     const int o = q.scene->object_of_geometry[args->geomID];
     if (o < 0 || !q.impl->applies[static_cast<std::size_t>(q.capsule)][static_cast<std::size_t>(o)]) return false;
+    // a cheap exact bound first: the piece's distance to the triangle's bounding sphere
+    const Sphere& bound = q.impl->spheres[static_cast<std::size_t>(o)][args->primID];
+    if (point_segment_distance(bound.centre, q.p0, q.p1) - bound.radius >= q.best) return false;
     const Triangle& t = q.impl->triangles[static_cast<std::size_t>(o)][args->primID];
-    // cheap bound first: the piece is within h of its centre
-    const double d_centre = (q.centre - closest_point_on_triangle(q.centre, t)).norm();
-    if (d_centre - q.h >= q.best) return false;
     const double d = segment_triangle_distance(q.p0, q.p1, t);
     if (d < q.best) {
       q.best = d;
@@ -146,9 +156,11 @@ struct CollisionWorld::Impl {
   // the smallest axis-to-surface distance from the segment [A, B] to the triangles of `scene` that the
   // capsule must keep clear of, searched up to `limit`; kInf beyond it
   double mesh_distance(const EmbreeScene& scene, int capsule, const Vector3& A, const Vector3& B, double limit, int& object) const {
+    if (scene.object_of_geometry.empty()) return kInf;
     const double length = (B - A).norm();
     const double r = shapes.capsules[static_cast<std::size_t>(capsule)].radius;
-    const int pieces = std::max(1, std::min(16, static_cast<int>(std::ceil(length / std::max(r, 0.01)))));
+    // pieces about 4 radii long: fewer Embree traversals, each pruned by the exact bound in on_candidate
+    const int pieces = std::max(1, std::min(16, static_cast<int>(std::ceil(length / std::max(4.0 * r, 0.04)))));
     Query q{this, &scene, capsule, A, B, A, 0.0, limit, -1};
     q.h = 0.5 * length / pieces;
     RTCPointQueryContext context;

@@ -23,3 +23,7 @@ add_executable(bench_kinematics bench_kinematics.cpp)
 target_link_libraries(bench_kinematics PRIVATE wearplace_kinematics wearplace_path wearplace_oracles benchmark::benchmark wearplace_options)
 target_include_directories(bench_kinematics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(bench_kinematics PRIVATE WEARPLACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_cell bench_cell.cpp)
+target_link_libraries(bench_cell PRIVATE wearplace_cell benchmark::benchmark wearplace_options)
+target_include_directories(bench_cell PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
