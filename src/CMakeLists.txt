@@ -40,9 +40,9 @@ wearplace_module(dynamics
 set_source_files_properties(dynamics/inverse_dynamics.cpp PROPERTIES COMPILE_OPTIONS "-UNDEBUG")
 
 wearplace_module(app
-  SOURCES app/cli.cpp app/torques_command.cpp app/path_command.cpp
+  SOURCES app/cli.cpp app/torques_command.cpp app/path_command.cpp app/cell_command.cpp
   PUBLIC wearplace_core
-  PRIVATE wearplace_io wearplace_path wearplace_robot wearplace_kinematics wearplace_dynamics CLI11::CLI11 spdlog::spdlog)
+  PRIVATE wearplace_io wearplace_path wearplace_robot wearplace_kinematics wearplace_cell wearplace_dynamics CLI11::CLI11 spdlog::spdlog)
 
 add_executable(wearplace app/main.cpp)
 target_link_libraries(wearplace PRIVATE wearplace_app wearplace_options)

@@ -39,7 +39,7 @@ if(WEARPLACE_BUILD_TESTS)
     LIBS wearplace_cell)
   wearplace_test(test_dynamics LABEL unit SOURCES dynamics/test_inverse_dynamics.cpp support/allocation_counter.cpp
     LIBS wearplace_dynamics wearplace_kinematics wearplace_oracles)
-  wearplace_test(test_app LABEL integration SOURCES app/test_torques_command.cpp app/test_path_command.cpp
+  wearplace_test(test_app LABEL integration SOURCES app/test_torques_command.cpp app/test_path_command.cpp app/test_cell_command.cpp
     LIBS wearplace_io wearplace_robot wearplace_dynamics wearplace_path)
   add_dependencies(test_app wearplace)
 endif()

@@ -1,11 +1,13 @@
 #include "app/cli.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <ostream>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "app/cell_command.hpp"
 #include "app/path_command.hpp"
 #include "app/torques_command.hpp"
 #include "core/error.hpp"
@@ -60,6 +62,22 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   CLI::Option* dt_option = path_cmd->add_option("--dt", path.dt, "Sample step, s (default 0.008)");
   CLI::Option* speed_option = path_cmd->add_option("--speed", speed, "Nominal TCP speed, m/s (replaces the file's)");
 
+  // cell
+  CellRequest cell;
+  std::string base_text, base_rpy_text;
+  CLI::App* cell_cmd = cli.add_subcommand(
+      "cell", "Load a cell file and the robot's collision shapes, print them, and optionally check one pose.");
+  cell_cmd->footer(
+      "Example: wearplace cell assets/cells/workcell/cell.yaml --q 0,-1.57,0,-1.57,0,0 --base -0.3,0,0.8\n"
+      "Exit code 0 when the pose (if given) is clear, 3 when it collides, 2 for bad input.");
+  cell_cmd->add_option("file", cell.file, "Cell file (.yaml, docs/cell-format.md)")->required();
+  cell_cmd->add_option("--robot", cell.robot, "URDF file, or a built-in robot name")->capture_default_str();
+  cell_cmd->add_option("--tip", cell.tip, "Tip frame (a URDF link) ending the chain")->capture_default_str();
+  cell_cmd->add_option("--package-path", cell.package_paths, "Directory searched for package:// mesh URIs (repeatable)");
+  cell_cmd->add_option("--q", cell.q, "Joint angles to check, rad, comma separated")->delimiter(',');
+  cell_cmd->add_option("--base", base_text, "Base origin in the cell frame, m (default 0,0,0)");
+  cell_cmd->add_option("--base-rpy-deg", base_rpy_text, "Base roll, pitch, yaw in the cell frame, degrees (default 0,0,0)");
+
   Diagnostics diagnostics;
   try {
     // a misspelt subcommand gets a suggestion (CLI11 would only say that one is required)
@@ -86,6 +104,13 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
       if (speed_option->count() > 0) path.speed = speed;
       path.dt_given = dt_option->count() > 0;
       run_path(path, out, err, diagnostics);
+    }
+    if (cell_cmd->parsed()) {
+      if (!base_text.empty()) cell.base_xyz = parse_vector3(base_text, "--base");
+      if (!base_rpy_text.empty()) cell.base_rpy = parse_vector3(base_rpy_text, "--base-rpy-deg") * (M_PI / 180.0);
+      const bool clear = run_cell(cell, out, diagnostics);
+      print_diagnostics(diagnostics, err);
+      return static_cast<int>(clear ? ExitCode::kSuccess : ExitCode::kNoValidLocation);
     }
     print_diagnostics(diagnostics, err);
     return static_cast<int>(ExitCode::kSuccess);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 #include <set>
@@ -85,6 +86,9 @@ void place_capsules(const RobotModel& model, const std::vector<Capsule>& capsule
   }
 }
 
+// pairs that never touch in the samples are left out only if they never came nearer than this (m)
+constexpr double kNearMiss = 0.05;
+
 double unit_random(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 }  // namespace
@@ -149,6 +153,8 @@ RobotShapes make_robot_shapes(const RobotModel& model, const std::vector<Capsule
   } else {
     // sampled: pairs that touch in every sample (overlapping by design) or in none are not checked
     std::vector<std::vector<int>> touches(static_cast<std::size_t>(groups), std::vector<int>(static_cast<std::size_t>(groups), 0));
+    std::vector<std::vector<double>> closest(static_cast<std::size_t>(groups),
+                                             std::vector<double>(static_cast<std::size_t>(groups), std::numeric_limits<double>::infinity()));
     std::mt19937_64 rng(20211);
     KinematicsData data(model);
     std::vector<Vector3> a(shapes.capsules.size()), b(shapes.capsules.size());
@@ -165,22 +171,27 @@ RobotShapes make_robot_shapes(const RobotModel& model, const std::vector<Capsule
       for (std::size_t i = 0; i < shapes.capsules.size(); ++i)
         for (std::size_t k = i + 1; k < shapes.capsules.size(); ++k) {
           const int g = std::min(shapes.group_of[i], shapes.group_of[k]), h = std::max(shapes.group_of[i], shapes.group_of[k]);
-          if (g == h || hit[static_cast<std::size_t>(g)][static_cast<std::size_t>(h)]) continue;
-          const double d = segment_segment_distance(a[i], b[i], a[k], b[k]);
-          if (d < shapes.capsules[i].radius + shapes.capsules[k].radius + settings.self_margin)
-            hit[static_cast<std::size_t>(g)][static_cast<std::size_t>(h)] = 1;
+          if (g == h) continue;
+          const double d = segment_segment_distance(a[i], b[i], a[k], b[k]) - shapes.capsules[i].radius - shapes.capsules[k].radius;
+          double& c = closest[static_cast<std::size_t>(g)][static_cast<std::size_t>(h)];
+          c = std::min(c, d);
+          if (d < settings.self_margin) hit[static_cast<std::size_t>(g)][static_cast<std::size_t>(h)] = 1;
         }
       for (int g = 0; g < groups; ++g)
         for (int h = g + 1; h < groups; ++h) touches[static_cast<std::size_t>(g)][static_cast<std::size_t>(h)] += hit[static_cast<std::size_t>(g)][static_cast<std::size_t>(h)];
     }
     for (int g = 0; g < groups; ++g)
       for (int h = g + 1; h < groups; ++h) {
+        // a pair that never touched but came near may touch in a pose the samples missed: keep it
         const int t = touches[static_cast<std::size_t>(g)][static_cast<std::size_t>(h)];
-        if (t == 0 || t == settings.allowed_samples) allowed.insert({g, h});
+        const bool never = t == 0 && closest[static_cast<std::size_t>(g)][static_cast<std::size_t>(h)] > kNearMiss;
+        if (never || t == settings.allowed_samples) allowed.insert({g, h});
       }
   }
+  std::vector<char> has_capsules(static_cast<std::size_t>(groups), 0);
+  for (int g : shapes.group_of) has_capsules[static_cast<std::size_t>(g)] = 1;
   for (const auto& [g, h] : allowed)
-    shapes.allowed.emplace_back(shapes.group_names[static_cast<std::size_t>(g)], shapes.group_names[static_cast<std::size_t>(h)]);
+    if (has_capsules[static_cast<std::size_t>(g)] && has_capsules[static_cast<std::size_t>(h)]) shapes.allowed.emplace_back(shapes.group_names[static_cast<std::size_t>(g)], shapes.group_names[static_cast<std::size_t>(h)]);
   for (std::size_t i = 0; i < shapes.capsules.size(); ++i)
     for (std::size_t k = i + 1; k < shapes.capsules.size(); ++k) {
       const int g = std::min(shapes.group_of[i], shapes.group_of[k]), h = std::max(shapes.group_of[i], shapes.group_of[k]);

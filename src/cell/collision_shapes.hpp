@@ -39,7 +39,8 @@ struct RobotShapes {
 // Capsules of every body from the model's collision elements (meshes loaded to fit their bounds) and of
 // the tool (given in the tool0 frame: `tool_frame` is that frame's index in the model). The allowed-
 // collision list: adjacent groups always; then `settings.allowed_pairs` when given, else the pairs that
-// touch in all or in none of `settings.allowed_samples` seeded random joint poses within the limits.
+// touch in all of `settings.allowed_samples` seeded random joint poses within the limits, or in none while
+// never coming within 0.05 m (a near miss keeps a pair checked).
 RobotShapes make_robot_shapes(const RobotModel& model, const std::vector<Capsule>& tool_capsules_in_tool0, int tool_frame,
                               const CollisionSettings& settings, Diagnostics& diagnostics);
 
