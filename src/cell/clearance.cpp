@@ -33,11 +33,13 @@ struct CollisionWorld::Impl {
   RTCDevice device = nullptr;
   EmbreeScene fixed, base;                           // cell frame; base frame (mounts that follow the base)
   std::vector<std::vector<Triangle>> triangles;      // per object, double
-  struct Sphere {
-    Vector3 centre;
+  struct Bounds {
+    Vector3 centre;  // of a sphere around the triangle
     double radius;
+    Vector3 normal;  // unit normal of its plane
+    double offset;   // normal . (any vertex)
   };
-  std::vector<std::vector<Sphere>> spheres;          // per object: a sphere around each triangle
+  std::vector<std::vector<Bounds>> bounds;           // per object, per triangle
   std::vector<std::vector<char>> applies;            // [capsule][object]: the capsule must keep clear of it
   std::vector<std::vector<double>> reach;            // [capsule][joint]: displacement per radian (or metre)
   std::vector<int> analytic;                         // spheres and planes
@@ -52,7 +54,7 @@ struct CollisionWorld::Impl {
       rtcSetSceneBuildQuality(sc, RTC_BUILD_QUALITY_HIGH);
     }
     triangles.resize(cell.objects.size());
-    spheres.resize(cell.objects.size());
+    bounds.resize(cell.objects.size());
     for (std::size_t o = 0; o < cell.objects.size(); ++o) {
       const CellObject& obj = cell.objects[o];
       if (obj.spec.shape == ShapeKind::kSphere || obj.spec.shape == ShapeKind::kPlane) {
@@ -66,7 +68,8 @@ struct CollisionWorld::Impl {
                         obj.mesh.vertices[static_cast<std::size_t>(t[2])]});
       for (const Triangle& t : tris) {
         const Vector3 mid = (t.a + t.b + t.c) / 3.0;
-        spheres[o].push_back({mid, std::max({(t.a - mid).norm(), (t.b - mid).norm(), (t.c - mid).norm()})});
+        const Vector3 n = (t.b - t.a).cross(t.c - t.a).normalized();  // degenerate triangles were dropped
+        bounds[o].push_back({mid, std::max({(t.a - mid).norm(), (t.b - mid).norm(), (t.c - mid).norm()}), n, n.dot(t.a)});
       }
       EmbreeScene& target = obj.spec.follows_base ? base : fixed;
       RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -136,8 +139,10 @@ struct CollisionWorld::Impl {
     if (args->geomID >= q.scene->object_of_geometry.size()) return false;
     const int o = q.scene->object_of_geometry[args->geomID];
     if (o < 0 || !q.impl->applies[static_cast<std::size_t>(q.capsule)][static_cast<std::size_t>(o)]) return false;
-    // a cheap exact bound first: the piece's distance to the triangle's bounding sphere
-    const Sphere& bound = q.impl->spheres[static_cast<std::size_t>(o)][args->primID];
+    // cheap lower bounds first: the piece's distance to the triangle's plane, then to its bounding sphere
+    const Bounds& bound = q.impl->bounds[static_cast<std::size_t>(o)][args->primID];
+    const double s0 = bound.normal.dot(q.p0) - bound.offset, s1 = bound.normal.dot(q.p1) - bound.offset;
+    if (s0 * s1 > 0.0 && std::min(std::abs(s0), std::abs(s1)) >= q.best) return false;
     if (point_segment_distance(bound.centre, q.p0, q.p1) - bound.radius >= q.best) return false;
     const Triangle& t = q.impl->triangles[static_cast<std::size_t>(o)][args->primID];
     const double d = segment_triangle_distance(q.p0, q.p1, t);
@@ -326,6 +331,12 @@ PoseClearance CollisionWorld::check_pose(const KinematicsData& fk, const Pose& X
     }
   }
   for (std::size_t p = 0; p < w.shapes.checked.size(); ++p) {
+    // a bound from the capsules' enclosing spheres first: exact only where it could matter
+    const auto [i, k] = w.shapes.checked[p];
+    const std::size_t a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(k);
+    const double bound = (0.5 * (data.a[a] + data.b[a] - data.a[b] - data.b[b])).norm() - 0.5 * (data.b[a] - data.a[a]).norm() -
+                         0.5 * (data.b[b] - data.a[b]).norm() - w.shapes.capsules[a].radius - w.shapes.capsules[b].radius;
+    if (bound >= out.min_self_clearance && bound >= w.cell.collision.self_margin) continue;
     const double d = w.pair_clearance(p, data);
     out.min_self_clearance = std::min(out.min_self_clearance, d);
     if (d < w.cell.collision.self_margin && !out.collision) {
