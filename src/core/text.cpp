@@ -45,7 +45,15 @@ std::string closest_match(std::string_view word, const std::vector<std::string>&
       best = c;
     }
   }
-  return best;
+  if (!best.empty() || word_lower.size() < 3) return best;
+  // a shortened name ("upper_arm" for "upper_arm_link"): the one candidate that starts with it
+  std::string prefixed;
+  for (const std::string& c : candidates) {
+    if (lower(c).rfind(word_lower, 0) != 0) continue;
+    if (!prefixed.empty()) return {};
+    prefixed = c;
+  }
+  return prefixed;
 }
 
 std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates) {

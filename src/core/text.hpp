@@ -11,7 +11,8 @@ namespace wearplace {
 std::size_t edit_distance(std::string_view a, std::string_view b);
 
 // The candidate closest to `word`, or "" when none is close enough to be a plausible typo
-// (distance at most max(2, |word| / 3), or one is a case-insensitive match of the other).
+// (distance at most max(2, |word| / 3), or one is a case-insensitive match of the other), or else the
+// only candidate that starts with `word` (3 characters or more: "upper_arm" for "upper_arm_link").
 std::string closest_match(std::string_view word, const std::vector<std::string>& candidates);
 
 // " (did you mean 'x'?)" or "" when there is no close candidate.

@@ -335,6 +335,24 @@ TEST(SelfCollision, TheSampledAllowedListExcludesNoPairThatCanCollide) {
   EXPECT_TRUE(found);
 }
 
+TEST(SelfCollision, AGivenAllowedListReplacesTheSampledOneAndUnknownLinksAreErrors) {
+  CellSpec spec;
+  spec.collision.allowed_pairs = std::vector<std::pair<std::string, std::string>>{{"upper_arm_link", "wrist_2_link"}};
+  World w(spec);
+  const RobotShapes& shapes = w.world->shapes();
+  // adjacent pairs plus the one given: 6 + 1
+  EXPECT_EQ(shapes.allowed.size(), 7u);
+  for (const auto& [i, k] : shapes.checked) {
+    const std::string a = shapes.group_names[static_cast<std::size_t>(shapes.group_of[static_cast<std::size_t>(i)])];
+    const std::string b = shapes.group_names[static_cast<std::size_t>(shapes.group_of[static_cast<std::size_t>(k)])];
+    EXPECT_FALSE((a == "upper_arm_link" && b == "wrist_2_link") || (b == "upper_arm_link" && a == "wrist_2_link"));
+  }
+  spec.collision.allowed_pairs = std::vector<std::pair<std::string, std::string>>{{"upper_arm", "wrist_2_link"}};
+  const std::string m = testing::input_error_message([&] { World bad(spec); });
+  EXPECT_NE(m.find("unknown link 'upper_arm'"), std::string::npos) << m;
+  EXPECT_NE(m.find("did you mean 'upper_arm_link'"), std::string::npos) << m;
+}
+
 TEST(Trajectory, SkippingByDisplacementFindsTheSameFirstCollisionWithFewerChecks) {
   CellSpec spec;
   spec.objects.push_back(box_object("table", ObjectRole::kMount, Vector3(2, 2, 0.1), Vector3(0, 0, -0.05)));

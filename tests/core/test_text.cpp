@@ -26,5 +26,11 @@ TEST(Text, QuotedListShortensLongLists) {
   EXPECT_EQ(quoted_list({"a", "b", "c"}, 2), "'a', 'b' ... and 1 more");
 }
 
+TEST(Text, AShortenedNameSuggestsTheOneCandidateItStarts) {
+  EXPECT_EQ(closest_match("upper_arm", {"upper_arm_link", "forearm_link"}), "upper_arm_link");
+  EXPECT_EQ(closest_match("wrist", {"wrist_1_link", "wrist_2_link"}), "");  // ambiguous
+  EXPECT_EQ(closest_match("up", {"upper_arm_link"}), "");                    // too short to mean it
+}
+
 }  // namespace
 }  // namespace wearplace
