@@ -39,6 +39,11 @@ wearplace_module(dynamics
 # every translation unit that includes Simbody headers is compiled with NDEBUG undefined.
 set_source_files_properties(dynamics/inverse_dynamics.cpp PROPERTIES COMPILE_OPTIONS "-UNDEBUG")
 
+# the placement search: grid, candidate evaluation, wear criterion, ranking
+wearplace_module(search
+  SOURCES search/wear.cpp
+  PUBLIC wearplace_core)
+
 wearplace_module(app
   SOURCES app/cli.cpp app/torques_command.cpp app/path_command.cpp app/cell_command.cpp
   PUBLIC wearplace_core

@@ -11,11 +11,25 @@ namespace {
 
 constexpr double kPi = M_PI;
 
-Matrix3 rot(const Vector3& w, double angle) { return Eigen::AngleAxisd(angle, w).toRotationMatrix(); }
+// rotation by `angle` about the unit axis w (Rodrigues: c I + s [w]x + (1 - c) w w^T)
+Matrix3 rot(const Vector3& w, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  Matrix3 R = (1.0 - c) * (w * w.transpose());
+  R.diagonal().array() += c;
+  R(0, 1) -= s * w.z();
+  R(1, 0) += s * w.z();
+  R(0, 2) += s * w.y();
+  R(2, 0) -= s * w.y();
+  R(1, 2) -= s * w.x();
+  R(2, 1) += s * w.x();
+  return R;
+}
 
-// rotation of point p about the line through o along w
+// rotation of point p about the line through o along the unit axis w (Rodrigues on the vector)
 Vector3 rotate_point(const Vector3& p, const Vector3& o, const Vector3& w, double angle) {
-  return o + rot(w, angle) * (p - o);
+  const double c = std::cos(angle), s = std::sin(angle);
+  const Vector3 v = p - o;
+  return o + c * v + s * w.cross(v) + ((1.0 - c) * w.dot(v)) * w;
 }
 
 // the angle about unit w that turns vector a towards b (components along w ignored);
@@ -114,10 +128,22 @@ std::optional<UrGeometry> detect_ur_geometry(const RobotModel& model) {
   return g;
 }
 
+int ur_branch_index(const std::string& name) {
+  if (name.size() != 3) return -1;
+  const int shoulder = name[0] == 'L' ? 0 : name[0] == 'R' ? 1 : -1;
+  const int elbow = name[1] == 'U' ? 0 : name[1] == 'D' ? 1 : -1;
+  const int wrist = name[2] == 'F' ? 0 : name[2] == 'N' ? 1 : -1;
+  if (shoulder < 0 || elbow < 0 || wrist < 0) return -1;
+  return 4 * shoulder + 2 * elbow + wrist;
+}
+
 std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& ur, const Pose& X_RTip, double q6_seed,
-                                    double q1_seed) {
+                                    double q1_seed, unsigned branches) {
   std::vector<IkSolution> out;
   out.reserve(8);
+  auto wanted = [&](char shoulder, char elbow, char wrist) {
+    return (branches >> ur_branch_index(std::string{shoulder, elbow, wrist})) & 1u;
+  };
   std::optional<KinematicsData> data;  // made only when a solution needs checking
   // a calibrated model is solved on its nominal structure: allow the roots a little slack, then polish
   const double slack = ur.exact ? 1e-10 : 1e-3;
@@ -154,6 +180,7 @@ std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& u
     for (int wrist = 0; wrist < 2; ++wrist) {
       const double q5 = wrap_to_pi(s5.phi + (wrist == 0 ? s5.psi : -s5.psi));
       const char wrist_name = (wrist == 0) == plus_has_larger_sine ? 'N' : 'F';
+      if (!wanted(shoulder_name, 'U', wrist_name) && !wanted(shoulder_name, 'D', wrist_name)) continue;
       const Matrix3 R5 = rot(w[4], q5);
       // q6: Rot(w6, -q6) (R5^T n0) = R_tip0 R_target^T n1
       const Vector3 a = R5.transpose() * n0;
@@ -195,7 +222,7 @@ std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& u
       }
       for (int elbow = 0; elbow < 2; ++elbow) {
         const char elbow_name = (elbow == 0) == (height[0] >= height[1]) ? 'U' : 'D';
-        if (!has_theta2[elbow]) continue;
+        if (!has_theta2[elbow] || !wanted(shoulder_name, elbow_name, wrist_name)) continue;
         const double theta3 = theta3_roots[elbow];
         const std::optional<double> theta2 = theta2_roots[elbow];
         const double q2 = wrap_to_pi(s2 * *theta2), q3 = wrap_to_pi(s3 * theta3);

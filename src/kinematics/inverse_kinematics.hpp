@@ -37,6 +37,11 @@ inline constexpr double kUrDistanceTolerance = 0.01;  // m
 
 std::optional<UrGeometry> detect_ur_geometry(const RobotModel& model);
 
+// Index 0..7 of a closed-form branch name (4 shoulder + 2 elbow + wrist, with L U F = 0), -1 for
+// anything else.
+int ur_branch_index(const std::string& name);
+inline constexpr unsigned kAllUrBranches = 0xFFu;
+
 struct IkSolution {
   std::string branch;  // "LUF", ... or "n0", ...
   VectorX q;           // joint angles, each in (-pi, pi]
@@ -46,8 +51,9 @@ struct IkSolution {
 // At the wrist singularity (sin q5 ~ 0) joint 6 takes q6_seed; at the shoulder singularity (the wrist
 // point on axis 1) joint 1 takes q1_seed. Calibrated models are polished by Levenberg-Marquardt steps
 // on the true model; a solution that misses the pose by more than 1e-10 m / 1e-9 rad is dropped.
+// `branches`: a bit set of ur_branch_index() values; only those branches are solved (all by default).
 std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& ur, const Pose& X_RTip,
-                                    double q6_seed = 0.0, double q1_seed = 0.0);
+                                    double q6_seed = 0.0, double q1_seed = 0.0, unsigned branches = kAllUrBranches);
 
 struct NumericIkOptions {
   double position_tolerance = 1e-10;  // m

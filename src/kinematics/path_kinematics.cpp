@@ -134,8 +134,19 @@ std::vector<BranchResult> track_branches(const RobotModel& model, const std::opt
   VectorX q(n), qd(n), qdd(n), candidate(n), q_pred(n);
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const Pose X_tip = tip_pose(k);
-    std::vector<IkSolution> common;
-    if (k > 0 && ur) common = solve_ur_ik(model, *ur, X_tip, 0.0);
+    // the closed form for the branches still followed; all 8 (once per sample, when needed) where a
+    // branch's nearest solution carries another name, as where two roots meet and their names swap
+    std::vector<IkSolution> common, common_all;
+    unsigned live = 0;
+    if (k > 0 && ur) {
+      for (const Tracker& tr : trackers) {
+        const int i = ur_branch_index(tr.b.name);
+        if (tr.live) live |= i < 0 ? kAllUrBranches : 1u << i;
+      }
+      if (live == 0) break;
+      common = solve_ur_ik(model, *ur, X_tip, 0.0, 0.0, live);
+      if (live == kAllUrBranches) common_all = common;
+    }
     for (Tracker& tr : trackers) {
       if (!tr.live) continue;
       BranchResult& b = tr.b;
@@ -156,23 +167,32 @@ std::vector<BranchResult> track_branches(const RobotModel& model, const std::opt
         q_pred = tr.q_prev + tr.qd_prev * dt + 0.5 * tr.qdd_prev * dt * dt;
         const bool own = !ur || std::abs(std::sin(tr.q_prev[4])) < 1e-3;
         const std::vector<IkSolution> mine = own ? solutions_at(model, ur, X_tip, &tr.q_prev) : std::vector<IkSolution>{};
-        const std::vector<IkSolution>& found = own ? mine : common;
-        if (found.empty()) {
+        auto nearest = [&](const std::vector<IkSolution>& found) {
+          const IkSolution* chosen = nullptr;
+          double best = 1e300;
+          for (const IkSolution& s : found) {
+            double d = 0.0;
+            for (int j = 0; j < n; ++j) {
+              candidate[j] = model.joints[static_cast<std::size_t>(j)].is_revolute() ? q_pred[j] + wrap_to_pi(s.q[j] - q_pred[j])
+                                                                                   : s.q[j];
+              d = std::max(d, std::abs(candidate[j] - q_pred[j]));
+            }
+            if (d < best) {
+              best = d;
+              q = candidate;
+              chosen = &s;
+            }
+          }
+          return chosen;
+        };
+        const IkSolution* chosen = nearest(own ? mine : common);
+        if (!own && ur && (!chosen || chosen->branch != b.name) && live != kAllUrBranches) {
+          if (common_all.empty()) common_all = solve_ur_ik(model, *ur, X_tip, 0.0);
+          chosen = nearest(common_all);
+        }
+        if (!chosen) {
           fail(Rejection::kUnreachable, "no inverse kinematics solution", false);
           continue;
-        }
-        double best = 1e300;
-        for (const IkSolution& s : found) {
-          double d = 0.0;
-          for (int j = 0; j < n; ++j) {
-            candidate[j] = model.joints[static_cast<std::size_t>(j)].is_revolute() ? q_pred[j] + wrap_to_pi(s.q[j] - q_pred[j])
-                                                                                 : s.q[j];
-            d = std::max(d, std::abs(candidate[j] - q_pred[j]));
-          }
-          if (d < best) {
-            best = d;
-            q = candidate;
-          }
         }
       }
       calc_forward_kinematics(model, q, data);

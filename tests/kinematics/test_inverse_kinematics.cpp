@@ -120,6 +120,33 @@ TEST(UrIk, BranchNamesFollowTheArmsShape) {
   EXPECT_EQ(checked, 20);
 }
 
+TEST(UrIk, ABranchMaskSolvesExactlyThoseBranchesWithTheSameValues) {
+  for (const char* name : {"LUF", "LUN", "LDF", "LDN", "RUF", "RUN", "RDF", "RDN"}) {
+    const int i = ur_branch_index(name);
+    ASSERT_GE(i, 0);
+    EXPECT_EQ(i, 4 * (name[0] == 'R') + 2 * (name[1] == 'D') + (name[2] == 'N'));
+  }
+  EXPECT_EQ(ur_branch_index("n0"), -1);
+  const RobotModel model = load_robot("ur3");
+  const UrGeometry g = *detect_ur_geometry(model);
+  KinematicsData data(model);
+  RandomStates random(21);
+  std::size_t total = 0;
+  for (int s = 0; s < 200; ++s) {
+    calc_forward_kinematics(model, random.uniform(6, M_PI), data);
+    const std::vector<IkSolution> all = solve_ur_ik(model, g, data.X_RTip);
+    total += all.size();
+    for (const IkSolution& one : all) {
+      const std::vector<IkSolution> masked = solve_ur_ik(model, g, data.X_RTip, 0.0, 0.0, 1u << ur_branch_index(one.branch));
+      ASSERT_EQ(masked.size(), 1u);
+      EXPECT_EQ(masked[0].branch, one.branch);
+      EXPECT_EQ(masked[0].q, one.q);  // bit for bit
+    }
+    EXPECT_TRUE(solve_ur_ik(model, g, data.X_RTip, 0.0, 0.0, 0u).empty());
+  }
+  EXPECT_GT(total, 800u);  // most random poses have 4 to 8 branches
+}
+
 TEST(UrIk, WristSingularityKeepsTheSeedAndGivesNoNan) {
   const RobotModel model = ur("ur3");
   const UrGeometry g = *detect_ur_geometry(model);

@@ -1,0 +1,57 @@
+#pragma once
+// The joint-wear criterion of Kot et al. (2021), DESIGN.md "The method":
+//
+//   W_j   = integral of |tau_j omega_j| dt            mechanical work of joint j, absolute value (J)
+//   w_j   = W_j / (tau_mj omega_mj)                   relative wear factor (s)
+//   A     = mean_j w_j                                 overall wear
+//   sigma = sqrt(mean_j (w_j - A)^2)                   imbalance (population standard deviation)
+//   ff    = sqrt(A^2 + sigma^2)                        fitness, lower is better (= RMS of w_j)
+//
+// plus what a designer weighs against it: mechanical energy (the integral of the positive power, summed
+// over joints), peak |tau_j| / tau_mj, RMS torque, peak |omega_j| / omega_mj.
+
+#include <vector>
+
+#include "core/spatial.hpp"
+
+namespace wearplace {
+
+struct WearMetrics {
+  VectorX W;                 // J
+  VectorX w;                 // s
+  double A = 0.0, sigma = 0.0, ff = 0.0;
+  double energy = 0.0;       // J, sum over joints of the integral of max(tau omega, 0)
+  VectorX peak_tau_ratio;    // max |tau_j| / tau_mj
+  VectorX rms_tau;           // N m, sqrt(integral tau_j^2 dt / duration)
+  VectorX peak_omega_ratio;  // max |omega_j| / omega_mj
+  double duration = 0.0;     // s
+};
+
+// A, sigma and ff of relative wear factors w.
+void summarise_wear(const VectorX& w, double& A, double& sigma, double& ff);
+
+// Integrates samples in time order by the trapezoid rule on the actual sample times.
+class WearIntegrator {
+ public:
+  // tau_max, omega_max: the normalisation of each joint (Kot et al., Table 1); both positive.
+  WearIntegrator(const VectorX& tau_max, const VectorX& omega_max);
+  void add(double t, const VectorX& tau, const VectorX& omega);
+  int samples() const { return samples_; }
+  WearMetrics finish() const;
+
+ private:
+  VectorX tau_max_, omega_max_;
+  VectorX W_, tau2_, peak_tau_, peak_omega_, last_power_, last_tau_;
+  double energy_ = 0.0, t0_ = 0.0, last_t_ = 0.0, last_positive_ = 0.0;
+  int samples_ = 0;
+};
+
+// Metrics of a task from its trajectories' work: combined W_j = sum_t weight_t W_jt, then w, A, sigma, ff
+// as usual (the other fields are left empty).
+WearMetrics combine_work(const std::vector<const WearMetrics*>& parts, const std::vector<double>& weights,
+                         const VectorX& tau_max, const VectorX& omega_max);
+
+// 100 (1 - ff_best / ff_other): the improvement of the best over another location, in percent.
+double improvement_pct(double ff_best, double ff_other);
+
+}  // namespace wearplace
