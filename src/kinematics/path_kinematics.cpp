@@ -135,7 +135,8 @@ std::vector<BranchResult> track_branches(const RobotModel& model, const std::opt
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const Pose X_tip = tip_pose(k);
     // the closed form for the branches still followed; all 8 (once per sample, when needed) where a
-    // branch's nearest solution carries another name, as where two roots meet and their names swap
+    // branch's nearest solution carries another name or is not close, as near a place where two roots
+    // meet and their names swap: the choice is then the nearest of all 8, as without the restriction
     std::vector<IkSolution> common, common_all;
     unsigned live = 0;
     if (k > 0 && ur) {
@@ -167,9 +168,10 @@ std::vector<BranchResult> track_branches(const RobotModel& model, const std::opt
         q_pred = tr.q_prev + tr.qd_prev * dt + 0.5 * tr.qdd_prev * dt * dt;
         const bool own = !ur || std::abs(std::sin(tr.q_prev[4])) < 1e-3;
         const std::vector<IkSolution> mine = own ? solutions_at(model, ur, X_tip, &tr.q_prev) : std::vector<IkSolution>{};
+        double best = 1e300;
         auto nearest = [&](const std::vector<IkSolution>& found) {
           const IkSolution* chosen = nullptr;
-          double best = 1e300;
+          best = 1e300;
           for (const IkSolution& s : found) {
             double d = 0.0;
             for (int j = 0; j < n; ++j) {
@@ -186,7 +188,9 @@ std::vector<BranchResult> track_branches(const RobotModel& model, const std::opt
           return chosen;
         };
         const IkSolution* chosen = nearest(own ? mine : common);
-        if (!own && ur && (!chosen || chosen->branch != b.name) && live != kAllUrBranches) {
+        // all 8 also where the branch's own solution is not close to its prediction (1e-4 rad; a smooth
+        // path at 125 Hz predicts to about 1e-8): there another branch's root may be nearer
+        if (!own && ur && live != kAllUrBranches && (!chosen || chosen->branch != b.name || best > 1e-4)) {
           if (common_all.empty()) common_all = solve_ur_ik(model, *ur, X_tip, 0.0);
           chosen = nearest(common_all);
         }
