@@ -10,6 +10,7 @@ find_package(Simbody 3.7 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(embree 3 REQUIRED)
+find_package(TBB REQUIRED)
 
 # urdfdom's config defines urdfdom::urdfdom_model but its include dirs come as a variable
 if(NOT TARGET urdfdom::urdfdom_model)

@@ -4,7 +4,7 @@ wearplace_module(core
   PUBLIC Eigen3::Eigen fmt::fmt)
 
 wearplace_module(io
-  SOURCES io/yaml.cpp io/csv.cpp io/pose_keys.cpp
+  SOURCES io/yaml.cpp io/csv.cpp io/pose_keys.cpp io/json_writer.cpp io/output_folder.cpp
   PUBLIC wearplace_core
   PRIVATE yaml-cpp)
 
@@ -39,15 +39,21 @@ wearplace_module(dynamics
 # every translation unit that includes Simbody headers is compiled with NDEBUG undefined.
 set_source_files_properties(dynamics/inverse_dynamics.cpp PROPERTIES COMPILE_OPTIONS "-UNDEBUG")
 
+# the study file: robot, tool, cell, trajectories, search and simulation settings as plain structs
+wearplace_module(study
+  SOURCES study/study_file.cpp
+  PUBLIC wearplace_core wearplace_io wearplace_robot wearplace_path wearplace_cell)
+
 # the placement search: grid, candidate evaluation, wear criterion, ranking
 wearplace_module(search
-  SOURCES search/wear.cpp
-  PUBLIC wearplace_core)
+  SOURCES search/wear.cpp search/grid.cpp search/evaluate.cpp search/search.cpp search/results_writer.cpp
+  PUBLIC wearplace_core wearplace_study wearplace_kinematics wearplace_cell wearplace_dynamics wearplace_path
+  PRIVATE TBB::tbb)
 
 wearplace_module(app
-  SOURCES app/cli.cpp app/torques_command.cpp app/path_command.cpp app/cell_command.cpp
+  SOURCES app/cli.cpp app/torques_command.cpp app/path_command.cpp app/cell_command.cpp app/run_command.cpp
   PUBLIC wearplace_core
-  PRIVATE wearplace_io wearplace_path wearplace_robot wearplace_kinematics wearplace_cell wearplace_dynamics CLI11::CLI11 spdlog::spdlog)
+  PRIVATE wearplace_io wearplace_path wearplace_robot wearplace_kinematics wearplace_cell wearplace_dynamics wearplace_study wearplace_search CLI11::CLI11 spdlog::spdlog)
 
 add_executable(wearplace app/main.cpp)
 target_link_libraries(wearplace PRIVATE wearplace_app wearplace_options)

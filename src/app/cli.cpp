@@ -9,6 +9,7 @@
 
 #include "app/cell_command.hpp"
 #include "app/path_command.hpp"
+#include "app/run_command.hpp"
 #include "app/torques_command.hpp"
 #include "core/error.hpp"
 #include "core/text.hpp"
@@ -78,6 +79,19 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   cell_cmd->add_option("--base", base_text, "Base origin in the cell frame, m (default 0,0,0)");
   cell_cmd->add_option("--base-rpy-deg", base_rpy_text, "Base roll, pitch, yaw in the cell frame, degrees (default 0,0,0)");
 
+  // run
+  RunRequest run;
+  CLI::App* run_cmd = cli.add_subcommand("run", "Search every candidate base location of a study and write the results.");
+  run_cmd->footer(
+      "Example: wearplace run examples/ur3-paper/study.yaml --threads 2\n"
+      "Writes results.json, candidates.csv, timeseries/ and run.json to --out (default reports/<study name>).\n"
+      "Exit code 3 when a trajectory has no valid location (the results are still written).");
+  run_cmd->add_option("study", run.study, "Study file (.yaml, docs/study-format.md)")->required();
+  run_cmd->add_option("--out", run.out, "Output folder (default reports/<slug of the study name>)");
+  run_cmd->add_option("--threads", run.threads, "Worker threads (default: all cores)");
+  run_cmd->add_flag("--force", run.force, "Accept more candidates than search.max_candidates");
+  run_cmd->add_flag("--quiet", run.quiet, "No progress lines");
+
   Diagnostics diagnostics;
   try {
     // a misspelt subcommand gets a suggestion (CLI11 would only say that one is required)
@@ -104,6 +118,12 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
       if (speed_option->count() > 0) path.speed = speed;
       path.dt_given = dt_option->count() > 0;
       run_path(path, out, err, diagnostics);
+    }
+    if (run_cmd->parsed()) {
+      for (int i = 0; i < argc; ++i) run.command_line += (i ? " " : "") + std::string(argv[i]);
+      const int code = run_study(run, out, err, diagnostics);
+      print_diagnostics(diagnostics, err);
+      return code;
     }
     if (cell_cmd->parsed()) {
       if (!base_text.empty()) cell.base_xyz = parse_vector3(base_text, "--base");

@@ -45,7 +45,9 @@ struct CollisionWorld::Impl {
   std::vector<int> analytic;                         // spheres and planes
 
   Impl(const RobotModel& m, const Cell& cell_in, RobotShapes s) : model(m), cell(cell_in), shapes(std::move(s)) {
-    device = rtcNewDevice("threads=1");
+    // no "threads=N" here: Embree would hold a process-wide TBB limit of N threads for the device's
+    // lifetime and serialise the search around it
+    device = rtcNewDevice(nullptr);
     if (!device) throw Error(ExitCode::kUnexpected, "Embree device could not be created");
     fixed.scene = rtcNewScene(device);
     base.scene = rtcNewScene(device);

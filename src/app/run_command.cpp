@@ -1,0 +1,100 @@
+#include "app/run_command.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <ostream>
+
+#include <fmt/format.h>
+
+#include "io/output_folder.hpp"
+#include "search/results_writer.hpp"
+#include "wearplace_version.hpp"
+
+namespace wearplace::app {
+
+namespace {
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+std::string host_name() {
+  char buf[256] = {};
+  return gethostname(buf, sizeof buf - 1) == 0 ? std::string(buf) : std::string("?");
+}
+
+std::string location_text(const LocationSummary& l) {
+  return fmt::format("({:.3f}, {:.3f}, {:.3f}) m, {}, yaw {:.3g} deg", l.p.x(), l.p.y(), l.p.z(), l.mounting, l.yaw * 180 / M_PI);
+}
+
+}  // namespace
+
+int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, Diagnostics& diagnostics) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string started = utc_now();
+  const StudySpec study = load_study_file(request.study);
+  const std::string target = request.out.empty() ? (std::filesystem::path("reports") / slug(study.name)).string() : request.out;
+  io::OutputFolder folder(target);  // refuses a foreign folder before any work
+
+  SearchOptions options;
+  options.threads = request.threads;
+  long next_report = 0;
+  if (!request.quiet)
+    options.progress = [&](long done, long total) {
+      if (done < next_report && done < total) return;
+      err << fmt::format("search: {} of {} candidates ({:.0f} %)\n", done, total, 100.0 * static_cast<double>(done) / static_cast<double>(total));
+      next_report = done + std::max(1L, total / 10);
+    };
+  SearchResults results = run_search(study, options, request.force);
+  diagnostics.append(results.problem->diagnostics);
+  const SearchProblem& p = *results.problem;
+
+  folder.write("results.json", results_json(results));
+  folder.write("candidates.csv", candidates_csv(results));
+  // time series of B and W per trajectory (the report's Figure 8)
+  EvaluationScratch scratch(p);
+  for (std::size_t t = 0; t < p.trajectories.size(); ++t) {
+    const Statistics& s = results.trajectories[t];
+    for (const auto& [which, loc] : {std::pair<const char*, const std::optional<LocationSummary>*>{"best", &s.best}, {"worst", &s.worst}}) {
+      if (!*loc) continue;
+      Series series;
+      evaluate_candidate(p, results.candidate((*loc)->candidate), t, scratch, &series, (*loc)->branch);
+      folder.write(fmt::format("timeseries/{}-{}.csv", slug(p.trajectories[t].name), which), series_csv(series, p.model.dof()));
+    }
+  }
+  RunInfo info;
+  info.version = WEARPLACE_VERSION;
+  info.git_revision = WEARPLACE_GIT_REVISION;
+  info.command_line = request.command_line;
+  info.host = host_name();
+  info.started_utc = started;
+  info.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  folder.write("run.json", run_json(results, info));
+  folder.commit();
+
+  bool all_valid = true;
+  out << fmt::format("study '{}': {} candidates ({} grid points), {} trajectories, {:.1f} s on {} threads\n", study.name,
+                     p.candidate_count(), p.grid.points.size(), p.trajectories.size(), info.total_seconds, results.threads);
+  for (const Statistics& s : results.trajectories) {
+    if (!s.best) {
+      all_valid = false;
+      out << fmt::format("  {}: no valid location ({} screened out by reach)\n", s.name, s.screened);
+      continue;
+    }
+    out << fmt::format("  {}: {} valid, best ff {:.4g} at {} {}, imp_WB {:.1f} %, imp_AB {:.1f} %\n", s.name, s.valid,
+                       s.best->record->wear.ff, location_text(*s.best), s.best->branch, s.imp_WB_pct, s.imp_AB_pct);
+  }
+  if (results.task.best)
+    out << fmt::format("  task: {} locations valid for every trajectory, best ff {:.4g} at {}\n", results.task.valid,
+                       results.task.best->wear.ff, location_text(*results.task.best));
+  out << fmt::format("results: {}\n", folder.target());
+  return all_valid ? 0 : static_cast<int>(ExitCode::kNoValidLocation);
+}
+
+}  // namespace wearplace::app

@@ -1,0 +1,24 @@
+#pragma once
+// `wearplace run`: a study searched, its outputs written to one folder (results.json, candidates.csv,
+// time series of the best and worst locations, run.json).
+
+#include <iosfwd>
+#include <string>
+
+#include "core/diagnostics.hpp"
+
+namespace wearplace::app {
+
+struct RunRequest {
+  std::string study;         // study file
+  std::string out;           // output folder; default reports/<slug of the study's name>
+  int threads = 0;           // 0: all cores
+  bool force = false;        // accept more candidates than search.max_candidates
+  bool quiet = false;
+  std::string command_line;  // for run.json
+};
+
+// Returns the exit code: 0, or 3 when a trajectory has no valid location (outputs are still written).
+int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, Diagnostics& diagnostics);
+
+}  // namespace wearplace::app

@@ -1,0 +1,91 @@
+#include "io/output_folder.hpp"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+
+namespace wearplace::io {
+
+namespace fs = std::filesystem;
+
+OutputFolder::OutputFolder(const std::string& target) : target_(fs::path(target).lexically_normal().string()) {
+  std::error_code ec;
+  if (fs::exists(target_, ec)) {
+    if (!fs::is_directory(target_, ec))
+      throw InputError(Problem{{"", 0, 0, "--out"}, fmt::format("'{}' is a file, not a folder", target_), "give a folder for --out"});
+    const bool empty = fs::is_empty(target_, ec);
+    if (!empty && !fs::exists(fs::path(target_) / kOutputMarker, ec))
+      throw InputError(Problem{{"", 0, 0, "--out"},
+                               fmt::format("'{}' is not empty and was not written by wearplace (no {} in it); it is left alone",
+                                           target_, kOutputMarker),
+                               "give an empty or new folder for --out"});
+  }
+  const fs::path parent = fs::path(target_).parent_path().empty() ? fs::path(".") : fs::path(target_).parent_path();
+  fs::create_directories(parent, ec);
+  std::random_device rd;
+  staging_ = (parent / fmt::format(".{}.writing-{}-{:08x}", fs::path(target_).filename().string(), ::getpid(), rd())).string();
+  if (!fs::create_directories(staging_, ec) || ec)
+    throw OutputError(fmt::format("cannot create the folder '{}': {}", staging_, ec.message()));
+  write(kOutputMarker, "This folder was written by wearplace; a later run may replace it.\n");
+}
+
+OutputFolder::~OutputFolder() {
+  if (committed_) return;
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
+}
+
+void OutputFolder::write(const std::string& name, const std::string& content) const {
+  const fs::path file = fs::path(staging_) / name;
+  std::error_code ec;
+  fs::create_directories(file.parent_path(), ec);
+  std::ofstream out(file, std::ios::binary);
+  out << content;
+  out.close();
+  if (!out) throw OutputError(fmt::format("cannot write '{}' (disk full or no permission?)", file.string()));
+}
+
+void OutputFolder::commit() {
+  std::error_code ec;
+  const fs::path target(target_);
+  fs::path old;
+  if (fs::exists(target, ec)) {
+    old = fs::path(staging_ + ".old");
+    fs::rename(target, old, ec);
+    if (ec) throw OutputError(fmt::format("cannot move the previous output '{}' aside: {}", target_, ec.message()));
+  }
+  fs::rename(staging_, target, ec);
+  if (ec) {
+    std::error_code back;
+    if (!old.empty()) fs::rename(old, target, back);
+    throw OutputError(fmt::format("cannot move the new output into '{}': {}", target_, ec.message()));
+  }
+  committed_ = true;
+  if (!old.empty()) fs::remove_all(old, ec);
+}
+
+std::string text_hash(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return fmt::format("{:016x}", h);
+}
+
+std::string file_hash(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return text_hash(ss.str());
+}
+
+}  // namespace wearplace::io

@@ -1,0 +1,38 @@
+#pragma once
+// An output folder written all at once (DESIGN.md, Outputs): files go to a fresh sibling folder, which
+// replaces the target only when everything is written, so a failed or interrupted run leaves the
+// previous output as it was. Only a folder this tool created (it holds a marker file) is replaced; a
+// non-empty folder without the marker is refused.
+
+#include <string>
+
+namespace wearplace::io {
+
+inline constexpr const char* kOutputMarker = ".wearplace-output";
+
+class OutputFolder {
+ public:
+  // Throws InputError (exit code 2) for a target that is a file or a non-empty folder without the
+  // marker; OutputError (exit code 4) when the staging folder cannot be made.
+  explicit OutputFolder(const std::string& target);
+  ~OutputFolder();  // removes the staging folder unless committed
+  OutputFolder(const OutputFolder&) = delete;
+  OutputFolder& operator=(const OutputFolder&) = delete;
+
+  const std::string& target() const { return target_; }
+  const std::string& staging() const { return staging_; }
+  // writes staging/name (subfolders made as needed); OutputError on failure
+  void write(const std::string& name, const std::string& content) const;
+  // swaps the staging folder in place of the target
+  void commit();
+
+ private:
+  std::string target_, staging_;
+  bool committed_ = false;
+};
+
+// 64-bit FNV-1a of a file's bytes as 16 hex digits ("" when unreadable).
+std::string file_hash(const std::string& path);
+std::string text_hash(const std::string& text);
+
+}  // namespace wearplace::io

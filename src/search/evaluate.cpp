@@ -1,0 +1,258 @@
+#include "search/evaluate.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace wearplace {
+
+namespace {
+
+// Gravity in the base frame for a mounting and yaw: g_B = R_CB^T g_C.
+Vector3 base_gravity(const Vector3& g_C, const Mounting& m, double yaw) {
+  return (m.R * Eigen::AngleAxisd(yaw, Vector3::UnitZ()).toRotationMatrix()).transpose() * g_C;
+}
+
+std::size_t dynamics_slot(const SearchProblem& problem, int mounting, int yaw) {
+  return static_cast<std::size_t>(mounting) * problem.study.search.yaw.size() + static_cast<std::size_t>(yaw);
+}
+
+}  // namespace
+
+std::unique_ptr<SearchProblem> SearchProblem::build(const StudySpec& study) {
+  auto problem = std::make_unique<SearchProblem>();
+  SearchProblem& p = *problem;
+  p.study = study;
+  p.model = load_robot(study.robot_urdf, study.robot_options);
+  if (p.model.dof() < 1) throw InputError("the robot has no movable joint");
+  p.ur = detect_ur_geometry(p.model);
+  p.screen = make_reach_screen(p.model);
+
+  // the tool is given in tool0; the chain may end at another tip frame
+  const std::optional<int> tool0 = p.model.find_frame("tool0");
+  const int tool_frame = tool0 ? *tool0 : p.model.tip_index;
+  KinematicsData fk(p.model);
+  calc_forward_kinematics(p.model, VectorX::Zero(p.model.dof()), fk);
+  const Pose X_TipTool0 = fk.X_RTip.inverse() * get_frame_pose(p.model, fk, tool_frame);
+  p.X_TipTcp = X_TipTool0 * study.tool.X_Tool0Tcp;
+
+  for (const TrajectorySpec& t : study.trajectories) {
+    PreparedTrajectory pt;
+    pt.name = t.name;
+    pt.weight = t.weight;
+    pt.speed = t.speed;
+    const TimedPath path = TimedPath::build(t.path, &p.diagnostics);
+    pt.samples = path.sample(study.simulation.dt);
+    pt.length = path.length();
+    pt.duration = path.duration();
+    Eigen::AlignedBox3d box;
+    for (const PathSample& s : pt.samples) box.extend(s.p);
+    pt.centre = box.center();
+    for (const PathSample& s : pt.samples) pt.radius = std::max(pt.radius, (s.p - pt.centre).norm());
+    for (const PathSample& s : pt.samples) {
+      Wrench w;
+      const int segment = path.geometry().pieces[path.geometry().piece_at(s.s)].segment;
+      for (const ProcessWrench& pw : t.wrenches)
+        if (pw.segments.empty() || std::find(pw.segments.begin(), pw.segments.end(), segment) != pw.segments.end()) {
+          w.force += pw.W_Tcp.force;
+          w.torque += pw.W_Tcp.torque;
+        }
+      pt.wrench.push_back(w);
+    }
+    p.trajectories.push_back(std::move(pt));
+  }
+
+  // the payload in the tip frame
+  DynamicsOptions options;
+  options.X_TipTcp = p.X_TipTcp;
+  options.payload.mass = study.tool.mass;
+  options.payload.p_TipCom = X_TipTool0 * study.tool.com;
+  options.payload.I_com = X_TipTool0.linear() * study.tool.inertia * X_TipTool0.linear().transpose();
+  for (const Mounting& m : study.search.mountings)
+    for (double yaw : study.search.yaw) {
+      options.gravity_R = base_gravity(study.gravity, m, yaw);
+      p.dynamics.push_back(std::make_unique<DynamicsModel>(p.model, options));
+    }
+
+  if (study.simulation.collisions) {
+    Cell cell = build_cell(study.cell, p.diagnostics);
+    RobotShapes shapes = make_robot_shapes(p.model, study.tool.capsules, tool_frame, study.cell.collision, p.diagnostics);
+    p.world = std::make_unique<CollisionWorld>(p.model, cell, std::move(shapes));
+  }
+
+  p.checks.position_limits = study.simulation.position_limits;
+  p.checks.speed_limits = study.simulation.speed_limits;
+  p.checks.singularity = study.simulation.singularity;
+  p.checks.singularity_threshold = study.simulation.singularity_threshold;
+  const int n = p.model.dof();
+  p.tau_max.resize(n);
+  p.omega_max.resize(n);
+  for (int j = 0; j < n; ++j) {
+    const Joint& joint = p.model.joints[static_cast<std::size_t>(j)];
+    if (!(joint.tau_max > 0) || !(joint.omega_max > 0))
+      throw InputError(Problem{{study.file, 0, 0, "robot.limits"},
+                               fmt::format("joint '{}' has no positive tau_max and omega_max (URDF effort and velocity limits)", joint.name),
+                               "give robot.limits.tau_max and omega_max for it"});
+    p.tau_max[j] = joint.tau_max;
+    p.omega_max[j] = joint.omega_max;
+  }
+
+  std::vector<std::vector<Vector3>> positions;
+  for (const PreparedTrajectory& t : p.trajectories) {
+    positions.emplace_back();
+    for (const PathSample& s : t.samples) positions.back().push_back(s.p);
+  }
+  // the default region: every base origin from which the TCP could reach the paths
+  const double reach = p.screen.reach + p.X_TipTcp.translation().norm() + p.screen.p_BaseO1.norm();
+  p.grid = make_grid(study.search, paths_bounds(positions), reach);
+  return problem;
+}
+
+EvaluationScratch::EvaluationScratch(const SearchProblem& problem) {
+  for (const auto& d : problem.dynamics) dynamics.push_back(std::make_unique<DynamicsData>(*d));
+  if (problem.world) clearance = problem.world->make_data();
+}
+
+Pose candidate_pose(const SearchProblem& problem, const Candidate& c) {
+  return base_pose(c.p, problem.study.search.mountings[static_cast<std::size_t>(c.mounting)],
+                   problem.study.search.yaw[static_cast<std::size_t>(c.yaw)]);
+}
+
+Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candidate, std::size_t trajectory,
+                           EvaluationScratch& scratch, Series* series, const std::string& branch_name) {
+  const PreparedTrajectory& traj = problem.trajectories[trajectory];
+  const Pose X_CB = candidate_pose(problem, candidate);
+  const Pose X_BC = X_CB.inverse();
+  const Matrix3 R_BC = X_BC.linear();
+  const Vector3 p_TcpTip = problem.X_TipTcp.inverse().translation();
+  Outcome out;
+
+  // reach screen: the bounding sphere of the path decides most candidates at once
+  const Vector3 p_O1 = problem.screen.p_BaseO1;
+  const double tcp_offset = problem.X_TipTcp.translation().norm();
+  const double centre_distance = (X_BC * traj.centre - p_O1).norm();
+  if (centre_distance - traj.radius - tcp_offset > problem.screen.reach) {
+    out.status = Rejection::kUnreachable;
+    out.screened = true;
+    out.failed_sample = 0;
+    return out;
+  }
+  const bool surely_inside = centre_distance + traj.radius + tcp_offset <= problem.screen.reach;
+  std::vector<TcpSample>& tcp = scratch.tcp;
+  tcp.resize(traj.samples.size());
+  for (std::size_t k = 0; k < traj.samples.size(); ++k) {
+    const PathSample& s = traj.samples[k];
+    TcpSample& t = tcp[k];
+    t.t = s.t;
+    Pose X_CT = Pose::Identity();
+    X_CT.linear() = s.q.toRotationMatrix();
+    X_CT.translation() = s.p;
+    t.X_BaseTcp = X_BC * X_CT;
+    if (!surely_inside && !problem.screen.passes(Pose(t.X_BaseTcp * problem.X_TipTcp.inverse()))) {
+      out.status = Rejection::kUnreachable;
+      out.screened = true;
+      out.failed_sample = static_cast<int>(k);
+      out.failed_time = s.t;
+      return out;
+    }
+    t.V << R_BC * s.v, R_BC * s.w;
+    t.A << R_BC * s.a, R_BC * s.alpha;
+  }
+  (void)p_TcpTip;
+
+  std::vector<BranchResult> tracked = track_branches(problem.model, problem.ur, problem.X_TipTcp, tcp, problem.checks);
+  const SearchSpec& search = problem.study.search;
+  const SimulationSpec& sim = problem.study.simulation;
+  const std::size_t slot = dynamics_slot(problem, candidate.mounting, candidate.yaw);
+  const int n = problem.model.dof();
+  VectorX tau(n);
+  for (BranchResult& b : tracked) {
+    if (search.branches == SearchSpec::Branches::kList &&
+        std::find(search.branch_list.begin(), search.branch_list.end(), b.name) == search.branch_list.end())
+      continue;
+    BranchOutcome o;
+    o.name = b.name;
+    o.status = b.status;
+    o.failed_sample = b.failed_sample;
+    o.failed_time = b.failed_time;
+    o.samples_done = b.samples_done;
+    o.detail = b.detail;
+    o.min_singularity = b.min_singularity_measure;
+    o.min_clearance = INFINITY;
+    if (o.status == Rejection::kValid && problem.world) {
+      const TrajectoryClearance c = problem.world->check_trajectory(b.q, X_CB, *scratch.clearance);
+      if (c.first_collision >= 0) {
+        o.status = Rejection::kCollision;
+        o.failed_sample = c.first_collision;
+        o.failed_time = tcp[static_cast<std::size_t>(c.first_collision)].t;
+        o.samples_done = c.first_collision;
+        o.detail = c.what;
+      } else {
+        o.min_clearance = c.min_clearance;
+      }
+    }
+    const bool wants_series = series && (branch_name.empty() || branch_name == b.name);
+    if (o.status == Rejection::kValid) {
+      WearIntegrator integ(problem.tau_max, problem.omega_max);
+      const std::size_t last = b.q.size() - 1;
+      const std::size_t every = wants_series ? 1 : static_cast<std::size_t>(sim.dynamics_every);
+      for (std::size_t k = 0; k <= last; k = (k == last ? last + 1 : std::min(k + every, last))) {
+        calc_inverse_dynamics(*problem.dynamics[slot], *scratch.dynamics[slot], b.q[k], b.qd[k], b.qdd[k], tau, traj.wrench[k]);
+        if (sim.torque_limits) {
+          int over = -1;
+          for (int j = 0; j < n && over < 0; ++j)
+            if (std::abs(tau[j]) > problem.tau_max[j]) over = j;
+          if (over >= 0) {
+            o.status = Rejection::kTorqueLimit;
+            o.failed_sample = static_cast<int>(k);
+            o.failed_time = tcp[k].t;
+            o.samples_done = static_cast<int>(k);
+            o.detail = fmt::format("joint {} torque {:.4g} N m > {:.4g}", over + 1, std::abs(tau[over]), problem.tau_max[over]);
+            break;
+          }
+        }
+        integ.add(tcp[k].t, tau, b.qd[k]);
+        if (wants_series) {
+          series->t.push_back(tcp[k].t);
+          series->q.push_back(b.q[k]);
+          series->qd.push_back(b.qd[k]);
+          series->qdd.push_back(b.qdd[k]);
+          series->tau.push_back(tau);
+        }
+      }
+      if (o.status == Rejection::kValid) o.wear = integ.finish();
+    }
+    out.branches.push_back(std::move(o));
+  }
+
+  // the policy branch: the lowest ff among the valid ones; else the one that got furthest
+  for (std::size_t i = 0; i < out.branches.size(); ++i) {
+    const BranchOutcome& o = out.branches[i];
+    if (o.status != Rejection::kValid) continue;
+    if (!branch_name.empty() && o.name != branch_name) continue;
+    if (out.branch < 0 || o.wear.ff < out.branches[static_cast<std::size_t>(out.branch)].wear.ff) out.branch = static_cast<int>(i);
+  }
+  if (out.branch >= 0) {
+    out.status = Rejection::kValid;
+    return out;
+  }
+  for (std::size_t i = 0; i < out.branches.size(); ++i) {
+    const BranchOutcome& o = out.branches[i];
+    if (!branch_name.empty() && o.name != branch_name) continue;
+    const BranchOutcome* best = out.chosen();
+    if (!best || o.samples_done > best->samples_done || (o.samples_done == best->samples_done && o.status < best->status))
+      out.branch = static_cast<int>(i);
+  }
+  if (const BranchOutcome* b = out.chosen()) {
+    out.status = b->status;
+    out.failed_sample = b->failed_sample;
+    out.failed_time = b->failed_time;
+  } else {
+    out.status = Rejection::kUnreachable;  // no IK solution at the first sample
+    out.failed_sample = 0;
+  }
+  return out;
+}
+
+}  // namespace wearplace

@@ -1,0 +1,104 @@
+#pragma once
+// One candidate base pose evaluated along one trajectory: the reach screen, IK along the path on every
+// branch, limits, jumps and singularity at every kinematic sample, clearance, inverse dynamics and the
+// wear criterion. One function serves `run` and `inspect` (DESIGN.md, Data flow). Model/data split: a
+// SearchProblem is built once and shared by threads; each thread owns an EvaluationScratch.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cell/clearance.hpp"
+#include "dynamics/inverse_dynamics.hpp"
+#include "kinematics/path_kinematics.hpp"
+#include "path/timed_path.hpp"
+#include "search/grid.hpp"
+#include "search/wear.hpp"
+#include "study/study.hpp"
+
+namespace wearplace {
+
+struct PreparedTrajectory {
+  std::string name;
+  double weight = 1.0;
+  double speed = 0.0;
+  double length = 0.0;      // m
+  double duration = 0.0;    // s
+  std::vector<PathSample> samples;  // cell frame, every dt
+  std::vector<Wrench> wrench;       // per sample, in the TCP frame
+  Vector3 centre = Vector3::Zero(); // of the TCP positions' bounding sphere
+  double radius = 0.0;
+};
+
+struct SearchProblem {
+  StudySpec study;
+  RobotModel model;
+  std::optional<UrGeometry> ur;
+  ReachScreen screen;
+  Pose X_TipTcp = Pose::Identity();
+  std::vector<PreparedTrajectory> trajectories;
+  std::vector<std::unique_ptr<DynamicsModel>> dynamics;  // per mounting (gravity in the base frame)
+  std::unique_ptr<CollisionWorld> world;                 // null when collisions are off
+  KinematicChecks checks;
+  VectorX tau_max, omega_max;
+  Grid grid;
+  Diagnostics diagnostics;  // from loading: units assumed, meshes, paths
+
+  // Loads the robot, tool, cell and paths of `study` and makes its grid.
+  static std::unique_ptr<SearchProblem> build(const StudySpec& study);
+  std::size_t candidate_count() const { return grid.points.size() * study.search.mountings.size() * study.search.yaw.size(); }
+};
+
+struct EvaluationScratch {
+  std::vector<std::unique_ptr<DynamicsData>> dynamics;  // per mounting
+  std::unique_ptr<ClearanceData> clearance;
+  std::vector<TcpSample> tcp;
+  explicit EvaluationScratch(const SearchProblem& problem);
+};
+
+// A candidate: a grid point (or any point, for the reference), a mounting and a yaw.
+struct Candidate {
+  long point = -1;  // grid index, -1 for an off-grid location
+  Vector3 p = Vector3::Zero();
+  int mounting = 0;
+  int yaw = 0;      // index into study.search.yaw
+};
+
+// Time series of one branch at one location (for inspect and the report's time series).
+struct Series {
+  std::vector<double> t;
+  std::vector<VectorX> q, qd, qdd, tau;
+};
+
+struct BranchOutcome {
+  std::string name;
+  Rejection status = Rejection::kValid;
+  int failed_sample = -1;
+  double failed_time = 0.0;
+  int samples_done = 0;
+  std::string detail;
+  WearMetrics wear;               // valid branches
+  double min_clearance = 0.0;     // m, +inf: beyond the horizon (valid branches, collisions on)
+  double min_singularity = 0.0;   // smallest singularity measure along the path
+};
+
+struct Outcome {
+  Rejection status = Rejection::kValid;  // of the policy branch, or the furthest failing one
+  int branch = -1;                       // index into branches of the policy branch (valid) or the furthest
+  int failed_sample = -1;
+  double failed_time = 0.0;
+  bool screened = false;                 // rejected by the reach screen (no IK tried)
+  std::vector<BranchOutcome> branches;
+  const BranchOutcome* chosen() const { return branch >= 0 ? &branches[static_cast<std::size_t>(branch)] : nullptr; }
+};
+
+// Evaluates `candidate` along trajectory `trajectory`. With `series`, the chosen branch's time series
+// (for `branch_name` when given) is filled in.
+Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candidate, std::size_t trajectory,
+                           EvaluationScratch& scratch, Series* series = nullptr, const std::string& branch_name = {});
+
+// The base pose of a candidate.
+Pose candidate_pose(const SearchProblem& problem, const Candidate& candidate);
+
+}  // namespace wearplace

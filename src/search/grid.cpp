@@ -1,0 +1,85 @@
+#include "search/grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace wearplace {
+
+namespace {
+
+// even-odd rule
+bool inside_polygon(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
+  bool in = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const Eigen::Vector2d& a = poly[i];
+    const Eigen::Vector2d& b = poly[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) in = !in;
+  }
+  return in;
+}
+
+}  // namespace
+
+long Grid::find(const std::array<long, 3>& index) const {
+  const auto it = std::lower_bound(points.begin(), points.end(), index, [](const GridPoint& g, const std::array<long, 3>& i) {
+    return std::make_tuple(g.index[2], g.index[1], g.index[0]) < std::make_tuple(i[2], i[1], i[0]);
+  });
+  if (it == points.end() || it->index != index) return -1;
+  return static_cast<long>(it - points.begin());
+}
+
+Eigen::AlignedBox3d paths_bounds(const std::vector<std::vector<Vector3>>& positions) {
+  Eigen::AlignedBox3d box;
+  for (const auto& path : positions)
+    for (const Vector3& p : path) box.extend(p);
+  return box;
+}
+
+Grid make_grid(const SearchSpec& search, const Eigen::AlignedBox3d& path_bounds, double reach) {
+  Grid g;
+  g.spacing = search.spacing;
+  g.anchor = search.anchor;
+  if (search.region) {
+    g.region = *search.region;
+  } else {
+    g.region_is_default = true;
+    g.region.min = path_bounds.min().array() - reach;
+    g.region.max = path_bounds.max().array() + reach;
+  }
+  if (search.height) g.region.min.z() = g.region.max.z() = *search.height;
+  // integer index ranges (a tolerance keeps a boundary point that rounding would drop)
+  std::array<long, 3> lo{}, hi{};
+  for (int k = 0; k < 3; ++k) {
+    lo[static_cast<std::size_t>(k)] = static_cast<long>(std::ceil((g.region.min[k] - g.anchor[k]) / g.spacing - 1e-9));
+    hi[static_cast<std::size_t>(k)] = static_cast<long>(std::floor((g.region.max[k] - g.anchor[k]) / g.spacing + 1e-9));
+  }
+  if (search.height) {
+    // a 2-D search at exactly the given height, which need not be on the grid
+    lo[2] = hi[2] = 0;
+  }
+  for (long iz = lo[2]; iz <= hi[2]; ++iz)
+    for (long iy = lo[1]; iy <= hi[1]; ++iy)
+      for (long ix = lo[0]; ix <= hi[0]; ++ix) {
+        GridPoint gp;
+        gp.index = {ix, iy, iz};
+        gp.p = g.anchor + g.spacing * Vector3(static_cast<double>(ix), static_cast<double>(iy), static_cast<double>(iz));
+        if (search.height) gp.p.z() = *search.height;
+        bool excluded = !search.polygon.empty() && !inside_polygon(search.polygon, gp.p.head<2>());
+        for (const BoxRegion& k : search.keep_out) excluded = excluded || k.contains(gp.p);
+        if (excluded) {
+          ++g.excluded_keep_out;
+          continue;
+        }
+        g.points.push_back(gp);
+      }
+  return g;
+}
+
+Pose base_pose(const Vector3& p, const Mounting& mounting, double yaw) {
+  Pose X = Pose::Identity();
+  X.translation() = p;
+  X.linear() = mounting.R * Eigen::AngleAxisd(yaw, Vector3::UnitZ()).toRotationMatrix();
+  return X;
+}
+
+}  // namespace wearplace

@@ -1,0 +1,39 @@
+#pragma once
+// Candidate base locations: grid points at integer multiples of the spacing from the anchor (so a grid
+// never shifts when a path changes), inside the region and outside every keep-out box, times the
+// mountings and base yaws of the study (DESIGN.md, Conventions).
+
+#include <array>
+#include <vector>
+
+#include "study/study.hpp"
+
+namespace wearplace {
+
+struct GridPoint {
+  Vector3 p = Vector3::Zero();      // cell frame (m)
+  std::array<long, 3> index{};      // p = anchor + spacing * index
+};
+
+struct Grid {
+  std::vector<GridPoint> points;    // ordered by index z, then y, then x
+  double spacing = 0.0;
+  Vector3 anchor = Vector3::Zero();
+  BoxRegion region;                 // the region searched (given or default)
+  bool region_is_default = false;
+  long excluded_keep_out = 0;       // points dropped by keep-out boxes or the polygon
+
+  // the point at index, or -1
+  long find(const std::array<long, 3>& index) const;
+};
+
+// Box around everything the TCP visits, in the cell frame.
+Eigen::AlignedBox3d paths_bounds(const std::vector<std::vector<Vector3>>& positions);
+
+// The grid of a study: `reach` grows the paths' bounds into the default region.
+Grid make_grid(const SearchSpec& search, const Eigen::AlignedBox3d& path_bounds, double reach);
+
+// X_CB = T(p) R_mount Rz(yaw)
+Pose base_pose(const Vector3& p, const Mounting& mounting, double yaw);
+
+}  // namespace wearplace

@@ -1,0 +1,240 @@
+#include "search/search.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <thread>
+
+#include <fmt/format.h>
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
+
+namespace wearplace {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Statistics over the candidates, given which are valid, their ff and (for invalid ones) their reason.
+template <class Valid, class Ff, class Reason>
+Statistics statistics(const SearchResults& r, const std::string& name, Valid valid, Ff ff, Reason reason) {
+  const SearchProblem& p = *r.problem;
+  Statistics s;
+  s.name = name;
+  const long n = static_cast<long>(p.candidate_count());
+  s.candidates = n;
+  std::vector<std::pair<double, long>> ranked;
+  double sum = 0.0;
+  for (long c = 0; c < n; ++c) {
+    if (!valid(c)) {
+      ++s.rejections[reason(c)];
+      continue;
+    }
+    const double f = ff(c);
+    ranked.emplace_back(f, c);
+    s.valid_ff.push_back(f);
+    sum += f;
+  }
+  s.valid = static_cast<long>(ranked.size());
+  if (ranked.empty()) return s;
+  std::sort(ranked.begin(), ranked.end());  // by ff, ties by candidate index
+  auto summary = [&](long c) {
+    LocationSummary l;
+    l.candidate = c;
+    const Candidate cand = r.candidate(c);
+    l.p = cand.p;
+    l.index = p.grid.points[static_cast<std::size_t>(cand.point)].index;
+    l.mounting = p.study.search.mountings[static_cast<std::size_t>(cand.mounting)].name;
+    l.yaw = p.study.search.yaw[static_cast<std::size_t>(cand.yaw)];
+    return l;
+  };
+  s.best = summary(ranked.front().second);
+  // the worst: the highest ff, ties by the lowest index
+  long worst = ranked.back().second;
+  for (const auto& [f, c] : ranked)
+    if (f == ranked.back().first) {
+      worst = c;
+      break;
+    }
+  s.worst = summary(worst);
+  s.ff_mean = sum / static_cast<double>(ranked.size());
+  s.imp_WB_pct = improvement_pct(ranked.front().first, ranked.back().first);
+  s.imp_AB_pct = improvement_pct(ranked.front().first, s.ff_mean);
+  for (double q : {0.25, 0.5, 0.75}) {
+    const std::size_t i = static_cast<std::size_t>(std::llround(q * static_cast<double>(ranked.size() - 1)));
+    s.quantiles.push_back(summary(ranked[i].second));
+  }
+  // robustness of B: its 26 grid neighbours at the same mounting and yaw
+  const Candidate b = r.candidate(s.best->candidate);
+  const std::array<long, 3> bi = p.grid.points[static_cast<std::size_t>(b.point)].index;
+  s.robustness.ff_min = s.robustness.ff_max = ranked.front().first;
+  const long per_point = static_cast<long>(p.study.search.mountings.size() * p.study.search.yaw.size());
+  for (long dz = -1; dz <= 1; ++dz)
+    for (long dy = -1; dy <= 1; ++dy)
+      for (long dx = -1; dx <= 1; ++dx) {
+        if (dx == 0 && dy == 0 && dz == 0) continue;
+        const long point = p.grid.find({bi[0] + dx, bi[1] + dy, bi[2] + dz});
+        if (point < 0) continue;
+        const long c = point * per_point + (s.best->candidate % per_point);
+        ++s.robustness.neighbours;
+        if (!valid(c)) {
+          ++s.robustness.invalid;
+          continue;
+        }
+        s.robustness.ff_min = std::min(s.robustness.ff_min, ff(c));
+        s.robustness.ff_max = std::max(s.robustness.ff_max, ff(c));
+      }
+  return s;
+}
+
+}  // namespace
+
+Candidate SearchResults::candidate(long index) const {
+  const SearchProblem& p = *problem;
+  const long yaws = static_cast<long>(p.study.search.yaw.size());
+  const long mounts = static_cast<long>(p.study.search.mountings.size());
+  Candidate c;
+  c.yaw = static_cast<int>(index % yaws);
+  c.mounting = static_cast<int>((index / yaws) % mounts);
+  c.point = index / (yaws * mounts);
+  c.p = p.grid.points[static_cast<std::size_t>(c.point)].p;
+  return c;
+}
+
+Record make_record(const Outcome& o) {
+  Record r;
+  r.status = o.status;
+  r.screened = o.screened;
+  r.failed_sample = o.failed_sample;
+  r.failed_time = o.failed_time;
+  for (const BranchOutcome& b : o.branches) r.valid_branches += b.status == Rejection::kValid;
+  if (const BranchOutcome* b = o.chosen()) {
+    r.branch = b->name;
+    r.detail = b->detail;
+    r.min_singularity = b->min_singularity;
+    if (o.status == Rejection::kValid) {
+      r.wear = b->wear;
+      r.min_clearance = b->min_clearance;
+    }
+  }
+  return r;
+}
+
+SearchResults run_search(const StudySpec& study, const SearchOptions& options, bool force) {
+  SearchResults r;
+  auto t0 = std::chrono::steady_clock::now();
+  r.problem = SearchProblem::build(study);
+  const SearchProblem& p = *r.problem;
+  const long n = static_cast<long>(p.candidate_count());
+  if (n == 0)
+    throw InputError(Problem{study.search.where, "the search region holds no grid point",
+                             "widen search.region, or check search.height and keep_out"});
+  if (n > study.search.max_candidates && !force)
+    throw InputError(Problem{study.search.where,
+                             fmt::format("{} candidates ({} grid points x {} mountings x {} yaws) is more than the limit of {}",
+                                         n, p.grid.points.size(), study.search.mountings.size(), study.search.yaw.size(),
+                                         study.search.max_candidates),
+                             "raise search.spacing, shrink search.region, or pass --force"});
+  r.times.setup = seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  const std::size_t T = p.trajectories.size();
+  r.records.resize(static_cast<std::size_t>(n) * T);
+  r.threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  tbb::global_control control(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(r.threads));
+  tbb::enumerable_thread_specific<std::shared_ptr<EvaluationScratch>> scratch(
+      [&] { return std::make_shared<EvaluationScratch>(p); });
+  std::atomic<long> done{0};
+  std::mutex progress_mutex;
+  tbb::task_group_context context;
+  tbb::parallel_for(
+      tbb::blocked_range<long>(0, n, 8),
+      [&](const tbb::blocked_range<long>& range) {
+        EvaluationScratch& s = *scratch.local();
+        for (long c = range.begin(); c != range.end(); ++c) {
+          if (options.stop && options.stop->load()) {
+            context.cancel_group_execution();
+            return;
+          }
+          const Candidate cand = r.candidate(c);
+          for (std::size_t t = 0; t < T; ++t)
+            r.records[static_cast<std::size_t>(c) * T + t] = make_record(evaluate_candidate(p, cand, t, s));
+        }
+        const long now = done.fetch_add(static_cast<long>(range.size())) + static_cast<long>(range.size());
+        if (options.progress) {
+          std::lock_guard<std::mutex> lock(progress_mutex);
+          options.progress(now, n);
+        }
+      },
+      tbb::simple_partitioner(), context);
+  if (options.stop && options.stop->load()) throw InterruptedError();
+  r.times.search = seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  for (std::size_t t = 0; t < T; ++t) {
+    r.trajectories.push_back(statistics(
+        r, p.trajectories[t].name, [&](long c) { return r.record(c, t).status == Rejection::kValid; },
+        [&](long c) { return r.record(c, t).wear.ff; }, [&](long c) { return r.record(c, t).status; }));
+    Statistics& s = r.trajectories.back();
+    for (long c = 0; c < n; ++c) s.screened += r.record(c, t).screened;
+    if (s.best) s.best->record = &r.record(s.best->candidate, t), s.best->branch = s.best->record->branch;
+    if (s.worst) s.worst->record = &r.record(s.worst->candidate, t), s.worst->branch = s.worst->record->branch;
+    for (LocationSummary& q : s.quantiles) q.record = &r.record(q.candidate, t), q.branch = q.record->branch;
+    if (study.search.reference) {
+      EvaluationScratch scratch_ref(p);
+      Candidate ref;
+      ref.p = study.search.reference->p;
+      // the reference's mounting and yaw are matched to the study's lists when they are in them
+      ref.mounting = 0;
+      for (std::size_t m = 0; m < study.search.mountings.size(); ++m)
+        if (study.search.mountings[m].name == study.search.reference->mounting.name) ref.mounting = static_cast<int>(m);
+      ref.yaw = 0;
+      for (std::size_t y = 0; y < study.search.yaw.size(); ++y)
+        if (std::abs(study.search.yaw[y] - study.search.reference->yaw) < 1e-12) ref.yaw = static_cast<int>(y);
+      s.reference_record = make_record(evaluate_candidate(p, ref, t, scratch_ref));
+      LocationSummary l;
+      l.p = ref.p;
+      l.mounting = study.search.mountings[static_cast<std::size_t>(ref.mounting)].name;
+      l.yaw = study.search.yaw[static_cast<std::size_t>(ref.yaw)];
+      l.branch = s.reference_record->branch;
+      s.reference = l;
+      if (s.reference_record->status == Rejection::kValid && s.best)
+        s.imp_reference_pct = improvement_pct(s.best->record->wear.ff, s.reference_record->wear.ff);
+    }
+  }
+  // the task: locations valid for every trajectory, each with its own policy branch; W_j weighted
+  r.task_wear.resize(static_cast<std::size_t>(n));
+  std::vector<double> weights;
+  for (const PreparedTrajectory& t : p.trajectories) weights.push_back(t.weight);
+  std::vector<char> task_valid(static_cast<std::size_t>(n), 0);
+  for (long c = 0; c < n; ++c) {
+    std::vector<const WearMetrics*> parts;
+    for (std::size_t t = 0; t < T; ++t)
+      if (r.record(c, t).status == Rejection::kValid) parts.push_back(&r.record(c, t).wear);
+    if (parts.size() != T) continue;
+    task_valid[static_cast<std::size_t>(c)] = 1;
+    r.task_wear[static_cast<std::size_t>(c)] = combine_work(parts, weights, p.tau_max, p.omega_max);
+  }
+  r.task = statistics(
+      r, "task", [&](long c) { return task_valid[static_cast<std::size_t>(c)] != 0; },
+      [&](long c) { return r.task_wear[static_cast<std::size_t>(c)].ff; },
+      [&](long c) {
+        // the first trajectory that rejects it gives the reason
+        for (std::size_t t = 0; t < T; ++t)
+          if (r.record(c, t).status != Rejection::kValid) return r.record(c, t).status;
+        return Rejection::kValid;
+      });
+  for (auto* l : {&r.task.best, &r.task.worst})
+    if (*l) (*l)->wear = r.task_wear[static_cast<std::size_t>((*l)->candidate)];
+  for (LocationSummary& q : r.task.quantiles) q.wear = r.task_wear[static_cast<std::size_t>(q.candidate)];
+  r.times.statistics = seconds_since(t0);
+  return r;
+}
+
+}  // namespace wearplace

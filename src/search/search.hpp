@@ -1,0 +1,97 @@
+#pragma once
+// The search: every candidate (grid point x mounting x yaw) evaluated along every trajectory, in
+// parallel, with results in candidate order whatever the thread count; then the statistics of the
+// paper (best, worst, mean, improvements, quantile locations) and beyond (reference, robustness,
+// rejection counts, the weighted task).
+
+#include <atomic>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "search/evaluate.hpp"
+
+namespace wearplace {
+
+// What is kept of one (candidate, trajectory) evaluation.
+struct Record {
+  Rejection status = Rejection::kUnreachable;
+  bool screened = true;       // rejected by the reach screen
+  int failed_sample = -1;
+  double failed_time = 0.0;
+  std::string branch;         // policy branch (valid) or the furthest one
+  std::string detail;
+  WearMetrics wear;           // valid only
+  double min_clearance = 0.0;
+  double min_singularity = 0.0;
+  int valid_branches = 0;
+};
+
+struct SearchOptions {
+  int threads = 0;                          // 0: all cores
+  std::function<void(long done, long total)> progress;  // called from worker threads, serialised
+  const std::atomic<bool>* stop = nullptr;  // set to stop early (InterruptedError)
+};
+
+struct StageTimes {
+  double setup = 0.0, search = 0.0, statistics = 0.0;  // s
+};
+
+struct LocationSummary {
+  long candidate = -1;       // index, -1 for the reference off the grid
+  Vector3 p = Vector3::Zero();
+  std::array<long, 3> index{};
+  std::string mounting;
+  double yaw = 0.0;
+  std::string branch;        // per trajectory for the task: empty
+  const Record* record = nullptr;  // trajectory statistics
+  WearMetrics wear;          // task statistics (combined)
+};
+
+struct Robustness {
+  int neighbours = 0;        // grid neighbours of B (26-neighbourhood, same mounting and yaw)
+  int invalid = 0;
+  double ff_min = 0.0, ff_max = 0.0;  // over B and its valid neighbours
+};
+
+struct Statistics {
+  std::string name;
+  long candidates = 0, screened = 0, valid = 0;
+  std::optional<LocationSummary> best, worst;
+  double ff_mean = 0.0;
+  double imp_WB_pct = 0.0, imp_AB_pct = 0.0;
+  std::vector<LocationSummary> quantiles;  // locations 1, 2, 3: at 25, 50, 75 % of the ff rank
+  std::optional<LocationSummary> reference;
+  std::optional<Record> reference_record;
+  std::optional<double> imp_reference_pct;
+  Robustness robustness;
+  std::map<Rejection, long> rejections;
+  std::vector<double> valid_ff;  // ff of each valid location, in candidate order (box plots)
+};
+
+struct SearchResults {
+  std::unique_ptr<SearchProblem> problem;
+  std::vector<Record> records;  // [candidate * trajectories + trajectory]
+  std::vector<Statistics> trajectories;
+  Statistics task;
+  std::vector<WearMetrics> task_wear;  // per candidate valid for every trajectory (else ff = 0 and W empty)
+  StageTimes times;
+  int threads = 1;
+
+  const Record& record(long candidate, std::size_t trajectory) const {
+    return records[static_cast<std::size_t>(candidate) * problem->trajectories.size() + trajectory];
+  }
+  Candidate candidate(long index) const;
+};
+
+// Runs the search of a study. Refuses (InputError) more than study.search.max_candidates candidates
+// unless `force`.
+SearchResults run_search(const StudySpec& study, const SearchOptions& options, bool force = false);
+
+// The same record from a full evaluation (for the reference and for tests).
+Record make_record(const Outcome& outcome);
+
+}  // namespace wearplace

@@ -1,0 +1,102 @@
+#pragma once
+// A study (docs/study-format.md): the robot and its tool, gravity, the cell, the trajectories and how to
+// search. Plain data read from YAML by study_file.cpp; the search stage takes it from here.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cell/cell.hpp"
+#include "cell/collision_shapes.hpp"
+#include "path/path_spec.hpp"
+#include "robot/urdf_loader.hpp"
+
+namespace wearplace {
+
+struct ToolSpec {
+  Pose X_Tool0Tcp = Pose::Identity();  // the TCP in tool0
+  double mass = 0.0;                   // kg
+  Vector3 com = Vector3::Zero();       // in tool0 (m)
+  Matrix3 inertia = Matrix3::Zero();   // about the COM, tool0 axes (kg m^2)
+  std::vector<Capsule> capsules;       // in tool0
+};
+
+struct ProcessWrench {
+  std::vector<int> segments;  // 0-based segment indices of the path it acts on; empty: the whole path
+  Wrench W_Tcp;               // in the TCP frame, acting on the tool (N, N m)
+};
+
+struct TrajectorySpec {
+  std::string name;
+  PathSpec path;
+  double speed = 0.1;   // m/s, replaces the path file's nominal speed
+  double weight = 1.0;  // relative frequency of use
+  std::vector<ProcessWrench> wrenches;
+  SourceLocation where;
+};
+
+struct Mounting {
+  std::string name;  // "floor", "ceiling", "wall+x", or "rpy(r,p,y)"
+  Matrix3 R = Matrix3::Identity();  // R_mount: X_CB = T(p) R_mount Rz(yaw)
+};
+
+struct BoxRegion {
+  Vector3 min = Vector3::Zero(), max = Vector3::Zero();
+  bool contains(const Vector3& p) const { return (p.array() >= min.array()).all() && (p.array() <= max.array()).all(); }
+};
+
+struct SearchSpec {
+  std::optional<BoxRegion> region;                // default: the paths' bounding box grown by the reach
+  std::vector<Eigen::Vector2d> polygon;           // alternatively an x-y polygon with region's z range
+  std::vector<BoxRegion> keep_out;
+  double spacing = 0.03;                          // m
+  Vector3 anchor = Vector3::Zero();               // grid points are anchor + spacing * integers
+  std::optional<double> height;                   // a fixed z: a 2-D search
+  std::vector<Mounting> mountings;                // default {floor}
+  std::vector<double> yaw;                        // rad, default {0}
+  enum class Branches { kBest, kAll, kList } branches = Branches::kBest;
+  std::vector<std::string> branch_list;
+  struct Reference {
+    Vector3 p = Vector3::Zero();
+    Mounting mounting;
+    double yaw = 0.0;
+  };
+  std::optional<Reference> reference;
+  long max_candidates = 5000000;                  // refused beyond, unless forced
+  SourceLocation where;
+};
+
+struct SimulationSpec {
+  double dt = 0.008;             // kinematic sample step (s)
+  int dynamics_every = 1;        // inverse dynamics at every n-th kinematic sample (and the last)
+  bool position_limits = true;
+  bool speed_limits = true;
+  bool singularity = true;
+  double singularity_threshold = 0.01;
+  bool collisions = true;
+  bool torque_limits = false;
+};
+
+struct StudySpec {
+  std::string name;
+  std::string file;      // the study file ("" when parsed from text)
+  std::string base_dir;  // relative paths resolve against it
+  std::string robot_urdf = "ur3";
+  RobotLoadOptions robot_options;
+  ToolSpec tool;
+  Vector3 gravity = Vector3(0.0, 0.0, -9.81);  // cell frame
+  CellSpec cell;
+  std::vector<TrajectorySpec> trajectories;
+  SearchSpec search;
+  SimulationSpec simulation;
+};
+
+// The folder-safe form of a study name: lower case letters, digits and dashes.
+std::string slug(const std::string& name);
+
+// Reads a study file; every problem is an InputError (exit code 2) naming file, line and key, with every
+// unknown key listed with a suggestion.
+StudySpec load_study_file(const std::string& file);
+StudySpec parse_study(const std::string& text, const std::string& name, const std::string& base_dir);
+
+}  // namespace wearplace

@@ -1,0 +1,307 @@
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "core/text.hpp"
+#include "io/pose_keys.hpp"
+#include "path/path_file.hpp"
+#include "study/study.hpp"
+
+namespace wearplace {
+
+std::string slug(const std::string& name) {
+  std::string out;
+  for (unsigned char c : name) {
+    if (std::isalnum(c)) out += static_cast<char>(std::tolower(c));
+    else if (!out.empty() && out.back() != '-') out += '-';
+  }
+  while (!out.empty() && out.back() == '-') out.pop_back();
+  return out.empty() ? "study" : out;
+}
+
+namespace {
+
+using io::YamlNode;
+
+std::string resolve(const std::string& base_dir, const std::string& file) {
+  const std::filesystem::path p(file);
+  return (p.is_relative() ? std::filesystem::path(base_dir) / p : p).lexically_normal().string();
+}
+
+double positive(const YamlNode& node, const std::string& unit) {
+  const double v = node.as_double();
+  if (!(v > 0.0) || !std::isfinite(v)) node.fail(fmt::format("must be a positive number of {}, got {}", unit, node.as_string()));
+  return v;
+}
+
+double non_negative(const YamlNode& node, const std::string& unit) {
+  const double v = node.as_double();
+  if (!(v >= 0.0) || !std::isfinite(v)) node.fail(fmt::format("must be a number >= 0 of {}, got {}", unit, node.as_string()));
+  return v;
+}
+
+void read_robot(const YamlNode& node, StudySpec& s) {
+  node.check_keys({"urdf", "tip", "package_paths", "limits", "tool"});
+  s.robot_urdf = node.get_string("urdf", "ur3");
+  // a file path (not a built-in name) resolves against the study's folder
+  if (s.robot_urdf.find('/') != std::string::npos || ends_with(s.robot_urdf, ".urdf"))
+    s.robot_urdf = resolve(s.base_dir, s.robot_urdf);
+  s.robot_options.tip = node.get_string("tip", "tool0");
+  if (const auto pp = node.find("package_paths"))
+    for (std::size_t i = 0; i < pp->size(); ++i) s.robot_options.package_paths.push_back(resolve(s.base_dir, pp->at(i).as_string()));
+  if (const auto limits = node.find("limits")) {
+    limits->check_keys({"tau_max", "omega_max"});
+    for (const char* key : {"tau_max", "omega_max"}) {
+      const auto m = limits->find(key);
+      if (!m) continue;
+      if (!m->is_map()) m->fail("a map of joint name to value", "e.g. tau_max: {shoulder_pan_joint: 56}");
+      for (const std::string& joint : m->keys())
+        (std::string(key) == "tau_max" ? s.robot_options.tau_max : s.robot_options.omega_max)[joint] =
+            positive(m->at(joint), std::string(key) == "tau_max" ? "N m" : "rad/s");
+    }
+  }
+  if (const auto tool = node.find("tool")) {
+    tool->check_keys({"tcp_xyz", "tcp_rpy_deg", "mass", "com", "inertia", "capsules"});
+    ToolSpec& t = s.tool;
+    t.X_Tool0Tcp.translation() = tool->get_vector3("tcp_xyz", Vector3::Zero());
+    if (const auto rpy = tool->find("tcp_rpy_deg")) t.X_Tool0Tcp.linear() = rotation_from_rpy(rpy->as_vector3());
+    if (const auto m = tool->find("mass")) t.mass = non_negative(*m, "kg");
+    t.com = tool->get_vector3("com", Vector3::Zero());
+    if (const auto I = tool->find("inertia")) {
+      const std::vector<double> v = I->as_doubles(6);  // ixx, iyy, izz, ixy, ixz, iyz
+      t.inertia << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
+    }
+    if (const auto caps = tool->find("capsules")) {
+      if (!caps->is_sequence()) caps->fail("a list of {from, to, radius}", "e.g. - {from: [0, 0, 0], to: [0, 0, 0.1], radius: 0.02}");
+      for (std::size_t i = 0; i < caps->size(); ++i) {
+        const YamlNode c = caps->at(i);
+        c.check_keys({"from", "to", "radius"});
+        Capsule cap;
+        cap.tool = true;
+        cap.link = "tool";
+        cap.a = c.at("from").as_vector3();
+        cap.b = c.get_vector3("to", cap.a);
+        cap.radius = positive(c.at("radius"), "metres");
+        t.capsules.push_back(cap);
+      }
+    }
+  }
+}
+
+std::vector<int> read_segments(const YamlNode& node, std::size_t segment_count) {
+  std::vector<int> out;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const long k = node.at(i).as_int();
+    if (k < 1 || static_cast<std::size_t>(k) > segment_count)
+      node.at(i).fail(fmt::format("segment {} does not exist: the path has segments 1 to {}", k, segment_count));
+    out.push_back(static_cast<int>(k - 1));
+  }
+  return out;
+}
+
+TrajectorySpec read_trajectory(const YamlNode& node, const StudySpec& s, std::size_t index) {
+  node.check_keys({"name", "path", "speed", "weight", "process_wrench"});
+  TrajectorySpec t;
+  t.where = node.location();
+  t.name = node.get_string("name", fmt::format("T{}", index + 1));
+  const YamlNode p = node.at("path");
+  if (p.is_scalar()) {
+    t.path = load_path_file(resolve(s.base_dir, p.as_string()));
+  } else {
+    t.path = read_path(p);
+  }
+  if (t.path.name.empty()) t.path.name = t.name;
+  t.speed = node.has("speed") ? positive(node.at("speed"), "m/s") : t.path.timing.speed;
+  t.path.timing.speed = t.speed;
+  if (const auto w = node.find("weight")) t.weight = positive(*w, "uses (a relative frequency)");
+  if (const auto ws = node.find("process_wrench")) {
+    if (!ws->is_sequence()) ws->fail("a list of {segments, force, torque}", "e.g. - {segments: [2, 3], force: [0, 0, -20]}");
+    for (std::size_t i = 0; i < ws->size(); ++i) {
+      const YamlNode w = ws->at(i);
+      w.check_keys({"segments", "force", "torque"});
+      ProcessWrench pw;
+      if (const auto seg = w.find("segments")) pw.segments = read_segments(*seg, t.path.segments.size());
+      pw.W_Tcp.force = w.get_vector3("force", Vector3::Zero());
+      pw.W_Tcp.torque = w.get_vector3("torque", Vector3::Zero());
+      t.wrenches.push_back(pw);
+    }
+  }
+  return t;
+}
+
+Mounting read_mounting(const YamlNode& node) {
+  Mounting m;
+  if (node.is_scalar()) {
+    const std::string name = node.as_string();
+    if (name == "floor") {
+      m.name = "floor";
+    } else if (name == "ceiling") {
+      m.name = "ceiling";
+      m.R = Eigen::AngleAxisd(M_PI, Vector3::UnitX()).toRotationMatrix();
+    } else {
+      node.fail(fmt::format("unknown mounting '{}'{}", name, did_you_mean(name, {"floor", "ceiling"})),
+                "use floor, ceiling, {wall: +x} (or -x, +y, -y) or {rpy_deg: [r, p, y]}");
+    }
+    return m;
+  }
+  node.check_keys({"wall", "rpy_deg"});
+  if (const auto wall = node.find("wall")) {
+    // the base's z axis points along the given horizontal direction (a 90 degree tilt)
+    const std::string d = wall->as_string();
+    const std::vector<std::string> dirs = {"+x", "-x", "+y", "-y"};
+    if (std::find(dirs.begin(), dirs.end(), d) == dirs.end()) wall->fail(fmt::format("wall direction '{}' is not one of +x, -x, +y, -y", d));
+    m.name = "wall" + d;
+    const double sign = d[0] == '+' ? 1.0 : -1.0;
+    m.R = d[1] == 'x' ? Eigen::AngleAxisd(sign * M_PI / 2, Vector3::UnitY()).toRotationMatrix()
+                      : Eigen::AngleAxisd(-sign * M_PI / 2, Vector3::UnitX()).toRotationMatrix();
+  } else {
+    const Vector3 rpy = node.at("rpy_deg").as_vector3();
+    m.name = fmt::format("rpy({:g},{:g},{:g})", rpy.x() * 180 / M_PI, rpy.y() * 180 / M_PI, rpy.z() * 180 / M_PI);
+    m.R = rotation_from_rpy(rpy);
+  }
+  return m;
+}
+
+BoxRegion read_box(const YamlNode& node) {
+  node.check_keys({"min", "max"});
+  BoxRegion b{node.at("min").as_vector3(), node.at("max").as_vector3()};
+  if (!((b.max - b.min).array() >= 0).all()) node.fail("min must not exceed max on any axis");
+  return b;
+}
+
+void read_search(const YamlNode& node, StudySpec& s) {
+  node.check_keys({"region", "keep_out", "spacing", "anchor", "height", "mounting", "yaw_deg", "branches", "reference",
+                   "max_candidates"});
+  SearchSpec& g = s.search;
+  g.where = node.location();
+  if (const auto r = node.find("region")) {
+    if (r->has("polygon")) {
+      r->check_keys({"polygon", "z"});
+      const YamlNode poly = r->at("polygon");
+      for (std::size_t i = 0; i < poly.size(); ++i) {
+        const std::vector<double> xy = poly.at(i).as_doubles(2);
+        g.polygon.emplace_back(xy[0], xy[1]);
+      }
+      if (g.polygon.size() < 3) poly.fail("a polygon needs at least 3 points [x, y]");
+      const std::vector<double> z = r->at("z").as_doubles(2);
+      BoxRegion box{Vector3(1e300, 1e300, z[0]), Vector3(-1e300, -1e300, z[1])};
+      for (const auto& p : g.polygon) {
+        box.min.head<2>() = box.min.head<2>().cwiseMin(p);
+        box.max.head<2>() = box.max.head<2>().cwiseMax(p);
+      }
+      if (z[1] < z[0]) r->at("z").fail("z is [low, high]");
+      g.region = box;
+    } else {
+      g.region = read_box(*r);
+    }
+  }
+  if (const auto k = node.find("keep_out"))
+    for (std::size_t i = 0; i < k->size(); ++i) g.keep_out.push_back(read_box(k->at(i)));
+  if (const auto sp = node.find("spacing")) {
+    g.spacing = positive(*sp, "metres");
+    if (g.spacing < 0.001) sp->fail(fmt::format("spacing {} m is below 1 mm", g.spacing), "the paper uses 0.03 m");
+  }
+  g.anchor = node.get_vector3("anchor", Vector3::Zero());
+  if (const auto h = node.find("height")) g.height = h->as_double();
+  if (const auto m = node.find("mounting")) {
+    if (m->is_sequence()) {
+      for (std::size_t i = 0; i < m->size(); ++i) g.mountings.push_back(read_mounting(m->at(i)));
+    } else {
+      g.mountings.push_back(read_mounting(*m));
+    }
+  }
+  if (g.mountings.empty()) g.mountings.push_back(Mounting{"floor", Matrix3::Identity()});
+  if (const auto y = node.find("yaw_deg")) g.yaw = y->is_sequence() ? y->as_doubles() : std::vector<double>{y->as_double()};
+  if (g.yaw.empty()) g.yaw.push_back(0.0);
+  if (const auto b = node.find("branches")) {
+    if (b->is_sequence()) {
+      g.branches = SearchSpec::Branches::kList;
+      for (std::size_t i = 0; i < b->size(); ++i) g.branch_list.push_back(b->at(i).as_string());
+    } else {
+      const std::string v = b->as_string();
+      if (v == "best") g.branches = SearchSpec::Branches::kBest;
+      else if (v == "all") g.branches = SearchSpec::Branches::kAll;
+      else b->fail(fmt::format("branches '{}' is not best, all or a list of names{}", v, did_you_mean(v, {"best", "all"})));
+    }
+  }
+  if (const auto r = node.find("reference")) {
+    r->check_keys({"xyz", "mounting", "yaw_deg"});
+    SearchSpec::Reference ref;
+    ref.p = r->at("xyz").as_vector3();
+    ref.mounting = r->has("mounting") ? read_mounting(r->at("mounting")) : g.mountings.front();
+    ref.yaw = r->get_double("yaw_deg", 0.0);
+    g.reference = ref;
+  }
+  if (const auto mc = node.find("max_candidates")) g.max_candidates = mc->as_int();
+}
+
+void read_simulation(const YamlNode& node, StudySpec& s) {
+  node.check_keys({"dt", "dynamics_every", "position_limits", "speed_limits", "singularity_threshold", "collisions",
+                   "torque_limits"});
+  SimulationSpec& sim = s.simulation;
+  if (const auto dt = node.find("dt")) {
+    sim.dt = positive(*dt, "seconds");
+    if (sim.dt > 0.1) dt->fail(fmt::format("dt {} s is coarser than 0.1 s", sim.dt), "the UR controller runs at 0.008 s");
+  }
+  if (const auto n = node.find("dynamics_every")) {
+    const long v = n->as_int();
+    if (v < 1 || v > 100) n->fail("dynamics_every is a whole number from 1 to 100");
+    sim.dynamics_every = static_cast<int>(v);
+  }
+  sim.position_limits = node.get_bool("position_limits", true);
+  sim.speed_limits = node.get_bool("speed_limits", true);
+  if (const auto t = node.find("singularity_threshold")) {
+    sim.singularity_threshold = non_negative(*t, "(dimensionless)");
+    sim.singularity = sim.singularity_threshold > 0;
+  }
+  sim.collisions = node.get_bool("collisions", true);
+  sim.torque_limits = node.get_bool("torque_limits", false);
+}
+
+StudySpec read_study(const io::YamlDocument& doc, const std::string& base_dir) {
+  const YamlNode root = doc.root();
+  if (!root.is_map()) root.fail("a study is a mapping of keys", "start from `wearplace init DIR` or examples/ur3-paper/study.yaml");
+  root.check_keys({"name", "robot", "gravity", "cell", "trajectories", "search", "simulation"});
+  StudySpec s;
+  s.file = doc.file();
+  s.base_dir = base_dir;
+  s.name = root.get_string("name", std::filesystem::path(doc.file()).stem().string());
+  if (const auto r = root.find("robot")) read_robot(*r, s);
+  s.gravity = root.get_vector3("gravity", s.gravity);
+  if (const auto c = root.find("cell")) {
+    if (c->is_scalar()) s.cell = load_cell_file(resolve(base_dir, c->as_string()));
+    else s.cell = read_cell(*c, base_dir);
+  }
+  const YamlNode trajectories = root.at("trajectories");
+  if (!trajectories.is_sequence() || trajectories.size() == 0)
+    trajectories.fail("trajectories is a non-empty list", "e.g. - {name: A1, path: paths/A.yaml, speed: 0.1}");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < trajectories.size(); ++i) {
+    TrajectorySpec t = read_trajectory(trajectories.at(i), s, i);
+    if (!names.insert(t.name).second) trajectories.at(i).fail(fmt::format("trajectory name '{}' is used twice", t.name));
+    s.trajectories.push_back(std::move(t));
+  }
+  if (const auto g = root.find("search")) read_search(*g, s);
+  if (s.search.mountings.empty()) s.search.mountings.push_back(Mounting{"floor", Matrix3::Identity()});
+  if (s.search.yaw.empty()) s.search.yaw.push_back(0.0);
+  if (const auto sim = root.find("simulation")) read_simulation(*sim, s);
+  doc.finish();
+  return s;
+}
+
+}  // namespace
+
+StudySpec load_study_file(const std::string& file) {
+  const io::YamlDocument doc = io::YamlDocument::load_file(file);
+  return read_study(doc, std::filesystem::path(file).parent_path().string());
+}
+
+StudySpec parse_study(const std::string& text, const std::string& name, const std::string& base_dir) {
+  return read_study(io::YamlDocument::parse(text, name), base_dir);
+}
+
+}  // namespace wearplace
