@@ -80,11 +80,13 @@ PathPiece::Point PathPiece::at(double s) const {
 }
 
 std::size_t PathGeometry::piece_at(double s) const {
-  // last piece whose start is <= s
+  // last piece whose start is <= s, where a start within kJoinSnap (1e-12 m) counts as reached: at a
+  // join the next piece decides, whatever rounding put s a hair before it (so that translating a path
+  // cannot flip a sample between the one-sided values of a curvature jump)
   std::size_t lo = 0, hi = pieces.size();
   while (hi - lo > 1) {
     const std::size_t mid = (lo + hi) / 2;
-    if (pieces[mid].s0 <= s) lo = mid; else hi = mid;
+    if (pieces[mid].s0 <= s + 1e-12) lo = mid; else hi = mid;
   }
   return lo;
 }

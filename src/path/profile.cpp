@@ -61,11 +61,13 @@ SpeedProfile::State SpeedProfile::at(double t) const {
   if (phases.empty()) return {};
   if (t <= 0.0) return {0.0, 0.0, phases.front().a};
   if (t >= duration) return {length, 0.0, phases.back().a};
-  // last phase that starts at or before t
+  // last phase that starts at or before t, where a start within 1e-9 s counts as reached: at a phase
+  // change the new phase's acceleration is used, whatever rounding put t a hair before it (samples at
+  // k dt land exactly on phase changes, and the acceleration jumps there)
   const auto it = std::upper_bound(phases.begin(), phases.end(), t,
-                                   [](double time, const ProfilePhase& p) { return time < p.t0; });
+                                   [](double time, const ProfilePhase& p) { return time + 1e-9 < p.t0; });
   const ProfilePhase& p = *(it - 1);
-  const double tau = std::min(t - p.t0, p.duration);
+  const double tau = std::max(0.0, std::min(t - p.t0, p.duration));
   return {p.s0 + p.v0 * tau + 0.5 * p.a * tau * tau, p.v0 + p.a * tau, p.a};
 }
 

@@ -1,0 +1,212 @@
+#include "search/search.hpp"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "oracles/kdl_oracle.hpp"
+#include "search/results_writer.hpp"
+#include "test_arms.hpp"
+#include "test_support.hpp"
+
+namespace wearplace {
+namespace {
+
+using testing::source_path;
+
+// a small study around locations known to be valid for path A
+std::string study_text(const std::string& search, const std::string& simulation = "dt: 0.008",
+                       const std::string& trajectories = "") {
+  return fmt::format(R"(name: small test
+robot: {{urdf: ur3}}
+cell:
+  objects:
+    - {{name: stand, plane: true, role: mount, follows_base: true}}
+trajectories:
+  - {{name: A1, path: {0}, speed: 0.1}}
+{1}search:
+{2}
+simulation:
+  {3}
+)",
+                     source_path("examples/paths/A.yaml"), trajectories, search, simulation);
+}
+
+StudySpec study(const std::string& search, const std::string& simulation = "dt: 0.008", const std::string& trajectories = "") {
+  return parse_study(study_text(search, simulation, trajectories), "study.yaml", source_path("."));
+}
+
+const std::string kSmallGrid = "  spacing: 0.1\n  region: {min: [-0.1, 0.2, -0.4], max: [0.1, 0.4, -0.2]}";
+
+TEST(Search, ThreadCountDoesNotChangeAByte) {
+  const StudySpec s = study("  spacing: 0.05\n  region: {min: [-0.2, 0.1, -0.4], max: [0.2, 0.4, -0.2]}", "dt: 0.008",
+                            fmt::format("  - {{name: B2, path: {}, speed: 0.2, weight: 3}}\n", source_path("examples/paths/B.yaml")));
+  SearchOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const SearchResults a = run_search(s, one), b = run_search(s, two);
+  EXPECT_GT(a.trajectories[0].valid, 10);
+  EXPECT_GT(a.trajectories[0].candidates - a.trajectories[0].valid, 10);
+  EXPECT_EQ(results_json(a), results_json(b));
+  EXPECT_EQ(candidates_csv(a), candidates_csv(b));
+}
+
+TEST(Search, EveryCandidateAgreesWithADirectEvaluationAtAFineStepWithKdlTorques) {
+  // the search at dt 8 ms, dynamics at every sample; the oracle at dt 1 ms, KDL's tree RNE, trapezoid
+  const StudySpec coarse = study(kSmallGrid, "dt: 0.008");
+  const SearchResults r = run_search(coarse, {});
+  StudySpec fine_study = study(kSmallGrid, "dt: 0.001");
+  const std::unique_ptr<SearchProblem> fine = SearchProblem::build(fine_study);
+  const testing::Arm arm = testing::ur3_arm();
+  const testing::KdlOracle kdl(arm.urdf_text, testing::joint_names(arm.model), "tool0");
+  EvaluationScratch scratch(*fine);
+  ASSERT_EQ(r.problem->candidate_count(), 27u);
+  int valid = 0;
+  for (long c = 0; c < 27; ++c) {
+    const Record& rec = r.record(c, 0);
+    Series series;
+    const Outcome o = evaluate_candidate(*fine, r.candidate(c), 0, scratch, &series, rec.status == Rejection::kValid ? rec.branch : "");
+    if (rec.status != Rejection::kValid) {
+      EXPECT_NE(o.status, Rejection::kValid) << "candidate " << c << " rejected at 8 ms (" << to_string(rec.status) << ") is valid at 1 ms";
+      continue;
+    }
+    ++valid;
+    ASSERT_EQ(o.status, Rejection::kValid) << "candidate " << c << " valid at 8 ms is " << to_string(o.status) << " at 1 ms";
+    // W_j from KDL torques along the fine joint trajectory
+    VectorX W = VectorX::Zero(6);
+    VectorX last_power;
+    for (std::size_t k = 0; k < series.t.size(); ++k) {
+      const VectorX tau = kdl.inverse_dynamics(series.q[k], series.qd[k], series.qdd[k], Vector3(0, 0, -9.81));
+      const VectorX power = (tau.array() * series.qd[k].array()).abs().matrix();
+      if (k > 0) W += 0.5 * (series.t[k] - series.t[k - 1]) * (power + last_power);
+      last_power = power;
+    }
+    const VectorX w = W.array() / (r.problem->tau_max.array() * r.problem->omega_max.array());
+    const double ff = std::sqrt(w.squaredNorm() / 6.0);
+    EXPECT_NEAR(rec.wear.ff, ff, 0.005 * ff) << "candidate " << c;
+  }
+  EXPECT_GE(valid, 5);
+  EXPECT_LT(valid, 27);
+}
+
+TEST(Search, TranslatingEverythingTogetherLeavesFfUnchanged) {
+  const StudySpec base = study(kSmallGrid);
+  StudySpec moved = base;
+  const Vector3 v(7.3, -4.1, 2.5);
+  for (TrajectorySpec& t : moved.trajectories) {
+    t.path.start += v;
+    for (SegmentSpec& seg : t.path.segments) {
+      seg.to += v;
+      seg.via += v;
+      seg.center += v;
+    }
+  }
+  moved.search.region->min += v;
+  moved.search.region->max += v;
+  moved.search.anchor += v;
+  const SearchResults a = run_search(base, {}), b = run_search(moved, {});
+  ASSERT_EQ(a.problem->candidate_count(), b.problem->candidate_count());
+  int compared = 0;
+  for (long c = 0; c < static_cast<long>(a.problem->candidate_count()); ++c) {
+    const Record& ra = a.record(c, 0);
+    const Record& rb = b.record(c, 0);
+    EXPECT_LT((b.candidate(c).p - a.candidate(c).p - v).norm(), 1e-12);
+    if (ra.status != Rejection::kValid || rb.status != Rejection::kValid) continue;
+    EXPECT_EQ(ra.branch, rb.branch) << c;
+    EXPECT_NEAR(ra.wear.ff, rb.wear.ff, 1e-9 * ra.wear.ff) << c;
+    ++compared;
+  }
+  EXPECT_GE(compared, 5);
+}
+
+TEST(Search, StatisticsFollowTheirDefinitions) {
+  const SearchResults r = run_search(study(kSmallGrid + "\n  reference: {xyz: [0.02, 0.31, -0.28]}"), {});
+  const Statistics& s = r.trajectories[0];
+  ASSERT_TRUE(s.best && s.worst);
+  double lo = 1e300, hi = 0, sum = 0;
+  long valid = 0;
+  for (long c = 0; c < s.candidates; ++c) {
+    const Record& rec = r.record(c, 0);
+    if (rec.status != Rejection::kValid) continue;
+    lo = std::min(lo, rec.wear.ff);
+    hi = std::max(hi, rec.wear.ff);
+    sum += rec.wear.ff;
+    ++valid;
+  }
+  EXPECT_EQ(s.valid, valid);
+  EXPECT_EQ(s.best->record->wear.ff, lo);
+  EXPECT_EQ(s.worst->record->wear.ff, hi);
+  EXPECT_NEAR(s.ff_mean, sum / valid, 1e-15);
+  EXPECT_NEAR(s.imp_WB_pct, 100 * (1 - lo / hi), 1e-12);
+  EXPECT_NEAR(s.imp_AB_pct, 100 * (1 - lo / (sum / valid)), 1e-12);
+  long rejected = 0;
+  for (const auto& [reason, count] : s.rejections) rejected += count;
+  EXPECT_EQ(rejected + valid, s.candidates);
+  // quantile locations are ordered by ff
+  ASSERT_EQ(s.quantiles.size(), 3u);
+  EXPECT_LE(s.quantiles[0].record->wear.ff, s.quantiles[1].record->wear.ff);
+  EXPECT_LE(s.quantiles[1].record->wear.ff, s.quantiles[2].record->wear.ff);
+  // the reference is evaluated and compared with the best
+  ASSERT_TRUE(s.reference_record);
+  ASSERT_EQ(s.reference_record->status, Rejection::kValid) << s.reference_record->detail;
+  ASSERT_TRUE(s.imp_reference_pct);
+  EXPECT_NEAR(*s.imp_reference_pct, 100 * (1 - lo / s.reference_record->wear.ff), 1e-12);
+  EXPECT_GE(*s.imp_reference_pct, 0.0);
+  // robustness: B's neighbours on this 3 x 3 x 3 grid
+  EXPECT_GE(s.robustness.neighbours, 7);
+  EXPECT_LE(s.robustness.ff_min, s.best->record->wear.ff);
+  // the task of one trajectory is that trajectory
+  EXPECT_EQ(r.task.valid, s.valid);
+  EXPECT_NEAR(r.task.best->wear.ff, lo, 1e-12 * lo);
+}
+
+TEST(Search, RejectionsAreMappedByReason) {
+  // an obstacle post through part of the grid's reach, and a speed the wrist cannot follow on some spots
+  const std::string trajectories = fmt::format("  - {{name: A5, path: {}, speed: 0.5}}\n", source_path("examples/paths/A.yaml"));
+  StudySpec s = study("  spacing: 0.1\n  region: {min: [-0.8, -0.5, -0.4], max: [0.8, 0.5, -0.2]}", "dt: 0.008", trajectories);
+  CellObjectSpec post;
+  post.name = "post";
+  post.shape = ShapeKind::kBox;
+  post.size = Vector3(0.06, 0.06, 2.0);
+  post.X_PO = make_pose(Vector3(0.0, -0.25, 0.0));
+  s.cell.objects.push_back(post);
+  const SearchResults r = run_search(s, {});
+  const Statistics& slow = r.trajectories[0];
+  EXPECT_GT(slow.rejections.at(Rejection::kUnreachable), 0);
+  EXPECT_GT(slow.rejections.at(Rejection::kCollision), 0);
+  for (long c = 0; c < slow.candidates; ++c) {
+    const Record& rec = r.record(c, 0);
+    if (rec.status == Rejection::kCollision) {
+      EXPECT_FALSE(rec.detail.find("'post'") == std::string::npos && rec.detail.find("'stand'") == std::string::npos &&
+                   rec.detail.find("self-collision") == std::string::npos)
+          << rec.detail;
+      EXPECT_GE(rec.failed_time, 0.0);
+    }
+    // a location valid at 0.5 m/s is valid at 0.1 m/s (the same path, lower joint speeds)
+    if (r.record(c, 1).status == Rejection::kValid) {
+      EXPECT_EQ(rec.status, Rejection::kValid) << c;
+    }
+  }
+  EXPECT_GT(r.trajectories[1].rejections.count(Rejection::kSpeedLimit), 0u);
+}
+
+TEST(Search, AnOversizedGridIsRefusedWithItsSize) {
+  const StudySpec s = study("  spacing: 0.01\n  max_candidates: 1000");
+  const std::string m = testing::input_error_message([&] { run_search(s, {}); });
+  EXPECT_NE(m.find("is more than the limit of 1000"), std::string::npos) << m;
+  EXPECT_NE(m.find("--force"), std::string::npos) << m;
+}
+
+TEST(StudyFile, MistakesAreReportedWithFileLineAndKey) {
+  std::string m = testing::input_error_message([] { study("  spacng: 0.1"); });
+  EXPECT_NE(m.find("study.yaml:9:3: 'search.spacng'"), std::string::npos) << m;
+  EXPECT_NE(m.find("did you mean 'spacing'"), std::string::npos) << m;
+  m = testing::input_error_message([] { study("  mounting: [floor, roof]"); });
+  EXPECT_NE(m.find("unknown mounting 'roof'"), std::string::npos) << m;
+  m = testing::input_error_message([] { study("  spacing: -1"); });
+  EXPECT_NE(m.find("positive"), std::string::npos) << m;
+  m = testing::input_error_message([] { study(kSmallGrid, "dt: 0.008\n  torque_limit: true"); });
+  EXPECT_NE(m.find("did you mean 'torque_limits'"), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace wearplace
