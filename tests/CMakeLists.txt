@@ -37,11 +37,13 @@ if(WEARPLACE_BUILD_TESTS)
     LIBS wearplace_kinematics wearplace_oracles wearplace_path)
   wearplace_test(test_cell LABEL unit SOURCES cell/test_mesh.cpp cell/test_distance.cpp cell/test_clearance.cpp cell/test_cell_file.cpp
     LIBS wearplace_cell)
-  wearplace_test(test_search LABEL unit SOURCES search/test_wear.cpp search/test_search.cpp
+  wearplace_test(test_wear LABEL unit SOURCES search/test_wear.cpp LIBS wearplace_search)
+  # whole searches of small studies: labelled integration (seconds each; too slow under the sanitizers)
+  wearplace_test(test_search LABEL integration SOURCES search/test_search.cpp
     LIBS wearplace_search wearplace_oracles)
   wearplace_test(test_dynamics LABEL unit SOURCES dynamics/test_inverse_dynamics.cpp support/allocation_counter.cpp
     LIBS wearplace_dynamics wearplace_kinematics wearplace_oracles)
-  wearplace_test(test_app LABEL integration SOURCES app/test_torques_command.cpp app/test_path_command.cpp app/test_cell_command.cpp
+  wearplace_test(test_app LABEL integration SOURCES app/test_torques_command.cpp app/test_path_command.cpp app/test_cell_command.cpp app/test_run_command.cpp
     LIBS wearplace_io wearplace_robot wearplace_dynamics wearplace_path)
   add_dependencies(test_app wearplace)
 endif()

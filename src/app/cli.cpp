@@ -91,6 +91,7 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   run_cmd->add_option("--threads", run.threads, "Worker threads (default: all cores)");
   run_cmd->add_flag("--force", run.force, "Accept more candidates than search.max_candidates");
   run_cmd->add_flag("--quiet", run.quiet, "No progress lines");
+  run_cmd->add_option("--spacing", run.spacing, "Grid spacing, m: replaces search.spacing (e.g. 0.1 for a quick look)");
 
   Diagnostics diagnostics;
   try {

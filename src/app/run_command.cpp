@@ -38,7 +38,8 @@ std::string location_text(const LocationSummary& l) {
 int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, Diagnostics& diagnostics) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::string started = utc_now();
-  const StudySpec study = load_study_file(request.study);
+  StudySpec study = load_study_file(request.study);
+  if (request.spacing > 0) study.search.spacing = request.spacing;
   const std::string target = request.out.empty() ? (std::filesystem::path("reports") / slug(study.name)).string() : request.out;
   io::OutputFolder folder(target);  // refuses a foreign folder before any work
 

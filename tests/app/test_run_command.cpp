@@ -1,0 +1,85 @@
+// `wearplace run` through the real binary: outputs, exit codes and the output folder's rules.
+#include <filesystem>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "app/run_binary.hpp"
+
+namespace wearplace {
+namespace {
+
+using testing::run;
+using testing::source_path;
+using testing::TempDir;
+using testing::write_text;
+
+std::string study(const std::string& region) {
+  return fmt::format(R"(name: run test
+robot: {{urdf: ur3}}
+cell:
+  objects:
+    - {{name: stand, plane: true, role: mount, follows_base: true}}
+trajectories:
+  - {{name: A1, path: {}, speed: 0.1}}
+search:
+  spacing: 0.1
+  region: {}
+)",
+                     source_path("examples/paths/A.yaml"), region);
+}
+
+TEST(RunCommand, WritesTheResultsAndSaysWhere) {
+  TempDir dir("run");
+  write_text(dir.file("study.yaml"), study("{min: [-0.1, 0.2, -0.4], max: [0.1, 0.4, -0.2]}"));
+  const std::string out = dir.file("out");
+  const testing::CommandResult r = run("run " + dir.file("study.yaml") + " --out " + out + " --threads 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("A1: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("results: " + out), std::string::npos) << r.out;
+  for (const char* f : {"results.json", "candidates.csv", "run.json", "timeseries/a1-best.csv", "timeseries/a1-worst.csv", ".wearplace-output"})
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+  const std::string results = testing::read_text(out + "/results.json");
+  EXPECT_NE(results.find("\"schema_version\": 1"), std::string::npos);
+  EXPECT_EQ(results.find(dir.path().string()), std::string::npos) << "results.json holds an absolute path";
+  EXPECT_NE(r.err.find("search: 27 of 27 candidates"), std::string::npos) << r.err;
+  // a second run replaces the folder it wrote, and gives the same bytes
+  const testing::CommandResult again = run("run " + dir.file("study.yaml") + " --out " + out + " --threads 1 --quiet");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(testing::read_text(out + "/results.json"), results);
+  EXPECT_EQ(again.err.find("search:"), std::string::npos);
+}
+
+TEST(RunCommand, NoValidLocationExitsWithThreeAndStillWrites) {
+  TempDir dir("run");
+  write_text(dir.file("study.yaml"), study("{min: [3, 3, 0], max: [3.1, 3.1, 0.1]}"));
+  const testing::CommandResult r = run("run " + dir.file("study.yaml") + " --out " + dir.file("out") + " --quiet");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.out.find("A1: no valid location"), std::string::npos) << r.out;
+  const std::string results = testing::read_text(dir.file("out/results.json"));
+  EXPECT_NE(results.find("\"valid\": 0"), std::string::npos);
+  EXPECT_NE(results.find("\"unreachable\": 8"), std::string::npos) << results;
+}
+
+TEST(RunCommand, BadInputAndAForeignFolderExitWithTwoAndLeaveItAlone) {
+  TempDir dir("run");
+  write_text(dir.file("study.yaml"), study("{min: [-0.1, 0.2, -0.4], max: [0.1, 0.4, -0.2]}") + "simulaton: {dt: 0.01}\n");
+  testing::CommandResult r = run("run " + dir.file("study.yaml") + " --out " + dir.file("out"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("did you mean 'simulation'"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out")));
+  // a folder of someone else's files is refused
+  write_text(dir.file("study.yaml"), study("{min: [-0.1, 0.2, -0.4], max: [0.1, 0.4, -0.2]}"));
+  std::filesystem::create_directories(dir.file("mine"));
+  write_text(dir.file("mine/notes.txt"), "keep me");
+  r = run("run " + dir.file("study.yaml") + " --out " + dir.file("mine") + " --quiet");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("was not written by wearplace"), std::string::npos) << r.err;
+  EXPECT_EQ(testing::read_text(dir.file("mine/notes.txt")), "keep me");
+  // no staging folder is left behind
+  for (const auto& e : std::filesystem::directory_iterator(dir.path()))
+    EXPECT_EQ(e.path().filename().string().find(".writing"), std::string::npos) << e.path();
+}
+
+}  // namespace
+}  // namespace wearplace
