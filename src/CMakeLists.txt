@@ -51,7 +51,7 @@ wearplace_module(search
   PRIVATE TBB::tbb)
 
 wearplace_module(app
-  SOURCES app/cli.cpp app/torques_command.cpp app/path_command.cpp app/cell_command.cpp app/run_command.cpp
+  SOURCES app/cli.cpp app/torques_command.cpp app/path_command.cpp app/cell_command.cpp app/run_command.cpp app/inspect_command.cpp
   PUBLIC wearplace_core
   PRIVATE wearplace_io wearplace_path wearplace_robot wearplace_kinematics wearplace_cell wearplace_dynamics wearplace_study wearplace_search CLI11::CLI11 spdlog::spdlog)
 

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "app/cell_command.hpp"
+#include "app/inspect_command.hpp"
 #include "app/path_command.hpp"
 #include "app/run_command.hpp"
 #include "app/torques_command.hpp"
@@ -93,6 +94,21 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   run_cmd->add_flag("--quiet", run.quiet, "No progress lines");
   run_cmd->add_option("--spacing", run.spacing, "Grid spacing, m: replaces search.spacing (e.g. 0.1 for a quick look)");
 
+  // inspect
+  InspectRequest inspect;
+  std::string at_text;
+  double inspect_yaw = 0.0;
+  CLI::App* inspect_cmd = cli.add_subcommand("inspect", "One candidate along one trajectory: its time series as CSV, a summary on stderr.");
+  inspect_cmd->footer(
+      "Example: wearplace inspect examples/ur3-paper/study.yaml --trajectory A1 --at 0,0.3,-0.3 > A1.csv\n"
+      "Output: CSV t,q1..qN,qd1..qdN,qdd1..qddN,tau1..tauN,p1..pN (p = tau * omega); exit 3 when the candidate is rejected.");
+  inspect_cmd->add_option("study", inspect.study, "Study file (.yaml)")->required();
+  inspect_cmd->add_option("--trajectory", inspect.trajectory, "Trajectory name")->required();
+  inspect_cmd->add_option("--at", at_text, "Base origin in the cell frame, m: x,y,z")->required();
+  inspect_cmd->add_option("--mounting", inspect.mounting, "One of the study's mountings (default its first)");
+  CLI::Option* yaw_option = inspect_cmd->add_option("--yaw", inspect_yaw, "One of the study's yaws, degrees (default its first)");
+  inspect_cmd->add_option("--branch", inspect.branch, "IK branch (LUF ...; default: the best valid one)");
+
   Diagnostics diagnostics;
   try {
     // a misspelt subcommand gets a suggestion (CLI11 would only say that one is required)
@@ -123,6 +139,13 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
     if (run_cmd->parsed()) {
       for (int i = 0; i < argc; ++i) run.command_line += (i ? " " : "") + std::string(argv[i]);
       const int code = run_study(run, out, err, diagnostics);
+      print_diagnostics(diagnostics, err);
+      return code;
+    }
+    if (inspect_cmd->parsed()) {
+      inspect.at = parse_vector3(at_text, "--at");
+      if (yaw_option->count() > 0) inspect.yaw_deg = inspect_yaw;
+      const int code = run_inspect(inspect, out, err, diagnostics);
       print_diagnostics(diagnostics, err);
       return code;
     }

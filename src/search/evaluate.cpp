@@ -121,6 +121,12 @@ Pose candidate_pose(const SearchProblem& problem, const Candidate& c) {
 
 Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candidate, std::size_t trajectory,
                            EvaluationScratch& scratch, Series* series, const std::string& branch_name) {
+  if (series && branch_name.empty()) {
+    // the series of the policy branch: find it first, then follow only that branch with the series
+    const Outcome first = evaluate_candidate(problem, candidate, trajectory, scratch);
+    if (first.status != Rejection::kValid) return first;
+    return evaluate_candidate(problem, candidate, trajectory, scratch, series, first.chosen()->name);
+  }
   const PreparedTrajectory& traj = problem.trajectories[trajectory];
   const Pose X_CB = candidate_pose(problem, candidate);
   const Pose X_BC = X_CB.inverse();

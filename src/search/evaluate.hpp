@@ -93,8 +93,8 @@ struct Outcome {
   const BranchOutcome* chosen() const { return branch >= 0 ? &branches[static_cast<std::size_t>(branch)] : nullptr; }
 };
 
-// Evaluates `candidate` along trajectory `trajectory`. With `series`, the chosen branch's time series
-// (for `branch_name` when given) is filled in.
+// Evaluates `candidate` along trajectory `trajectory`. With `series`, the time series of the policy
+// branch (or of `branch_name` when given) is filled in, with dynamics at every kinematic sample.
 Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candidate, std::size_t trajectory,
                            EvaluationScratch& scratch, Series* series = nullptr, const std::string& branch_name = {});
 

@@ -1,8 +1,11 @@
 // `wearplace run` through the real binary: outputs, exit codes and the output folder's rules.
+#include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "app/run_binary.hpp"
 
@@ -79,6 +82,55 @@ TEST(RunCommand, BadInputAndAForeignFolderExitWithTwoAndLeaveItAlone) {
   // no staging folder is left behind
   for (const auto& e : std::filesystem::directory_iterator(dir.path()))
     EXPECT_EQ(e.path().filename().string().find(".writing"), std::string::npos) << e.path();
+}
+
+}  // namespace
+}  // namespace wearplace
+
+namespace wearplace {
+namespace {
+
+TEST(InspectCommand, ItsColumnsReproduceTheSearchsFf) {
+  TempDir dir("inspect");
+  write_text(dir.file("study.yaml"), study("{min: [-0.1, 0.2, -0.4], max: [0.1, 0.4, -0.2]}"));
+  ASSERT_EQ(run("run " + dir.file("study.yaml") + " --out " + dir.file("out") + " --quiet").exit_code, 0);
+  const nlohmann::json results = nlohmann::json::parse(testing::read_text(dir.file("out/results.json")));
+  const nlohmann::json& best = results["trajectories"][0]["best"];
+  const std::vector<double> p = best["position_m"];
+  const testing::CommandResult r = run(fmt::format("inspect {} --trajectory A1 --at {},{},{}", dir.file("study.yaml"), p[0], p[1], p[2]));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("branch " + best["branch"].get<std::string>()), std::string::npos) << r.err;
+  // W_j by the trapezoid rule over the printed power columns, normalised by the limits in results.json
+  std::istringstream csv(r.out);
+  std::string line;
+  std::getline(csv, line);
+  std::vector<double> W(6, 0.0), last(7, 0.0);
+  bool first = true;
+  while (std::getline(csv, line)) {
+    std::vector<double> v;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+    ASSERT_EQ(v.size(), 31u);
+    if (!first)
+      for (int j = 0; j < 6; ++j) W[j] += 0.5 * (v[0] - last[0]) * (std::abs(v[25 + j]) + std::abs(last[1 + j]));
+    last[0] = v[0];
+    for (int j = 0; j < 6; ++j) last[1 + j] = v[25 + j];
+    first = false;
+  }
+  double sum = 0;
+  for (int j = 0; j < 6; ++j) {
+    const double w = W[j] / (results["robot"]["joints"][j]["tau_max"].get<double>() * results["robot"]["joints"][j]["omega_max"].get<double>());
+    sum += w * w;
+  }
+  const double ff = std::sqrt(sum / 6);
+  EXPECT_NEAR(ff, best["ff"].get<double>(), 0.005 * ff);
+  // a location out of reach is rejected with its reason, exit code 3
+  const testing::CommandResult far = run(fmt::format("inspect {} --trajectory A1 --at 2,2,0", dir.file("study.yaml")));
+  EXPECT_EQ(far.exit_code, 3);
+  EXPECT_NE(far.err.find("rejected, unreachable"), std::string::npos) << far.err;
+  const testing::CommandResult typo = run(fmt::format("inspect {} --trajectory A2 --at 0,0,0", dir.file("study.yaml")));
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_NE(typo.err.find("did you mean 'A1'"), std::string::npos) << typo.err;
 }
 
 }  // namespace
