@@ -27,6 +27,21 @@ inline double wrap_to_pi(double a) {
   return a <= -M_PI ? a + 2.0 * M_PI : a;
 }
 
+// Rotation by `angle` (rad) about the unit axis k: Rodrigues' c I + s [k]x + (1 - c) k k^T. Inline: forward
+// and inverse kinematics call it per joint and sample (an Eigen angle-axis conversion costs more).
+inline Matrix3 rotation_about(const Vector3& k, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  Matrix3 R = (1.0 - c) * (k * k.transpose());
+  R.diagonal().array() += c;
+  R(0, 1) -= s * k.z();
+  R(1, 0) += s * k.z();
+  R(0, 2) += s * k.y();
+  R(2, 0) -= s * k.y();
+  R(1, 2) -= s * k.x();
+  R(2, 1) += s * k.x();
+  return R;
+}
+
 // Pose from a translation (m) and roll-pitch-yaw (rad).
 Pose make_pose(const Vector3& p, const Vector3& rpy = Vector3::Zero());
 

@@ -28,17 +28,7 @@ void calc_forward_kinematics(const RobotModel& model, const Eigen::Ref<const Vec
     const Matrix3 R_RJ = X_RP.linear() * joint.X_PJ.linear();
     const Vector3 p_RJ = X_RP.translation() + X_RP.linear() * joint.X_PJ.translation();
     if (joint.is_revolute()) {
-      // Rodrigues: R = c I + s [k]x + (1 - c) k k^T
-      const Vector3& k = joint.axis_J;
-      const double c = std::cos(q[i]), s = std::sin(q[i]);
-      Matrix3 R = (1.0 - c) * (k * k.transpose());
-      R.diagonal().array() += c;
-      R(0, 1) -= s * k.z();
-      R(1, 0) += s * k.z();
-      R(0, 2) += s * k.y();
-      R(2, 0) -= s * k.y();
-      R(1, 2) -= s * k.x();
-      R(2, 1) += s * k.x();
+      const Matrix3 R = rotation_about(joint.axis_J, q[i]);
       X_RC.linear() = R_RJ * R;
       X_RC.translation() = p_RJ;
     } else {

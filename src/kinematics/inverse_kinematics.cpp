@@ -11,19 +11,7 @@ namespace {
 
 constexpr double kPi = M_PI;
 
-// rotation by `angle` about the unit axis w (Rodrigues: c I + s [w]x + (1 - c) w w^T)
-Matrix3 rot(const Vector3& w, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  Matrix3 R = (1.0 - c) * (w * w.transpose());
-  R.diagonal().array() += c;
-  R(0, 1) -= s * w.z();
-  R(1, 0) += s * w.z();
-  R(0, 2) += s * w.y();
-  R(2, 0) -= s * w.y();
-  R(1, 2) -= s * w.x();
-  R(2, 1) += s * w.x();
-  return R;
-}
+Matrix3 rot(const Vector3& w, double angle) { return rotation_about(w, angle); }
 
 // rotation of point p about the line through o along the unit axis w (Rodrigues on the vector)
 Vector3 rotate_point(const Vector3& p, const Vector3& o, const Vector3& w, double angle) {

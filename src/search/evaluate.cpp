@@ -1,6 +1,7 @@
 #include "search/evaluate.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -8,6 +9,19 @@
 namespace wearplace {
 
 namespace {
+
+// adds the time since construction to a stage's seconds when it goes out of scope
+class StageTimer {
+ public:
+  explicit StageTimer(double& total) : total_(total), t0_(std::chrono::steady_clock::now()) {}
+  ~StageTimer() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
+  StageTimer(const StageTimer&) = delete;
+  StageTimer& operator=(const StageTimer&) = delete;
+
+ private:
+  double& total_;
+  std::chrono::steady_clock::time_point t0_;
+};
 
 // Gravity in the base frame for a mounting and yaw: g_B = R_CB^T g_C.
 Vector3 base_gravity(const Vector3& g_C, const Mounting& m, double yaw) {
@@ -135,6 +149,7 @@ Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candid
   Outcome out;
 
   // reach screen: the bounding sphere of the path decides most candidates at once
+  std::optional<StageTimer> timer(std::in_place, scratch.seconds.screen);
   const Vector3 p_O1 = problem.screen.p_BaseO1;
   const double tcp_offset = problem.X_TipTcp.translation().norm();
   const double centre_distance = (X_BC * traj.centre - p_O1).norm();
@@ -167,7 +182,9 @@ Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candid
   }
   (void)p_TcpTip;
 
+  timer.emplace(scratch.seconds.kinematics);
   std::vector<BranchResult> tracked = track_branches(problem.model, problem.ur, problem.X_TipTcp, tcp, problem.checks);
+  timer.reset();
   const SearchSpec& search = problem.study.search;
   const SimulationSpec& sim = problem.study.simulation;
   const std::size_t slot = dynamics_slot(problem, candidate.mounting, candidate.yaw);
@@ -187,6 +204,7 @@ Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candid
     o.min_singularity = b.min_singularity_measure;
     o.min_clearance = INFINITY;
     if (o.status == Rejection::kValid && problem.world) {
+      StageTimer clearance_timer(scratch.seconds.clearance);
       const TrajectoryClearance c = problem.world->check_trajectory(b.q, X_CB, *scratch.clearance);
       if (c.first_collision >= 0) {
         o.status = Rejection::kCollision;
@@ -200,6 +218,7 @@ Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candid
     }
     const bool wants_series = series && (branch_name.empty() || branch_name == b.name);
     if (o.status == Rejection::kValid) {
+      StageTimer dynamics_timer(scratch.seconds.dynamics);
       WearIntegrator integ(problem.tau_max, problem.omega_max);
       const std::size_t last = b.q.size() - 1;
       const std::size_t every = wants_series ? 1 : static_cast<std::size_t>(sim.dynamics_every);

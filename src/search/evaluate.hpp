@@ -50,10 +50,23 @@ struct SearchProblem {
   std::size_t candidate_count() const { return grid.points.size() * study.search.mountings.size() * study.search.yaw.size(); }
 };
 
+// CPU seconds spent per stage of the evaluation (summed over the calls of one thread).
+struct StageSeconds {
+  double screen = 0.0, kinematics = 0.0, clearance = 0.0, dynamics = 0.0;
+  StageSeconds& operator+=(const StageSeconds& o) {
+    screen += o.screen;
+    kinematics += o.kinematics;
+    clearance += o.clearance;
+    dynamics += o.dynamics;
+    return *this;
+  }
+};
+
 struct EvaluationScratch {
   std::vector<std::unique_ptr<DynamicsData>> dynamics;  // per mounting
   std::unique_ptr<ClearanceData> clearance;
   std::vector<TcpSample> tcp;
+  StageSeconds seconds;
   explicit EvaluationScratch(const SearchProblem& problem);
 };
 

@@ -253,6 +253,10 @@ std::string run_json(const SearchResults& r, const RunInfo& info) {
   j.field("setup", r.times.setup).field("search", r.times.search).field("statistics", r.times.statistics);
   j.field("total", info.total_seconds);
   j.end_object();
+  j.key("cpu_seconds_by_stage").begin_object();
+  j.field("reach_screen", r.times.cpu.screen).field("kinematics", r.times.cpu.kinematics);
+  j.field("clearance", r.times.cpu.clearance).field("dynamics", r.times.cpu.dynamics);
+  j.end_object();
   j.end_object();
   return j.str();
 }

@@ -175,6 +175,7 @@ SearchResults run_search(const StudySpec& study, const SearchOptions& options, b
       tbb::simple_partitioner(), context);
   if (options.stop && options.stop->load()) throw InterruptedError();
   r.times.search = seconds_since(t0);
+  for (const auto& s : scratch) r.times.cpu += s->seconds;
 
   t0 = std::chrono::steady_clock::now();
   for (std::size_t t = 0; t < T; ++t) {

@@ -37,5 +37,13 @@ TEST(Spatial, CombinedMassPropertiesMatchPointMassesByHand) {
   EXPECT_NEAR(d.inertia_about_origin()(1, 1), 2.5, 1e-15);
 }
 
+TEST(Spatial, RotationAboutAnAxisIsEigensAngleAxis) {
+  for (int i = 0; i < 100; ++i) {
+    const Vector3 k = Vector3(std::sin(i * 1.3), std::cos(i * 0.7), std::sin(i * 0.11) + 0.2).normalized();
+    const double angle = -7.0 + 0.14 * i;
+    EXPECT_LT((rotation_about(k, angle) - Eigen::AngleAxisd(angle, k).toRotationMatrix()).norm(), 1e-14) << i;
+  }
+}
+
 }  // namespace
 }  // namespace wearplace
