@@ -349,7 +349,7 @@ PoseClearance CollisionWorld::check_pose(const KinematicsData& fk, const Pose& X
   return out;
 }
 
-TrajectoryClearance CollisionWorld::check_trajectory(const std::vector<VectorX>& q, const Pose& X_CB, ClearanceData& data) const {
+TrajectoryClearance CollisionWorld::check_trajectory(const std::vector<JointVector>& q, const Pose& X_CB, ClearanceData& data) const {
   const Impl& w = *impl_;
   TrajectoryClearance out;
   out.min_clearance = kInf;

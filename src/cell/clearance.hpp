@@ -60,7 +60,7 @@ class CollisionWorld {
 
   // Every sample of a joint trajectory (base frame), or, with skip_by_displacement, only where a
   // capsule may have moved as far as its last known clearance allows (docs/cell-format.md).
-  TrajectoryClearance check_trajectory(const std::vector<VectorX>& q, const Pose& X_CB, ClearanceData& data) const;
+  TrajectoryClearance check_trajectory(const std::vector<JointVector>& q, const Pose& X_CB, ClearanceData& data) const;
 
  private:
   struct Impl;

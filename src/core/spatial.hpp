@@ -14,6 +14,10 @@ using Vector3 = Eigen::Vector3d;
 using Matrix3 = Eigen::Matrix3d;
 using Pose = Eigen::Isometry3d;
 using VectorX = Eigen::VectorXd;
+// Joint-space vectors stored inline (no heap allocation), for the per-sample data of the inner loops:
+// up to kMaxJointVector joints.
+inline constexpr int kMaxJointVector = 8;
+using JointVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxJointVector, 1>;
 
 // Rotation from fixed-axis roll, pitch, yaw (rad): R = Rz(yaw) Ry(pitch) Rx(roll), the URDF convention.
 Matrix3 rotation_from_rpy(double roll, double pitch, double yaw);

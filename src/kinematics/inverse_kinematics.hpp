@@ -44,7 +44,7 @@ inline constexpr unsigned kAllUrBranches = 0xFFu;
 
 struct IkSolution {
   std::string branch;  // "LUF", ... or "n0", ...
-  VectorX q;           // joint angles, each in (-pi, pi]
+  JointVector q;       // joint angles, each in (-pi, pi]
 };
 
 // All closed-form solutions for the tip pose X_RTip (up to 8; fewer where the pose is out of reach).

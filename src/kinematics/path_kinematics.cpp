@@ -12,11 +12,11 @@ namespace {
 
 // IK solutions at one sample: the closed form, or numeric (all seeds at the first sample, one seed after)
 std::vector<IkSolution> solutions_at(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X,
-                                     const VectorX* seed) {
+                                     const JointVector* seed) {
   if (ur) return solve_ur_ik(model, *ur, X, seed ? (*seed)[5] : 0.0, seed ? (*seed)[0] : 0.0);
   if (!seed) return solve_numeric_ik_all(model, X);
   std::vector<IkSolution> out;
-  if (const std::optional<VectorX> q = solve_numeric_ik(model, X, *seed)) out.push_back({"", *q});
+  if (const std::optional<VectorX> q = solve_numeric_ik(model, X, VectorX(*seed))) out.push_back({"", *q});
   return out;
 }
 
@@ -29,7 +29,7 @@ std::optional<int> fit_position_limits(const RobotModel& model, BranchResult& b,
     const Joint& joint = model.joints[static_cast<std::size_t>(j)];
     if (joint.type == JointType::kContinuous || !std::isfinite(joint.q_min) || !std::isfinite(joint.q_max)) continue;
     double lo = 1e300, hi = -1e300;
-    for (const VectorX& q : b.q) {
+    for (const JointVector& q : b.q) {
       lo = std::min(lo, q[j]);
       hi = std::max(hi, q[j]);
     }
@@ -46,7 +46,7 @@ std::optional<int> fit_position_limits(const RobotModel& model, BranchResult& b,
       }
     }
     if (fits) {
-      for (VectorX& q : b.q) q[j] += shift;
+      for (JointVector& q : b.q) q[j] += shift;
       continue;
     }
     for (std::size_t k = 0; k < b.q.size(); ++k) {
@@ -101,37 +101,58 @@ ReachScreen make_reach_screen(const RobotModel& model) {
 std::vector<BranchResult> track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur,
                                          const Pose& X_TipTcp, const std::vector<TcpSample>& samples,
                                          const KinematicChecks& checks) {
+  std::vector<BranchResult> out;
+  track_branches(model, ur, X_TipTcp, samples, checks, out);
+  return out;
+}
+
+void track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp,
+                    const std::vector<TcpSample>& samples, const KinematicChecks& checks, std::vector<BranchResult>& out) {
   const int n = model.dof();
   const double reach = arm_reach(model);
   const Pose X_TcpTip = X_TipTcp.inverse();
   const Vector3 p_TipTcp = X_TipTcp.translation();
   auto tip_pose = [&](std::size_t k) { return Pose(samples[k].X_BaseTcp * X_TcpTip); };
-  std::vector<BranchResult> out;
-  if (samples.empty()) return out;
+  if (samples.empty()) {
+    out.clear();
+    return;
+  }
 
   // one tracker per branch of the first sample; samples outer, so that the closed form of a sample
-  // serves every branch
+  // serves every branch. The results reuse `out`'s elements and their buffers (no allocation per call
+  // once they have grown).
   struct Tracker {
-    BranchResult b;
-    VectorX q_prev, qd_prev, qdd_prev;
+    BranchResult* b = nullptr;
+    JointVector q_prev, qd_prev, qdd_prev;
     bool live = true;
   };
-  std::vector<Tracker> trackers;
-  for (const IkSolution& start : solutions_at(model, ur, tip_pose(0), nullptr)) {
-    Tracker t;
-    t.b.name = start.branch;
-    t.b.min_singularity_measure = 1e300;
-    t.q_prev = start.q;
-    t.qd_prev = VectorX::Zero(n);
-    t.qdd_prev = VectorX::Zero(n);
-    t.b.q.reserve(samples.size());
-    t.b.qd.reserve(samples.size());
-    t.b.qdd.reserve(samples.size());
-    trackers.push_back(std::move(t));
+  const std::vector<IkSolution> starts = solutions_at(model, ur, tip_pose(0), nullptr);
+  out.resize(starts.size());
+  std::vector<Tracker> trackers(starts.size());
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    Tracker& t = trackers[i];
+    BranchResult& b = out[i];
+    t.b = &b;
+    b.name = starts[i].branch;
+    b.status = Rejection::kValid;
+    b.failed_sample = -1;
+    b.failed_time = 0.0;
+    b.detail.clear();
+    b.samples_done = 0;
+    b.min_singularity_measure = 1e300;
+    b.q.clear();
+    b.qd.clear();
+    b.qdd.clear();
+    b.q.reserve(samples.size());
+    b.qd.reserve(samples.size());
+    b.qdd.reserve(samples.size());
+    t.q_prev = starts[i].q;
+    t.qd_prev = JointVector::Zero(n);
+    t.qdd_prev = JointVector::Zero(n);
   }
   KinematicsData data(model);
   Jacobian J(6, n), scaled(6, n);
-  VectorX q(n), qd(n), qdd(n), candidate(n), q_pred(n);
+  JointVector q(n), qd(n), qdd(n), candidate(n), q_pred(n);
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const Pose X_tip = tip_pose(k);
     // the closed form for the branches still followed; all 8 (once per sample, when needed) where a
@@ -141,7 +162,7 @@ std::vector<BranchResult> track_branches(const RobotModel& model, const std::opt
     unsigned live = 0;
     if (k > 0 && ur) {
       for (const Tracker& tr : trackers) {
-        const int i = ur_branch_index(tr.b.name);
+        const int i = ur_branch_index(tr.b->name);
         if (tr.live) live |= i < 0 ? kAllUrBranches : 1u << i;
       }
       if (live == 0) break;
@@ -150,7 +171,7 @@ std::vector<BranchResult> track_branches(const RobotModel& model, const std::opt
     }
     for (Tracker& tr : trackers) {
       if (!tr.live) continue;
-      BranchResult& b = tr.b;
+      BranchResult& b = *tr.b;
       auto fail = [&](Rejection why, std::string detail, bool counts_for_limits) {
         b.status = why;
         b.failed_sample = static_cast<int>(k);
@@ -270,7 +291,7 @@ std::vector<BranchResult> track_branches(const RobotModel& model, const std::opt
   }
 
   for (Tracker& tr : trackers) {
-    BranchResult& b = tr.b;
+    BranchResult& b = *tr.b;
     // position limits over what was tracked: the 2 pi offsets that fit, or the first sample outside
     if (checks.position_limits) {
       std::string detail;
@@ -288,9 +309,7 @@ std::vector<BranchResult> track_branches(const RobotModel& model, const std::opt
     b.q.resize(keep);
     b.qd.resize(keep);
     b.qdd.resize(keep);
-    out.push_back(std::move(b));
   }
-  return out;
 }
 
 }  // namespace wearplace

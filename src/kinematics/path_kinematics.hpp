@@ -40,7 +40,7 @@ struct BranchResult {
   double failed_time = 0.0;
   std::string detail;      // e.g. "joint 3 speed 3.3 rad/s > 3.14"
   int samples_done = 0;    // samples tracked before the failure (all when valid)
-  std::vector<VectorX> q, qd, qdd;  // per tracked sample; q with the 2 pi offsets that fit the limits
+  std::vector<JointVector> q, qd, qdd;  // per tracked sample; q with the 2 pi offsets that fit the limits
   double min_singularity_measure = 0.0;
 };
 
@@ -63,5 +63,8 @@ ReachScreen make_reach_screen(const RobotModel& model);
 std::vector<BranchResult> track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur,
                                          const Pose& X_TipTcp, const std::vector<TcpSample>& samples,
                                          const KinematicChecks& checks = {});
+// The same into `out`, reusing its elements' buffers (for loops over many base poses).
+void track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp,
+                    const std::vector<TcpSample>& samples, const KinematicChecks& checks, std::vector<BranchResult>& out);
 
 }  // namespace wearplace

@@ -183,7 +183,8 @@ Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candid
   (void)p_TcpTip;
 
   timer.emplace(scratch.seconds.kinematics);
-  std::vector<BranchResult> tracked = track_branches(problem.model, problem.ur, problem.X_TipTcp, tcp, problem.checks);
+  std::vector<BranchResult>& tracked = scratch.tracked;
+  track_branches(problem.model, problem.ur, problem.X_TipTcp, tcp, problem.checks, tracked);
   timer.reset();
   const SearchSpec& search = problem.study.search;
   const SimulationSpec& sim = problem.study.simulation;

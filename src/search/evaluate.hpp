@@ -66,6 +66,7 @@ struct EvaluationScratch {
   std::vector<std::unique_ptr<DynamicsData>> dynamics;  // per mounting
   std::unique_ptr<ClearanceData> clearance;
   std::vector<TcpSample> tcp;
+  std::vector<BranchResult> tracked;
   StageSeconds seconds;
   explicit EvaluationScratch(const SearchProblem& problem);
 };

@@ -131,8 +131,8 @@ BENCHMARK(BM_Clearance_ClearPose_FineFlatFaces)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Clearance_ClearPose_FineCurvedPart)->Unit(benchmark::kMicrosecond);
 
 // a smooth 1000-sample motion about a clear pose (8 ms samples of joint sines, up to 0.6 rad)
-std::vector<VectorX> trajectory(const Fixture& f) {
-  std::vector<VectorX> q;
+std::vector<JointVector> trajectory(const Fixture& f) {
+  std::vector<JointVector> q;
   const VectorX q0 = f.clear_poses[7];
   for (int k = 0; k < 1000; ++k) {
     VectorX x = q0;
@@ -144,7 +144,7 @@ std::vector<VectorX> trajectory(const Fixture& f) {
 
 void trajectory_benchmark(benchmark::State& state, bool skip) {
   Fixture f(skip);
-  const std::vector<VectorX> q = trajectory(f);
+  const std::vector<JointVector> q = trajectory(f);
   TrajectoryClearance r;
   for (auto _ : state) {
     r = f.world->check_trajectory(q, f.X_CB, *f.data);

@@ -369,7 +369,7 @@ TEST(Trajectory, SkippingByDisplacementFindsTheSameFirstCollisionWithFewerChecks
     VectorX q0(6), amp(6), f(6);
     for (int j = 0; j < 6; ++j) q0[j] = u(-1, 1), amp[j] = u(0, 0.8), f[j] = u(0.5, 2.0);
     q0[1] = u(-2.0, -1.0);
-    std::vector<VectorX> q;
+    std::vector<JointVector> q;
     for (int k = 0; k < 1000; ++k) q.push_back(q0 + amp.cwiseProduct((f * (k * 0.004)).array().sin().matrix()));
     const TrajectoryClearance ra = a.world->check_trajectory(q, Pose::Identity(), *a.data);
     const TrajectoryClearance rb = b.world->check_trajectory(q, Pose::Identity(), *b.data);

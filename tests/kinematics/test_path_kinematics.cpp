@@ -135,7 +135,7 @@ TEST(PathKinematics, SpeedLimitOnlyAtTheFasterSpeed) {
   RobotLoadOptions options;
   for (int j = 0; j < 6; ++j) {
     double peak = 0.0;
-    for (const VectorX& qd : ok->qd) peak = std::max(peak, std::abs(qd[j]));
+    for (const JointVector& qd : ok->qd) peak = std::max(peak, std::abs(qd[j]));
     options.omega_max[ur3.joints[static_cast<std::size_t>(j)].name] = 1.5 * peak + 1e-9;
   }
   const RobotModel limited = load_robot("ur3", options);
