@@ -90,6 +90,14 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
     }
     out << fmt::format("  {}: {} valid, best ff {:.4g} at {} {}, imp_WB {:.1f} %, imp_AB {:.1f} %\n", s.name, s.valid,
                        s.best->record->wear.ff, location_text(*s.best), s.best->branch, s.imp_WB_pct, s.imp_AB_pct);
+    if (s.reference_record) {
+      if (s.imp_reference_pct)
+        out << fmt::format("    reference {}: ff {:.4g}; the best location improves on it by {:.1f} %\n", location_text(*s.reference),
+                           s.reference_record->wear.ff, *s.imp_reference_pct);
+      else
+        out << fmt::format("    reference {}: not valid ({} at t = {:.3g} s)\n", location_text(*s.reference),
+                           to_string(s.reference_record->status), s.reference_record->failed_time);
+    }
   }
   if (results.task.best)
     out << fmt::format("  task: {} locations valid for every trajectory, best ff {:.4g} at {}\n", results.task.valid,
