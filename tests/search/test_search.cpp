@@ -189,6 +189,25 @@ TEST(Search, RejectionsAreMappedByReason) {
   EXPECT_GT(r.trajectories[1].rejections.count(Rejection::kSpeedLimit), 0u);
 }
 
+TEST(Search, TorqueLimitsRejectWhenTheStudyAsks) {
+  // the shoulder needs about 12 N m to hold the arm: a 5 N m limit rejects every location, with the reason
+  std::string text = study_text(kSmallGrid, "dt: 0.008\n  torque_limits: true");
+  text.replace(text.find("robot: {urdf: ur3}"), std::string("robot: {urdf: ur3}").size(),
+               "robot: {urdf: ur3, limits: {tau_max: {shoulder_lift_joint: 5}}}");
+  const SearchResults r = run_search(parse_study(text, "study.yaml", source_path(".")), {});
+  EXPECT_EQ(r.trajectories[0].valid, 0);
+  EXPECT_GT(r.trajectories[0].rejections.at(Rejection::kTorqueLimit), 0);
+  for (long c = 0; c < r.trajectories[0].candidates; ++c) {
+    const Record& rec = r.record(c, 0);
+    if (rec.status == Rejection::kTorqueLimit) {
+      EXPECT_NE(rec.detail.find("joint 2 torque"), std::string::npos) << rec.detail;
+    }
+  }
+  // off (the default), the same study has valid locations
+  const SearchResults off = run_search(study(kSmallGrid), {});
+  EXPECT_GT(off.trajectories[0].valid, 0);
+}
+
 TEST(Search, AnOversizedGridIsRefusedWithItsSize) {
   const StudySpec s = study("  spacing: 0.01\n  max_candidates: 1000");
   const std::string m = testing::input_error_message([&] { run_search(s, {}); });
