@@ -27,3 +27,8 @@ target_compile_definitions(bench_kinematics PRIVATE WEARPLACE_SOURCE_DIR="${PROJ
 add_executable(bench_cell bench_cell.cpp)
 target_link_libraries(bench_cell PRIVATE wearplace_cell benchmark::benchmark wearplace_options)
 target_include_directories(bench_cell PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+
+add_executable(bench_search bench_search.cpp)
+target_link_libraries(bench_search PRIVATE wearplace_search wearplace_oracles benchmark::benchmark wearplace_options)
+target_include_directories(bench_search PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(bench_search PRIVATE WEARPLACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
