@@ -52,9 +52,8 @@ double arm_reach(const RobotModel& model);
 struct ReachScreen {
   Vector3 p_BaseO1 = Vector3::Zero();  // body 1's origin: the same for every q1
   double reach = 0.0;                  // m
-  bool passes(const Pose& X_BaseTip) const {
-    return (X_BaseTip.translation() - p_BaseO1).norm() <= reach * (1.0 + 1e-9) + 1e-12;
-  }
+  bool passes(const Vector3& p_BaseTip) const { return (p_BaseTip - p_BaseO1).norm() <= reach * (1.0 + 1e-9) + 1e-12; }
+  bool passes(const Pose& X_BaseTip) const { return passes(Vector3(X_BaseTip.translation())); }
 };
 ReachScreen make_reach_screen(const RobotModel& model);
 

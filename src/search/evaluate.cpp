@@ -25,7 +25,7 @@ class StageTimer {
 
 // Gravity in the base frame for a mounting and yaw: g_B = R_CB^T g_C.
 Vector3 base_gravity(const Vector3& g_C, const Mounting& m, double yaw) {
-  return (m.R * Eigen::AngleAxisd(yaw, Vector3::UnitZ()).toRotationMatrix()).transpose() * g_C;
+  return base_pose(Vector3::Zero(), m, yaw).linear().transpose() * g_C;
 }
 
 std::size_t dynamics_slot(const SearchProblem& problem, int mounting, int yaw) {
@@ -51,6 +51,7 @@ std::unique_ptr<SearchProblem> SearchProblem::build(const StudySpec& study) {
   const Pose X_TipTool0 = fk.X_RTip.inverse() * get_frame_pose(p.model, fk, tool_frame);
   p.X_TipTcp = X_TipTool0 * study.tool.X_Tool0Tcp;
 
+  Eigen::AlignedBox3d paths_box;  // every TCP sample of every trajectory
   for (const TrajectorySpec& t : study.trajectories) {
     PreparedTrajectory pt;
     pt.name = t.name;
@@ -62,6 +63,7 @@ std::unique_ptr<SearchProblem> SearchProblem::build(const StudySpec& study) {
     pt.duration = path.duration();
     Eigen::AlignedBox3d box;
     for (const PathSample& s : pt.samples) box.extend(s.p);
+    paths_box.extend(box);
     pt.centre = box.center();
     for (const PathSample& s : pt.samples) pt.radius = std::max(pt.radius, (s.p - pt.centre).norm());
     for (const PathSample& s : pt.samples) {
@@ -112,14 +114,9 @@ std::unique_ptr<SearchProblem> SearchProblem::build(const StudySpec& study) {
     p.omega_max[j] = joint.omega_max;
   }
 
-  std::vector<std::vector<Vector3>> positions;
-  for (const PreparedTrajectory& t : p.trajectories) {
-    positions.emplace_back();
-    for (const PathSample& s : t.samples) positions.back().push_back(s.p);
-  }
   // the default region: every base origin from which the TCP could reach the paths
   const double reach = p.screen.reach + p.X_TipTcp.translation().norm() + p.screen.p_BaseO1.norm();
-  p.grid = make_grid(study.search, paths_bounds(positions), reach);
+  p.grid = make_grid(study.search, paths_box, reach);
   return problem;
 }
 
@@ -170,7 +167,7 @@ Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candid
     X_CT.linear() = s.q.toRotationMatrix();
     X_CT.translation() = s.p;
     t.X_BaseTcp = X_BC * X_CT;
-    if (!surely_inside && !problem.screen.passes(Pose(t.X_BaseTcp * problem.X_TipTcp.inverse()))) {
+    if (!surely_inside && !problem.screen.passes(Vector3(t.X_BaseTcp * p_TcpTip))) {
       out.status = Rejection::kUnreachable;
       out.screened = true;
       out.failed_sample = static_cast<int>(k);
@@ -180,7 +177,6 @@ Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candid
     t.V << R_BC * s.v, R_BC * s.w;
     t.A << R_BC * s.a, R_BC * s.alpha;
   }
-  (void)p_TcpTip;
 
   timer.emplace(scratch.seconds.kinematics);
   std::vector<BranchResult>& tracked = scratch.tracked;

@@ -28,13 +28,6 @@ long Grid::find(const std::array<long, 3>& index) const {
   return static_cast<long>(it - points.begin());
 }
 
-Eigen::AlignedBox3d paths_bounds(const std::vector<std::vector<Vector3>>& positions) {
-  Eigen::AlignedBox3d box;
-  for (const auto& path : positions)
-    for (const Vector3& p : path) box.extend(p);
-  return box;
-}
-
 Grid make_grid(const SearchSpec& search, const Eigen::AlignedBox3d& path_bounds, double reach) {
   Grid g;
   g.spacing = search.spacing;

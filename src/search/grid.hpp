@@ -27,10 +27,8 @@ struct Grid {
   long find(const std::array<long, 3>& index) const;
 };
 
-// Box around everything the TCP visits, in the cell frame.
-Eigen::AlignedBox3d paths_bounds(const std::vector<std::vector<Vector3>>& positions);
-
-// The grid of a study: `reach` grows the paths' bounds into the default region.
+// The grid of a study: `reach` grows the paths' bounds (every TCP sample, cell frame) into the default
+// region.
 Grid make_grid(const SearchSpec& search, const Eigen::AlignedBox3d& path_bounds, double reach);
 
 // X_CB = T(p) R_mount Rz(yaw)

@@ -178,6 +178,17 @@ SearchResults run_search(const StudySpec& study, const SearchOptions& options, b
   for (const auto& s : scratch) r.times.cpu += s->seconds;
 
   t0 = std::chrono::steady_clock::now();
+  // the designer's reference: its mounting and yaw matched to the study's lists when they are in them
+  std::optional<EvaluationScratch> ref_scratch;
+  Candidate ref;
+  if (study.search.reference) {
+    ref_scratch.emplace(p);
+    ref.p = study.search.reference->p;
+    for (std::size_t m = 0; m < study.search.mountings.size(); ++m)
+      if (study.search.mountings[m].name == study.search.reference->mounting.name) ref.mounting = static_cast<int>(m);
+    for (std::size_t y = 0; y < study.search.yaw.size(); ++y)
+      if (std::abs(study.search.yaw[y] - study.search.reference->yaw) < 1e-12) ref.yaw = static_cast<int>(y);
+  }
   for (std::size_t t = 0; t < T; ++t) {
     r.trajectories.push_back(statistics(
         r, p.trajectories[t].name, [&](long c) { return r.record(c, t).status == Rejection::kValid; },
@@ -187,18 +198,8 @@ SearchResults run_search(const StudySpec& study, const SearchOptions& options, b
     if (s.best) s.best->record = &r.record(s.best->candidate, t), s.best->branch = s.best->record->branch;
     if (s.worst) s.worst->record = &r.record(s.worst->candidate, t), s.worst->branch = s.worst->record->branch;
     for (LocationSummary& q : s.quantiles) q.record = &r.record(q.candidate, t), q.branch = q.record->branch;
-    if (study.search.reference) {
-      EvaluationScratch scratch_ref(p);
-      Candidate ref;
-      ref.p = study.search.reference->p;
-      // the reference's mounting and yaw are matched to the study's lists when they are in them
-      ref.mounting = 0;
-      for (std::size_t m = 0; m < study.search.mountings.size(); ++m)
-        if (study.search.mountings[m].name == study.search.reference->mounting.name) ref.mounting = static_cast<int>(m);
-      ref.yaw = 0;
-      for (std::size_t y = 0; y < study.search.yaw.size(); ++y)
-        if (std::abs(study.search.yaw[y] - study.search.reference->yaw) < 1e-12) ref.yaw = static_cast<int>(y);
-      s.reference_record = make_record(evaluate_candidate(p, ref, t, scratch_ref));
+    if (ref_scratch) {
+      s.reference_record = make_record(evaluate_candidate(p, ref, t, *ref_scratch));
       LocationSummary l;
       l.p = ref.p;
       l.mounting = study.search.mountings[static_cast<std::size_t>(ref.mounting)].name;
