@@ -11,6 +11,12 @@ find_package(CLI11 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PNG REQUIRED)
+# OSMesa through pkg-config only: never libGL/libOpenGL beside it (DESIGN.md, traps: every GL call
+# would become a no-op)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 # urdfdom's config defines urdfdom::urdfdom_model but its include dirs come as a variable
 if(NOT TARGET urdfdom::urdfdom_model)

@@ -4,9 +4,9 @@ wearplace_module(core
   PUBLIC Eigen3::Eigen fmt::fmt)
 
 wearplace_module(io
-  SOURCES io/yaml.cpp io/csv.cpp io/pose_keys.cpp io/json_writer.cpp io/output_folder.cpp
+  SOURCES io/yaml.cpp io/csv.cpp io/pose_keys.cpp io/json_writer.cpp io/json_reader.cpp io/stl.cpp io/output_folder.cpp
   PUBLIC wearplace_core
-  PRIVATE yaml-cpp)
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 
 set(_ur3 ${PROJECT_SOURCE_DIR}/assets/robots/ur3/ur3.urdf)
 embed_text_file(${PROJECT_BINARY_DIR}/generated/builtin_ur3.cpp builtin_ur3_urdf ${_ur3})
@@ -50,10 +50,19 @@ wearplace_module(search
   PUBLIC wearplace_core wearplace_study wearplace_kinematics wearplace_cell wearplace_dynamics wearplace_path
   PRIVATE TBB::tbb)
 
-wearplace_module(app
-  SOURCES app/cli.cpp app/torques_command.cpp app/path_command.cpp app/cell_command.cpp app/run_command.cpp app/inspect_command.cpp
+# the report: charts (SVG), renders (OSMesa, libpng) and the HTML (kainjow mustache); templates embedded
+embed_text_file(${PROJECT_BINARY_DIR}/generated/report_template.cpp report_template ${PROJECT_SOURCE_DIR}/templates/report.html.mustache)
+embed_text_file(${PROJECT_BINARY_DIR}/generated/report_css.cpp report_css ${PROJECT_SOURCE_DIR}/templates/report.css)
+wearplace_module(report
+  SOURCES report/svg.cpp report/charts.cpp report/render.cpp report/report.cpp
+          ${PROJECT_BINARY_DIR}/generated/report_template.cpp ${PROJECT_BINARY_DIR}/generated/report_css.cpp
   PUBLIC wearplace_core
-  PRIVATE wearplace_io wearplace_path wearplace_robot wearplace_kinematics wearplace_cell wearplace_dynamics wearplace_study wearplace_search CLI11::CLI11 spdlog::spdlog)
+  PRIVATE wearplace_io PkgConfig::OSMESA PNG::PNG)
+
+wearplace_module(app
+  SOURCES app/cli.cpp app/torques_command.cpp app/path_command.cpp app/cell_command.cpp app/run_command.cpp app/inspect_command.cpp app/report_command.cpp
+  PUBLIC wearplace_core
+  PRIVATE wearplace_io wearplace_path wearplace_robot wearplace_kinematics wearplace_cell wearplace_dynamics wearplace_study wearplace_search wearplace_report CLI11::CLI11 spdlog::spdlog)
 
 add_executable(wearplace app/main.cpp)
 target_link_libraries(wearplace PRIVATE wearplace_app wearplace_options)

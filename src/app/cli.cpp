@@ -10,6 +10,7 @@
 #include "app/cell_command.hpp"
 #include "app/inspect_command.hpp"
 #include "app/path_command.hpp"
+#include "app/report_command.hpp"
 #include "app/run_command.hpp"
 #include "app/torques_command.hpp"
 #include "core/error.hpp"
@@ -85,7 +86,8 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   CLI::App* run_cmd = cli.add_subcommand("run", "Search every candidate base location of a study and write the results.");
   run_cmd->footer(
       "Example: wearplace run examples/ur3-paper/study.yaml --threads 2\n"
-      "Writes results.json, candidates.csv, timeseries/ and run.json to --out (default reports/<study name>).\n"
+      "Writes results.json, candidates.csv, task.csv, timeseries/, scene.json, run.json and the report index.html\n"
+      "to --out (default reports/<study name>).\n"
       "Exit code 3 when a trajectory has no valid location (the results are still written).");
   run_cmd->add_option("study", run.study, "Study file (.yaml, docs/study-format.md)")->required();
   run_cmd->add_option("--out", run.out, "Output folder (default reports/<slug of the study name>)");
@@ -93,6 +95,23 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   run_cmd->add_flag("--force", run.force, "Accept more candidates than search.max_candidates");
   run_cmd->add_flag("--quiet", run.quiet, "No progress lines");
   run_cmd->add_option("--spacing", run.spacing, "Grid spacing, m: replaces search.spacing (e.g. 0.1 for a quick look)");
+  bool no_report = false;
+  run_cmd->add_flag("--no-report", no_report, "Write the results only, no index.html");
+  run_cmd->add_flag("--timestamped", run.timestamped, "Write to <out>/<UTC timestamp>/ and point <out>/latest at it (nightly runs)");
+  run_cmd->add_flag("--views-per-trajectory", run.report_flags.views_per_trajectory, "Report: a 3-D view per trajectory too");
+  run_cmd->add_flag("--all-joints", run.report_flags.all_joints, "Report: time series of every joint, not only the most worn");
+  run_cmd->add_flag("--pdf", run.report_flags.pdf, "Report: also report.pdf, through headless Chromium");
+
+  // report
+  ReportRequest report_request;
+  CLI::App* report_cmd = cli.add_subcommand("report", "Rebuild the HTML report of a saved output folder, without recomputing.");
+  report_cmd->footer("Example: wearplace report reports/ur3-paper-study --out /tmp/review\n"
+                     "Reads results.json, candidates.csv, task.csv, timeseries/, scene.json and run.json; writes index.html.");
+  report_cmd->add_option("folder", report_request.folder, "Output folder of `wearplace run`")->required();
+  report_cmd->add_option("--out", report_request.out, "Folder for index.html (default: the output folder itself)");
+  report_cmd->add_flag("--views-per-trajectory", report_request.flags.views_per_trajectory, "A 3-D view per trajectory too");
+  report_cmd->add_flag("--all-joints", report_request.flags.all_joints, "Time series of every joint, not only the most worn");
+  report_cmd->add_flag("--pdf", report_request.flags.pdf, "Also report.pdf, through headless Chromium");
 
   // inspect
   InspectRequest inspect;
@@ -138,10 +157,12 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
     }
     if (run_cmd->parsed()) {
       for (int i = 0; i < argc; ++i) run.command_line += (i ? " " : "") + std::string(argv[i]);
+      run.report = !no_report;
       const int code = run_study(run, out, err, diagnostics);
       print_diagnostics(diagnostics, err);
       return code;
     }
+    if (report_cmd->parsed()) return run_report(report_request, out, err);
     if (inspect_cmd->parsed()) {
       inspect.at = parse_vector3(at_text, "--at");
       if (yaw_option->count() > 0) inspect.yaw_deg = inspect_yaw;

@@ -17,6 +17,24 @@ namespace wearplace::app {
 
 namespace {
 
+std::string utc_stamp() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y%m%dT%H%M%SZ", std::gmtime(&t));
+  return buf;
+}
+
+// base/latest -> name, replaced atomically (a symbolic link renamed over the old one)
+void point_latest(const std::filesystem::path& base, const std::string& name) {
+  namespace fs = std::filesystem;
+  const fs::path tmp = base / ".latest.tmp", latest = base / "latest";
+  std::error_code ec;
+  fs::remove(tmp, ec);
+  fs::create_directory_symlink(name, tmp, ec);
+  if (!ec) fs::rename(tmp, latest, ec);
+  if (ec) throw OutputError(fmt::format("cannot point '{}' at '{}': {}", latest.string(), name, ec.message()));
+}
+
 std::string utc_now() {
   const std::time_t t = std::time(nullptr);
   char buf[32];
@@ -40,7 +58,14 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
   const std::string started = utc_now();
   StudySpec study = load_study_file(request.study);
   if (request.spacing > 0) study.search.spacing = request.spacing;
-  const std::string target = request.out.empty() ? (std::filesystem::path("reports") / slug(study.name)).string() : request.out;
+  const std::string base = request.out.empty() ? (std::filesystem::path("reports") / slug(study.name)).string() : request.out;
+  const std::string stamp = utc_stamp();
+  const std::string target = request.timestamped ? (std::filesystem::path(base) / stamp).string() : base;
+  if (request.timestamped) {
+    std::error_code ec;
+    std::filesystem::create_directories(base, ec);
+    if (ec) throw OutputError(fmt::format("cannot make '{}': {}", base, ec.message()));
+  }
   io::OutputFolder folder(target);  // refuses a foreign folder before any work
 
   SearchOptions options;
@@ -58,6 +83,8 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
 
   folder.write("results.json", results_json(results));
   folder.write("candidates.csv", candidates_csv(results));
+  folder.write("task.csv", task_csv(results));
+  for (const auto& [name, content] : scene_files(results)) folder.write(name, content);
   // time series of B and W per trajectory (the report's Figure 8)
   EvaluationScratch scratch(p);
   for (std::size_t t = 0; t < p.trajectories.size(); ++t) {
@@ -66,7 +93,7 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
       if (!*loc) continue;
       Series series;
       evaluate_candidate(p, results.candidate((*loc)->candidate), t, scratch, &series, (*loc)->branch);
-      folder.write(fmt::format("timeseries/{}-{}.csv", slug(p.trajectories[t].name), which), series_csv(series, p.model.dof()));
+      folder.write(timeseries_file(p.trajectories[t].name, which), series_csv(series, p.model.dof()));
     }
   }
   RunInfo info;
@@ -75,9 +102,17 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
   info.command_line = request.command_line;
   info.host = host_name();
   info.started_utc = started;
+  info.diagnostics = diagnostics.items();
   info.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   folder.write("run.json", run_json(results, info));
+  if (request.report) {
+    // the report reads the staged folder, as `wearplace report` reads a saved one
+    info.report_seconds = write_report(folder.staging(), folder.staging(), request.report_flags, nullptr);
+    info.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    folder.write("run.json", run_json(results, info));
+  }
   folder.commit();
+  if (request.timestamped) point_latest(base, stamp);
 
   bool all_valid = true;
   out << fmt::format("study '{}': {} candidates ({} grid points), {} trajectories, {:.1f} s on {} threads\n", study.name,
@@ -102,7 +137,7 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
   if (results.task.best)
     out << fmt::format("  task: {} locations valid for every trajectory, best ff {:.4g} at {}\n", results.task.valid,
                        results.task.best->wear.ff, location_text(*results.task.best));
-  out << fmt::format("results: {}\n", folder.target());
+  out << fmt::format("results: {}{}\n", folder.target(), request.report ? fmt::format(" (report: {})", (std::filesystem::path(folder.target()) / "index.html").string()) : "");
   return all_valid ? 0 : static_cast<int>(ExitCode::kNoValidLocation);
 }
 

@@ -5,6 +5,7 @@
 #include <iosfwd>
 #include <string>
 
+#include "app/report_command.hpp"
 #include "core/diagnostics.hpp"
 
 namespace wearplace::app {
@@ -17,6 +18,9 @@ struct RunRequest {
   bool quiet = false;
   double spacing = 0.0;      // > 0: replaces search.spacing (a quick, coarse look)
   std::string command_line;  // for run.json
+  bool report = true;        // index.html in the folder
+  ReportFlags report_flags;
+  bool timestamped = false;  // reports/<slug>/<UTC timestamp>/ and reports/<slug>/latest
 };
 
 // Returns the exit code: 0, or 3 when a trajectory has no valid location (outputs are still written).

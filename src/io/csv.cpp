@@ -119,3 +119,99 @@ CsvTable read_numeric_csv(const std::string& path) {
 }
 
 }  // namespace wearplace::io
+
+namespace wearplace::io {
+
+int TextCsvTable::column(const std::string& name) const {
+  const auto it = std::find(header.begin(), header.end(), name);
+  return it == header.end() ? -1 : static_cast<int>(it - header.begin());
+}
+
+std::size_t TextCsvTable::require_column(const std::string& name) const {
+  const int c = column(name);
+  if (c < 0)
+    throw InputError(Problem{{file, 1, 0, {}}, fmt::format("missing column '{}'{}", name, did_you_mean(name, header)),
+                             "columns found: " + quoted_list(header)});
+  return static_cast<std::size_t>(c);
+}
+
+TextCsvTable parse_text_csv(const std::string& text, const std::string& name) {
+  TextCsvTable t;
+  t.file = name;
+  std::vector<std::string> row;
+  std::string cell;
+  int line = 1, row_line = 1;
+  bool quoted = false, any = false;
+  auto end_row = [&] {
+    row.push_back(cell);
+    cell.clear();
+    if (!(row.size() == 1 && row[0].empty())) {  // blank lines are skipped
+      if (t.header.empty()) {
+        t.header = row;
+      } else {
+        if (row.size() != t.header.size())
+          throw InputError(Problem{{name, row_line, 0, {}},
+                                   fmt::format("{} cells where the header has {}", row.size(), t.header.size()),
+                                   "a text cell with a comma must be in double quotes"});
+        t.rows.push_back(row);
+        t.lines.push_back(row_line);
+      }
+    }
+    row.clear();
+    any = false;
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted) {
+      if (c == '"') {
+        if (i + 1 < text.size() && text[i + 1] == '"') {
+          cell += '"';
+          ++i;
+        } else {
+          quoted = false;
+        }
+      } else {
+        if (c == '\n') ++line;
+        cell += c;
+      }
+      continue;
+    }
+    if (!any) row_line = line;
+    any = true;
+    if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      row.push_back(cell);
+      cell.clear();
+    } else if (c == '\n') {
+      end_row();
+      ++line;
+    } else if (c != '\r') {
+      cell += c;
+    }
+  }
+  if (quoted) throw InputError(Problem{{name, row_line, 0, {}}, "a quoted cell is not closed", "the file may be truncated"});
+  if (any) end_row();
+  if (t.header.empty()) throw InputError(Problem{{name, 0, 0, {}}, "empty CSV file", "is this a wearplace output folder?"});
+  return t;
+}
+
+TextCsvTable read_text_csv(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(fmt::format("cannot read '{}'", path), "is this a wearplace output folder? `wearplace run` writes one");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_text_csv(ss.str(), path);
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + '"';
+}
+
+}  // namespace wearplace::io

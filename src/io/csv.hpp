@@ -28,4 +28,20 @@ CsvTable read_numeric_csv(const std::string& path);
 // `name` stands for the file name in messages
 CsvTable parse_numeric_csv(const std::string& text, const std::string& name);
 
+// A CSV table of text cells (RFC 4180 quoting: "a,b" and "say ""hi"""), for files with names in them,
+// such as candidates.csv.
+struct TextCsvTable {
+  std::string file;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;  // rows[i].size() == header.size()
+  std::vector<int> lines;
+  int column(const std::string& name) const;
+  std::size_t require_column(const std::string& name) const;  // InputError listing the columns
+};
+TextCsvTable parse_text_csv(const std::string& text, const std::string& name);
+TextCsvTable read_text_csv(const std::string& path);
+
+// One CSV cell: quoted (and inner quotes doubled) when it holds a comma, a quote or a line break.
+std::string csv_field(const std::string& s);
+
 }  // namespace wearplace::io

@@ -4,7 +4,10 @@
 
 #include <fmt/format.h>
 
+#include "io/csv.hpp"
 #include "io/json_writer.hpp"
+#include "io/stl.hpp"
+#include "kinematics/forward_kinematics.hpp"
 #include "io/output_folder.hpp"
 
 namespace wearplace {
@@ -165,6 +168,10 @@ std::string results_json(const SearchResults& r) {
     if (!ts.path.file.empty()) j.field("path_hash", io::file_hash(ts.path.file));
     j.field("speed_m_s", pt.speed).field("weight", pt.weight).field("length_m", pt.length).field("duration_s", pt.duration);
     j.field("samples", pt.samples.size()).field("dt_s", sim.dt);
+    j.key("timeseries").begin_object();
+    if (s.best) j.field("best", timeseries_file(pt.name, "best"));
+    if (s.worst) j.field("worst", timeseries_file(pt.name, "worst"));
+    j.end_object();
     write_statistics(j, s, false);
     j.key("reference");
     if (s.reference && s.reference_record) {
@@ -210,8 +217,8 @@ std::string candidates_csv(const SearchResults& r) {
       const Record& rec = r.record(c, t);
       if (rec.screened) continue;
       const Candidate cand = r.candidate(c);
-      out += fmt::format("{},{},{},{},{},{},{},{},{},", p.trajectories[t].name, c, cand.p.x(), cand.p.y(), cand.p.z(),
-                         p.study.search.mountings[static_cast<std::size_t>(cand.mounting)].name,
+      out += fmt::format("{},{},{},{},{},{},{},{},{},", io::csv_field(p.trajectories[t].name), c, cand.p.x(), cand.p.y(), cand.p.z(),
+                         io::csv_field(p.study.search.mountings[static_cast<std::size_t>(cand.mounting)].name),
                          p.study.search.yaw[static_cast<std::size_t>(cand.yaw)], rec.branch, to_string(rec.status));
       if (rec.status == Rejection::kValid) {
         out += fmt::format(",{},{},{}", rec.wear.ff, rec.wear.A, rec.wear.sigma);
@@ -220,7 +227,7 @@ std::string candidates_csv(const SearchResults& r) {
                            std::isfinite(rec.min_clearance) ? fmt::format("{}", rec.min_clearance) : std::string(),
                            rec.min_singularity, rec.valid_branches);
       } else {
-        out += fmt::format("{},,,", rec.failed_time);
+        out += fmt::format("{},,,,", rec.failed_time);
         for (int j = 0; j < n; ++j) out += ",";
         out += fmt::format(",,,,{},{}\n", rec.min_singularity, rec.valid_branches);
       }
@@ -251,14 +258,148 @@ std::string run_json(const SearchResults& r, const RunInfo& info) {
   j.field("threads", r.threads);
   j.key("seconds").begin_object();
   j.field("setup", r.times.setup).field("search", r.times.search).field("statistics", r.times.statistics);
+  if (info.report_seconds >= 0) j.field("report", info.report_seconds);
   j.field("total", info.total_seconds);
   j.end_object();
   j.key("cpu_seconds_by_stage").begin_object();
   j.field("reach_screen", r.times.cpu.screen).field("kinematics", r.times.cpu.kinematics);
   j.field("clearance", r.times.cpu.clearance).field("dynamics", r.times.cpu.dynamics);
   j.end_object();
+  j.key("diagnostics").begin_array();
+  for (const Diagnostic& d : info.diagnostics)
+    j.begin_object().field("severity", d.severity == Severity::kWarning ? "warning" : "note").field("text", d.to_string()).end_object();
+  j.end_array();
   j.end_object();
   return j.str();
+}
+
+}  // namespace wearplace
+
+namespace wearplace {
+
+std::string timeseries_file(const std::string& trajectory, const std::string& which) {
+  return fmt::format("timeseries/{}-{}.csv", slug(trajectory), which);
+}
+
+std::string task_csv(const SearchResults& r) {
+  const SearchProblem& p = *r.problem;
+  const int n = p.model.dof();
+  std::string out = "candidate,x,y,z,mounting,yaw_rad,ff,A,sigma";
+  for (int j = 1; j <= n; ++j) out += fmt::format(",w{}", j);
+  out += '\n';
+  const long N = static_cast<long>(p.candidate_count());
+  for (long c = 0; c < N; ++c) {
+    const WearMetrics& w = r.task_wear[static_cast<std::size_t>(c)];
+    if (w.W.size() == 0) continue;
+    const Candidate cand = r.candidate(c);
+    out += fmt::format("{},{},{},{},{},{},{},{},{}", c, cand.p.x(), cand.p.y(), cand.p.z(),
+                       io::csv_field(p.study.search.mountings[static_cast<std::size_t>(cand.mounting)].name),
+                       p.study.search.yaw[static_cast<std::size_t>(cand.yaw)], w.ff, w.A, w.sigma);
+    for (int j = 0; j < n; ++j) out += fmt::format(",{}", w.w[j]);
+    out += '\n';
+  }
+  return out;
+}
+
+namespace {
+
+std::string mesh_file_name(const std::string& object, std::size_t index) {
+  return fmt::format("scene/{:02d}-{}.stl", index, slug(object).empty() ? std::string("object") : slug(object));
+}
+
+void write_pose(io::JsonWriter& j, const Pose& X) {
+  const Matrix3 R = X.linear();
+  j.key("position_m").values({X.translation().x(), X.translation().y(), X.translation().z()});
+  j.key("rotation").values({R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)});
+}
+
+// the robot's capsules (cell frame) at the start of `trajectory` from a candidate, on its policy branch
+void write_robot(io::JsonWriter& j, const SearchResults& r, const std::string& label, long candidate, std::size_t trajectory,
+                 EvaluationScratch& scratch) {
+  const SearchProblem& p = *r.problem;
+  const Candidate c = r.candidate(candidate);
+  Series series;
+  const Outcome o = evaluate_candidate(p, c, trajectory, scratch, &series, r.record(candidate, trajectory).branch);
+  if (o.status != Rejection::kValid || series.q.empty()) return;
+  const Pose X_CB = candidate_pose(p, c);
+  KinematicsData fk(p.model);
+  calc_forward_kinematics(p.model, series.q.front(), fk);
+  j.begin_object();
+  j.field("label", label).field("trajectory", p.trajectories[trajectory].name).field("candidate", candidate);
+  j.field("branch", r.record(candidate, trajectory).branch);
+  write_pose(j, X_CB);
+  j.key("q_rad").values(std::vector<double>(series.q.front().data(), series.q.front().data() + series.q.front().size()));
+  j.key("capsules").begin_array();
+  if (p.world)
+    for (const Capsule& cap : p.world->shapes().capsules) {
+      const Pose X = X_CB * fk.X_RB[static_cast<std::size_t>(cap.body)];
+      const Vector3 a = X * cap.a, b = X * cap.b;
+      j.begin_object().field("link", cap.link).field("tool", cap.tool);
+      j.key("a_m").values({a.x(), a.y(), a.z()});
+      j.key("b_m").values({b.x(), b.y(), b.z()});
+      j.field("radius_m", cap.radius).end_object();
+    }
+  j.end_array();
+  j.end_object();
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> scene_files(const SearchResults& r) {
+  const SearchProblem& p = *r.problem;
+  std::vector<std::pair<std::string, std::string>> files;
+  io::JsonWriter j;
+  j.begin_object().field("schema_version", 1);
+  j.key("objects").begin_array();
+  if (p.world) {
+    const std::vector<CellObject>& objects = p.world->cell().objects;
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+      const CellObject& o = objects[i];
+      j.begin_object().field("name", o.spec.name).field("role", to_string(o.spec.role)).field("shape", to_string(o.spec.shape));
+      j.field("follows_base", o.spec.follows_base);
+      if (!o.mesh.triangles.empty()) {
+        std::vector<Vector3> corners;
+        corners.reserve(3 * o.mesh.triangles.size());
+        for (const auto& t : o.mesh.triangles)
+          for (int v : t) corners.push_back(o.mesh.vertices[static_cast<std::size_t>(v)]);
+        const std::string name = mesh_file_name(o.spec.name, i);
+        files.emplace_back(name, io::binary_stl(corners, "wearplace scene: " + o.spec.name));
+        j.field("mesh", name).field("triangles", o.mesh.triangles.size());
+      } else if (o.spec.shape == ShapeKind::kSphere) {
+        j.key("centre_m").values({o.center.x(), o.center.y(), o.center.z()});
+        j.field("radius_m", o.spec.radius);
+      } else if (o.spec.shape == ShapeKind::kPlane) {
+        j.key("point_m").values({o.center.x(), o.center.y(), o.center.z()});
+        j.key("normal").values({o.normal.x(), o.normal.y(), o.normal.z()});
+      }
+      j.end_object();
+    }
+  }
+  j.end_array();
+  // the paths: every trajectory's TCP positions, at most about 500 points each (trajectories of one
+  // path at several speeds draw the same line)
+  j.key("paths").begin_array();
+  for (const PreparedTrajectory& t : p.trajectories) {
+    j.begin_object().field("trajectory", t.name);
+    j.key("points_m").begin_array();
+    const std::size_t step = std::max<std::size_t>(1, t.samples.size() / 500);
+    for (std::size_t k = 0; k < t.samples.size(); k += step) j.values({t.samples[k].p.x(), t.samples[k].p.y(), t.samples[k].p.z()});
+    if (!t.samples.empty() && (t.samples.size() - 1) % step != 0)
+      j.values({t.samples.back().p.x(), t.samples.back().p.y(), t.samples.back().p.z()});
+    j.end_array().end_object();
+  }
+  j.end_array();
+  // the robot at the task's best location, in the start pose of the first trajectory; and at each
+  // trajectory's best
+  EvaluationScratch scratch(p);
+  j.key("robots").begin_array();
+  if (r.task.best) write_robot(j, r, "task best", r.task.best->candidate, 0, scratch);
+  for (std::size_t t = 0; t < p.trajectories.size(); ++t)
+    if (r.trajectories[t].best) write_robot(j, r, "best of " + p.trajectories[t].name, r.trajectories[t].best->candidate, t, scratch);
+  j.end_array();
+  j.end_object();
+  files.emplace(files.begin(), "scene.json", j.str() + "\n");
+  return files;
 }
 
 }  // namespace wearplace

@@ -4,6 +4,8 @@
 // locations, and run.json with what may differ between runs.
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "search/search.hpp"
 
@@ -12,12 +14,27 @@ namespace wearplace {
 std::string results_json(const SearchResults& results);
 std::string candidates_csv(const SearchResults& results);
 
+// One row per location valid for every trajectory: candidate, x, y, z, mounting, yaw_rad, ff, A,
+// sigma, w1..wN of the weighted task (the report's task views).
+std::string task_csv(const SearchResults& results);
+
+// What the report's 3-D views need, so that a report is rebuilt from the folder alone: scene.json (cell
+// objects, the paths' polylines, the robot's capsules at the task's best location in its start pose)
+// and one binary STL per meshed object (scene/<name>.stl, metres, cell frame; base frame for a mount
+// that follows the base). File name -> content.
+std::vector<std::pair<std::string, std::string>> scene_files(const SearchResults& results);
+
+// timeseries/<slug>-<which>.csv: the file of a trajectory's best or worst time series
+std::string timeseries_file(const std::string& trajectory, const std::string& which);
+
 // t, q1..qN, qd1..qdN, qdd1..qddN, tau1..tauN, p1..pN (power tau * omega): inspect's columns
 std::string series_csv(const Series& series, int dof);
 
 struct RunInfo {
   std::string version, git_revision, command_line, host, started_utc;
   double total_seconds = 0.0;
+  double report_seconds = -1.0;        // < 0: no report (yet)
+  std::vector<Diagnostic> diagnostics;  // warnings and notes of loading, for the report
 };
 std::string run_json(const SearchResults& results, const RunInfo& info);
 

@@ -1,0 +1,39 @@
+#include "app/report_command.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <ostream>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "report/report.hpp"
+
+namespace wearplace::app {
+
+double write_report(const std::string& folder, const std::string& out_dir, const ReportFlags& flags, std::ostream* log) {
+  const auto t0 = std::chrono::steady_clock::now();
+  report::ReportOptions options;
+  options.per_trajectory_views = flags.views_per_trajectory;
+  options.all_joints = flags.all_joints;
+  const report::Report r = report::build_report(folder, options);
+  const std::string html = (std::filesystem::path(out_dir) / "index.html").string();
+  report::write_file_atomically(html, r.html);
+  if (log) {
+    *log << fmt::format("report: {} ({:.1f} MB, {} rendered views)\n", html, static_cast<double>(r.html.size()) / (1 << 20), r.images);
+    for (const std::string& s : r.left_out) *log << "report: left out to stay within the size budget: " << s << '\n';
+  }
+  if (flags.pdf) {
+    const std::string pdf = (std::filesystem::path(out_dir) / "report.pdf").string();
+    report::print_pdf(html, pdf);
+    if (log) *log << "report: " << pdf << '\n';
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+int run_report(const ReportRequest& request, std::ostream& out, std::ostream&) {
+  write_report(request.folder, request.out.empty() ? request.folder : request.out, request.flags, &out);
+  return static_cast<int>(ExitCode::kSuccess);
+}
+
+}  // namespace wearplace::app
