@@ -28,7 +28,7 @@ if(WEARPLACE_BUILD_TESTS)
 
   wearplace_test(test_core LABEL unit SOURCES core/test_text.cpp core/test_error.cpp core/test_spatial.cpp
     LIBS wearplace_core)
-  wearplace_test(test_io LABEL unit SOURCES io/test_yaml.cpp io/test_csv.cpp LIBS wearplace_io)
+  wearplace_test(test_io LABEL unit SOURCES io/test_yaml.cpp io/test_csv.cpp io/test_json_reader.cpp LIBS wearplace_io)
   wearplace_test(test_robot LABEL unit SOURCES robot/test_urdf_loader.cpp LIBS wearplace_robot)
   wearplace_test(test_path LABEL unit SOURCES path/test_profile.cpp path/test_timed_path.cpp path/test_path_file.cpp
     path/test_pose_csv.cpp LIBS wearplace_path)
@@ -41,11 +41,19 @@ if(WEARPLACE_BUILD_TESTS)
   # whole searches of small studies: labelled integration (seconds each; too slow under the sanitizers)
   wearplace_test(test_search LABEL integration SOURCES search/test_search.cpp
     LIBS wearplace_search wearplace_oracles)
+  wearplace_test(test_report LABEL unit SOURCES report/test_report.cpp LIBS wearplace_report wearplace_io)
   wearplace_test(test_dynamics LABEL unit SOURCES dynamics/test_inverse_dynamics.cpp support/allocation_counter.cpp
     LIBS wearplace_dynamics wearplace_kinematics wearplace_oracles)
   wearplace_test(test_app LABEL integration SOURCES app/test_torques_command.cpp app/test_path_command.cpp app/test_cell_command.cpp app/test_run_command.cpp
-    LIBS wearplace_io wearplace_robot wearplace_dynamics wearplace_path)
+    app/test_report_command.cpp
+    LIBS wearplace_io wearplace_robot wearplace_dynamics wearplace_path wearplace_report)
   add_dependencies(test_app wearplace)
+
+  # the report in a real headless Chromium (chromium-driver, python3-selenium): exit 77 = skipped
+  add_test(NAME report_in_chromium
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_test.sh $<TARGET_FILE:wearplace> ${PROJECT_SOURCE_DIR}
+            ${PROJECT_BINARY_DIR}/test-artefacts/report)
+  set_tests_properties(report_in_chromium PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
 
 if(WEARPLACE_BUILD_BENCHMARKS)

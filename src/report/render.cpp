@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <memory>
 
 #include <GL/osmesa.h>
@@ -309,6 +310,57 @@ std::string encode_png(const Image& image) {
   png_write_end(png, info);
   png_destroy_write_struct(&png, &info);
   return out;
+}
+
+namespace {
+
+struct PngReader {
+  const std::string* bytes;
+  std::size_t at = 0;
+};
+
+void png_read(png_structp png, png_bytep out, png_size_t length) {
+  auto* r = static_cast<PngReader*>(png_get_io_ptr(png));
+  if (r->at + length > r->bytes->size()) png_error(png, "truncated PNG");
+  std::memcpy(out, r->bytes->data() + r->at, length);
+  r->at += length;
+}
+
+}  // namespace
+
+Image decode_png(const std::string& bytes) {
+  if (bytes.size() < 8 || png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8) != 0)
+    throw Error(ExitCode::kBadInput, "not a PNG image");
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    throw Error(ExitCode::kUnexpected, "libpng could not start reading");
+  }
+  Image img;
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    throw Error(ExitCode::kBadInput, "a damaged PNG image");
+  }
+  PngReader reader{&bytes};
+  png_set_read_fn(png, &reader, png_read);
+  png_read_info(png, info);
+  png_set_strip_16(png);
+  png_set_strip_alpha(png);
+  png_set_palette_to_rgb(png);
+  png_set_gray_to_rgb(png);
+  png_read_update_info(png, info);
+  img.width = static_cast<int>(png_get_image_width(png, info));
+  img.height = static_cast<int>(png_get_image_height(png, info));
+  if (png_get_rowbytes(png, info) != static_cast<std::size_t>(img.width) * 3) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    throw Error(ExitCode::kBadInput, "a PNG image that does not decode to 8-bit RGB");
+  }
+  img.rgb.resize(static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height) * 3);
+  for (int y = 0; y < img.height; ++y) png_read_row(png, img.rgb.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) * 3, nullptr);
+  png_read_end(png, nullptr);
+  png_destroy_read_struct(&png, &info, nullptr);
+  return img;
 }
 
 }  // namespace wearplace::report

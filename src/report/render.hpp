@@ -63,6 +63,8 @@ Image render_scene(const Scene3d& scene, const Camera& camera, int width, int he
 
 // PNG bytes (deterministic: no time stamp)
 std::string encode_png(const Image& image);
+// decodes an 8-bit RGB or RGBA PNG (alpha dropped); Error when it is not one
+Image decode_png(const std::string& bytes);
 // the GL_VERSION string of the OSMesa context (for run metadata and diagnosis)
 std::string gl_version();
 

@@ -426,7 +426,8 @@ std::string render_html(const Folder& f, const ReportOptions& o, const Level& le
     d.set("threads", std::to_string(f.run["threads"].integer()));
     d.set("command_line", f.run["command_line"].str());
     const Json& sec = f.run["seconds"];
-    d.set("run_seconds", fmt::format("search {:.1f} s, total {:.1f} s", sec["search"].number(), sec["total"].number()));
+    // the search's time only: run.json's total also counts this report, written after it
+    d.set("run_seconds", fmt::format("set-up {:.1f} s, search {:.1f} s", sec["setup"].number(), sec["search"].number()));
     Data diags = make_list();
     bool any = false;
     if (const Json* list = f.run.find("diagnostics"))
@@ -819,7 +820,8 @@ std::string render_html(const Folder& f, const ReportOptions& o, const Level& le
       row.set("name", j["name"].str());
       row.set("tau", fnum(j["tau_max"].number()));
       row.set("omega", fnum(j["omega_max"].number()));
-      row.set("q", fmt::format("[{}, {}]", fnum(j["q_min"].number_or(-INFINITY)), fnum(j["q_max"].number_or(INFINITY))));
+      row.set("q", j["q_min"].is_null() && j["q_max"].is_null() ? std::string("continuous (no limit)")
+                                                                  : fmt::format("[{}, {}]", fnum(j["q_min"].number_or(-INFINITY)), fnum(j["q_max"].number_or(INFINITY))));
       jl.push_back(row);
     }
     d.set("joints", jl);

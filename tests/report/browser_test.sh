@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# The report in a real browser: a small study run by the real binary, its index.html loaded from file://
+# in headless Chromium (check_report_browser.py). Screenshots stay in ARTEFACTS for a human to look at.
+#   browser_test.sh WEARPLACE_BINARY SOURCE_DIR ARTEFACTS
+# Exit 77 (ctest: skipped, said loudly) when Chromium, its driver or Selenium is missing, except under
+# CI=true, where that is a failure.
+set -euo pipefail
+binary=$1 source=$2 artefacts=$3
+if ! command -v chromium >/dev/null; then
+  echo "SKIPPED: chromium is not installed (scripts/install-deps.sh --test installs it)" >&2
+  [ "${CI:-}" = true ] && exit 1
+  exit 77
+fi
+work=$(mktemp -d /tmp/wearplace-browser-XXXXXX)
+trap 'rm -rf "$work"' EXIT
+"$binary" run "$source/tests/data/small_study.yaml" --out "$work/out" --threads 2 --quiet --views-per-trajectory
+rm -rf "$artefacts" && mkdir -p "$artefacts"
+/usr/bin/python3 "$source/tests/report/check_report_browser.py" "$work/out/index.html" "$artefacts"
+cp "$work/out/index.html" "$artefacts/index.html"
+echo "report and screenshots kept in $artefacts"
