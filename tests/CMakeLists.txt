@@ -23,7 +23,13 @@ if(WEARPLACE_BUILD_TESTS)
     target_compile_definitions(${name} PRIVATE
       WEARPLACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       WEARPLACE_BINARY="$<TARGET_FILE:wearplace>")
-    gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+    if(WEARPLACE_SANITIZE)
+      # Mesa's own leaks (tests/lsan.supp); ours are still reported
+      gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60
+        ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp")
+    else()
+      gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+    endif()
   endfunction()
 
   wearplace_test(test_core LABEL unit SOURCES core/test_text.cpp core/test_error.cpp core/test_spatial.cpp

@@ -24,6 +24,7 @@ double write_report(const std::string& folder, const std::string& out_dir, const
     for (const std::string& s : r.left_out) *log << "report: left out to stay within the size budget: " << s << '\n';
   }
   if (flags.pdf) {
+    if (log) log->flush();
     const std::string pdf = (std::filesystem::path(out_dir) / "report.pdf").string();
     report::print_pdf(html, pdf);
     if (log) *log << "report: " << pdf << '\n';

@@ -1,5 +1,6 @@
 #include "report/report.hpp"
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -912,12 +913,14 @@ void print_pdf(const std::string& html_file, const std::string& pdf_file) {
   const std::string url = "file://" + fs::absolute(html_file).string();
   const std::vector<std::string> args = {browser, "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking", "--no-first-run",
                                          "--user-data-dir=" + std::string(profile), "--no-pdf-header-footer", "--print-to-pdf=" + fs::absolute(pdf_file).string(), url};
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  std::fflush(nullptr);  // else the child would write the parent's buffered output a second time
   const pid_t pid = fork();
   if (pid == 0) {
-    std::vector<char*> argv;
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    if (std::freopen("/dev/null", "w", stdout) == nullptr || std::freopen("/dev/null", "w", stderr) == nullptr) _exit(127);
+    const int null = open("/dev/null", O_WRONLY);
+    if (null < 0 || dup2(null, 1) < 0 || dup2(null, 2) < 0) _exit(127);
     execv(browser.c_str(), argv.data());
     _exit(127);
   }

@@ -13,8 +13,14 @@ if ! command -v chromium >/dev/null; then
 fi
 work=$(mktemp -d /tmp/wearplace-browser-XXXXXX)
 trap 'rm -rf "$work"' EXIT
-"$binary" run "$source/tests/data/small_study.yaml" --out "$work/out" --threads 2 --quiet --views-per-trajectory
+"$binary" run "$source/tests/data/small_study.yaml" --out "$work/out" --threads 2 --quiet --views-per-trajectory --pdf
+# the PDF through the same Chromium: a whole PDF file (its objects are compressed: no page count here)
+head -c 5 "$work/out/report.pdf" | grep -q '%PDF-' || { echo "FAIL: report.pdf is not a PDF" >&2; exit 1; }
+tail -c 32 "$work/out/report.pdf" | grep -aq '%%EOF' || { echo "FAIL: report.pdf is cut short" >&2; exit 1; }
+size=$(stat -c %s "$work/out/report.pdf")
+[ "$size" -gt 100000 ] || { echo "FAIL: report.pdf has only $size bytes" >&2; exit 1; }
+echo "report.pdf: $size bytes"
 rm -rf "$artefacts" && mkdir -p "$artefacts"
 /usr/bin/python3 "$source/tests/report/check_report_browser.py" "$work/out/index.html" "$artefacts"
-cp "$work/out/index.html" "$artefacts/index.html"
+cp "$work/out/index.html" "$work/out/report.pdf" "$artefacts/"
 echo "report and screenshots kept in $artefacts"
