@@ -349,57 +349,81 @@ PoseClearance CollisionWorld::check_pose(const KinematicsData& fk, const Pose& X
   return out;
 }
 
-TrajectoryClearance CollisionWorld::check_trajectory(const std::vector<JointVector>& q, const Pose& X_CB, ClearanceData& data) const {
+void CollisionWorld::reset(ClearanceTrack& t) const {
   const Impl& w = *impl_;
-  TrajectoryClearance out;
-  out.min_clearance = kInf;
+  const std::size_t nc = w.shapes.capsules.size(), np = w.shapes.checked.size();
+  t.moved.assign(nc, 0.0);
+  t.moved_at_check.assign(nc, 0.0);
+  t.known.assign(nc, 0.0);
+  t.pair_moved_at_check.assign(np, 0.0);
+  t.pair_known.assign(np, 0.0);
+  t.samples = 0;
+  t.result = TrajectoryClearance{};
+  t.result.min_clearance = kInf;
+}
+
+bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const KinematicsData& fk, const Pose& X_CB, ClearanceData& data) const {
+  const Impl& w = *impl_;
   const std::size_t nc = w.shapes.capsules.size(), np = w.shapes.checked.size();
   const bool skip = w.cell.collision.skip_by_displacement;
   const double margin = w.cell.collision.margin, self_margin = w.cell.collision.self_margin;
-  // cumulative displacement bound of each capsule since the start, and its value at the last check
-  std::vector<double> moved(nc, 0.0), moved_at_check(nc, 0.0), known(nc, 0.0);
-  std::vector<double> pair_moved_at_check(np, 0.0), pair_known(np, 0.0);
   const int n = w.model.dof();
-  for (std::size_t k = 0; k < q.size(); ++k) {
-    if (k > 0)
-      for (std::size_t c = 0; c < nc; ++c) {
-        double d = 0.0;
-        for (int j = 0; j < n; ++j) d += w.reach[c][static_cast<std::size_t>(j)] * std::abs(q[k][j] - q[k - 1][j]);
-        moved[c] += d;
-      }
-    calc_forward_kinematics(w.model, q[k], data.fk);
-    w.place(data.fk, data);
+  const std::size_t k = t.samples++;
+  if (k > 0)
     for (std::size_t c = 0; c < nc; ++c) {
-      ++out.capsule_checks_possible;
-      // clear of every surface by `known` at the last check and moved at most this much since
-      if (skip && k > 0 && known[c] - (moved[c] - moved_at_check[c]) >= margin) continue;
-      ++out.capsule_checks;
-      int object = -1;
-      const double d = w.capsule_clearance(static_cast<int>(c), data.a[c], data.b[c], X_CB, object);
-      out.min_clearance = std::min(out.min_clearance, d);
-      if (d < margin) {
-        out.first_collision = static_cast<int>(k);
-        out.what = w.describe(static_cast<int>(c), object, d);
-        return out;
-      }
-      known[c] = std::min(d, w.cell.collision.horizon);
-      moved_at_check[c] = moved[c];
+      double d = 0.0;
+      for (int j = 0; j < n; ++j) d += w.reach[c][static_cast<std::size_t>(j)] * std::abs(q[j] - t.q_prev[j]);
+      t.moved[c] += d;
     }
-    for (std::size_t p = 0; p < np; ++p) {
-      const auto [i, j] = w.shapes.checked[p];
-      const double since = moved[static_cast<std::size_t>(i)] + moved[static_cast<std::size_t>(j)] - pair_moved_at_check[p];
-      if (skip && k > 0 && pair_known[p] - since >= self_margin) continue;
-      const double d = w.pair_clearance(p, data);
-      if (d < self_margin) {
-        out.first_collision = static_cast<int>(k);
-        out.what = w.describe_pair(p, d);
-        return out;
-      }
-      pair_known[p] = d;
-      pair_moved_at_check[p] = moved[static_cast<std::size_t>(i)] + moved[static_cast<std::size_t>(j)];
+  t.q_prev = q;
+  bool placed = false;
+  auto place = [&] {
+    if (!placed) w.place(fk, data);
+    placed = true;
+  };
+  TrajectoryClearance& out = t.result;
+  for (std::size_t c = 0; c < nc; ++c) {
+    ++out.capsule_checks_possible;
+    // clear of every surface by `known` at the last check and moved at most this much since
+    if (skip && k > 0 && t.known[c] - (t.moved[c] - t.moved_at_check[c]) >= margin) continue;
+    ++out.capsule_checks;
+    place();
+    int object = -1;
+    const double d = w.capsule_clearance(static_cast<int>(c), data.a[c], data.b[c], X_CB, object);
+    out.min_clearance = std::min(out.min_clearance, d);
+    if (d < margin) {
+      out.first_collision = static_cast<int>(k);
+      out.what = w.describe(static_cast<int>(c), object, d);
+      return false;
     }
+    t.known[c] = std::min(d, w.cell.collision.horizon);
+    t.moved_at_check[c] = t.moved[c];
   }
-  return out;
+  for (std::size_t p = 0; p < np; ++p) {
+    const auto [i, j] = w.shapes.checked[p];
+    const double since = t.moved[static_cast<std::size_t>(i)] + t.moved[static_cast<std::size_t>(j)] - t.pair_moved_at_check[p];
+    if (skip && k > 0 && t.pair_known[p] - since >= self_margin) continue;
+    place();
+    const double d = w.pair_clearance(p, data);
+    if (d < self_margin) {
+      out.first_collision = static_cast<int>(k);
+      out.what = w.describe_pair(p, d);
+      return false;
+    }
+    t.pair_known[p] = d;
+    t.pair_moved_at_check[p] = t.moved[static_cast<std::size_t>(i)] + t.moved[static_cast<std::size_t>(j)];
+  }
+  return true;
+}
+
+TrajectoryClearance CollisionWorld::check_trajectory(const std::vector<JointVector>& q, const Pose& X_CB, ClearanceData& data) const {
+  ClearanceTrack track;
+  reset(track);
+  for (const JointVector& qk : q) {
+    calc_forward_kinematics(impl_->model, qk, data.fk);
+    if (!step(track, qk, data.fk, X_CB, data)) break;
+  }
+  return track.result;
 }
 
 }  // namespace wearplace

@@ -42,6 +42,16 @@ struct TrajectoryClearance {
   long capsule_checks_possible = 0;
 };
 
+// The state of one joint trajectory's clearance checks, sample after sample (for checking a branch
+// while it is being tracked): each capsule's displacement bound since its last check and the clearance
+// known then.
+struct ClearanceTrack {
+  std::vector<double> moved, moved_at_check, known, pair_moved_at_check, pair_known;
+  JointVector q_prev;
+  std::size_t samples = 0;  // samples stepped so far
+  TrajectoryClearance result;
+};
+
 class CollisionWorld {
  public:
   // `cell` and `shapes` are copied; the model must outlive the world.
@@ -61,6 +71,12 @@ class CollisionWorld {
   // Every sample of a joint trajectory (base frame), or, with skip_by_displacement, only where a
   // capsule may have moved as far as its last known clearance allows (docs/cell-format.md).
   TrajectoryClearance check_trajectory(const std::vector<JointVector>& q, const Pose& X_CB, ClearanceData& data) const;
+
+  // The same, one sample at a time: `reset` before the first; `step` with the sample's joint values and
+  // their forward kinematics returns false at a collision (then track.result says where and what).
+  // check_trajectory is these steps in a loop, so both give the same results.
+  void reset(ClearanceTrack& track) const;
+  bool step(ClearanceTrack& track, const JointVector& q, const KinematicsData& fk, const Pose& X_CB, ClearanceData& data) const;
 
  private:
   struct Impl;

@@ -107,7 +107,8 @@ std::vector<BranchResult> track_branches(const RobotModel& model, const std::opt
 }
 
 void track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp,
-                    const std::vector<TcpSample>& samples, const KinematicChecks& checks, std::vector<BranchResult>& out) {
+                    const std::vector<TcpSample>& samples, const KinematicChecks& checks, std::vector<BranchResult>& out,
+                    SampleCheck* extra) {
   const int n = model.dof();
   const double reach = arm_reach(model);
   const Pose X_TcpTip = X_TipTcp.inverse();
@@ -150,6 +151,7 @@ void track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur
     t.qd_prev = JointVector::Zero(n);
     t.qdd_prev = JointVector::Zero(n);
   }
+  if (extra) extra->begin(trackers.size());
   KinematicsData data(model);
   Jacobian J(6, n), scaled(6, n);
   JointVector q(n), qd(n), qdd(n), candidate(n), q_pred(n);
@@ -280,6 +282,14 @@ void track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur
         fail(Rejection::kSingularity, fmt::format("singularity measure {:.3g} < {:.3g}", measure, checks.singularity_threshold),
              true);
         continue;
+      }
+      if (extra) {
+        Rejection why = Rejection::kValid;
+        std::string detail;
+        if (!extra->accept(static_cast<std::size_t>(&tr - trackers.data()), k, q, data, why, detail)) {
+          fail(why, std::move(detail), true);
+          continue;
+        }
       }
       b.q.push_back(q);
       b.qd.push_back(qd);

@@ -62,8 +62,22 @@ ReachScreen make_reach_screen(const RobotModel& model);
 std::vector<BranchResult> track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur,
                                          const Pose& X_TipTcp, const std::vector<TcpSample>& samples,
                                          const KinematicChecks& checks = {});
-// The same into `out`, reusing its elements' buffers (for loops over many base poses).
+// A further check of every sample a branch passes, in order, while the branch is tracked (the search's
+// clearance): a branch that fails it stops there, so that no later sample is computed for it and its
+// first failure is the earliest of all the checks.
+class SampleCheck {
+ public:
+  virtual ~SampleCheck() = default;
+  virtual void begin(std::size_t branches) = 0;  // before the first sample
+  // branch `i` passed every kinematic check at sample k with q (fk: the forward kinematics there);
+  // false rejects it at k with `reason` and `detail`
+  virtual bool accept(std::size_t i, std::size_t k, const JointVector& q, const KinematicsData& fk, Rejection& reason, std::string& detail) = 0;
+};
+
+// The same into `out`, reusing its elements' buffers (for loops over many base poses); `extra` (may be
+// null) checks every sample a branch passes.
 void track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp,
-                    const std::vector<TcpSample>& samples, const KinematicChecks& checks, std::vector<BranchResult>& out);
+                    const std::vector<TcpSample>& samples, const KinematicChecks& checks, std::vector<BranchResult>& out,
+                    SampleCheck* extra = nullptr);
 
 }  // namespace wearplace

@@ -11,6 +11,8 @@ namespace wearplace {
 namespace {
 
 // adds the time since construction to a stage's seconds when it goes out of scope
+double seconds_now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
 class StageTimer {
  public:
   explicit StageTimer(double& total) : total_(total), t0_(std::chrono::steady_clock::now()) {}
@@ -178,10 +180,36 @@ Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candid
     t.A << R_BC * s.a, R_BC * s.alpha;
   }
 
+  // kinematics with the clearance of every sample a branch passes: a branch that collides stops there
+  // (its later samples are never computed), and its first failure is the earliest of all the checks
+  struct Clearance final : SampleCheck {
+    const CollisionWorld& world;
+    const Pose& X_CB;
+    EvaluationScratch& scratch;
+    Clearance(const CollisionWorld& w, const Pose& X, EvaluationScratch& s) : world(w), X_CB(X), scratch(s) {}
+    void begin(std::size_t branches) override {
+      if (scratch.tracks.size() < branches) scratch.tracks.resize(branches);
+      for (std::size_t i = 0; i < branches; ++i) world.reset(scratch.tracks[i]);
+    }
+    bool accept(std::size_t i, std::size_t, const JointVector& q, const KinematicsData& fk, Rejection& reason, std::string& detail) override {
+      const double t0 = seconds_now();
+      const bool clear = world.step(scratch.tracks[i], q, fk, X_CB, *scratch.clearance);
+      scratch.seconds.clearance += seconds_now() - t0;
+      if (!clear) {
+        reason = Rejection::kCollision;
+        detail = scratch.tracks[i].result.what;
+      }
+      return clear;
+    }
+  };
+  std::optional<Clearance> clearance;
+  if (problem.world) clearance.emplace(*problem.world, X_CB, scratch);
+  const double clearance_before = scratch.seconds.clearance;
   timer.emplace(scratch.seconds.kinematics);
   std::vector<BranchResult>& tracked = scratch.tracked;
-  track_branches(problem.model, problem.ur, problem.X_TipTcp, tcp, problem.checks, tracked);
+  track_branches(problem.model, problem.ur, problem.X_TipTcp, tcp, problem.checks, tracked, clearance ? &*clearance : nullptr);
   timer.reset();
+  scratch.seconds.kinematics -= scratch.seconds.clearance - clearance_before;  // the clearance inside it, counted apart
   const SearchSpec& search = problem.study.search;
   const SimulationSpec& sim = problem.study.simulation;
   const std::size_t slot = dynamics_slot(problem, candidate.mounting, candidate.yaw);
@@ -200,19 +228,7 @@ Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candid
     o.detail = b.detail;
     o.min_singularity = b.min_singularity_measure;
     o.min_clearance = INFINITY;
-    if (o.status == Rejection::kValid && problem.world) {
-      StageTimer clearance_timer(scratch.seconds.clearance);
-      const TrajectoryClearance c = problem.world->check_trajectory(b.q, X_CB, *scratch.clearance);
-      if (c.first_collision >= 0) {
-        o.status = Rejection::kCollision;
-        o.failed_sample = c.first_collision;
-        o.failed_time = tcp[static_cast<std::size_t>(c.first_collision)].t;
-        o.samples_done = c.first_collision;
-        o.detail = c.what;
-      } else {
-        o.min_clearance = c.min_clearance;
-      }
-    }
+    if (o.status == Rejection::kValid && problem.world) o.min_clearance = scratch.tracks[static_cast<std::size_t>(&b - tracked.data())].result.min_clearance;
     const bool wants_series = series && (branch_name.empty() || branch_name == b.name);
     if (o.status == Rejection::kValid) {
       StageTimer dynamics_timer(scratch.seconds.dynamics);

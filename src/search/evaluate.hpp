@@ -67,6 +67,7 @@ struct EvaluationScratch {
   std::unique_ptr<ClearanceData> clearance;
   std::vector<TcpSample> tcp;
   std::vector<BranchResult> tracked;
+  std::vector<ClearanceTrack> tracks;  // per tracked branch
   StageSeconds seconds;
   explicit EvaluationScratch(const SearchProblem& problem);
 };

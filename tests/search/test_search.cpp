@@ -6,6 +6,7 @@
 #include "oracles/kdl_oracle.hpp"
 #include "search/results_writer.hpp"
 #include "test_arms.hpp"
+#include "test_paths.hpp"
 #include "test_support.hpp"
 
 namespace wearplace {
@@ -187,6 +188,59 @@ TEST(Search, RejectionsAreMappedByReason) {
     }
   }
   EXPECT_GT(r.trajectories[1].rejections.count(Rejection::kSpeedLimit), 0u);
+}
+
+TEST(Search, ClearanceWhileTrackingEqualsTheWholeTrajectoryCheck) {
+  // the search checks clearance at every sample a branch passes, while tracking it; the oracle tracks the
+  // kinematics alone, then checks the whole joint trajectory of each branch (CollisionWorld::check_trajectory,
+  // up to the branch's kinematic failure): the first failure of each branch must be the earlier of the two
+  StudySpec s = study("  spacing: 0.1\n  region: {min: [-0.6, -0.4, -0.4], max: [0.6, 0.4, -0.2]}");
+  CellObjectSpec post;
+  post.name = "post";
+  post.shape = ShapeKind::kBox;
+  post.size = Vector3(0.06, 0.06, 2.0);
+  post.X_PO = make_pose(Vector3(0.0, -0.25, 0.0));
+  s.cell.objects.push_back(post);
+  const std::unique_ptr<SearchProblem> p = SearchProblem::build(s);
+  ASSERT_TRUE(p->world);
+  EvaluationScratch scratch(*p);
+  int compared = 0, collided = 0, collided_before_kinematics_failed = 0;
+  for (long c = 0; c < static_cast<long>(p->candidate_count()); ++c) {
+    Candidate cand;
+    cand.point = c;
+    cand.p = p->grid.points[static_cast<std::size_t>(c)].p;
+    const Outcome o = evaluate_candidate(*p, cand, 0, scratch);
+    if (o.screened || o.branches.empty()) continue;
+    const Pose X_CB = candidate_pose(*p, cand);
+    const std::vector<BranchResult> plain =
+        track_branches(p->model, p->ur, p->X_TipTcp, testing::in_base_frame(p->trajectories[0].samples, X_CB), p->checks);
+    ASSERT_EQ(plain.size(), o.branches.size());
+    for (std::size_t i = 0; i < plain.size(); ++i) {
+      const BranchResult& k = plain[i];
+      const BranchOutcome& b = o.branches[i];
+      ASSERT_EQ(k.name, b.name);
+      // the samples the kinematics passed (with the failing sample itself when position limits may claim it)
+      std::vector<JointVector> q(k.q.begin(), k.q.begin() + (k.status == Rejection::kValid ? k.q.size() : static_cast<std::size_t>(k.failed_sample)));
+      const TrajectoryClearance oracle = p->world->check_trajectory(q, X_CB, *scratch.clearance);
+      ++compared;
+      if (oracle.first_collision >= 0 && (k.status == Rejection::kValid || oracle.first_collision < k.failed_sample)) {
+        ++collided;
+        if (k.status != Rejection::kValid) ++collided_before_kinematics_failed;
+        EXPECT_EQ(b.status, Rejection::kCollision) << c << " " << b.name;
+        EXPECT_EQ(b.failed_sample, oracle.first_collision) << c << " " << b.name;
+        EXPECT_EQ(b.detail, oracle.what);
+      } else if (k.status == Rejection::kValid) {
+        EXPECT_EQ(b.status, Rejection::kValid) << c << " " << b.name;
+        EXPECT_EQ(b.min_clearance, oracle.min_clearance) << c << " " << b.name;
+      } else {
+        EXPECT_EQ(b.status, k.status) << c << " " << b.name;
+        EXPECT_EQ(b.failed_sample, k.failed_sample) << c << " " << b.name;
+      }
+    }
+  }
+  EXPECT_GT(compared, 100);
+  EXPECT_GT(collided, 10);
+  EXPECT_GT(collided_before_kinematics_failed, 0);  // the case the order of the checks decides
 }
 
 TEST(Search, TorqueLimitsRejectWhenTheStudyAsks) {
