@@ -4,7 +4,7 @@ wearplace_module(core
   PUBLIC Eigen3::Eigen fmt::fmt)
 
 wearplace_module(io
-  SOURCES io/yaml.cpp io/csv.cpp io/pose_keys.cpp io/json_writer.cpp io/json_reader.cpp io/stl.cpp io/output_folder.cpp
+  SOURCES io/yaml.cpp io/csv.cpp io/pose_keys.cpp io/json_writer.cpp io/json_reader.cpp io/stl.cpp io/read_file.cpp io/output_folder.cpp
   PUBLIC wearplace_core
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "core/text.hpp"
+#include "io/read_file.hpp"
 
 namespace wearplace::io {
 
@@ -42,21 +43,24 @@ std::string unquote(const std::string& s) {
   return s;
 }
 
-}  // namespace
-
-int CsvTable::column(const std::string& name) const {
+int find_column(const std::vector<std::string>& header, const std::string& name) {
   const auto it = std::find(header.begin(), header.end(), name);
   return it == header.end() ? -1 : static_cast<int>(it - header.begin());
 }
 
-std::size_t CsvTable::require_column(const std::string& name) const {
-  const int c = column(name);
+std::size_t column_or_throw(const std::string& file, const std::vector<std::string>& header, const std::string& name) {
+  const int c = find_column(header, name);
   if (c < 0)
     throw InputError(Problem{{file, 1, 0, {}},
                              fmt::format("missing column '{}'{}", name, did_you_mean(name, header)),
                              "columns found: " + quoted_list(header)});
   return static_cast<std::size_t>(c);
 }
+
+}  // namespace
+
+int CsvTable::column(const std::string& name) const { return find_column(header, name); }
+std::size_t CsvTable::require_column(const std::string& name) const { return column_or_throw(file, header, name); }
 
 CsvTable parse_numeric_csv(const std::string& text, const std::string& name) {
   CsvTable table;
@@ -111,29 +115,17 @@ CsvTable parse_numeric_csv(const std::string& text, const std::string& name) {
 }
 
 CsvTable read_numeric_csv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(Problem{{path, 0, 0, {}}, "cannot open the file", "check the path and its permissions"});
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_numeric_csv(text.str(), path);
+  const std::optional<std::string> text = read_file(path);
+  if (!text) throw InputError(Problem{{path, 0, 0, {}}, "cannot open the file", "check the path and its permissions"});
+  return parse_numeric_csv(*text, path);
 }
 
 }  // namespace wearplace::io
 
 namespace wearplace::io {
 
-int TextCsvTable::column(const std::string& name) const {
-  const auto it = std::find(header.begin(), header.end(), name);
-  return it == header.end() ? -1 : static_cast<int>(it - header.begin());
-}
-
-std::size_t TextCsvTable::require_column(const std::string& name) const {
-  const int c = column(name);
-  if (c < 0)
-    throw InputError(Problem{{file, 1, 0, {}}, fmt::format("missing column '{}'{}", name, did_you_mean(name, header)),
-                             "columns found: " + quoted_list(header)});
-  return static_cast<std::size_t>(c);
-}
+int TextCsvTable::column(const std::string& name) const { return find_column(header, name); }
+std::size_t TextCsvTable::require_column(const std::string& name) const { return column_or_throw(file, header, name); }
 
 TextCsvTable parse_text_csv(const std::string& text, const std::string& name) {
   TextCsvTable t;
@@ -197,11 +189,9 @@ TextCsvTable parse_text_csv(const std::string& text, const std::string& name) {
 }
 
 TextCsvTable read_text_csv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(fmt::format("cannot read '{}'", path), "is this a wearplace output folder? `wearplace run` writes one");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_text_csv(ss.str(), path);
+  const std::optional<std::string> text = read_file(path);
+  if (!text) throw InputError(fmt::format("cannot read '{}'", path), "is this a wearplace output folder? `wearplace run` writes one");
+  return parse_text_csv(*text, path);
 }
 
 std::string csv_field(const std::string& s) {

@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "core/text.hpp"
+#include "io/read_file.hpp"
 
 namespace wearplace::io {
 
@@ -171,11 +172,9 @@ Json parse_json(const std::string& text, const std::string& name) {
 }
 
 Json read_json_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(fmt::format("cannot read '{}'", path), "is this a wearplace output folder? `wearplace run` writes one");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_json(ss.str(), path);
+  const std::optional<std::string> text = read_file(path);
+  if (!text) throw InputError(fmt::format("cannot read '{}'", path), "is this a wearplace output folder? `wearplace run` writes one");
+  return parse_json(*text, path);
 }
 
 }  // namespace wearplace::io

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "io/read_file.hpp"
 
 namespace wearplace::io {
 
@@ -81,11 +82,8 @@ std::string text_hash(const std::string& text) {
 }
 
 std::string file_hash(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {};
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return text_hash(ss.str());
+  const std::optional<std::string> text = read_file(path);
+  return text ? text_hash(*text) : std::string();
 }
 
 }  // namespace wearplace::io

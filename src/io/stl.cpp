@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "io/read_file.hpp"
 
 namespace wearplace::io {
 
@@ -44,11 +45,9 @@ std::string binary_stl(const std::vector<Vector3>& corners, const std::string& h
 }
 
 std::vector<Vector3> read_binary_stl(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(fmt::format("cannot read mesh '{}'", path), "the output folder is incomplete: rerun the study");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string s = ss.str();
+  const std::optional<std::string> bytes = read_file(path);
+  if (!bytes) throw InputError(fmt::format("cannot read mesh '{}'", path), "the output folder is incomplete: rerun the study");
+  const std::string& s = *bytes;
   std::uint32_t n = 0;
   if (s.size() >= 84) std::memcpy(&n, s.data() + 80, 4);
   if (s.size() < 84 || s.size() != 84 + 50 * static_cast<std::size_t>(n))

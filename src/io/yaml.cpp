@@ -11,6 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/text.hpp"
+#include "io/read_file.hpp"
 
 namespace wearplace::io {
 
@@ -277,12 +278,9 @@ YamlDocument YamlDocument::parse(const std::string& text, const std::string& nam
 }
 
 YamlDocument YamlDocument::load_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(Problem{{path, 0, 0, {}}, "cannot open the file", "check the path and its permissions"});
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(Problem{{path, 0, 0, {}}, "cannot read the file", "check the file"});
-  return parse(text.str(), path);
+  const std::optional<std::string> text = read_file(path);
+  if (!text) throw InputError(Problem{{path, 0, 0, {}}, "cannot open the file", "check the path and its permissions"});
+  return parse(*text, path);
 }
 
 YamlNode YamlDocument::root() const { return YamlNode(root_); }

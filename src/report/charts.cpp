@@ -188,7 +188,7 @@ std::string line_chart_svg(const std::vector<Line>& lines, const std::string& x_
 }
 
 std::string heatmap_svg(const std::vector<HeatCell>& cells, double spacing, double x_min, double x_max, double y_min, double y_max, double lo,
-                        double hi, const std::string& title) {
+                        double hi, const std::string& title, const std::vector<HeatMark>& marks) {
   // equal scales on x and y: the plot is as wide as its extent needs
   const double span_x = x_max - x_min + spacing, span_y = y_max - y_min + spacing;
   const double scale = std::min(300.0 / std::max(span_x, 1e-9), 300.0 / std::max(span_y, 1e-9));
@@ -210,6 +210,11 @@ std::string heatmap_svg(const std::vector<HeatCell>& cells, double spacing, doub
     const double t = hi > lo ? (c.value - lo) / (hi - lo) : 0.0;
     s += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"><title>{}</title></rect>\n", num(a.px(c.x) - side / 2, 6),
                      num(a.py(c.y) - side / 2, 6), num(side, 6), num(side, 6), ff_colour(t).hex(), xml_escape(c.tooltip));
+  }
+  for (const HeatMark& m : marks) {
+    s += fmt::format("<rect class=\"mark\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"2.5\"/>\n",
+                     num(a.px(m.x) - side / 2, 6), num(a.py(m.y) - side / 2, 6), num(side, 6), num(side, 6), m.colour);
+    s += svg_text(a.px(m.x) + side / 2 + 2, a.py(m.y) - side / 2 + 2, m.label, fmt::format("fill=\"{}\" font-weight=\"bold\"", m.colour));
   }
   s += axes_svg(a, "x (m)", "y (m)");
   s += "</svg>\n";

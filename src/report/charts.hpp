@@ -44,10 +44,14 @@ struct HeatCell {
   double x = 0, y = 0, value = 0;
   std::string tooltip;
 };
+struct HeatMark {
+  double x = 0, y = 0;
+  std::string label, colour;  // drawn as an outlined cell with its label
+};
 // square cells of side `spacing` centred on (x, y), coloured by (value - lo) / (hi - lo) on the ff
 // scale; the extent covers [x_min, x_max] x [y_min, y_max] so that slices of one grid align
 std::string heatmap_svg(const std::vector<HeatCell>& cells, double spacing, double x_min, double x_max, double y_min, double y_max, double lo,
-                        double hi, const std::string& title);
+                        double hi, const std::string& title, const std::vector<HeatMark>& marks = {});
 
 // a horizontal colour bar from lo to hi with its ticks (the 3-D views' and heat maps' legend)
 std::string colour_legend_svg(double lo, double hi, const std::string& label, bool top_open);

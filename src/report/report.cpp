@@ -702,9 +702,12 @@ std::string render_html(const Folder& f, const ReportOptions& o, const Level& le
       std::vector<HeatCell> cells;
       for (const auto& [xy, ff] : slices[z])
         cells.push_back({xy.first, xy.second, ff, fmt::format("({}, {}, {}) m: ff {} s", fpos(xy.first), fpos(xy.second), fpos(z), fnum(ff))});
+      std::vector<HeatMark> marks;
+      if (task_b && task_b->z() == z) marks.push_back({task_b->x(), task_b->y(), "B", "#2166ac"});
+      if (task_w && task_w->z() == z) marks.push_back({task_w->x(), task_w->y(), "W", "#1e1e1e"});
       Data m;
       m.set("svg", heatmap_svg(cells, spacing, x0, x1, y0, y1, scale.lo, scale.hi,
-                               fmt::format("z = {} m: {} valid", fpos(z), cells.size())));
+                               fmt::format("z = {} m: {} valid", fpos(z), cells.size()), marks));
       maps.push_back(m);
     }
     d.set("heatmaps", maps);

@@ -173,6 +173,19 @@ TEST(Charts, HeatMapHasOneCellPerLocationColouredByValue) {
   EXPECT_LT(attr(filled[0], "x"), attr(filled[3], "x"));
   EXPECT_GT(attr(filled[0], "y"), attr(filled[1], "y"));
   EXPECT_EQ(svg.find("<cell>"), std::string::npos);
+  // B marked on the cell it stands on
+  const XmlDocument marked = parse_xml(heatmap_svg(cells, 0.1, 0, 0.3, 0, 0.2, 0, 5, "z = 0 m", {{0.2, 0.1, "B", "#2166ac"}}));
+  ASSERT_EQ(marked.error, "");
+  const test::XmlElement* mark = nullptr;
+  std::vector<const test::XmlElement*> cells_at;
+  for (const auto* r : marked.all("rect")) {
+    if (r->attributes.count("class") && r->attributes.at("class") == "mark") mark = r;
+    else if (r->attributes.count("fill") && r->attributes.at("fill") != "none") cells_at.push_back(r);
+  }
+  ASSERT_NE(mark, nullptr);
+  const test::XmlElement* under = cells_at[2 * 3 + 1];  // i = 2, j = 1
+  EXPECT_EQ(mark->attributes.at("x"), under->attributes.at("x"));
+  EXPECT_EQ(mark->attributes.at("y"), under->attributes.at("y"));
 }
 
 TEST(Charts, UserStringsAreEscapedInEverySvg) {

@@ -36,6 +36,16 @@ StudySpec study(const std::string& search, const std::string& simulation = "dt: 
   return parse_study(study_text(search, simulation, trajectories), "study.yaml", source_path("."));
 }
 
+// a 6 cm square post, 2 m tall, at (0, -0.25): an obstacle to part of the grid
+void add_post(StudySpec& s) {
+  CellObjectSpec post;
+  post.name = "post";
+  post.shape = ShapeKind::kBox;
+  post.size = Vector3(0.06, 0.06, 2.0);
+  post.X_PO = make_pose(Vector3(0.0, -0.25, 0.0));
+  s.cell.objects.push_back(post);
+}
+
 const std::string kSmallGrid = "  spacing: 0.1\n  region: {min: [-0.1, 0.2, -0.4], max: [0.1, 0.4, -0.2]}";
 
 TEST(Search, ThreadCountDoesNotChangeAByte) {
@@ -164,12 +174,7 @@ TEST(Search, RejectionsAreMappedByReason) {
   // an obstacle post through part of the grid's reach, and a speed the wrist cannot follow on some spots
   const std::string trajectories = fmt::format("  - {{name: A5, path: {}, speed: 0.5}}\n", source_path("examples/paths/A.yaml"));
   StudySpec s = study("  spacing: 0.1\n  region: {min: [-0.8, -0.5, -0.4], max: [0.8, 0.5, -0.2]}", "dt: 0.008", trajectories);
-  CellObjectSpec post;
-  post.name = "post";
-  post.shape = ShapeKind::kBox;
-  post.size = Vector3(0.06, 0.06, 2.0);
-  post.X_PO = make_pose(Vector3(0.0, -0.25, 0.0));
-  s.cell.objects.push_back(post);
+  add_post(s);
   const SearchResults r = run_search(s, {});
   const Statistics& slow = r.trajectories[0];
   EXPECT_GT(slow.rejections.at(Rejection::kUnreachable), 0);
@@ -195,12 +200,7 @@ TEST(Search, ClearanceWhileTrackingEqualsTheWholeTrajectoryCheck) {
   // kinematics alone, then checks the whole joint trajectory of each branch (CollisionWorld::check_trajectory,
   // up to the branch's kinematic failure): the first failure of each branch must be the earlier of the two
   StudySpec s = study("  spacing: 0.1\n  region: {min: [-0.6, -0.4, -0.4], max: [0.6, 0.4, -0.2]}");
-  CellObjectSpec post;
-  post.name = "post";
-  post.shape = ShapeKind::kBox;
-  post.size = Vector3(0.06, 0.06, 2.0);
-  post.X_PO = make_pose(Vector3(0.0, -0.25, 0.0));
-  s.cell.objects.push_back(post);
+  add_post(s);
   const std::unique_ptr<SearchProblem> p = SearchProblem::build(s);
   ASSERT_TRUE(p->world);
   EvaluationScratch scratch(*p);
