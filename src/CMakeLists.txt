@@ -59,8 +59,20 @@ wearplace_module(report
   PUBLIC wearplace_core
   PRIVATE wearplace_io PkgConfig::OSMESA PNG::PNG)
 
+# the default study of `wearplace` with no arguments: the paper's study and its paths, embedded
+set(_default_sources ${PROJECT_BINARY_DIR}/generated/default_study.cpp)
+embed_text_file(${PROJECT_BINARY_DIR}/generated/default_study.cpp default_study ${PROJECT_SOURCE_DIR}/examples/ur3-paper/study.yaml)
+foreach(_p A B C D E)
+  string(TOLOWER ${_p} _l)
+  embed_text_file(${PROJECT_BINARY_DIR}/generated/default_path_${_l}.cpp default_path_${_l} ${PROJECT_SOURCE_DIR}/examples/paths/${_p}.yaml)
+  list(APPEND _default_sources ${PROJECT_BINARY_DIR}/generated/default_path_${_l}.cpp)
+endforeach()
+foreach(_f study path cell)
+  embed_text_file(${PROJECT_BINARY_DIR}/generated/init_${_f}.cpp init_${_f} ${PROJECT_SOURCE_DIR}/templates/init/${_f}.yaml)
+  list(APPEND _default_sources ${PROJECT_BINARY_DIR}/generated/init_${_f}.cpp)
+endforeach()
 wearplace_module(app
-  SOURCES app/cli.cpp app/torques_command.cpp app/path_command.cpp app/cell_command.cpp app/run_command.cpp app/inspect_command.cpp app/report_command.cpp
+  SOURCES app/cli.cpp app/default_study.cpp app/init_command.cpp ${_default_sources} app/torques_command.cpp app/path_command.cpp app/cell_command.cpp app/run_command.cpp app/inspect_command.cpp app/report_command.cpp app/progress.cpp app/validate_command.cpp
   PUBLIC wearplace_core
   PRIVATE wearplace_io wearplace_path wearplace_robot wearplace_kinematics wearplace_cell wearplace_dynamics wearplace_study wearplace_search wearplace_report CLI11::CLI11 spdlog::spdlog)
 

@@ -2,16 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <ostream>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include "app/cell_command.hpp"
+#include "app/default_study.hpp"
+#include "app/init_command.hpp"
 #include "app/inspect_command.hpp"
 #include "app/path_command.hpp"
 #include "app/report_command.hpp"
 #include "app/run_command.hpp"
+#include "app/validate_command.hpp"
 #include "app/torques_command.hpp"
 #include "core/error.hpp"
 #include "core/text.hpp"
@@ -31,7 +35,7 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   CLI::App cli{"wearplace: find where to mount a robot arm so that its joints wear least along a tool path.",
                "wearplace"};
   cli.set_version_flag("--version", fmt::format("wearplace {} (git {})", WEARPLACE_VERSION, WEARPLACE_GIT_REVISION));
-  cli.require_subcommand(1);
+  cli.require_subcommand(0, 1);  // none: the embedded default study
   cli.footer("Run `wearplace SUBCOMMAND --help` for the options of a subcommand.");
 
   // torques
@@ -89,7 +93,7 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
       "Writes results.json, candidates.csv, task.csv, timeseries/, scene.json, run.json and the report index.html\n"
       "to --out (default reports/<study name>).\n"
       "Exit code 3 when a trajectory has no valid location (the results are still written).");
-  run_cmd->add_option("study", run.study, "Study file (.yaml, docs/study-format.md)")->required();
+  run_cmd->add_option("study", run.study, "Study file (.yaml, docs/study-format.md); none: the embedded paper study");
   run_cmd->add_option("--out", run.out, "Output folder (default reports/<slug of the study name>)");
   run_cmd->add_option("--threads", run.threads, "Worker threads (default: all cores)");
   run_cmd->add_flag("--force", run.force, "Accept more candidates than search.max_candidates");
@@ -112,6 +116,24 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   report_cmd->add_flag("--views-per-trajectory", report_request.flags.views_per_trajectory, "A 3-D view per trajectory too");
   report_cmd->add_flag("--all-joints", report_request.flags.all_joints, "Time series of every joint, not only the most worn");
   report_cmd->add_flag("--pdf", report_request.flags.pdf, "Also report.pdf, through headless Chromium");
+
+  // init
+  InitRequest init;
+  CLI::App* init_cmd = cli.add_subcommand("init", "Write a commented starter study, path and cell that run as is.");
+  init_cmd->footer("Example: wearplace init my-cell && wearplace run my-cell/study.yaml");
+  init_cmd->add_option("dir", init.dir, "Folder for study.yaml, path.yaml and cell.yaml (made if missing)")->required();
+  init_cmd->add_option("--robot", init.robot, "URDF file or built-in robot written into the study")->capture_default_str();
+  init_cmd->add_flag("--force", init.force, "Overwrite starter files that exist already");
+
+  // validate
+  ValidateRequest validate;
+  CLI::App* validate_cmd = cli.add_subcommand("validate", "Load a study and print what it understood, with a time estimate; no search.");
+  validate_cmd->footer("Example: wearplace validate examples/ur3-paper/study.yaml\n"
+                       "Exit code 0 when the study loads, 2 with every problem listed.");
+  validate_cmd->add_option("study", validate.study, "Study file (.yaml, docs/study-format.md)")->required();
+  validate_cmd->add_option("--threads", validate.threads, "Threads the estimate assumes (default: all cores)");
+  bool no_estimate = false;
+  validate_cmd->add_flag("--no-estimate", no_estimate, "Skip the time estimate (it evaluates up to 200 candidates)");
 
   // inspect
   InspectRequest inspect;
@@ -155,14 +177,29 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
       path.dt_given = dt_option->count() > 0;
       run_path(path, out, err, diagnostics);
     }
-    if (run_cmd->parsed()) {
+    const bool default_run = argc == 1;
+    if (run_cmd->parsed() || default_run) {
       for (int i = 0; i < argc; ++i) run.command_line += (i ? " " : "") + std::string(argv[i]);
       run.report = !no_report;
+      std::optional<DefaultStudy> embedded;
+      if (run.study.empty()) {
+        embedded.emplace();
+        run.study = embedded->study_file();
+        err << "wearplace: no study given: running the embedded default, the paper's UR3 study (examples/ur3-paper/study.yaml;\n"
+               "  a few minutes on 2 cores; `wearplace run STUDY.yaml` runs yours, `wearplace --help` lists the commands)\n";
+      }
       const int code = run_study(run, out, err, diagnostics);
       print_diagnostics(diagnostics, err);
       return code;
     }
     if (report_cmd->parsed()) return run_report(report_request, out, err);
+    if (init_cmd->parsed()) return run_init(init, out);
+    if (validate_cmd->parsed()) {
+      validate.estimate = !no_estimate;
+      const int code = run_validate(validate, out, diagnostics);
+      print_diagnostics(diagnostics, err);
+      return code;
+    }
     if (inspect_cmd->parsed()) {
       inspect.at = parse_vector3(at_text, "--at");
       if (yaw_option->count() > 0) inspect.yaw_deg = inspect_yaw;

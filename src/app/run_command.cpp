@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "app/progress.hpp"
 #include "io/output_folder.hpp"
 #include "search/results_writer.hpp"
 #include "wearplace_version.hpp"
@@ -70,13 +71,15 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
 
   SearchOptions options;
   options.threads = request.threads;
-  long next_report = 0;
-  if (!request.quiet)
-    options.progress = [&](long done, long total) {
-      if (done < next_report && done < total) return;
-      err << fmt::format("search: {} of {} candidates ({:.0f} %)\n", done, total, 100.0 * static_cast<double>(done) / static_cast<double>(total));
-      next_report = done + std::max(1L, total / 10);
-    };
+  ProgressReporter progress(err, isatty(STDERR_FILENO) != 0, "search");
+  if (!request.quiet) options.progress = [&](long done, long total) { progress.update(done, total); };
+  // Ctrl-C: the search stops, the staging folder goes, the previous output stays (exit code 130)
+  InterruptGuard interrupt;
+  options.stop = &InterruptGuard::stop_flag();
+  struct FinishLine {
+    ProgressReporter& p;
+    ~FinishLine() { p.finish(); }
+  } finish_line{progress};
   SearchResults results = run_search(study, options, request.force);
   diagnostics.append(results.problem->diagnostics);
   const SearchProblem& p = *results.problem;

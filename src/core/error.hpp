@@ -75,7 +75,7 @@ class OutputError : public Error {
 // The user interrupted the run (exit code 130).
 class InterruptedError : public Error {
  public:
-  InterruptedError() : Error(ExitCode::kInterrupted, "interrupted") {}
+  InterruptedError() : Error(ExitCode::kInterrupted, "interrupted: nothing was written, and an earlier output folder is as it was") {}
 };
 
 // Exit code for any exception: an Error's own code, otherwise kUnexpected.

@@ -1,0 +1,99 @@
+#include "app/validate_command.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <ostream>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "app/progress.hpp"
+#include "search/evaluate.hpp"
+#include "search/search.hpp"
+
+namespace wearplace::app {
+
+namespace {
+
+double clean(double v) { return std::abs(v) < 1e-12 ? 0.0 : v; }
+std::string fvec(const Vector3& v) { return fmt::format("({:.4g}, {:.4g}, {:.4g})", clean(v.x()), clean(v.y()), clean(v.z())); }
+
+}  // namespace
+
+int run_validate(const ValidateRequest& request, std::ostream& out, Diagnostics& diagnostics) {
+  const StudySpec study = load_study_file(request.study);
+  const std::unique_ptr<SearchProblem> problem = SearchProblem::build(study);
+  const SearchProblem& p = *problem;
+  diagnostics.append(p.diagnostics);
+
+  out << fmt::format("study '{}' ({}): understood as follows\n", study.name, request.study);
+  out << fmt::format("robot: {} ({}), {} joints, tip {}\n", p.model.name, p.model.source, p.model.dof(), p.model.tip_frame);
+  for (const Joint& j : p.model.joints)
+    out << fmt::format("  {:<22} tau_max {:7.4g} N m  omega_max {:6.4g} rad/s  q {}\n", j.name, j.tau_max, j.omega_max,
+                       std::isfinite(j.q_min) ? fmt::format("[{:.4g}, {:.4g}] rad", j.q_min, j.q_max) : std::string("continuous"));
+  out << fmt::format("tool: TCP {} m in tool0, mass {:.4g} kg, {} collision capsules\n", fvec(p.X_TipTcp.translation()), study.tool.mass,
+                     study.tool.capsules.size());
+  if (p.world) {
+    out << fmt::format("cell: {} objects, {} triangles; margin {:.4g} m\n", p.world->cell().objects.size(), p.world->cell().triangle_count(),
+                       p.world->cell().collision.margin);
+    for (const CellObject& o : p.world->cell().objects) {
+      out << fmt::format("  {:<14} {:<9} {:<8}", o.spec.name, to_string(o.spec.role), to_string(o.spec.shape));
+      if (!o.mesh.triangles.empty())
+        out << fmt::format(" {} triangles, scale {}, bounds {} to {} m{}", o.info.triangles,
+                           o.info.scale_source.empty() ? fvec(o.info.scale) : o.info.scale_source, fvec(o.bounds.min()), fvec(o.bounds.max()),
+                           o.spec.follows_base ? " (base frame: follows the base)" : "");
+      else if (o.spec.follows_base)
+        out << " follows the base";
+      out << '\n';
+    }
+  } else {
+    out << "cell: collisions are off (simulation.collisions: false)\n";
+  }
+  long samples = 0;
+  out << fmt::format("trajectories: {}\n", p.trajectories.size());
+  for (const PreparedTrajectory& t : p.trajectories) {
+    out << fmt::format("  {:<10} length {:.4g} m, duration {:.4g} s at {:.4g} m/s, {} samples, weight {:.4g}\n", t.name, t.length, t.duration,
+                       t.speed, t.samples.size(), t.weight);
+    samples += static_cast<long>(t.samples.size());
+  }
+  const long n = static_cast<long>(p.candidate_count());
+  std::string mountings;
+  for (const Mounting& m : study.search.mountings) mountings += (mountings.empty() ? "" : ", ") + m.name;
+  out << fmt::format("grid: spacing {:.4g} m, region {} to {} m{}, {} points ({} excluded), mountings [{}], {} yaws: {} candidates\n",
+                     p.grid.spacing, fvec(p.grid.region.min), fvec(p.grid.region.max), p.grid.region_is_default ? " (default)" : "",
+                     p.grid.points.size(), p.grid.excluded_keep_out, mountings, study.search.yaw.size(), n);
+  if (n > study.search.max_candidates)
+    throw InputError(Problem{study.search.where,
+                             fmt::format("{} candidates is more than the limit of {}: `run` refuses it without --force", n, study.search.max_candidates),
+                             "raise search.spacing, shrink search.region, or pass --force to run"});
+
+  if (request.estimate && n > 0) {
+    // every trajectory at an evenly spread sample of candidates, measured on this machine
+    const long want = std::min<long>(n, 200);
+    EvaluationScratch scratch(p);
+    const auto t0 = std::chrono::steady_clock::now();
+    long evaluated = 0;
+    for (long i = 0; i < want; ++i) {
+      const long c = (2 * i + 1) * n / (2 * want);
+      const long yaws = static_cast<long>(study.search.yaw.size()), mounts = static_cast<long>(study.search.mountings.size());
+      Candidate cand;
+      cand.yaw = static_cast<int>(c % yaws);
+      cand.mounting = static_cast<int>((c / yaws) % mounts);
+      cand.point = c / (yaws * mounts);
+      cand.p = p.grid.points[static_cast<std::size_t>(cand.point)].p;
+      for (std::size_t t = 0; t < p.trajectories.size(); ++t) evaluate_candidate(p, cand, t, scratch);
+      ++evaluated;
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const int threads = request.threads > 0 ? request.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const double estimate = seconds / static_cast<double>(evaluated) * static_cast<double>(n) / threads;
+    out << fmt::format("estimate: about {} for the search on {} threads (measured on {} candidates spread over the grid; the report adds a "
+                       "few seconds)\n",
+                       format_duration(estimate), threads, evaluated);
+  }
+  out << fmt::format("{} samples per candidate over all trajectories; {} warnings\n", samples, diagnostics.warning_count());
+  out << "valid: the study loads; `wearplace run " << request.study << "` searches it\n";
+  return 0;
+}
+
+}  // namespace wearplace::app
