@@ -102,6 +102,7 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   bool no_report = false;
   run_cmd->add_flag("--no-report", no_report, "Write the results only, no index.html");
   run_cmd->add_flag("--timestamped", run.timestamped, "Write to <out>/<UTC timestamp>/ and point <out>/latest at it (nightly runs)");
+  run_cmd->add_option("--keep", run.keep, "With --timestamped: keep only the newest N runs (default: all)")->check(CLI::NonNegativeNumber);
   run_cmd->add_flag("--views-per-trajectory", run.report_flags.views_per_trajectory, "Report: a 3-D view per trajectory too");
   run_cmd->add_flag("--all-joints", run.report_flags.all_joints, "Report: time series of every joint, not only the most worn");
   run_cmd->add_flag("--pdf", run.report_flags.pdf, "Report: also report.pdf, through headless Chromium");

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -36,6 +38,30 @@ void point_latest(const std::filesystem::path& base, const std::string& name) {
   if (ec) throw OutputError(fmt::format("cannot point '{}' at '{}': {}", latest.string(), name, ec.message()));
 }
 
+// the stamped runs in base beyond the newest `keep` (0: keep all), oldest first, removed; only folders
+// this tool wrote (with its marker) and named by a stamp are touched
+std::vector<std::string> prune_stamped(const std::filesystem::path& base, int keep) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> removed;
+  if (keep <= 0) return removed;
+  std::vector<std::string> runs;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(base, ec)) {
+    const std::string name = e.path().filename().string();
+    const bool stamp = name.size() >= 16 && name[8] == 'T' && name[15] == 'Z' &&
+                       std::all_of(name.begin(), name.begin() + 8, [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; });
+    if (stamp && e.is_directory() && !e.is_symlink() && fs::exists(e.path() / io::kOutputMarker)) runs.push_back(name);
+  }
+  std::sort(runs.begin(), runs.end());
+  for (std::size_t i = 0; i + static_cast<std::size_t>(keep) < runs.size(); ++i) {
+    fs::remove_all(base / runs[i], ec);
+    if (ec) continue;
+    fs::remove(base / ("." + runs[i] + ".lock"), ec);  // its writer's lock file (io::OutputFolder)
+    removed.push_back(runs[i]);
+  }
+  return removed;
+}
+
 std::string utc_now() {
   const std::time_t t = std::time(nullptr);
   char buf[32];
@@ -60,7 +86,9 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
   StudySpec study = load_study_file(request.study);
   if (request.spacing > 0) study.search.spacing = request.spacing;
   const std::string base = request.out.empty() ? (std::filesystem::path("reports") / slug(study.name)).string() : request.out;
-  const std::string stamp = utc_stamp();
+  std::string stamp = utc_stamp();
+  // two runs in one second: the second gets a suffix rather than replacing the first
+  for (int i = 1; request.timestamped && std::filesystem::exists(std::filesystem::path(base) / stamp); ++i) stamp = utc_stamp() + "-" + std::to_string(i);
   const std::string target = request.timestamped ? (std::filesystem::path(base) / stamp).string() : base;
   if (request.timestamped) {
     std::error_code ec;
@@ -115,7 +143,11 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
     folder.write("run.json", run_json(results, info));
   }
   folder.commit();
-  if (request.timestamped) point_latest(base, stamp);
+  if (request.timestamped) {
+    point_latest(base, stamp);
+    for (const std::string& gone : prune_stamped(base, request.keep))
+      if (!request.quiet) err << fmt::format("removed the old run {} (--keep {})\n", (std::filesystem::path(base) / gone).string(), request.keep);
+  }
 
   bool all_valid = true;
   out << fmt::format("study '{}': {} candidates ({} grid points), {} trajectories, {:.1f} s on {} threads\n", study.name,

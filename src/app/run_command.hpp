@@ -21,6 +21,7 @@ struct RunRequest {
   bool report = true;        // index.html in the folder
   ReportFlags report_flags;
   bool timestamped = false;  // reports/<slug>/<UTC timestamp>/ and reports/<slug>/latest
+  int keep = 0;              // with timestamped: keep only the newest N runs (0: all)
 };
 
 // Returns the exit code: 0, or 3 when a trajectory has no valid location (outputs are still written).

@@ -1,6 +1,11 @@
 #include "io/output_folder.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <filesystem>
 #include <fstream>
@@ -30,6 +35,25 @@ OutputFolder::OutputFolder(const std::string& target) : target_(fs::path(target)
   }
   const fs::path parent = fs::path(target_).parent_path().empty() ? fs::path(".") : fs::path(target_).parent_path();
   fs::create_directories(parent, ec);
+  // one writer per folder: an advisory lock on a file beside it, held until this object goes (the
+  // kernel drops it when the process dies, so a killed run never leaves a stale lock)
+  const fs::path lock = parent / fmt::format(".{}.lock", fs::path(target_).filename().string());
+  lock_fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (lock_fd_ < 0) throw OutputError(fmt::format("cannot open the lock file '{}': {}", lock.string(), std::strerror(errno)));
+  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+    char holder[32] = {};
+    const ssize_t got = ::pread(lock_fd_, holder, sizeof holder - 1, 0);
+    ::close(lock_fd_);
+    lock_fd_ = -1;
+    throw InputError(Problem{{"", 0, 0, "--out"},
+                             fmt::format("another wearplace run{} is writing '{}'", got > 0 ? fmt::format(" (pid {})", std::string(holder, static_cast<std::size_t>(got))) : "",
+                                         target_),
+                             "wait for it to finish, or give another --out"});
+  }
+  const std::string pid = std::to_string(::getpid());
+  if (::ftruncate(lock_fd_, 0) != 0 || ::pwrite(lock_fd_, pid.data(), pid.size(), 0) < 0) {
+    // the pid is only for the message of a second writer
+  }
   std::random_device rd;
   staging_ = (parent / fmt::format(".{}.writing-{}-{:08x}", fs::path(target_).filename().string(), ::getpid(), rd())).string();
   if (!fs::create_directories(staging_, ec) || ec)
@@ -38,9 +62,11 @@ OutputFolder::OutputFolder(const std::string& target) : target_(fs::path(target)
 }
 
 OutputFolder::~OutputFolder() {
-  if (committed_) return;
-  std::error_code ec;
-  fs::remove_all(staging_, ec);
+  if (!committed_) {
+    std::error_code ec;
+    fs::remove_all(staging_, ec);
+  }
+  if (lock_fd_ >= 0) ::close(lock_fd_);  // releases the lock
 }
 
 void OutputFolder::write(const std::string& name, const std::string& content) const {

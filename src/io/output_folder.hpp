@@ -2,7 +2,8 @@
 // An output folder written all at once (DESIGN.md, Outputs): files go to a fresh sibling folder, which
 // replaces the target only when everything is written, so a failed or interrupted run leaves the
 // previous output as it was. Only a folder this tool created (it holds a marker file) is replaced; a
-// non-empty folder without the marker is refused.
+// non-empty folder without the marker is refused. While one run writes a folder, a second one is
+// refused (an advisory lock on `.<name>.lock` beside it).
 
 #include <string>
 
@@ -29,6 +30,7 @@ class OutputFolder {
  private:
   std::string target_, staging_;
   bool committed_ = false;
+  int lock_fd_ = -1;
 };
 
 // 64-bit FNV-1a of a file's bytes as 16 hex digits ("" when unreadable).

@@ -93,6 +93,12 @@ void YamlNode::fail(const std::string& what, const std::string& hint) const {
   throw InputError(std::move(problems));
 }
 
+void YamlNode::fail(const InputError& e) const {
+  std::vector<Problem> problems = impl_->context->problems;
+  problems.insert(problems.end(), e.problems().begin(), e.problems().end());
+  throw InputError(std::move(problems));
+}
+
 bool YamlNode::has(const std::string& key) const {
   return impl_->node.IsMap() && static_cast<bool>(impl_->node[key]);
 }

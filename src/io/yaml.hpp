@@ -67,6 +67,8 @@ class YamlNode {
 
   // Throw an InputError at this node (with every problem recorded so far).
   [[noreturn]] void fail(const std::string& what, const std::string& hint = {}) const;
+  // Throw `e`'s problems (from another file this node names, say) after every problem recorded so far.
+  [[noreturn]] void fail(const InputError& e) const;
 
  private:
   friend class YamlDocument;

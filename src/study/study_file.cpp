@@ -110,7 +110,11 @@ TrajectorySpec read_trajectory(const YamlNode& node, const StudySpec& s, std::si
   t.name = node.get_string("name", fmt::format("T{}", index + 1));
   const YamlNode p = node.at("path");
   if (p.is_scalar()) {
-    t.path = load_path_file(resolve(s.base_dir, p.as_string()));
+    try {
+      t.path = load_path_file(resolve(s.base_dir, p.as_string()));
+    } catch (const InputError& e) {
+      p.fail(e);  // the path's problems after those of the study found so far
+    }
   } else {
     t.path = read_path(p);
   }

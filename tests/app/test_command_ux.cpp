@@ -1,0 +1,130 @@
+// The command a user meets, through the real binary: validate, init, the embedded default study,
+// Ctrl-C, the one-writer lock and nightly --timestamped --keep.
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "app/run_binary.hpp"
+
+namespace wearplace {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::read_text;
+using testing::run;
+using testing::source_path;
+using testing::TempDir;
+using testing::write_text;
+
+// a shell script in `cwd` with all its output captured; $W is the binary
+testing::CommandResult run_script(const std::string& cwd, const std::string& script) {
+  TempDir logs("script");
+  const std::string cmd = fmt::format("cd '{}' && {{ W='{}'; {}; }} >{} 2>{}", cwd, WEARPLACE_BINARY, script, logs.file("out"), logs.file("err"));
+  const int status = std::system(cmd.c_str());
+  testing::CommandResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_text(logs.file("out"));
+  r.err = read_text(logs.file("err"));
+  return r;
+}
+
+TEST(Validate, PrintsWhatItUnderstoodAndAnEstimate) {
+  const testing::CommandResult r = run("validate " + source_path("examples/ur3-paper/study.yaml") + " --threads 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* expected : {"robot: ur3 (builtin:ur3), 6 joints", "shoulder_pan_joint", "tau_max      56 N m", "stand", "A1         length 0.8 m",
+                               "226005 points", "226005 candidates", "estimate: about", "on 2 threads", "valid: the study loads"})
+    EXPECT_NE(r.out.find(expected), std::string::npos) << expected << "\n" << r.out;
+}
+
+TEST(Validate, ListsEveryProblemWithFileLineAndKey) {
+  TempDir dir("validate");
+  write_text(dir.file("study.yaml"), "name: broken\nrobot: {urdf: ur3}\ntrajectories:\n  - {name: A1, path: nowhere.yaml, speeed: 0.1}\nsearch: {spacing: -1}\n");
+  const testing::CommandResult r = run("validate " + dir.file("study.yaml"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("study.yaml:4:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("speeed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("did you mean 'speed'"), std::string::npos) << r.err;
+}
+
+TEST(Init, WritesAStarterThatRunsAndGivesAReport) {
+  TempDir dir("init");
+  const testing::CommandResult r = run("init " + dir.file("cell"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f : {"study.yaml", "path.yaml", "cell.yaml"}) EXPECT_TRUE(fs::exists(dir.file(std::string("cell/") + f))) << f;
+  EXPECT_NE(r.out.find("wearplace run"), std::string::npos);
+  const testing::CommandResult again = run("init " + dir.file("cell"));
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.err.find("exists already"), std::string::npos) << again.err;
+  ASSERT_EQ(run("validate " + dir.file("cell/study.yaml") + " --no-estimate").exit_code, 0);
+  const testing::CommandResult ran = run("run " + dir.file("cell/study.yaml") + " --out " + dir.file("out") + " --quiet --threads 2");
+  ASSERT_EQ(ran.exit_code, 0) << ran.err;
+  EXPECT_NE(ran.out.find("reference"), std::string::npos) << ran.out;
+  EXPECT_TRUE(fs::exists(dir.file("out/index.html")));
+  // --robot goes into the study
+  ASSERT_EQ(run("init " + dir.file("other") + " --robot my_arm.urdf").exit_code, 0);
+  EXPECT_NE(read_text(dir.file("other/study.yaml")).find("urdf: my_arm.urdf"), std::string::npos);
+}
+
+TEST(DefaultStudy, NoArgumentsRunsThePaperStudyAndCtrlCStopsIt) {
+  TempDir dir("default");
+  // SIGINT after 3 s: the embedded study has started (it takes minutes), stops cleanly with 130
+  const testing::CommandResult r = run_script(dir.path().string(), "$W & pid=$!; sleep 3; kill -INT $pid; wait $pid");
+  EXPECT_EQ(r.exit_code, 130) << r.err;
+  EXPECT_NE(r.err.find("running the embedded default, the paper's UR3 study"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("226005"), std::string::npos) << r.err;  // its progress
+  EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.file("reports/ur3-paper-study/results.json")));
+  for (const auto& e : fs::directory_iterator("/tmp")) EXPECT_EQ(e.path().filename().string().rfind("wearplace-default-", 0) == 0 && fs::is_empty(e.path()), false);
+}
+
+TEST(Interrupt, CtrlCDuringARunLeavesThePreviousOutput) {
+  TempDir dir("interrupt");
+  const std::string out = dir.file("out");
+  ASSERT_EQ(run("run " + source_path("tests/data/small_study.yaml") + " --out " + out + " --quiet --threads 2").exit_code, 0);
+  const std::string results = read_text(out + "/results.json"), report = read_text(out + "/index.html");
+  const testing::CommandResult r = run_script(dir.path().string(), fmt::format("$W run {} --spacing 0.05 --out {} --threads 2 & pid=$!; sleep 2; kill -INT $pid; wait $pid",
+                                                                  source_path("examples/ur3-paper/study.yaml"), out));
+  EXPECT_EQ(r.exit_code, 130) << r.err;
+  EXPECT_EQ(read_text(out + "/results.json"), results);
+  EXPECT_EQ(read_text(out + "/index.html"), report);
+  for (const auto& e : fs::directory_iterator(dir.path())) EXPECT_EQ(e.path().filename().string().find(".writing-"), std::string::npos) << e.path();
+}
+
+TEST(Lock, ASecondWriterOfOneFolderIsRefused) {
+  TempDir dir("lock");
+  const std::string out = dir.file("out");
+  const testing::CommandResult r = run_script(
+      dir.path().string(), fmt::format("$W run {0} --spacing 0.05 --out {1} --quiet & pid=$!; sleep 1; $W run {0} --spacing 0.1 --out {1} --quiet; code=$?; "
+                              "kill -INT $pid; wait $pid; exit $code",
+                              source_path("examples/ur3-paper/study.yaml"), out));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("another wearplace run (pid"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("is writing"), std::string::npos) << r.err;
+}
+
+TEST(Nightly, TimestampedRunsKeepTheNewestN) {
+  TempDir dir("keep");
+  const std::string base = dir.file("nightly");
+  for (int i = 0; i < 3; ++i) {
+    const testing::CommandResult r = run("run " + source_path("tests/data/small_study.yaml") + " --out " + base + " --timestamped --keep 2 --no-report --threads 2");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    if (i == 2) {
+      EXPECT_NE(r.err.find("removed the old run"), std::string::npos) << r.err;
+    }
+  }
+  std::vector<std::string> runs;
+  for (const auto& e : fs::directory_iterator(base))
+    if (e.is_directory() && !e.is_symlink()) runs.push_back(e.path().filename().string());
+  std::sort(runs.begin(), runs.end());
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(fs::read_symlink(fs::path(base) / "latest").string(), runs.back());
+}
+
+}  // namespace
+}  // namespace wearplace
