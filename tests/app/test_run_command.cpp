@@ -45,7 +45,7 @@ TEST(RunCommand, WritesTheResultsAndSaysWhere) {
   const std::string results = testing::read_text(out + "/results.json");
   EXPECT_NE(results.find("\"schema_version\": 1"), std::string::npos);
   EXPECT_EQ(results.find(dir.path().string()), std::string::npos) << "results.json holds an absolute path";
-  EXPECT_NE(r.err.find("search: 27 of 27 candidates"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("search: 27 of 27 (100 %)"), std::string::npos) << r.err;
   // a second run replaces the folder it wrote, and gives the same bytes
   const testing::CommandResult again = run("run " + dir.file("study.yaml") + " --out " + out + " --threads 1 --quiet");
   ASSERT_EQ(again.exit_code, 0) << again.err;
