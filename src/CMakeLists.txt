@@ -54,7 +54,7 @@ wearplace_module(search
 embed_text_file(${PROJECT_BINARY_DIR}/generated/report_template.cpp report_template ${PROJECT_SOURCE_DIR}/templates/report.html.mustache)
 embed_text_file(${PROJECT_BINARY_DIR}/generated/report_css.cpp report_css ${PROJECT_SOURCE_DIR}/templates/report.css)
 wearplace_module(report
-  SOURCES report/svg.cpp report/charts.cpp report/render.cpp report/report.cpp
+  SOURCES report/svg.cpp report/charts.cpp report/render.cpp report/report.cpp report/changes.cpp
           ${PROJECT_BINARY_DIR}/generated/report_template.cpp ${PROJECT_BINARY_DIR}/generated/report_css.cpp
   PUBLIC wearplace_core
   PRIVATE wearplace_io PkgConfig::OSMESA PNG::PNG)

@@ -102,6 +102,9 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   bool no_report = false;
   run_cmd->add_flag("--no-report", no_report, "Write the results only, no index.html");
   run_cmd->add_flag("--timestamped", run.timestamped, "Write to <out>/<UTC timestamp>/ and point <out>/latest at it (nightly runs)");
+  run_cmd->add_option("--fail-on-change", run.fail_on_change,
+                      "Exit code 5 when, since the previous run, a best location moved or ff_best or a valid count changed by more than PCT %")
+      ->check(CLI::NonNegativeNumber);
   run_cmd->add_option("--keep", run.keep, "With --timestamped: keep only the newest N runs (default: all)")->check(CLI::NonNegativeNumber);
   run_cmd->add_flag("--views-per-trajectory", run.report_flags.views_per_trajectory, "Report: a 3-D view per trajectory too");
   run_cmd->add_flag("--all-joints", run.report_flags.all_joints, "Report: time series of every joint, not only the most worn");
@@ -117,6 +120,17 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   report_cmd->add_flag("--views-per-trajectory", report_request.flags.views_per_trajectory, "A 3-D view per trajectory too");
   report_cmd->add_flag("--all-joints", report_request.flags.all_joints, "Time series of every joint, not only the most worn");
   report_cmd->add_flag("--pdf", report_request.flags.pdf, "Also report.pdf, through headless Chromium");
+
+  // diff
+  DiffRequest diff;
+  double diff_fail = -1;
+  CLI::App* diff_cmd = cli.add_subcommand("diff", "What changed between two runs (two output folders): best locations, ff_best, valid counts, inputs.");
+  diff_cmd->footer("Example: wearplace diff reports/my-cell/20261212T020000Z reports/my-cell/latest --fail-on-change 2");
+  diff_cmd->add_option("old", diff.previous, "The earlier output folder")->required();
+  diff_cmd->add_option("new", diff.current, "The later output folder")->required();
+  diff_cmd->add_option("--threshold", diff.threshold_pct, "Mark ff and valid-count changes above PCT % (default 1)")->check(CLI::NonNegativeNumber);
+  diff_cmd->add_option("--fail-on-change", diff_fail, "Exit code 5 when a best location moved or a change exceeds PCT % (sets --threshold)")
+      ->check(CLI::NonNegativeNumber);
 
   // init
   InitRequest init;
@@ -195,6 +209,13 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
     }
     if (report_cmd->parsed()) return run_report(report_request, out, err);
     if (init_cmd->parsed()) return run_init(init, out);
+    if (diff_cmd->parsed()) {
+      if (diff_fail >= 0) {
+        diff.threshold_pct = diff_fail;
+        diff.fail_on_change = true;
+      }
+      return run_diff(diff, out);
+    }
     if (validate_cmd->parsed()) {
       validate.estimate = !no_estimate;
       const int code = run_validate(validate, out, diagnostics);

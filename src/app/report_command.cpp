@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "report/changes.hpp"
 #include "report/report.hpp"
 
 namespace wearplace::app {
@@ -35,6 +36,15 @@ double write_report(const std::string& folder, const std::string& out_dir, const
 int run_report(const ReportRequest& request, std::ostream& out, std::ostream&) {
   write_report(request.folder, request.out.empty() ? request.folder : request.out, request.flags, &out);
   return static_cast<int>(ExitCode::kSuccess);
+}
+
+int run_diff(const DiffRequest& request, std::ostream& out) {
+  const report::Changes c = report::compare_folders(request.previous, request.current, request.threshold_pct);
+  out << fmt::format("{} -> {}: {} change(s); * marks a moved best location, or ff_best or a valid count changed by more than {} %\n",
+                     request.previous, request.current, c.items.size(), request.threshold_pct);
+  for (const report::Change& ch : c.items) out << fmt::format("{} {}: {}\n", ch.counts ? "*" : " ", ch.subject, ch.what);
+  if (c.items.empty()) out << "  nothing changed\n";
+  return request.fail_on_change && c.any_counts() ? static_cast<int>(ExitCode::kChangeDetected) : static_cast<int>(ExitCode::kSuccess);
 }
 
 }  // namespace wearplace::app

@@ -25,4 +25,13 @@ double write_report(const std::string& folder, const std::string& out_dir, const
 
 int run_report(const ReportRequest& request, std::ostream& out, std::ostream& err);
 
+struct DiffRequest {
+  std::string previous, current;  // two output folders
+  double threshold_pct = 1.0;     // ff and valid-count changes above this are marked
+  bool fail_on_change = false;    // exit code 5 when a marked change is found
+};
+
+// `wearplace diff OLD NEW`: what changed between two runs, one line each (marked * when it counts).
+int run_diff(const DiffRequest& request, std::ostream& out);
+
 }  // namespace wearplace::app

@@ -7,12 +7,14 @@
 #include <chrono>
 #include <ctime>
 #include <filesystem>
+#include <optional>
 #include <ostream>
 
 #include <fmt/format.h>
 
 #include "app/progress.hpp"
 #include "io/output_folder.hpp"
+#include "report/changes.hpp"
 #include "search/results_writer.hpp"
 #include "wearplace_version.hpp"
 
@@ -136,6 +138,19 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
   info.diagnostics = diagnostics.items();
   info.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   folder.write("run.json", run_json(results, info));
+  // the run this one follows: the folder it replaces, or the latest of a --timestamped series
+  namespace fs = std::filesystem;
+  const fs::path previous = request.timestamped ? fs::path(base) / "latest" : fs::path(target);
+  std::optional<report::Changes> changes;
+  if (fs::exists(previous / "results.json")) {
+    try {
+      changes = report::compare_folders(previous.string(), folder.staging(), request.fail_on_change >= 0 ? request.fail_on_change : 1.0);
+      changes->previous = previous.string();
+      folder.write("changes.json", report::changes_json(*changes));
+    } catch (const InputError& e) {
+      diagnostics.warn({}, fmt::format("no comparison with the previous run in '{}': {}", previous.string(), e.what()));
+    }
+  }
   if (request.report) {
     // the report reads the staged folder, as `wearplace report` reads a saved one
     info.report_seconds = write_report(folder.staging(), folder.staging(), request.report_flags, nullptr);
@@ -149,6 +164,10 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
       if (!request.quiet) err << fmt::format("removed the old run {} (--keep {})\n", (std::filesystem::path(base) / gone).string(), request.keep);
   }
 
+  if (changes && (!request.quiet || request.fail_on_change >= 0) && !changes->items.empty()) {
+    out << fmt::format("changes since the previous run ({}):\n", changes->previous);
+    for (const report::Change& c : changes->items) out << fmt::format("  {}{}: {}\n", c.counts ? "* " : "  ", c.subject, c.what);
+  }
   bool all_valid = true;
   out << fmt::format("study '{}': {} candidates ({} grid points), {} trajectories, {:.1f} s on {} threads\n", study.name,
                      p.candidate_count(), p.grid.points.size(), p.trajectories.size(), info.total_seconds, results.threads);
@@ -173,6 +192,10 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
     out << fmt::format("  task: {} locations valid for every trajectory, best ff {:.4g} at {}\n", results.task.valid,
                        results.task.best->wear.ff, location_text(*results.task.best));
   out << fmt::format("results: {}{}\n", folder.target(), request.report ? fmt::format(" (report: {})", (std::filesystem::path(folder.target()) / "index.html").string()) : "");
+  if (request.fail_on_change >= 0 && changes && changes->any_counts()) {
+    err << fmt::format("error: the results changed beyond --fail-on-change {} % since the previous run (marked * above)\n", request.fail_on_change);
+    return static_cast<int>(ExitCode::kChangeDetected);
+  }
   return all_valid ? 0 : static_cast<int>(ExitCode::kNoValidLocation);
 }
 

@@ -22,6 +22,7 @@ struct RunRequest {
   ReportFlags report_flags;
   bool timestamped = false;  // reports/<slug>/<UTC timestamp>/ and reports/<slug>/latest
   int keep = 0;              // with timestamped: keep only the newest N runs (0: all)
+  double fail_on_change = -1;  // >= 0: exit code 5 when the results changed beyond this % since the last run
 };
 
 // Returns the exit code: 0, or 3 when a trajectory has no valid location (outputs are still written).

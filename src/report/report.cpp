@@ -22,6 +22,7 @@
 #include "io/csv.hpp"
 #include "io/json_reader.hpp"
 #include "io/stl.hpp"
+#include "report/changes.hpp"
 #include "report/charts.hpp"
 #include "report/render.hpp"
 #include "report/svg.hpp"
@@ -514,6 +515,28 @@ std::string render_html(const Folder& f, const ReportOptions& o, const Level& le
       if (t["best"].is_null()) ++failing;
     if (failing) s += fmt::format(" {} trajectory(ies) have no valid location at all.", failing);
     d.set("conclusion", s);
+  }
+
+  // --- changes since the last run (changes.json, written by the run that replaced or followed it)
+  const fs::path changes_file = fs::path(f.dir) / "changes.json";
+  if (fs::exists(changes_file)) {
+    const Changes c = read_changes_json(changes_file.string());
+    Data ch;
+    ch.set("since", c.previous_started_utc.empty() ? std::string("the previous run") : "the run of " + c.previous_started_utc);
+    ch.set("threshold", fnum(c.threshold_pct));
+    Data items = make_list();
+    for (const Change& item : c.items) {
+      Data it;
+      it.set("subject", item.subject);
+      it.set("what", item.what);
+      it.set("counts", item.counts);
+      items.push_back(it);
+    }
+    ch.set("items", items);
+    ch.set("none", c.items.empty());
+    d.set("changes", ch);
+  } else {
+    d.set("changes", false);
   }
 
   // --- per trajectory rows

@@ -126,5 +126,47 @@ TEST(Nightly, TimestampedRunsKeepTheNewestN) {
   EXPECT_EQ(fs::read_symlink(fs::path(base) / "latest").string(), runs.back());
 }
 
+std::string study_with_post(const std::string& post_xyz) {
+  return fmt::format(R"(name: moved post
+robot: {{urdf: ur3}}
+cell:
+  objects:
+    - {{name: stand, plane: true, role: mount, follows_base: true}}
+    - {{name: post, box: [0.12, 0.12, 2.0], xyz: {}}}
+trajectories:
+  - {{name: A1, path: {}, speed: 0.1}}
+search:
+  spacing: 0.1
+  region: {{min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.0]}}
+)",
+                     post_xyz, source_path("examples/paths/A.yaml"));
+}
+
+TEST(Diff, AMovedObstacleMovesTheBestLocationAndSaysSo) {
+  TempDir dir("diff");
+  write_text(dir.file("far.yaml"), study_with_post("[3, 3, 0]"));
+  write_text(dir.file("near.yaml"), study_with_post("[0, 0.3, -0.3]"));  // where the best location was
+  ASSERT_EQ(run("run " + dir.file("far.yaml") + " --out " + dir.file("a") + " --quiet --threads 2").exit_code, 0);
+  ASSERT_EQ(run("run " + dir.file("near.yaml") + " --out " + dir.file("b") + " --quiet --threads 2").exit_code, 0);
+  const testing::CommandResult d = run("diff " + dir.file("a") + " " + dir.file("b"));
+  EXPECT_EQ(d.exit_code, 0) << d.err;
+  EXPECT_NE(d.out.find("* A1: best location moved: (0.000, 0.300, -0.300) m floor RDF -> "), std::string::npos) << d.out;
+  EXPECT_NE(d.out.find("* task: best location moved"), std::string::npos) << d.out;
+  EXPECT_EQ(run("diff " + dir.file("a") + " " + dir.file("b") + " --fail-on-change 50").exit_code, 5);
+  const testing::CommandResult same = run("diff " + dir.file("a") + " " + dir.file("a") + " --fail-on-change 0");
+  EXPECT_EQ(same.exit_code, 0) << same.out;
+  EXPECT_NE(same.out.find("nothing changed"), std::string::npos) << same.out;
+  // a run that replaces a folder compares itself with it: exit 5 beyond --fail-on-change, and the report says what changed
+  ASSERT_EQ(run("run " + dir.file("far.yaml") + " --out " + dir.file("c") + " --quiet --threads 2").exit_code, 0);
+  const testing::CommandResult r = run("run " + dir.file("near.yaml") + " --out " + dir.file("c") + " --quiet --threads 2 --fail-on-change 1");
+  EXPECT_EQ(r.exit_code, 5) << r.err;
+  EXPECT_NE(r.out.find("best location moved"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("--fail-on-change 1 %"), std::string::npos) << r.err;
+  const std::string html = read_text(dir.file("c/index.html"));
+  EXPECT_NE(html.find("Changes since the run of"), std::string::npos);
+  EXPECT_NE(html.find("best location moved"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir.file("c/results.json")));  // written all the same
+}
+
 }  // namespace
 }  // namespace wearplace
