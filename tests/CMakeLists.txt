@@ -55,6 +55,11 @@ if(WEARPLACE_BUILD_TESTS)
     LIBS wearplace_io wearplace_robot wearplace_dynamics wearplace_path wearplace_report)
   add_dependencies(test_app wearplace)
 
+  # the README's quick start, its commands taken literally from the README
+  add_test(NAME readme_quick_start
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/readme_quick_start.sh $<TARGET_FILE:wearplace> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(readme_quick_start PROPERTIES LABELS integration TIMEOUT 300)
+
   # the report in a real headless Chromium (chromium-driver, python3-selenium): exit 77 = skipped
   add_test(NAME report_in_chromium
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_test.sh $<TARGET_FILE:wearplace> ${PROJECT_SOURCE_DIR}

@@ -18,4 +18,4 @@ search:
   region: {min: [-0.57, -0.37, 0.8], max: [0.12, 0.37, 0.8]}
   height: 0.8
   spacing: 0.03
-  reference: {xyz: [-0.12, 0.0, 0.8]}
+  reference: {xyz: [-0.09, 0.0, 0.8]}   # the designer's first idea: straight behind the fixture

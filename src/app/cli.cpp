@@ -25,8 +25,14 @@ namespace wearplace::app {
 
 namespace {
 
+enum class LogLevel { kError, kWarn, kInfo, kDebug };
+LogLevel g_level = LogLevel::kInfo;
+
+// the warnings and notes gathered while loading, repeated at the end of the output (and in the report):
+// notes at info and above, warnings at warn and above
 void print_diagnostics(const Diagnostics& diagnostics, std::ostream& err) {
-  for (const Diagnostic& d : diagnostics.items()) err << d.to_string() << '\n';
+  for (const Diagnostic& d : diagnostics.items())
+    if ((d.severity == Severity::kWarning && g_level >= LogLevel::kWarn) || g_level >= LogLevel::kInfo) err << d.to_string() << '\n';
 }
 
 }  // namespace
@@ -36,7 +42,13 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
                "wearplace"};
   cli.set_version_flag("--version", fmt::format("wearplace {} (git {})", WEARPLACE_VERSION, WEARPLACE_GIT_REVISION));
   cli.require_subcommand(0, 1);  // none: the embedded default study
-  cli.footer("Run `wearplace SUBCOMMAND --help` for the options of a subcommand.");
+  cli.footer("Run `wearplace SUBCOMMAND --help` for the options of a subcommand; with no command, the embedded paper study runs.");
+  cli.fallthrough();  // --log-level and -v also after the subcommand
+  std::string log_level = "info";
+  bool verbose = false;
+  cli.add_option("--log-level", log_level, "error, warn, info (default: warnings and notes of loading) or debug (also the time per stage)")
+      ->check(CLI::IsMember({"error", "warn", "info", "debug"}));
+  cli.add_flag("-v,--verbose", verbose, "The same as --log-level debug");
 
   // torques
   TorquesRequest torques;
@@ -182,6 +194,11 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
       const int code = cli.exit(e, out, err);
       return code == 0 ? static_cast<int>(ExitCode::kSuccess) : static_cast<int>(ExitCode::kBadInput);
     }
+    g_level = verbose || log_level == "debug" ? LogLevel::kDebug
+              : log_level == "error"        ? LogLevel::kError
+              : log_level == "warn"         ? LogLevel::kWarn
+                                            : LogLevel::kInfo;
+    run.verbose = g_level == LogLevel::kDebug;
     if (torques_cmd->parsed()) {
       if (!gravity_text.empty()) torques.gravity = parse_vector3(gravity_text, "--gravity");
       if (!com_text.empty()) torques.payload_com = parse_vector3(com_text, "--payload-com");
@@ -192,7 +209,7 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
       path.dt_given = dt_option->count() > 0;
       run_path(path, out, err, diagnostics);
     }
-    const bool default_run = argc == 1;
+    const bool default_run = cli.get_subcommands().empty();  // no command: the embedded study
     if (run_cmd->parsed() || default_run) {
       for (int i = 0; i < argc; ++i) run.command_line += (i ? " " : "") + std::string(argv[i]);
       run.report = !no_report;

@@ -164,6 +164,13 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
       if (!request.quiet) err << fmt::format("removed the old run {} (--keep {})\n", (std::filesystem::path(base) / gone).string(), request.keep);
   }
 
+  if (request.verbose) {
+    const StageSeconds& c = results.times.cpu;
+    err << fmt::format("debug: wall clock: set-up {:.2f} s, search {:.2f} s, statistics {:.2f} s, report {:.2f} s, total {:.2f} s\n", results.times.setup,
+                       results.times.search, results.times.statistics, std::max(0.0, info.report_seconds), info.total_seconds);
+    err << fmt::format("debug: CPU of the search: reach screen {:.2f} s, kinematics {:.2f} s, clearance {:.2f} s, dynamics {:.2f} s on {} threads\n",
+                       c.screen, c.kinematics, c.clearance, c.dynamics, results.threads);
+  }
   if (changes && (!request.quiet || request.fail_on_change >= 0) && !changes->items.empty()) {
     out << fmt::format("changes since the previous run ({}):\n", changes->previous);
     for (const report::Change& c : changes->items) out << fmt::format("  {}{}: {}\n", c.counts ? "* " : "  ", c.subject, c.what);

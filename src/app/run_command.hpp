@@ -16,6 +16,7 @@ struct RunRequest {
   int threads = 0;           // 0: all cores
   bool force = false;        // accept more candidates than search.max_candidates
   bool quiet = false;
+  bool verbose = false;      // the time per stage at the end
   double spacing = 0.0;      // > 0: replaces search.spacing (a quick, coarse look)
   std::string command_line;  // for run.json
   bool report = true;        // index.html in the folder
