@@ -126,6 +126,21 @@ TEST(Nightly, TimestampedRunsKeepTheNewestN) {
   EXPECT_EQ(fs::read_symlink(fs::path(base) / "latest").string(), runs.back());
 }
 
+TEST(ExitCodes, AnOutputThatCannotBeWrittenIs4) {
+  TempDir dir("exit4");
+  write_text(dir.file("plain-file"), "not a folder\n");
+  // a folder under a plain file cannot be made, whoever runs the test (root included)
+  const std::string out = dir.file("plain-file/out");
+  const testing::CommandResult r = run("run " + source_path("tests/data/small_study.yaml") + " --out " + out + " --quiet");
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_NE(r.err.find("plain-file"), std::string::npos) << r.err;
+  ASSERT_EQ(run("run " + source_path("tests/data/small_study.yaml") + " --out " + dir.file("ok") + " --quiet --no-report").exit_code, 0);
+  const testing::CommandResult rep = run("report " + dir.file("ok") + " --out " + out);
+  EXPECT_EQ(rep.exit_code, 4) << rep.err;
+  const testing::CommandResult in = run("init " + out);
+  EXPECT_EQ(in.exit_code, 4) << in.err;
+}
+
 std::string study_with_post(const std::string& post_xyz) {
   return fmt::format(R"(name: moved post
 robot: {{urdf: ur3}}
