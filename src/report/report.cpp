@@ -649,7 +649,10 @@ std::string render_html(const Folder& f, const ReportOptions& o, const Level& le
     const std::vector<RejectedPoint> rejected = task_rejections(f, names, counts, screened);
     Scene3d rscene;
     Eigen::AlignedBox3d rbox;
+    // cut away the half nearer the viewer (y below B's), so that the reasons inside the volume show
+    const double cut_y = task_b ? task_b->y() - 1e-9 : -INFINITY;
     for (const RejectedPoint& r : rejected) {
+      if (r.p.y() < cut_y) continue;
       // out of reach: small and faint, so that the reasons near the path stay visible
       if (r.reason == "unreachable")
         rscene.translucent.add_box(r.p, Vector3::Constant(0.12 * spacing), rgba(reason_colour(r.reason), 50));
@@ -661,8 +664,9 @@ std::string render_html(const Folder& f, const ReportOptions& o, const Level& le
     add_paths(f, rscene);
     if (!rbox.isEmpty()) {
       Data v = view_data(rscene, kIsometric, rbox, o,
-                         fmt::format("Locations by the reason that rejects them for the task (the first trajectory that fails there); {} "
+                         fmt::format("Locations by the reason that rejects them for the task (the first trajectory that fails there){}; {} "
                                      "candidates that the reach screen rejected for every trajectory are not drawn.",
+                                     task_b ? fmt::format(", cut away in front of the plane y = {} m through B", fpos(task_b->y())) : std::string(),
                                      screened),
                          images);
       std::vector<LegendItem> items;
