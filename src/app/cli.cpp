@@ -35,6 +35,13 @@ void print_diagnostics(const Diagnostics& diagnostics, std::ostream& err) {
     if ((d.severity == Severity::kWarning && g_level >= LogLevel::kWarn) || g_level >= LogLevel::kInfo) err << d.to_string() << '\n';
 }
 
+// the report's options, for `run` and `report` alike
+void add_report_flags(CLI::App* cmd, ReportFlags& flags, const std::string& prefix) {
+  cmd->add_flag("--views-per-trajectory", flags.views_per_trajectory, prefix + "a 3-D view per trajectory too");
+  cmd->add_flag("--all-joints", flags.all_joints, prefix + "time series of every joint, not only the most worn");
+  cmd->add_flag("--pdf", flags.pdf, prefix + "also report.pdf, through headless Chromium");
+}
+
 }  // namespace
 
 int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
@@ -118,9 +125,7 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
                       "Exit code 5 when, since the previous run, a best location moved or ff_best or a valid count changed by more than PCT %")
       ->check(CLI::NonNegativeNumber);
   run_cmd->add_option("--keep", run.keep, "With --timestamped: keep only the newest N runs (default: all)")->check(CLI::NonNegativeNumber);
-  run_cmd->add_flag("--views-per-trajectory", run.report_flags.views_per_trajectory, "Report: a 3-D view per trajectory too");
-  run_cmd->add_flag("--all-joints", run.report_flags.all_joints, "Report: time series of every joint, not only the most worn");
-  run_cmd->add_flag("--pdf", run.report_flags.pdf, "Report: also report.pdf, through headless Chromium");
+  add_report_flags(run_cmd, run.report_flags, "Report: ");
 
   // report
   ReportRequest report_request;
@@ -129,9 +134,7 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
                      "Reads results.json, candidates.csv, task.csv, timeseries/, scene.json and run.json; writes index.html.");
   report_cmd->add_option("folder", report_request.folder, "Output folder of `wearplace run`")->required();
   report_cmd->add_option("--out", report_request.out, "Folder for index.html (default: the output folder itself)");
-  report_cmd->add_flag("--views-per-trajectory", report_request.flags.views_per_trajectory, "A 3-D view per trajectory too");
-  report_cmd->add_flag("--all-joints", report_request.flags.all_joints, "Time series of every joint, not only the most worn");
-  report_cmd->add_flag("--pdf", report_request.flags.pdf, "Also report.pdf, through headless Chromium");
+  add_report_flags(report_cmd, report_request.flags, "");
 
   // diff
   DiffRequest diff;
