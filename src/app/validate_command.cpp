@@ -74,13 +74,7 @@ int run_validate(const ValidateRequest& request, std::ostream& out, Diagnostics&
     const auto t0 = std::chrono::steady_clock::now();
     long evaluated = 0;
     for (long i = 0; i < want; ++i) {
-      const long c = (2 * i + 1) * n / (2 * want);
-      const long yaws = static_cast<long>(study.search.yaw.size()), mounts = static_cast<long>(study.search.mountings.size());
-      Candidate cand;
-      cand.yaw = static_cast<int>(c % yaws);
-      cand.mounting = static_cast<int>((c / yaws) % mounts);
-      cand.point = c / (yaws * mounts);
-      cand.p = p.grid.points[static_cast<std::size_t>(cand.point)].p;
+      const Candidate cand = candidate_at(p, (2 * i + 1) * n / (2 * want));
       for (std::size_t t = 0; t < p.trajectories.size(); ++t) evaluate_candidate(p, cand, t, scratch);
       ++evaluated;
     }

@@ -56,6 +56,7 @@ struct Folder {
   bool has_run = false, has_scene = false;
   io::TextCsvTable candidates;
   std::optional<io::TextCsvTable> task;
+  std::map<std::string, std::vector<Vector3>> meshes;  // scene/*.stl by name, read once for every view
 };
 
 Folder load_folder(const std::string& dir) {
@@ -76,6 +77,8 @@ Folder load_folder(const std::string& dir) {
   if (fs::exists(fs::path(dir) / "scene.json")) {
     f.scene = io::read_json_file((fs::path(dir) / "scene.json").string());
     f.has_scene = true;
+    for (const Json& o : f.scene["objects"].elements())
+      if (const Json* mesh = o.find("mesh")) f.meshes[mesh->str()] = io::read_binary_stl((fs::path(dir) / mesh->str()).string());
   }
   return f;
 }
@@ -260,7 +263,7 @@ void add_cell(const Folder& f, const RobotPose& robot, const Eigen::AlignedBox3d
     const Rgba colour = role == "workpiece" ? Rgba{205, 170, 110, 255} : role == "mount" ? Rgba{150, 150, 160, 255} : Rgba{120, 130, 150, 70};
     TriangleBatch& batch = role == "obstacle" ? scene.translucent : scene.opaque;
     if (const Json* mesh = o.find("mesh")) {
-      const std::vector<Vector3> corners = io::read_binary_stl((fs::path(f.dir) / mesh->str()).string());
+      const std::vector<Vector3>& corners = f.meshes.at(mesh->str());
       for (std::size_t i = 0; i + 2 < corners.size(); i += 3) batch.add(X * corners[i], X * corners[i + 1], X * corners[i + 2], colour);
     } else if (const Json* centre = o.find("centre_m")) {
       batch.add_sphere(X * vec3(*centre), o["radius_m"].number(), colour, 12);
@@ -872,6 +875,7 @@ std::string render_html(const Folder& f, const ReportOptions& o, const Level& le
     d.set("objects", objs);
   }
   d.set("budget_mb", fnum(static_cast<double>(o.size_budget) / (1 << 20), 3));
+  if (level.series_points < 1200) left_out.push_back(fmt::format("time series thinned to {} points per line (peaks kept)", level.series_points));
   std::string lo_text;
   for (const std::string& s : left_out) lo_text += (lo_text.empty() ? "" : "; ") + s;
   d.set("left_out_any", !left_out.empty());
@@ -897,9 +901,7 @@ Report build_report(const std::string& dir, const ReportOptions& o) {
     std::vector<std::string> left_out;
     std::size_t images = 0;
     std::string html = render_html(f, o, levels[i], left_out, images);
-    if (levels[i].series_points < 1200) left_out.push_back(fmt::format("time series thinned to {} points per line (peaks kept)", levels[i].series_points));
     if (html.size() <= o.size_budget || i + 1 == levels.size()) {
-      if (!left_out.empty() && i > 0) html = render_html(f, o, levels[i], left_out, images);  // the note itself is part of the page
       r.html = std::move(html);
       r.left_out = left_out;
       r.images = images;

@@ -132,6 +132,17 @@ Pose candidate_pose(const SearchProblem& problem, const Candidate& c) {
                    problem.study.search.yaw[static_cast<std::size_t>(c.yaw)]);
 }
 
+Candidate candidate_at(const SearchProblem& p, long index) {
+  const long yaws = static_cast<long>(p.study.search.yaw.size());
+  const long mounts = static_cast<long>(p.study.search.mountings.size());
+  Candidate c;
+  c.yaw = static_cast<int>(index % yaws);
+  c.mounting = static_cast<int>((index / yaws) % mounts);
+  c.point = index / (yaws * mounts);
+  c.p = p.grid.points[static_cast<std::size_t>(c.point)].p;
+  return c;
+}
+
 Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candidate, std::size_t trajectory,
                            EvaluationScratch& scratch, Series* series, const std::string& branch_name) {
   if (series && branch_name.empty()) {

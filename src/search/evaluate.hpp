@@ -115,5 +115,7 @@ Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candid
 
 // The base pose of a candidate.
 Pose candidate_pose(const SearchProblem& problem, const Candidate& candidate);
+// Candidate number `index` of the problem's grid: (point x mountings + mounting) x yaws + yaw.
+Candidate candidate_at(const SearchProblem& problem, long index);
 
 }  // namespace wearplace

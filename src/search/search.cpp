@@ -95,17 +95,7 @@ Statistics statistics(const SearchResults& r, const std::string& name, Valid val
 
 }  // namespace
 
-Candidate SearchResults::candidate(long index) const {
-  const SearchProblem& p = *problem;
-  const long yaws = static_cast<long>(p.study.search.yaw.size());
-  const long mounts = static_cast<long>(p.study.search.mountings.size());
-  Candidate c;
-  c.yaw = static_cast<int>(index % yaws);
-  c.mounting = static_cast<int>((index / yaws) % mounts);
-  c.point = index / (yaws * mounts);
-  c.p = p.grid.points[static_cast<std::size_t>(c.point)].p;
-  return c;
-}
+Candidate SearchResults::candidate(long index) const { return candidate_at(*problem, index); }
 
 Record make_record(const Outcome& o) {
   Record r;

@@ -206,9 +206,7 @@ TEST(Search, ClearanceWhileTrackingEqualsTheWholeTrajectoryCheck) {
   EvaluationScratch scratch(*p);
   int compared = 0, collided = 0, collided_before_kinematics_failed = 0;
   for (long c = 0; c < static_cast<long>(p->candidate_count()); ++c) {
-    Candidate cand;
-    cand.point = c;
-    cand.p = p->grid.points[static_cast<std::size_t>(c)].p;
+    const Candidate cand = candidate_at(*p, c);
     const Outcome o = evaluate_candidate(*p, cand, 0, scratch);
     if (o.screened || o.branches.empty()) continue;
     const Pose X_CB = candidate_pose(*p, cand);
