@@ -36,6 +36,7 @@ std::size_t dynamics_slot(const SearchProblem& problem, int mounting, int yaw) {
 
 }  // namespace
 
+
 std::unique_ptr<SearchProblem> SearchProblem::build(const StudySpec& study) {
   auto problem = std::make_unique<SearchProblem>();
   SearchProblem& p = *problem;
@@ -78,6 +79,22 @@ std::unique_ptr<SearchProblem> SearchProblem::build(const StudySpec& study) {
         }
       pt.wrench.push_back(w);
     }
+    // exact dynamics at every dynamics_every-th sample, either side of every breakpoint, and the last
+    const std::size_t N = pt.samples.size();
+    std::vector<char> exact(N, 0);
+    for (std::size_t k = 0; k < N; k += static_cast<std::size_t>(study.simulation.dynamics_every)) exact[k] = 1;
+    exact[N - 1] = 1;
+    for (const double tb : path.breakpoints()) {
+      const auto after = std::lower_bound(pt.samples.begin(), pt.samples.end(), tb - 1e-12,
+                                          [](const PathSample& s, double time) { return s.t < time; });
+      const std::size_t k = static_cast<std::size_t>(after - pt.samples.begin());
+      if (k < N) exact[k] = 1;
+      if (k > 0) exact[k - 1] = 1;
+      // a sample on the breakpoint itself may carry either side's acceleration: both neighbours exact
+      if (k + 1 < N && pt.samples[k].t - tb < 1e-9) exact[k + 1] = 1;
+    }
+    for (std::size_t k = 0; k < N; ++k)
+      if (exact[k]) pt.dynamics_samples.push_back(static_cast<int>(k));
     p.trajectories.push_back(std::move(pt));
   }
 
@@ -125,6 +142,7 @@ std::unique_ptr<SearchProblem> SearchProblem::build(const StudySpec& study) {
 EvaluationScratch::EvaluationScratch(const SearchProblem& problem) {
   for (const auto& d : problem.dynamics) dynamics.push_back(std::make_unique<DynamicsData>(*d));
   if (problem.world) clearance = problem.world->make_data();
+  lead.resize(problem.trajectories.size());
 }
 
 Pose candidate_pose(const SearchProblem& problem, const Candidate& c) {
@@ -142,6 +160,67 @@ Candidate candidate_at(const SearchProblem& p, long index) {
   c.p = p.grid.points[static_cast<std::size_t>(c.point)].p;
   return c;
 }
+
+void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajectory& traj, const Candidate& candidate,
+                              const BranchResult& b, BranchOutcome& o, EvaluationScratch& scratch, Series* series, double bound) {
+  StageTimer timer(scratch.seconds.dynamics);
+  const std::size_t slot = dynamics_slot(problem, candidate.mounting, candidate.yaw);
+  const int n = problem.model.dof();
+  const bool check_torque = problem.study.simulation.torque_limits;
+  const std::size_t last = b.q.size() - 1;
+  WearIntegrator integ(problem.tau_max, problem.omega_max);
+  VectorX tau(n);
+  JointVector tau_prev(n), tau_k(n);
+  double t_prev = 0.0;
+  std::size_t k_prev = 0;
+  const std::size_t count = series ? last + 1 : traj.dynamics_samples.size();
+  for (std::size_t m = 0; m < count; ++m) {
+    const std::size_t d = series ? m : static_cast<std::size_t>(traj.dynamics_samples[m]);
+    const double t_d = traj.samples[d].t;
+    calc_inverse_dynamics(*problem.dynamics[slot], *scratch.dynamics[slot], b.q[d], b.qd[d], b.qdd[d], tau, traj.wrench[d]);
+    if (check_torque) {
+      int over = -1;
+      for (int j = 0; j < n && over < 0; ++j)
+        if (std::abs(tau[j]) > problem.tau_max[j]) over = j;
+      if (over >= 0) {
+        o.status = Rejection::kTorqueLimit;
+        o.failed_sample = static_cast<int>(d);
+        o.failed_time = t_d;
+        o.samples_done = static_cast<int>(d);
+        o.detail = fmt::format("joint {} torque {:.4g} N m > {:.4g}", over + 1, std::abs(tau[over]), problem.tau_max[over]);
+        return;
+      }
+    }
+    // the samples after the previous dynamics sample, up to this one
+    for (std::size_t k = m == 0 ? d : k_prev + 1; k <= d; ++k) {
+      if (k == d) {
+        tau_k = tau;
+      } else {
+        const double u = (traj.samples[k].t - t_prev) / (t_d - t_prev);
+        tau_k = tau_prev + u * (tau - tau_prev);
+      }
+      integ.add(traj.samples[k].t, tau_k, b.qd[k]);
+    }
+    if (series) {
+      series->t.push_back(t_d);
+      series->q.push_back(b.q[d]);
+      series->qd.push_back(b.qd[d]);
+      series->qdd.push_back(b.qdd[d]);
+      series->tau.push_back(tau);
+    }
+    tau_prev = tau;
+    t_prev = t_d;
+    k_prev = d;
+    // the margin keeps rounding (partial_ff and the final ff are computed differently) from stopping
+    // the branch that ends lowest
+    if (integ.partial_ff() > bound * (1.0 + 1e-9)) {
+      o.outranked = true;
+      return;
+    }
+  }
+  o.wear = integ.finish();
+}
+
 
 Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candidate, std::size_t trajectory,
                            EvaluationScratch& scratch, Series* series, const std::string& branch_name) {
@@ -222,10 +301,6 @@ Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candid
   timer.reset();
   scratch.seconds.kinematics -= scratch.seconds.clearance - clearance_before;  // the clearance inside it, counted apart
   const SearchSpec& search = problem.study.search;
-  const SimulationSpec& sim = problem.study.simulation;
-  const std::size_t slot = dynamics_slot(problem, candidate.mounting, candidate.yaw);
-  const int n = problem.model.dof();
-  VectorX tau(n);
   for (BranchResult& b : tracked) {
     if (search.branches == SearchSpec::Branches::kList &&
         std::find(search.branch_list.begin(), search.branch_list.end(), b.name) == search.branch_list.end())
@@ -240,50 +315,43 @@ Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candid
     o.min_singularity = b.min_singularity_measure;
     o.min_clearance = INFINITY;
     if (o.status == Rejection::kValid && problem.world) o.min_clearance = scratch.tracks[static_cast<std::size_t>(&b - tracked.data())].result.min_clearance;
-    const bool wants_series = series && (branch_name.empty() || branch_name == b.name);
-    if (o.status == Rejection::kValid) {
-      StageTimer dynamics_timer(scratch.seconds.dynamics);
-      WearIntegrator integ(problem.tau_max, problem.omega_max);
-      const std::size_t last = b.q.size() - 1;
-      const std::size_t every = wants_series ? 1 : static_cast<std::size_t>(sim.dynamics_every);
-      for (std::size_t k = 0; k <= last; k = (k == last ? last + 1 : std::min(k + every, last))) {
-        calc_inverse_dynamics(*problem.dynamics[slot], *scratch.dynamics[slot], b.q[k], b.qd[k], b.qdd[k], tau, traj.wrench[k]);
-        if (sim.torque_limits) {
-          int over = -1;
-          for (int j = 0; j < n && over < 0; ++j)
-            if (std::abs(tau[j]) > problem.tau_max[j]) over = j;
-          if (over >= 0) {
-            o.status = Rejection::kTorqueLimit;
-            o.failed_sample = static_cast<int>(k);
-            o.failed_time = tcp[k].t;
-            o.samples_done = static_cast<int>(k);
-            o.detail = fmt::format("joint {} torque {:.4g} N m > {:.4g}", over + 1, std::abs(tau[over]), problem.tau_max[over]);
-            break;
-          }
-        }
-        integ.add(tcp[k].t, tau, b.qd[k]);
-        if (wants_series) {
-          series->t.push_back(tcp[k].t);
-          series->q.push_back(b.q[k]);
-          series->qd.push_back(b.qd[k]);
-          series->qdd.push_back(b.qdd[k]);
-          series->tau.push_back(tau);
-        }
-      }
-      if (o.status == Rejection::kValid) o.wear = integ.finish();
-    }
     out.branches.push_back(std::move(o));
+    scratch.kept.push_back(&b);
   }
+
+  // dynamics of the valid branches: this thread's last policy branch first, so that its ff bounds the
+  // others' (policy best: a branch stops as soon as its ff so far exceeds the lowest complete one, since
+  // ff only grows along the path); the order changes only the work, never the result
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < out.branches.size(); ++i)
+    if (out.branches[i].status == Rejection::kValid) order.push_back(i);
+  std::string& lead = scratch.lead[trajectory];
+  std::stable_partition(order.begin(), order.end(), [&](std::size_t i) { return out.branches[i].name == lead; });
+  const bool may_stop_early = !series && search.branches != SearchSpec::Branches::kAll && !problem.study.simulation.torque_limits;
+  double bound = INFINITY;
+  for (const std::size_t i : order) {
+    BranchOutcome& o = out.branches[i];
+    if (!branch_name.empty() && o.name != branch_name) {
+      o.outranked = true;  // another branch was asked for
+      continue;
+    }
+    const bool wants_series = series != nullptr;
+    evaluate_branch_dynamics(problem, traj, candidate, *scratch.kept[i], o, scratch, wants_series ? series : nullptr,
+                    may_stop_early ? bound : INFINITY);
+    if (o.status == Rejection::kValid && !o.outranked) bound = std::min(bound, o.wear.ff);
+  }
+  scratch.kept.clear();
 
   // the policy branch: the lowest ff among the valid ones; else the one that got furthest
   for (std::size_t i = 0; i < out.branches.size(); ++i) {
     const BranchOutcome& o = out.branches[i];
-    if (o.status != Rejection::kValid) continue;
+    if (o.status != Rejection::kValid || o.outranked) continue;
     if (!branch_name.empty() && o.name != branch_name) continue;
     if (out.branch < 0 || o.wear.ff < out.branches[static_cast<std::size_t>(out.branch)].wear.ff) out.branch = static_cast<int>(i);
   }
   if (out.branch >= 0) {
     out.status = Rejection::kValid;
+    lead = out.branches[static_cast<std::size_t>(out.branch)].name;
     return out;
   }
   for (std::size_t i = 0; i < out.branches.size(); ++i) {

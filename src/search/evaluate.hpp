@@ -4,6 +4,7 @@
 // wear criterion. One function serves `run` and `inspect` (DESIGN.md, Data flow). Model/data split: a
 // SearchProblem is built once and shared by threads; each thread owns an EvaluationScratch.
 
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -27,6 +28,10 @@ struct PreparedTrajectory {
   double duration = 0.0;    // s
   std::vector<PathSample> samples;  // cell frame, every dt
   std::vector<Wrench> wrench;       // per sample, in the TCP frame
+  // the samples with exact inverse dynamics, ascending: every dynamics_every-th, the two either side of
+  // every breakpoint (where accelerations or the process wrench may jump), and the last; the torques of
+  // the samples between two of them are interpolated linearly in time
+  std::vector<int> dynamics_samples;
   Vector3 centre = Vector3::Zero(); // of the TCP positions' bounding sphere
   double radius = 0.0;
 };
@@ -68,6 +73,9 @@ struct EvaluationScratch {
   std::vector<TcpSample> tcp;
   std::vector<BranchResult> tracked;
   std::vector<ClearanceTrack> tracks;  // per tracked branch
+  std::vector<const BranchResult*> kept;  // tracked branches behind the outcome's branches (this call)
+  std::vector<std::string> lead;       // per trajectory: the policy branch of this thread's last valid evaluation,
+                                       // whose dynamics go first (its ff bounds the others'; any order gives the same result)
   StageSeconds seconds;
   explicit EvaluationScratch(const SearchProblem& problem);
 };
@@ -94,6 +102,8 @@ struct BranchOutcome {
   int samples_done = 0;
   std::string detail;
   WearMetrics wear;               // valid branches
+  bool outranked = false;         // valid, but its dynamics stopped once its ff could only exceed the policy branch's
+                                  // (policy best; wear then holds nothing)
   double min_clearance = 0.0;     // m, +inf: beyond the horizon (valid branches, collisions on)
   double min_singularity = 0.0;   // smallest singularity measure along the path
 };
@@ -112,6 +122,15 @@ struct Outcome {
 // branch (or of `branch_name` when given) is filled in, with dynamics at every kinematic sample.
 Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candidate, std::size_t trajectory,
                            EvaluationScratch& scratch, Series* series = nullptr, const std::string& branch_name = {});
+
+// The dynamics of one valid branch along `traj` as the search does them: inverse dynamics (Simbody) at
+// traj.dynamics_samples, torques interpolated linearly in time between them, the wear integral over
+// every kinematic sample with the exact joint speeds; into o.wear. With `series`, exact dynamics at every
+// sample, written to it. Stops early (o.outranked) once the ff so far exceeds `bound`; with torque limits
+// checked, a torque over its limit at a dynamics sample rejects the branch.
+void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajectory& traj, const Candidate& candidate,
+                              const BranchResult& b, BranchOutcome& o, EvaluationScratch& scratch, Series* series = nullptr,
+                              double bound = INFINITY);
 
 // The base pose of a candidate.
 Pose candidate_pose(const SearchProblem& problem, const Candidate& candidate);

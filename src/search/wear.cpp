@@ -22,24 +22,28 @@ WearIntegrator::WearIntegrator(const VectorX& tau_max, const VectorX& omega_max)
       last_power_(VectorX::Zero(tau_max.size())),
       last_tau_(VectorX::Zero(tau_max.size())) {}
 
-void WearIntegrator::add(double t, const VectorX& tau, const VectorX& omega) {
-  const Eigen::ArrayXd power = tau.array() * omega.array();
-  const double positive = power.max(0.0).sum();
+void WearIntegrator::add(double t, const Eigen::Ref<const VectorX>& tau, const Eigen::Ref<const VectorX>& omega) {
+  const JointVector power = tau.cwiseProduct(omega);
+  const double positive = power.array().max(0.0).sum();
   if (samples_ == 0) {
     t0_ = t;
   } else {
     const double dt = t - last_t_;
-    W_.array() += 0.5 * dt * (power.abs() + last_power_.array().abs());
+    W_.array() += 0.5 * dt * (power.array().abs() + last_power_.array().abs());
     tau2_.array() += 0.5 * dt * (tau.array().square() + last_tau_.array().square());
     energy_ += 0.5 * dt * (positive + last_positive_);
   }
   peak_tau_ = peak_tau_.cwiseMax(tau.cwiseAbs());
   peak_omega_ = peak_omega_.cwiseMax(omega.cwiseAbs());
-  last_power_ = power.matrix();
+  last_power_ = power;
   last_tau_ = tau;
   last_positive_ = positive;
   last_t_ = t;
   ++samples_;
+}
+
+double WearIntegrator::partial_ff() const {
+  return std::sqrt((W_.array() / (tau_max_.array() * omega_max_.array())).square().sum() / static_cast<double>(W_.size()));
 }
 
 WearMetrics WearIntegrator::finish() const {

@@ -30,18 +30,22 @@ struct WearMetrics {
 // A, sigma and ff of relative wear factors w.
 void summarise_wear(const VectorX& w, double& A, double& sigma, double& ff);
 
-// Integrates samples in time order by the trapezoid rule on the actual sample times.
+// Integrates samples in time order by the trapezoid rule on the actual sample times. No heap allocation
+// per sample (it runs at every kinematic sample of every valid branch).
 class WearIntegrator {
  public:
   // tau_max, omega_max: the normalisation of each joint (Kot et al., Table 1); both positive.
   WearIntegrator(const VectorX& tau_max, const VectorX& omega_max);
-  void add(double t, const VectorX& tau, const VectorX& omega);
+  void add(double t, const Eigen::Ref<const VectorX>& tau, const Eigen::Ref<const VectorX>& omega);
   int samples() const { return samples_; }
+  // ff of the work integrated so far: it only grows as samples are added (W_j never decreases), so it
+  // is a lower bound of the final ff
+  double partial_ff() const;
   WearMetrics finish() const;
 
  private:
-  VectorX tau_max_, omega_max_;
-  VectorX W_, tau2_, peak_tau_, peak_omega_, last_power_, last_tau_;
+  JointVector tau_max_, omega_max_;
+  JointVector W_, tau2_, peak_tau_, peak_omega_, last_power_, last_tau_;
   double energy_ = 0.0, t0_ = 0.0, last_t_ = 0.0, last_positive_ = 0.0;
   int samples_ = 0;
 };

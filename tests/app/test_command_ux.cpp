@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "app/run_binary.hpp"
+#include "io/json_reader.hpp"
 
 namespace wearplace {
 namespace {
@@ -160,12 +161,19 @@ search:
 TEST(Diff, AMovedObstacleMovesTheBestLocationAndSaysSo) {
   TempDir dir("diff");
   write_text(dir.file("far.yaml"), study_with_post("[3, 3, 0]"));
-  write_text(dir.file("near.yaml"), study_with_post("[0, 0.3, -0.3]"));  // where the best location was
   ASSERT_EQ(run("run " + dir.file("far.yaml") + " --out " + dir.file("a") + " --quiet --threads 2").exit_code, 0);
+  // the post moved to where the best location was (the region holds near-ties, so read it)
+  const io::Json& best = io::read_json_file(dir.file("a/results.json"))["trajectories"][0]["best"];
+  const std::vector<double> b = best["position_m"].numbers();
+  ASSERT_EQ(b.size(), 3u);
+  write_text(dir.file("near.yaml"), study_with_post(fmt::format("[{}, {}, {}]", b[0], b[1], b[2])));
   ASSERT_EQ(run("run " + dir.file("near.yaml") + " --out " + dir.file("b") + " --quiet --threads 2").exit_code, 0);
   const testing::CommandResult d = run("diff " + dir.file("a") + " " + dir.file("b"));
   EXPECT_EQ(d.exit_code, 0) << d.err;
-  EXPECT_NE(d.out.find("* A1: best location moved: (0.000, 0.300, -0.300) m floor RDF -> "), std::string::npos) << d.out;
+  EXPECT_NE(d.out.find(fmt::format("* A1: best location moved: ({:.3f}, {:.3f}, {:.3f}) m floor {} -> ", b[0], b[1], b[2],
+                                   best["branch"].str())),
+            std::string::npos)
+      << d.out;
   EXPECT_NE(d.out.find("* task: best location moved"), std::string::npos) << d.out;
   EXPECT_EQ(run("diff " + dir.file("a") + " " + dir.file("b") + " --fail-on-change 50").exit_code, 5);
   const testing::CommandResult same = run("diff " + dir.file("a") + " " + dir.file("a") + " --fail-on-change 0");

@@ -32,3 +32,9 @@ add_executable(bench_search bench_search.cpp)
 target_link_libraries(bench_search PRIVATE wearplace_search wearplace_oracles benchmark::benchmark wearplace_options)
 target_include_directories(bench_search PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(bench_search PRIVATE WEARPLACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# not a Google Benchmark: a table of ff against the dynamics sampling, for docs/PERFORMANCE.md
+add_executable(dynamics_convergence dynamics_convergence.cpp)
+target_link_libraries(dynamics_convergence PRIVATE wearplace_search wearplace_study wearplace_options)
+target_include_directories(dynamics_convergence PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(dynamics_convergence PRIVATE WEARPLACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,6 +1,6 @@
-// The search's costs: the dynamics of one valid candidate as the search computes it (Simbody at every 5th
-// 8 ms sample) side by side with the naive pipeline (KDL's chain RNE at every sample) on the same joint
-// trajectory, and a whole small study.
+// The search's costs: the dynamics of one valid candidate as the search computes it (Simbody at the
+// dynamics samples, torques interpolated between them) side by side with the naive pipeline (KDL's chain
+// RNE at every 8 ms sample) on the same joint trajectory, and a whole small study.
 #include <benchmark/benchmark.h>
 
 #include "oracles/kdl_oracle.hpp"
@@ -23,22 +23,27 @@ struct ValidCandidate {
   }
 };
 
-void BM_ValidCandidateDynamics_SimbodyEvery5thSample(benchmark::State& state) {
+void BM_ValidCandidateDynamics_SearchWay(benchmark::State& state) {
   ValidCandidate v;
-  DynamicsData data(*v.problem->dynamics[0]);
-  VectorX tau(6);
-  const std::size_t n = v.series.t.size();
-  for (auto _ : state) {
-    WearIntegrator integ(v.problem->tau_max, v.problem->omega_max);
-    for (std::size_t k = 0; k < n; k = (k == n - 1 ? n : std::min(k + 5, n - 1))) {
-      calc_inverse_dynamics(*v.problem->dynamics[0], data, v.series.q[k], v.series.qd[k], v.series.qdd[k], tau);
-      integ.add(v.series.t[k], tau, v.series.qd[k]);
-    }
-    benchmark::DoNotOptimize(integ.finish().ff);
+  EvaluationScratch scratch(*v.problem);
+  BranchResult b;
+  for (std::size_t k = 0; k < v.series.t.size(); ++k) {
+    b.q.push_back(v.series.q[k]);
+    b.qd.push_back(v.series.qd[k]);
+    b.qdd.push_back(v.series.qdd[k]);
   }
-  state.counters["samples"] = static_cast<double>(n);
+  Candidate c;
+  c.p = Vector3(0.0, 0.3, -0.3);
+  const PreparedTrajectory& traj = v.problem->trajectories[0];
+  for (auto _ : state) {
+    BranchOutcome o;
+    evaluate_branch_dynamics(*v.problem, traj, c, b, o, scratch);
+    benchmark::DoNotOptimize(o.wear.ff);
+  }
+  state.counters["samples"] = static_cast<double>(v.series.t.size());
+  state.counters["dynamics_samples"] = static_cast<double>(traj.dynamics_samples.size());
 }
-BENCHMARK(BM_ValidCandidateDynamics_SimbodyEvery5thSample)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ValidCandidateDynamics_SearchWay)->Unit(benchmark::kMicrosecond);
 
 void BM_ValidCandidateDynamics_KdlEverySample(benchmark::State& state) {
   ValidCandidate v;

@@ -62,7 +62,9 @@ TEST(Search, ThreadCountDoesNotChangeAByte) {
 }
 
 TEST(Search, EveryCandidateAgreesWithADirectEvaluationAtAFineStepWithKdlTorques) {
-  // the search at dt 8 ms, dynamics at every sample; the oracle at dt 1 ms, KDL's tree RNE, trapezoid
+  // the search at dt 8 ms with its default dynamics sampling (Simbody at every 10th sample and either side
+  // of every breakpoint, torques interpolated between); the oracle at dt 1 ms, KDL's tree RNE at every
+  // sample, trapezoid
   const StudySpec coarse = study(kSmallGrid, "dt: 0.008");
   const SearchResults r = run_search(coarse, {});
   StudySpec fine_study = study(kSmallGrid, "dt: 0.001");
@@ -97,6 +99,28 @@ TEST(Search, EveryCandidateAgreesWithADirectEvaluationAtAFineStepWithKdlTorques)
   }
   EXPECT_GE(valid, 5);
   EXPECT_LT(valid, 27);
+}
+
+TEST(Search, StoppingTheDynamicsOfOutrankedBranchesChangesNoResult) {
+  // policy best stops a branch's dynamics once its ff so far exceeds a complete branch's; `all` computes
+  // every valid branch to the end: the same policy branch, the same ff to the bit, the same counts
+  const std::string grid = "  spacing: 0.05\n  region: {min: [-0.2, 0.1, -0.4], max: [0.2, 0.4, -0.2]}";
+  const std::string b2 = fmt::format("  - {{name: B2, path: {}, speed: 0.2}}\n", source_path("examples/paths/B.yaml"));
+  const SearchResults best = run_search(study(grid, "dt: 0.008", b2), {});
+  const SearchResults all = run_search(study(grid + "\n  branches: all", "dt: 0.008", b2), {});
+  int several = 0;
+  for (std::size_t t = 0; t < 2; ++t)
+    for (long c = 0; c < static_cast<long>(best.problem->candidate_count()); ++c) {
+      const Record &a = best.record(c, t), &b = all.record(c, t);
+      ASSERT_EQ(a.status, b.status) << c;
+      EXPECT_EQ(a.branch, b.branch) << c;
+      EXPECT_EQ(a.valid_branches, b.valid_branches) << c;
+      if (a.status != Rejection::kValid) continue;
+      EXPECT_EQ(a.wear.ff, b.wear.ff) << c;
+      EXPECT_EQ(a.wear.W, b.wear.W) << c;
+      several += a.valid_branches > 1;
+    }
+  EXPECT_GT(several, 20) << "locations with more than one valid branch, where the early stop can act";
 }
 
 TEST(Search, TranslatingEverythingTogetherLeavesFfUnchanged) {
