@@ -20,20 +20,21 @@ std::vector<IkSolution> solutions_at(const RobotModel& model, const std::optiona
   return out;
 }
 
-// the 2 pi offsets (revolute joints with limits) that put the swept range inside the limits; the first
-// failing sample when there is none
-std::optional<int> fit_position_limits(const RobotModel& model, BranchResult& b, std::string& detail) {
+// the 2 pi offsets (revolute joints with limits) that put the range swept by q[0..count) inside the
+// limits, into `shift`; the first failing sample when there is none
+std::optional<int> fit_position_limits(const RobotModel& model, const std::vector<JointVector>& qs, std::size_t count,
+                                       JointVector& shift, std::string& detail) {
   const int n = model.dof();
+  shift = JointVector::Zero(n);
   std::optional<int> first_bad;
   for (int j = 0; j < n; ++j) {
     const Joint& joint = model.joints[static_cast<std::size_t>(j)];
     if (joint.type == JointType::kContinuous || !std::isfinite(joint.q_min) || !std::isfinite(joint.q_max)) continue;
     double lo = 1e300, hi = -1e300;
-    for (const JointVector& q : b.q) {
-      lo = std::min(lo, q[j]);
-      hi = std::max(hi, q[j]);
+    for (std::size_t k = 0; k < count; ++k) {
+      lo = std::min(lo, qs[k][j]);
+      hi = std::max(hi, qs[k][j]);
     }
-    double shift = 0.0;
     bool fits = lo >= joint.q_min && hi <= joint.q_max;
     if (!fits && joint.type == JointType::kRevolute) {
       // integer m with lo + 2 pi m >= q_min and hi + 2 pi m <= q_max; the smallest |m| first
@@ -41,16 +42,13 @@ std::optional<int> fit_position_limits(const RobotModel& model, BranchResult& b,
       const double m_hi = std::floor((joint.q_max - hi) / (2 * M_PI) + 1e-12);
       if (m_lo <= m_hi) {
         const double m = m_lo > 0 ? m_lo : (m_hi < 0 ? m_hi : 0.0);
-        shift = 2 * M_PI * m;
+        shift[j] = 2 * M_PI * m;
         fits = true;
       }
     }
-    if (fits) {
-      for (JointVector& q : b.q) q[j] += shift;
-      continue;
-    }
-    for (std::size_t k = 0; k < b.q.size(); ++k) {
-      const double v = b.q[k][j];
+    if (fits) continue;
+    for (std::size_t k = 0; k < count; ++k) {
+      const double v = qs[k][j];
       if (v < joint.q_min || v > joint.q_max) {
         if (!first_bad || static_cast<int>(k) < *first_bad) {
           first_bad = static_cast<int>(k);
@@ -109,12 +107,50 @@ std::vector<BranchResult> track_branches(const RobotModel& model, const std::opt
 void track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp,
                     const std::vector<TcpSample>& samples, const KinematicChecks& checks, std::vector<BranchResult>& out,
                     SampleCheck* extra) {
+  // the time itself as the parameter: u = t, u_dot = 1, u_ddot = 0
+  std::vector<PathPoint> points(samples.size());
+  PathTiming timing;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    points[k].u = samples[k].t;
+    points[k].X_BaseTcp = samples[k].X_BaseTcp;
+    points[k].V_u = samples[k].V;
+    points[k].A_u = samples[k].A;
+    timing.t.push_back(samples[k].t);
+  }
+  timing.ud.assign(samples.size(), 1.0);
+  timing.udd.assign(samples.size(), 0.0);
+  std::vector<SharedBranchResult> shared;
+  track_branches_shared(model, ur, X_TipTcp, points, {&timing}, checks, shared, extra);
+  out.resize(shared.size());
+  for (std::size_t i = 0; i < shared.size(); ++i) {
+    SharedBranchResult& s = shared[i];
+    BranchResult& b = out[i];
+    const TrackedTrajectory& on = s.on[0];
+    b.name = s.name;
+    b.status = on.status;
+    b.failed_sample = on.failed_sample;
+    b.failed_time = on.failed_time;
+    b.detail = on.detail;
+    b.samples_done = on.samples_done;
+    b.min_singularity_measure = on.min_singularity_measure;
+    // the fully tracked samples before the failure
+    const std::size_t keep = std::min(s.dq.size(), static_cast<std::size_t>(on.samples_done));
+    b.q.assign(s.q.begin(), s.q.begin() + static_cast<long>(keep));
+    b.qd.assign(s.dq.begin(), s.dq.begin() + static_cast<long>(keep));
+    b.qdd.assign(s.ddq.begin(), s.ddq.begin() + static_cast<long>(keep));
+  }
+}
+
+void track_branches_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp,
+                           const std::vector<PathPoint>& points, const std::vector<const PathTiming*>& timings,
+                           const KinematicChecks& checks, std::vector<SharedBranchResult>& out, SampleCheck* extra) {
   const int n = model.dof();
+  const std::size_t T = timings.size();
   const double reach = arm_reach(model);
   const Pose X_TcpTip = X_TipTcp.inverse();
   const Vector3 p_TipTcp = X_TipTcp.translation();
-  auto tip_pose = [&](std::size_t k) { return Pose(samples[k].X_BaseTcp * X_TcpTip); };
-  if (samples.empty()) {
+  auto tip_pose = [&](std::size_t k) { return Pose(points[k].X_BaseTcp * X_TcpTip); };
+  if (points.empty()) {
     out.clear();
     return;
   }
@@ -123,39 +159,39 @@ void track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur
   // serves every branch. The results reuse `out`'s elements and their buffers (no allocation per call
   // once they have grown).
   struct Tracker {
-    BranchResult* b = nullptr;
-    JointVector q_prev, qd_prev, qdd_prev;
-    bool live = true;
+    SharedBranchResult* b = nullptr;
+    JointVector q_prev, dq_prev, ddq_prev;
+    std::vector<char> following;  // per timing
+    std::vector<std::size_t> limits_count;  // per timing: samples its position limits cover
+    bool live = true;              // some timing still follows it
+    double min_measure = 1e300;
   };
   const std::vector<IkSolution> starts = solutions_at(model, ur, tip_pose(0), nullptr);
   out.resize(starts.size());
   std::vector<Tracker> trackers(starts.size());
   for (std::size_t i = 0; i < starts.size(); ++i) {
     Tracker& t = trackers[i];
-    BranchResult& b = out[i];
+    SharedBranchResult& b = out[i];
     t.b = &b;
     b.name = starts[i].branch;
-    b.status = Rejection::kValid;
-    b.failed_sample = -1;
-    b.failed_time = 0.0;
-    b.detail.clear();
-    b.samples_done = 0;
-    b.min_singularity_measure = 1e300;
+    b.on.assign(T, TrackedTrajectory{});
     b.q.clear();
-    b.qd.clear();
-    b.qdd.clear();
-    b.q.reserve(samples.size());
-    b.qd.reserve(samples.size());
-    b.qdd.reserve(samples.size());
+    b.dq.clear();
+    b.ddq.clear();
+    b.q.reserve(points.size());
+    b.dq.reserve(points.size());
+    b.ddq.reserve(points.size());
+    t.following.assign(T, 1);
+    t.limits_count.assign(T, 0);
     t.q_prev = starts[i].q;
-    t.qd_prev = JointVector::Zero(n);
-    t.qdd_prev = JointVector::Zero(n);
+    t.dq_prev = JointVector::Zero(n);
+    t.ddq_prev = JointVector::Zero(n);
   }
   if (extra) extra->begin(trackers.size());
   KinematicsData data(model);
   Jacobian J(6, n), scaled(6, n);
-  JointVector q(n), qd(n), qdd(n), candidate(n), q_pred(n);
-  for (std::size_t k = 0; k < samples.size(); ++k) {
+  JointVector q(n), dq(n), ddq(n), candidate(n), q_pred(n), qd(n);
+  for (std::size_t k = 0; k < points.size(); ++k) {
     const Pose X_tip = tip_pose(k);
     // the closed form for the branches still followed; all 8 (once per sample, when needed) where a
     // branch's nearest solution carries another name or is not close, as near a place where two roots
@@ -173,13 +209,23 @@ void track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur
     }
     for (Tracker& tr : trackers) {
       if (!tr.live) continue;
-      BranchResult& b = *tr.b;
-      auto fail = [&](Rejection why, std::string detail, bool counts_for_limits) {
-        b.status = why;
-        b.failed_sample = static_cast<int>(k);
-        b.failed_time = samples[k].t;
-        b.detail = std::move(detail);
-        if (counts_for_limits) b.q.push_back(q);  // position limits come first in the order of reasons
+      SharedBranchResult& b = *tr.b;
+      // timing i stops following the branch at sample k; `with_q`: q of this sample counts for its
+      // position limits (they come first in the order of reasons)
+      auto stop = [&](std::size_t i, Rejection why, const std::string& detail, bool with_q) {
+        TrackedTrajectory& on = b.on[i];
+        on.status = why;
+        on.failed_sample = static_cast<int>(k);
+        on.failed_time = timings[i]->t[k];
+        on.detail = detail;
+        on.min_singularity_measure = tr.min_measure;
+        tr.following[i] = 0;
+        tr.limits_count[i] = k + (with_q ? 1 : 0);
+      };
+      auto stop_all = [&](Rejection why, const std::string& detail, bool with_q) {
+        for (std::size_t i = 0; i < T; ++i)
+          if (tr.following[i]) stop(i, why, detail, with_q);
+        if (with_q) b.q.push_back(q);
         tr.live = false;
       };
       if (k == 0) {
@@ -187,8 +233,8 @@ void track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur
       } else {
         // the solution nearest the prediction, unwrapped onto it; near the wrist singularity the
         // closed form needs this branch's own q6
-        const double dt = samples[k].t - samples[k - 1].t;
-        q_pred = tr.q_prev + tr.qd_prev * dt + 0.5 * tr.qdd_prev * dt * dt;
+        const double du = points[k].u - points[k - 1].u;
+        q_pred = tr.q_prev + tr.dq_prev * du + 0.5 * tr.ddq_prev * du * du;
         const bool own = !ur || std::abs(std::sin(tr.q_prev[4])) < 1e-3;
         const std::vector<IkSolution> mine = own ? solutions_at(model, ur, X_tip, &tr.q_prev) : std::vector<IkSolution>{};
         double best = 1e300;
@@ -218,7 +264,7 @@ void track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur
           chosen = nearest(common_all);
         }
         if (!chosen) {
-          fail(Rejection::kUnreachable, "no inverse kinematics solution", false);
+          stop_all(Rejection::kUnreachable, "no inverse kinematics solution", false);
           continue;
         }
       }
@@ -235,90 +281,118 @@ void track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur
       const double inv_norm = invertible ? S_inv.norm() : INFINITY;
       const double lower = std::isfinite(inv_norm) && inv_norm > 0 ? 1.0 / inv_norm : 0.0;
       const bool decides = checks.singularity && lower < checks.singularity_threshold;
-      const bool may_be_minimum = std::sqrt(6.0) * lower < b.min_singularity_measure;
+      const bool may_be_minimum = std::sqrt(6.0) * lower < tr.min_measure;
       const double measure = decides || may_be_minimum ? calc_singularity_measure(J, reach) : std::sqrt(6.0) * lower;
-      if (decides || may_be_minimum) b.min_singularity_measure = std::min(b.min_singularity_measure, measure);
+      if (decides || may_be_minimum) tr.min_measure = std::min(tr.min_measure, measure);
       if (!invertible || !(measure > 1e-9)) {
-        fail(Rejection::kSingularity, fmt::format("Jacobian singular (measure {:.3g})", measure), false);
+        stop_all(Rejection::kSingularity, fmt::format("Jacobian singular (measure {:.3g})", measure), false);
         continue;
       }
       auto scale_rows = [&](Vector6 x) {
         x.head<3>() /= reach;
         return x;
       };
-      qd = S_inv * scale_rows(samples[k].V);
-      qdd = S_inv * scale_rows(samples[k].A - calc_tip_bias_acceleration(model, data, qd, p_TipTcp));
-      // a jump: the step differs from what the joint speeds explain (trapezoid rule)
-      if (k > 0) {
-        const double dt = samples[k].t - samples[k - 1].t;
-        int jumped = -1;
-        double dq = 0.0, expected = 0.0;
-        for (int j = 0; j < n && jumped < 0; ++j) {
-          expected = 0.5 * (tr.qd_prev[j] + qd[j]) * dt;
-          dq = q[j] - tr.q_prev[j];
-          if (std::abs(dq - expected) > std::max(1e-3, 0.1 * std::abs(expected))) jumped = j;
+      // derivatives with respect to u; the bias acceleration is quadratic in the joint rates
+      dq = S_inv * scale_rows(points[k].V_u);
+      ddq = S_inv * scale_rows(points[k].A_u - calc_tip_bias_acceleration(model, data, dq, p_TipTcp));
+      // per timing: a jump (the step differs from what its joint speeds explain by the trapezoid rule
+      // in its own time: where the path stops at a corner q' jumps, q' s_dot does not), then its speed limits
+      bool any = false;
+      for (std::size_t i = 0; i < T; ++i) {
+        if (!tr.following[i]) continue;
+        const PathTiming& timing = *timings[i];
+        if (k > 0) {
+          const double dt = timing.t[k] - timing.t[k - 1];
+          int jumped = -1;
+          double step = 0.0, expected = 0.0;
+          for (int j = 0; j < n && jumped < 0; ++j) {
+            expected = 0.5 * (tr.dq_prev[j] * timing.ud[k - 1] + dq[j] * timing.ud[k]) * dt;
+            step = q[j] - tr.q_prev[j];
+            if (std::abs(step - expected) > std::max(1e-3, 0.1 * std::abs(expected))) jumped = j;
+          }
+          if (jumped >= 0) {
+            stop(i, Rejection::kJump, fmt::format("joint {} steps {:.4g} rad where its speed gives {:.4g}", jumped + 1, step, expected),
+                 false);
+            continue;
+          }
         }
-        if (jumped >= 0) {
-          fail(Rejection::kJump, fmt::format("joint {} steps {:.4g} rad where its speed gives {:.4g}", jumped + 1, dq, expected),
-               false);
-          continue;
+        if (checks.speed_limits) {
+          qd = dq * timing.ud[k];
+          int over = -1;
+          for (int j = 0; j < n && over < 0; ++j) {
+            const double limit = model.joints[static_cast<std::size_t>(j)].omega_max;
+            if (limit > 0 && std::abs(qd[j]) > limit) over = j;
+          }
+          if (over >= 0) {
+            stop(i, Rejection::kSpeedLimit,
+                 fmt::format("joint {} speed {:.4g} > {:.4g}", over + 1, std::abs(qd[over]),
+                             model.joints[static_cast<std::size_t>(over)].omega_max),
+                 true);
+            continue;
+          }
         }
+        any = true;
       }
-      if (checks.speed_limits) {
-        int over = -1;
-        for (int j = 0; j < n && over < 0; ++j) {
-          const double limit = model.joints[static_cast<std::size_t>(j)].omega_max;
-          if (limit > 0 && std::abs(qd[j]) > limit) over = j;
-        }
-        if (over >= 0) {
-          fail(Rejection::kSpeedLimit,
-               fmt::format("joint {} speed {:.4g} > {:.4g}", over + 1, std::abs(qd[over]),
-                           model.joints[static_cast<std::size_t>(over)].omega_max),
-               true);
-          continue;
-        }
+      if (!any) {
+        b.q.push_back(q);
+        tr.live = false;
+        continue;
       }
       if (checks.singularity && measure < checks.singularity_threshold) {
-        fail(Rejection::kSingularity, fmt::format("singularity measure {:.3g} < {:.3g}", measure, checks.singularity_threshold),
-             true);
+        stop_all(Rejection::kSingularity, fmt::format("singularity measure {:.3g} < {:.3g}", measure, checks.singularity_threshold),
+                 true);
         continue;
       }
       if (extra) {
         Rejection why = Rejection::kValid;
         std::string detail;
         if (!extra->accept(static_cast<std::size_t>(&tr - trackers.data()), k, q, data, why, detail)) {
-          fail(why, std::move(detail), true);
+          stop_all(why, detail, true);
           continue;
         }
       }
       b.q.push_back(q);
-      b.qd.push_back(qd);
-      b.qdd.push_back(qdd);
+      b.dq.push_back(dq);
+      b.ddq.push_back(ddq);
       tr.q_prev = q;
-      tr.qd_prev = qd;
-      tr.qdd_prev = qdd;
+      tr.dq_prev = dq;
+      tr.ddq_prev = ddq;
     }
   }
 
   for (Tracker& tr : trackers) {
-    BranchResult& b = *tr.b;
-    // position limits over what was tracked: the 2 pi offsets that fit, or the first sample outside
-    if (checks.position_limits) {
-      std::string detail;
-      const std::optional<int> bad = fit_position_limits(model, b, detail);
-      if (bad && (b.status == Rejection::kValid || *bad <= b.failed_sample)) {
-        b.status = Rejection::kPositionLimit;
-        b.failed_sample = *bad;
-        b.failed_time = samples[static_cast<std::size_t>(*bad)].t;
-        b.detail = detail;
+    SharedBranchResult& b = *tr.b;
+    bool any_valid = false;
+    for (std::size_t i = 0; i < T; ++i) {
+      TrackedTrajectory& on = b.on[i];
+      if (tr.following[i]) {
+        tr.limits_count[i] = points.size();
+        on.min_singularity_measure = tr.min_measure;
       }
+      // position limits over what this timing followed: the 2 pi offsets that fit, or the first sample outside
+      if (checks.position_limits) {
+        std::string detail;
+        JointVector shift;
+        const std::optional<int> bad = fit_position_limits(model, b.q, tr.limits_count[i], shift, detail);
+        if (bad && (on.status == Rejection::kValid || *bad <= on.failed_sample)) {
+          on.status = Rejection::kPositionLimit;
+          on.failed_sample = *bad;
+          on.failed_time = timings[i]->t[static_cast<std::size_t>(*bad)];
+          on.detail = detail;
+        }
+      }
+      on.samples_done = on.status == Rejection::kValid ? static_cast<int>(points.size()) : on.failed_sample;
+      any_valid |= on.status == Rejection::kValid;
     }
-    b.samples_done = b.status == Rejection::kValid ? static_cast<int>(samples.size()) : b.failed_sample;
-    // keep the fully tracked samples before the failure
-    const std::size_t keep = std::min(b.qd.size(), static_cast<std::size_t>(b.samples_done));
-    b.q.resize(keep);
-    b.qd.resize(keep);
-    b.qdd.resize(keep);
+    // the valid timings cover every sample: one set of offsets serves them all
+    if (any_valid && checks.position_limits) {
+      std::string detail;
+      JointVector shift;
+      fit_position_limits(model, b.q, points.size(), shift, detail);
+      for (JointVector& q_k : b.q) q_k += shift;
+    }
+    // keep the fully followed samples
+    b.q.resize(b.dq.size());
   }
 }
 

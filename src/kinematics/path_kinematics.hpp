@@ -57,6 +57,45 @@ struct ReachScreen {
 };
 ReachScreen make_reach_screen(const RobotModel& model);
 
+// The shared form: the TCP path against a parameter u (the arc length, shared by every speed of one
+// path; or the time itself), followed once for several trajectories (timings) along it. q(u) is the same
+// for all of them; joint speeds and accelerations of trajectory i are q' u_dot_i and q' u_ddot_i +
+// q'' u_dot_i^2 (DESIGN.md, Numerics).
+struct PathPoint {
+  double u = 0.0;
+  Pose X_BaseTcp = Pose::Identity();
+  Vector6 V_u = Vector6::Zero();  // d/du of the pose: [linear; angular] per unit u
+  Vector6 A_u = Vector6::Zero();  // d2/du2: [p''; w_u']
+};
+struct PathTiming {  // one trajectory over the points
+  std::vector<double> t, ud, udd;
+};
+struct TrackedTrajectory {  // one branch on one trajectory
+  Rejection status = Rejection::kValid;
+  int failed_sample = -1;
+  double failed_time = 0.0;
+  std::string detail;
+  int samples_done = 0;
+  double min_singularity_measure = 0.0;
+};
+struct SharedBranchResult {
+  std::string name;
+  std::vector<JointVector> q, dq, ddq;  // q, q', q'' per sample while any trajectory followed the branch;
+                                        // q with the 2 pi offsets that fit the limits when one is valid
+  std::vector<TrackedTrajectory> on;    // per timing
+  JointVector qd(std::size_t k, const PathTiming& t) const { return dq[k] * t.ud[k]; }
+  JointVector qdd(std::size_t k, const PathTiming& t) const { return dq[k] * t.udd[k] + ddq[k] * (t.ud[k] * t.ud[k]); }
+};
+
+class SampleCheck;
+// Follows every branch of the first point for every timing: a check that does not depend on speed
+// (reach, singularity, the extra check) stops a branch for all; a jump or a speed limit (judged in each
+// timing's own time) only the timings that fail it; a branch is followed while one timing still follows it. Each timing's result
+// is what following it alone would give. `out` reuses its elements' buffers.
+void track_branches_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp,
+                           const std::vector<PathPoint>& points, const std::vector<const PathTiming*>& timings,
+                           const KinematicChecks& checks, std::vector<SharedBranchResult>& out, SampleCheck* extra = nullptr);
+
 // Follows every branch of the first sample along the samples. `ur`: the closed form when the robot is
 // of the UR family, else the numeric solver. X_TipTcp: the tool's TCP in the tip frame.
 std::vector<BranchResult> track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur,

@@ -252,7 +252,17 @@ GeometricPoint TimedPath::at_s(double s) const { return orientation_at(s, geomet
 
 PathSample TimedPath::at(double t) const {
   const SpeedProfile::State st = profile_.at(t);
-  const GeometricPoint g = at_s(st.s);
+  return make_sample(t, st, at_s(st.s));
+}
+
+PathSample TimedPath::at_arc_length(double s) const {
+  const double t = profile_.time_at(s);
+  SpeedProfile::State st = profile_.at(t);
+  st.s = s;
+  return make_sample(t, st, at_s(s));
+}
+
+PathSample TimedPath::make_sample(double t, const SpeedProfile::State& st, const GeometricPoint& g) {
   PathSample out;
   out.t = t;
   out.p = g.p;
@@ -283,6 +293,23 @@ std::vector<PathSample> TimedPath::sample(double dt) const {
   for (std::size_t k = 1; k < out.size(); ++k)
     if (out[k].q.coeffs().dot(out[k - 1].q.coeffs()) < 0) out[k].q.coeffs() *= -1.0;
   return out;
+}
+
+bool same_geometry(const PathSpec& a, const PathSpec& b) {
+  auto same_orientation = [](const OrientationSpec& x, const OrientationSpec& y) {
+    return x.kind == y.kind && x.R_CT == y.R_CT && x.down_C == y.down_C && x.tangent_ramp == y.tangent_ramp;
+  };
+  auto same_segment = [](const SegmentSpec& x, const SegmentSpec& y) {
+    return x.kind == y.kind && x.to == y.to && x.via == y.via && x.center == y.center && x.axis == y.axis && x.angle == y.angle &&
+           x.blend_radius == y.blend_radius && x.blend_distance == y.blend_distance && x.R_end.has_value() == y.R_end.has_value() &&
+           (!x.R_end || *x.R_end == *y.R_end);
+  };
+  if (a.start != b.start || a.closed != b.closed || !same_orientation(a.orientation, b.orientation) ||
+      a.segments.size() != b.segments.size())
+    return false;
+  for (std::size_t i = 0; i < a.segments.size(); ++i)
+    if (!same_segment(a.segments[i], b.segments[i])) return false;
+  return true;
 }
 
 std::vector<double> TimedPath::breakpoints() const {

@@ -39,6 +39,10 @@ struct GeometricPoint {
   Vector3 w_s, dw_s;     // angular velocity per unit s (rad/m) and its derivative (rad/m^2), in C
 };
 
+// Whether two paths have the same geometry and orientation (everything but their timing): their
+// trajectories then share q(s), and the search follows them together (DESIGN.md, Numerics).
+bool same_geometry(const PathSpec& a, const PathSpec& b);
+
 class TimedPath {
  public:
   // Warnings (centripetal acceleration above the threshold) go to `diagnostics` when given.
@@ -49,6 +53,9 @@ class TimedPath {
   // t = 0, dt, 2 dt, ... and the last sample exactly at T (after a shorter last step, unless T is a
   // multiple of dt within 1e-9 s); quaternion signs continuous
   std::vector<PathSample> sample(double dt) const;
+  // the sample where the TCP first is at arc length s (0 <= s <= length): the geometry at exactly s, the
+  // time and s derivatives from the profile
+  PathSample at_arc_length(double s) const;
   // times of piece joins and profile phase changes, ascending, from 0 to T
   std::vector<double> breakpoints() const;
 
@@ -67,6 +74,7 @@ class TimedPath {
     double theta = 0.0;
   };
   GeometricPoint orientation_at(double s, const PathPiece::Point& point) const;
+  static PathSample make_sample(double t, const SpeedProfile::State& st, const GeometricPoint& g);
 
   PathSpec spec_;
   PathGeometry geometry_;

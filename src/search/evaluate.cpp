@@ -55,23 +55,89 @@ std::unique_ptr<SearchProblem> SearchProblem::build(const StudySpec& study) {
   p.X_TipTcp = X_TipTool0 * study.tool.X_Tool0Tcp;
 
   Eigen::AlignedBox3d paths_box;  // every TCP sample of every trajectory
-  for (const TrajectorySpec& t : study.trajectories) {
-    PreparedTrajectory pt;
-    pt.name = t.name;
-    pt.weight = t.weight;
-    pt.speed = t.speed;
-    const TimedPath path = TimedPath::build(t.path, &p.diagnostics);
-    pt.samples = path.sample(study.simulation.dt);
-    pt.length = path.length();
-    pt.duration = path.duration();
+  std::vector<TimedPath> paths;
+  for (const TrajectorySpec& t : study.trajectories) paths.push_back(TimedPath::build(t.path, &p.diagnostics));
+  p.trajectories.resize(study.trajectories.size());
+  // trajectories of one path geometry form a group, followed together at shared arc lengths
+  for (std::size_t i = 0; i < study.trajectories.size(); ++i) {
+    std::size_t g = 0;
+    while (g < p.groups.size() && !same_geometry(study.trajectories[p.groups[g].trajectories[0]].path, study.trajectories[i].path)) ++g;
+    if (g == p.groups.size()) p.groups.emplace_back();
+    p.trajectories[i].group = g;
+    p.trajectories[i].member = p.groups[g].trajectories.size();
+    p.groups[g].trajectories.push_back(i);
+  }
+  const double dt = study.simulation.dt;
+  for (PreparedGroup& group : p.groups) {
+    // the shared samples: the arc lengths of the slowest trajectory's samples (every dt), plus, where
+    // another trajectory of the group would step more than dt between them, that one's own samples
+    std::vector<std::vector<PathSample>> own;
+    std::size_t slowest = 0;
+    for (std::size_t m = 0; m < group.trajectories.size(); ++m) {
+      own.push_back(paths[group.trajectories[m]].sample(dt));
+      if (paths[group.trajectories[m]].duration() > paths[group.trajectories[slowest]].duration()) slowest = m;
+    }
+    std::vector<std::pair<double, std::pair<std::size_t, std::size_t>>> at;  // s, (member, own index)
+    for (std::size_t k = 0; k < own[slowest].size(); ++k) at.push_back({own[slowest][k].s, {slowest, k}});
+    for (std::size_t m = 0; m < group.trajectories.size(); ++m) {
+      if (m == slowest) continue;
+      const TimedPath& path = paths[group.trajectories[m]];
+      std::vector<std::pair<double, std::pair<std::size_t, std::size_t>>> extra;
+      for (std::size_t k = 1; k < at.size(); ++k) {
+        const double t0 = path.profile().time_at(at[k - 1].first), t1 = path.profile().time_at(at[k].first);
+        if (t1 - t0 <= dt * (1.0 + 1e-9)) continue;
+        for (std::size_t j = 0; j < own[m].size(); ++j)
+          if (own[m][j].s > at[k - 1].first && own[m][j].s < at[k].first) extra.push_back({own[m][j].s, {m, j}});
+      }
+      at.insert(at.end(), extra.begin(), extra.end());
+      std::sort(at.begin(), at.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    }
+    const TimedPath& base = paths[group.trajectories[slowest]];
+    for (const auto& [s_k, origin] : at) {
+      group.s.push_back(s_k);
+      const GeometricPoint g = base.at_s(s_k);
+      Pose X = Pose::Identity();
+      X.linear() = g.R;
+      X.translation() = g.p;
+      group.X_CT.push_back(X);
+      Vector6 V, A;
+      V << g.dp, g.w_s;
+      A << g.ddp, g.dw_s;
+      group.V_s.push_back(V);
+      group.A_s.push_back(A);
+    }
+    for (std::size_t m = 0; m < group.trajectories.size(); ++m) {
+      const std::size_t i = group.trajectories[m];
+      const TrajectorySpec& t = study.trajectories[i];
+      const TimedPath& path = paths[i];
+      PreparedTrajectory& pt = p.trajectories[i];
+      pt.name = t.name;
+      pt.weight = t.weight;
+      pt.speed = t.speed;
+      pt.length = path.length();
+      pt.duration = path.duration();
+      for (const auto& [s_k, origin] : at) pt.samples.push_back(origin.first == m ? own[m][origin.second] : path.at_arc_length(s_k));
+      for (const PathSample& smp : pt.samples) {
+        pt.timing.t.push_back(smp.t);
+        pt.timing.ud.push_back(smp.sd);
+        pt.timing.udd.push_back(smp.sdd);
+      }
+    }
     Eigen::AlignedBox3d box;
-    for (const PathSample& s : pt.samples) box.extend(s.p);
+    for (const Pose& X : group.X_CT) box.extend(X.translation());
     paths_box.extend(box);
-    pt.centre = box.center();
-    for (const PathSample& s : pt.samples) pt.radius = std::max(pt.radius, (s.p - pt.centre).norm());
-    for (const PathSample& s : pt.samples) {
+    group.centre = box.center();
+    for (const Pose& X : group.X_CT) group.radius = std::max(group.radius, (X.translation() - group.centre).norm());
+  }
+  for (std::size_t i = 0; i < study.trajectories.size(); ++i) {
+    const TrajectorySpec& t = study.trajectories[i];
+    const TimedPath& path = paths[i];
+    PreparedTrajectory& pt = p.trajectories[i];
+    pt.centre = p.groups[pt.group].centre;
+    pt.radius = p.groups[pt.group].radius;
+    for (const PathSample& smp : pt.samples) {
       Wrench w;
-      const int segment = path.geometry().pieces[path.geometry().piece_at(s.s)].segment;
+      const int segment = path.geometry().pieces[path.geometry().piece_at(smp.s)].segment;
       for (const ProcessWrench& pw : t.wrenches)
         if (pw.segments.empty() || std::find(pw.segments.begin(), pw.segments.end(), segment) != pw.segments.end()) {
           w.force += pw.W_Tcp.force;
@@ -79,14 +145,22 @@ std::unique_ptr<SearchProblem> SearchProblem::build(const StudySpec& study) {
         }
       pt.wrench.push_back(w);
     }
-    // exact dynamics at every dynamics_every-th sample, either side of every breakpoint, and the last
+    // exact dynamics at the first sample, then at the first sample at least dynamics_every x dt later
+    // (every dynamics_every-th sample of the slowest trajectory), either side of every breakpoint, and
+    // the last
     const std::size_t N = pt.samples.size();
     std::vector<char> exact(N, 0);
-    for (std::size_t k = 0; k < N; k += static_cast<std::size_t>(study.simulation.dynamics_every)) exact[k] = 1;
+    const double spacing = study.simulation.dynamics_every * dt * (1.0 - 1e-9);
+    double next = 0.0;
+    for (std::size_t k = 0; k < N; ++k)
+      if (pt.samples[k].t >= next) {
+        exact[k] = 1;
+        next = pt.samples[k].t + spacing;
+      }
     exact[N - 1] = 1;
     for (const double tb : path.breakpoints()) {
       const auto after = std::lower_bound(pt.samples.begin(), pt.samples.end(), tb - 1e-12,
-                                          [](const PathSample& s, double time) { return s.t < time; });
+                                          [](const PathSample& smp, double time) { return smp.t < time; });
       const std::size_t k = static_cast<std::size_t>(after - pt.samples.begin());
       if (k < N) exact[k] = 1;
       if (k > 0) exact[k - 1] = 1;
@@ -95,7 +169,6 @@ std::unique_ptr<SearchProblem> SearchProblem::build(const StudySpec& study) {
     }
     for (std::size_t k = 0; k < N; ++k)
       if (exact[k]) pt.dynamics_samples.push_back(static_cast<int>(k));
-    p.trajectories.push_back(std::move(pt));
   }
 
   // the payload in the tip frame
@@ -162,7 +235,7 @@ Candidate candidate_at(const SearchProblem& p, long index) {
 }
 
 void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajectory& traj, const Candidate& candidate,
-                              const BranchResult& b, BranchOutcome& o, EvaluationScratch& scratch, Series* series, double bound) {
+                              const SharedBranchResult& b, BranchOutcome& o, EvaluationScratch& scratch, Series* series, double bound) {
   StageTimer timer(scratch.seconds.dynamics);
   const std::size_t slot = dynamics_slot(problem, candidate.mounting, candidate.yaw);
   const int n = problem.model.dof();
@@ -176,8 +249,10 @@ void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajec
   const std::size_t count = series ? last + 1 : traj.dynamics_samples.size();
   for (std::size_t m = 0; m < count; ++m) {
     const std::size_t d = series ? m : static_cast<std::size_t>(traj.dynamics_samples[m]);
-    const double t_d = traj.samples[d].t;
-    calc_inverse_dynamics(*problem.dynamics[slot], *scratch.dynamics[slot], b.q[d], b.qd[d], b.qdd[d], tau, traj.wrench[d]);
+    const PathTiming& timing = traj.timing;
+    const double t_d = timing.t[d];
+    const JointVector qd = b.qd(d, timing), qdd = b.qdd(d, timing);
+    calc_inverse_dynamics(*problem.dynamics[slot], *scratch.dynamics[slot], b.q[d], qd, qdd, tau, traj.wrench[d]);
     if (check_torque) {
       int over = -1;
       for (int j = 0; j < n && over < 0; ++j)
@@ -196,16 +271,16 @@ void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajec
       if (k == d) {
         tau_k = tau;
       } else {
-        const double u = (traj.samples[k].t - t_prev) / (t_d - t_prev);
+        const double u = (timing.t[k] - t_prev) / (t_d - t_prev);
         tau_k = tau_prev + u * (tau - tau_prev);
       }
-      integ.add(traj.samples[k].t, tau_k, b.qd[k]);
+      integ.add(timing.t[k], tau_k, b.qd(k, timing));
     }
     if (series) {
       series->t.push_back(t_d);
       series->q.push_back(b.q[d]);
-      series->qd.push_back(b.qd[d]);
-      series->qdd.push_back(b.qdd[d]);
+      series->qd.push_back(qd);
+      series->qdd.push_back(qdd);
       series->tau.push_back(tau);
     }
     tau_prev = tau;
@@ -222,52 +297,128 @@ void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajec
 }
 
 
-Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candidate, std::size_t trajectory,
-                           EvaluationScratch& scratch, Series* series, const std::string& branch_name) {
-  if (series && branch_name.empty()) {
-    // the series of the policy branch: find it first, then follow only that branch with the series
-    const Outcome first = evaluate_candidate(problem, candidate, trajectory, scratch);
-    if (first.status != Rejection::kValid) return first;
-    return evaluate_candidate(problem, candidate, trajectory, scratch, series, first.chosen()->name);
-  }
+namespace {
+
+// The outcome of one trajectory from the shared tracking: its branches' results, their dynamics, and
+// the policy branch.
+void finish_outcome(const SearchProblem& problem, const Candidate& candidate, std::size_t trajectory, std::size_t member,
+                    EvaluationScratch& scratch, Series* series, const std::string& branch_name, Outcome& out) {
   const PreparedTrajectory& traj = problem.trajectories[trajectory];
+  const SearchSpec& search = problem.study.search;
+  scratch.kept.clear();
+  for (const SharedBranchResult& b : scratch.tracked) {
+    if (search.branches == SearchSpec::Branches::kList &&
+        std::find(search.branch_list.begin(), search.branch_list.end(), b.name) == search.branch_list.end())
+      continue;
+    const TrackedTrajectory& on = b.on[member];
+    BranchOutcome o;
+    o.name = b.name;
+    o.status = on.status;
+    o.failed_sample = on.failed_sample;
+    o.failed_time = on.failed_time;
+    o.samples_done = on.samples_done;
+    o.detail = on.detail;
+    o.min_singularity = on.min_singularity_measure;
+    o.min_clearance = INFINITY;
+    // a valid trajectory followed the branch over every sample: the branch's clearance is its own
+    if (o.status == Rejection::kValid && problem.world)
+      o.min_clearance = scratch.tracks[static_cast<std::size_t>(&b - scratch.tracked.data())].result.min_clearance;
+    out.branches.push_back(std::move(o));
+    scratch.kept.push_back(&b);
+  }
+
+  // dynamics of the valid branches: this thread's last policy branch first, so that its ff bounds the
+  // others' (policy best: a branch stops as soon as its ff so far exceeds the lowest complete one, since
+  // ff only grows along the path); the order changes only the work, never the result
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < out.branches.size(); ++i)
+    if (out.branches[i].status == Rejection::kValid) order.push_back(i);
+  std::string& lead = scratch.lead[trajectory];
+  std::stable_partition(order.begin(), order.end(), [&](std::size_t i) { return out.branches[i].name == lead; });
+  const bool may_stop_early = !series && search.branches != SearchSpec::Branches::kAll && !problem.study.simulation.torque_limits;
+  double bound = INFINITY;
+  for (const std::size_t i : order) {
+    BranchOutcome& o = out.branches[i];
+    if (!branch_name.empty() && o.name != branch_name) {
+      o.outranked = true;  // another branch was asked for
+      continue;
+    }
+    evaluate_branch_dynamics(problem, traj, candidate, *scratch.kept[i], o, scratch, series, may_stop_early ? bound : INFINITY);
+    if (o.status == Rejection::kValid && !o.outranked) bound = std::min(bound, o.wear.ff);
+  }
+  scratch.kept.clear();
+
+  // the policy branch: the lowest ff among the valid ones; else the one that got furthest
+  for (std::size_t i = 0; i < out.branches.size(); ++i) {
+    const BranchOutcome& o = out.branches[i];
+    if (o.status != Rejection::kValid || o.outranked) continue;
+    if (!branch_name.empty() && o.name != branch_name) continue;
+    if (out.branch < 0 || o.wear.ff < out.branches[static_cast<std::size_t>(out.branch)].wear.ff) out.branch = static_cast<int>(i);
+  }
+  if (out.branch >= 0) {
+    out.status = Rejection::kValid;
+    lead = out.branches[static_cast<std::size_t>(out.branch)].name;
+    return;
+  }
+  for (std::size_t i = 0; i < out.branches.size(); ++i) {
+    const BranchOutcome& o = out.branches[i];
+    if (!branch_name.empty() && o.name != branch_name) continue;
+    const BranchOutcome* best = out.chosen();
+    if (!best || o.samples_done > best->samples_done || (o.samples_done == best->samples_done && o.status < best->status))
+      out.branch = static_cast<int>(i);
+  }
+  if (const BranchOutcome* b = out.chosen()) {
+    out.status = b->status;
+    out.failed_sample = b->failed_sample;
+    out.failed_time = b->failed_time;
+  } else {
+    out.status = Rejection::kUnreachable;  // no IK solution at the first sample
+    out.failed_sample = 0;
+  }
+}
+
+// Evaluates the trajectories `members` (places in the group) of group `g` together; out[i] for members[i].
+void evaluate_members(const SearchProblem& problem, const Candidate& candidate, std::size_t g,
+                      const std::vector<std::size_t>& members, EvaluationScratch& scratch, Series* series,
+                      const std::string& branch_name, std::vector<Outcome>& out) {
+  const PreparedGroup& group = problem.groups[g];
   const Pose X_CB = candidate_pose(problem, candidate);
   const Pose X_BC = X_CB.inverse();
   const Matrix3 R_BC = X_BC.linear();
   const Vector3 p_TcpTip = problem.X_TipTcp.inverse().translation();
-  Outcome out;
+  out.assign(members.size(), Outcome{});
+  auto screened = [&](std::size_t k) {
+    for (std::size_t i = 0; i < members.size(); ++i) {
+      out[i].status = Rejection::kUnreachable;
+      out[i].screened = true;
+      out[i].failed_sample = static_cast<int>(k);
+      out[i].failed_time = k == 0 ? 0.0 : problem.trajectories[group.trajectories[members[i]]].timing.t[k];
+    }
+  };
 
   // reach screen: the bounding sphere of the path decides most candidates at once
   std::optional<StageTimer> timer(std::in_place, scratch.seconds.screen);
   const Vector3 p_O1 = problem.screen.p_BaseO1;
   const double tcp_offset = problem.X_TipTcp.translation().norm();
-  const double centre_distance = (X_BC * traj.centre - p_O1).norm();
-  if (centre_distance - traj.radius - tcp_offset > problem.screen.reach) {
-    out.status = Rejection::kUnreachable;
-    out.screened = true;
-    out.failed_sample = 0;
-    return out;
+  const double centre_distance = (X_BC * group.centre - p_O1).norm();
+  if (centre_distance - group.radius - tcp_offset > problem.screen.reach) {
+    screened(0);
+    return;
   }
-  const bool surely_inside = centre_distance + traj.radius + tcp_offset <= problem.screen.reach;
-  std::vector<TcpSample>& tcp = scratch.tcp;
-  tcp.resize(traj.samples.size());
-  for (std::size_t k = 0; k < traj.samples.size(); ++k) {
-    const PathSample& s = traj.samples[k];
-    TcpSample& t = tcp[k];
-    t.t = s.t;
-    Pose X_CT = Pose::Identity();
-    X_CT.linear() = s.q.toRotationMatrix();
-    X_CT.translation() = s.p;
-    t.X_BaseTcp = X_BC * X_CT;
-    if (!surely_inside && !problem.screen.passes(Vector3(t.X_BaseTcp * p_TcpTip))) {
-      out.status = Rejection::kUnreachable;
-      out.screened = true;
-      out.failed_sample = static_cast<int>(k);
-      out.failed_time = s.t;
-      return out;
+  const bool surely_inside = centre_distance + group.radius + tcp_offset <= problem.screen.reach;
+  std::vector<PathPoint>& points = scratch.points;
+  const std::size_t N = group.s.size();
+  points.resize(N);
+  for (std::size_t k = 0; k < N; ++k) {
+    PathPoint& pt = points[k];
+    pt.u = group.s[k];
+    pt.X_BaseTcp = X_BC * group.X_CT[k];
+    if (!surely_inside && !problem.screen.passes(Vector3(pt.X_BaseTcp * p_TcpTip))) {
+      screened(k);
+      return;
     }
-    t.V << R_BC * s.v, R_BC * s.w;
-    t.A << R_BC * s.a, R_BC * s.alpha;
+    pt.V_u << R_BC * group.V_s[k].head<3>(), R_BC * group.V_s[k].tail<3>();
+    pt.A_u << R_BC * group.A_s[k].head<3>(), R_BC * group.A_s[k].tail<3>();
   }
 
   // kinematics with the clearance of every sample a branch passes: a branch that collides stops there
@@ -296,80 +447,39 @@ Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candid
   if (problem.world) clearance.emplace(*problem.world, X_CB, scratch);
   const double clearance_before = scratch.seconds.clearance;
   timer.emplace(scratch.seconds.kinematics);
-  std::vector<BranchResult>& tracked = scratch.tracked;
-  track_branches(problem.model, problem.ur, problem.X_TipTcp, tcp, problem.checks, tracked, clearance ? &*clearance : nullptr);
+  std::vector<const PathTiming*> timings;
+  for (const std::size_t m : members) timings.push_back(&problem.trajectories[group.trajectories[m]].timing);
+  track_branches_shared(problem.model, problem.ur, problem.X_TipTcp, points, timings, problem.checks, scratch.tracked,
+                        clearance ? &*clearance : nullptr);
   timer.reset();
   scratch.seconds.kinematics -= scratch.seconds.clearance - clearance_before;  // the clearance inside it, counted apart
-  const SearchSpec& search = problem.study.search;
-  for (BranchResult& b : tracked) {
-    if (search.branches == SearchSpec::Branches::kList &&
-        std::find(search.branch_list.begin(), search.branch_list.end(), b.name) == search.branch_list.end())
-      continue;
-    BranchOutcome o;
-    o.name = b.name;
-    o.status = b.status;
-    o.failed_sample = b.failed_sample;
-    o.failed_time = b.failed_time;
-    o.samples_done = b.samples_done;
-    o.detail = b.detail;
-    o.min_singularity = b.min_singularity_measure;
-    o.min_clearance = INFINITY;
-    if (o.status == Rejection::kValid && problem.world) o.min_clearance = scratch.tracks[static_cast<std::size_t>(&b - tracked.data())].result.min_clearance;
-    out.branches.push_back(std::move(o));
-    scratch.kept.push_back(&b);
-  }
+  for (std::size_t i = 0; i < members.size(); ++i)
+    finish_outcome(problem, candidate, group.trajectories[members[i]], i, scratch, series, branch_name, out[i]);
+}
 
-  // dynamics of the valid branches: this thread's last policy branch first, so that its ff bounds the
-  // others' (policy best: a branch stops as soon as its ff so far exceeds the lowest complete one, since
-  // ff only grows along the path); the order changes only the work, never the result
-  std::vector<std::size_t> order;
-  for (std::size_t i = 0; i < out.branches.size(); ++i)
-    if (out.branches[i].status == Rejection::kValid) order.push_back(i);
-  std::string& lead = scratch.lead[trajectory];
-  std::stable_partition(order.begin(), order.end(), [&](std::size_t i) { return out.branches[i].name == lead; });
-  const bool may_stop_early = !series && search.branches != SearchSpec::Branches::kAll && !problem.study.simulation.torque_limits;
-  double bound = INFINITY;
-  for (const std::size_t i : order) {
-    BranchOutcome& o = out.branches[i];
-    if (!branch_name.empty() && o.name != branch_name) {
-      o.outranked = true;  // another branch was asked for
-      continue;
-    }
-    const bool wants_series = series != nullptr;
-    evaluate_branch_dynamics(problem, traj, candidate, *scratch.kept[i], o, scratch, wants_series ? series : nullptr,
-                    may_stop_early ? bound : INFINITY);
-    if (o.status == Rejection::kValid && !o.outranked) bound = std::min(bound, o.wear.ff);
-  }
-  scratch.kept.clear();
+}  // namespace
 
-  // the policy branch: the lowest ff among the valid ones; else the one that got furthest
-  for (std::size_t i = 0; i < out.branches.size(); ++i) {
-    const BranchOutcome& o = out.branches[i];
-    if (o.status != Rejection::kValid || o.outranked) continue;
-    if (!branch_name.empty() && o.name != branch_name) continue;
-    if (out.branch < 0 || o.wear.ff < out.branches[static_cast<std::size_t>(out.branch)].wear.ff) out.branch = static_cast<int>(i);
+Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candidate, std::size_t trajectory,
+                           EvaluationScratch& scratch, Series* series, const std::string& branch_name) {
+  if (series && branch_name.empty()) {
+    // the series of the policy branch: find it first, then follow only that branch with the series
+    const Outcome first = evaluate_candidate(problem, candidate, trajectory, scratch);
+    if (first.status != Rejection::kValid) return first;
+    return evaluate_candidate(problem, candidate, trajectory, scratch, series, first.chosen()->name);
   }
-  if (out.branch >= 0) {
-    out.status = Rejection::kValid;
-    lead = out.branches[static_cast<std::size_t>(out.branch)].name;
-    return out;
-  }
-  for (std::size_t i = 0; i < out.branches.size(); ++i) {
-    const BranchOutcome& o = out.branches[i];
-    if (!branch_name.empty() && o.name != branch_name) continue;
-    const BranchOutcome* best = out.chosen();
-    if (!best || o.samples_done > best->samples_done || (o.samples_done == best->samples_done && o.status < best->status))
-      out.branch = static_cast<int>(i);
-  }
-  if (const BranchOutcome* b = out.chosen()) {
-    out.status = b->status;
-    out.failed_sample = b->failed_sample;
-    out.failed_time = b->failed_time;
-  } else {
-    out.status = Rejection::kUnreachable;  // no IK solution at the first sample
-    out.failed_sample = 0;
-  }
-  return out;
+  // the trajectory alone in its group: the same result as with the others (each timing's result is
+  // what following it alone gives)
+  const PreparedTrajectory& traj = problem.trajectories[trajectory];
+  std::vector<Outcome> out;
+  evaluate_members(problem, candidate, traj.group, {traj.member}, scratch, series, branch_name, out);
+  return std::move(out[0]);
+}
+
+void evaluate_group(const SearchProblem& problem, const Candidate& candidate, std::size_t group, EvaluationScratch& scratch,
+                    std::vector<Outcome>& out) {
+  std::vector<std::size_t> members(problem.groups[group].trajectories.size());
+  for (std::size_t m = 0; m < members.size(); ++m) members[m] = m;
+  evaluate_members(problem, candidate, group, members, scratch, nullptr, {}, out);
 }
 
 }  // namespace wearplace

@@ -26,13 +26,28 @@ struct PreparedTrajectory {
   double speed = 0.0;
   double length = 0.0;      // m
   double duration = 0.0;    // s
-  std::vector<PathSample> samples;  // cell frame, every dt
+  // cell frame, at the group's shared arc lengths: every dt for the slowest trajectory of its path,
+  // closer in time for the faster ones
+  std::vector<PathSample> samples;
+  PathTiming timing;                // t, s_dot, s_ddot of the samples
+  std::size_t group = 0, member = 0;  // its group, and its place in the group's trajectories
   std::vector<Wrench> wrench;       // per sample, in the TCP frame
   // the samples with exact inverse dynamics, ascending: every dynamics_every-th, the two either side of
   // every breakpoint (where accelerations or the process wrench may jump), and the last; the torques of
   // the samples between two of them are interpolated linearly in time
   std::vector<int> dynamics_samples;
   Vector3 centre = Vector3::Zero(); // of the TCP positions' bounding sphere
+  double radius = 0.0;
+};
+
+// The trajectories of one path geometry (speeds of one path): followed together, q(s) computed once
+// for all of them at shared arc lengths (DESIGN.md, Numerics).
+struct PreparedGroup {
+  std::vector<std::size_t> trajectories;
+  std::vector<double> s;                              // the shared samples' arc lengths
+  std::vector<Pose, Eigen::aligned_allocator<Pose>> X_CT;  // TCP pose, cell frame
+  std::vector<Vector6> V_s, A_s;                      // its first and second derivatives by s: [p'; w_s], [p''; w_s']
+  Vector3 centre = Vector3::Zero();                   // of the TCP positions' bounding sphere
   double radius = 0.0;
 };
 
@@ -43,6 +58,7 @@ struct SearchProblem {
   ReachScreen screen;
   Pose X_TipTcp = Pose::Identity();
   std::vector<PreparedTrajectory> trajectories;
+  std::vector<PreparedGroup> groups;
   std::vector<std::unique_ptr<DynamicsModel>> dynamics;  // per mounting (gravity in the base frame)
   std::unique_ptr<CollisionWorld> world;                 // null when collisions are off
   KinematicChecks checks;
@@ -70,10 +86,10 @@ struct StageSeconds {
 struct EvaluationScratch {
   std::vector<std::unique_ptr<DynamicsData>> dynamics;  // per mounting
   std::unique_ptr<ClearanceData> clearance;
-  std::vector<TcpSample> tcp;
-  std::vector<BranchResult> tracked;
+  std::vector<PathPoint> points;             // the group's samples in the candidate's base frame
+  std::vector<SharedBranchResult> tracked;
   std::vector<ClearanceTrack> tracks;  // per tracked branch
-  std::vector<const BranchResult*> kept;  // tracked branches behind the outcome's branches (this call)
+  std::vector<const SharedBranchResult*> kept;  // tracked branches behind the outcome's branches (this call)
   std::vector<std::string> lead;       // per trajectory: the policy branch of this thread's last valid evaluation,
                                        // whose dynamics go first (its ff bounds the others'; any order gives the same result)
   StageSeconds seconds;
@@ -122,6 +138,10 @@ struct Outcome {
 // branch (or of `branch_name` when given) is filled in, with dynamics at every kinematic sample.
 Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candidate, std::size_t trajectory,
                            EvaluationScratch& scratch, Series* series = nullptr, const std::string& branch_name = {});
+// Evaluates `candidate` along every trajectory of group `group` in one pass (kinematics and clearance
+// shared); out[m] is the outcome of the group's m-th trajectory, the same as evaluate_candidate's.
+void evaluate_group(const SearchProblem& problem, const Candidate& candidate, std::size_t group, EvaluationScratch& scratch,
+                    std::vector<Outcome>& out);
 
 // The dynamics of one valid branch along `traj` as the search does them: inverse dynamics (Simbody) at
 // traj.dynamics_samples, torques interpolated linearly in time between them, the wear integral over
@@ -129,7 +149,7 @@ Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candid
 // sample, written to it. Stops early (o.outranked) once the ff so far exceeds `bound`; with torque limits
 // checked, a torque over its limit at a dynamics sample rejects the branch.
 void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajectory& traj, const Candidate& candidate,
-                              const BranchResult& b, BranchOutcome& o, EvaluationScratch& scratch, Series* series = nullptr,
+                              const SharedBranchResult& b, BranchOutcome& o, EvaluationScratch& scratch, Series* series = nullptr,
                               double bound = INFINITY);
 
 // The base pose of a candidate.

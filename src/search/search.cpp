@@ -147,14 +147,19 @@ SearchResults run_search(const StudySpec& study, const SearchOptions& options, b
       tbb::blocked_range<long>(0, n, 8),
       [&](const tbb::blocked_range<long>& range) {
         EvaluationScratch& s = *scratch.local();
+        std::vector<Outcome> outcomes;
         for (long c = range.begin(); c != range.end(); ++c) {
           if (options.stop && options.stop->load()) {
             context.cancel_group_execution();
             return;
           }
           const Candidate cand = r.candidate(c);
-          for (std::size_t t = 0; t < T; ++t)
-            r.records[static_cast<std::size_t>(c) * T + t] = make_record(evaluate_candidate(p, cand, t, s));
+          // the trajectories of one path together (q(s) shared by its speeds)
+          for (std::size_t g = 0; g < p.groups.size(); ++g) {
+            evaluate_group(p, cand, g, s, outcomes);
+            for (std::size_t m = 0; m < outcomes.size(); ++m)
+              r.records[static_cast<std::size_t>(c) * T + p.groups[g].trajectories[m]] = make_record(outcomes[m]);
+          }
         }
         const long now = done.fetch_add(static_cast<long>(range.size())) + static_cast<long>(range.size());
         if (options.progress) {

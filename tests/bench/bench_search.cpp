@@ -26,15 +26,20 @@ struct ValidCandidate {
 void BM_ValidCandidateDynamics_SearchWay(benchmark::State& state) {
   ValidCandidate v;
   EvaluationScratch scratch(*v.problem);
-  BranchResult b;
+  // the branch's joint trajectory against time (u = t: u_dot = 1, u_ddot = 0)
+  SharedBranchResult b;
+  PreparedTrajectory traj = v.problem->trajectories[0];
+  traj.timing = {};
   for (std::size_t k = 0; k < v.series.t.size(); ++k) {
     b.q.push_back(v.series.q[k]);
-    b.qd.push_back(v.series.qd[k]);
-    b.qdd.push_back(v.series.qdd[k]);
+    b.dq.push_back(v.series.qd[k]);
+    b.ddq.push_back(v.series.qdd[k]);
+    traj.timing.t.push_back(v.series.t[k]);
+    traj.timing.ud.push_back(1.0);
+    traj.timing.udd.push_back(0.0);
   }
   Candidate c;
   c.p = Vector3(0.0, 0.3, -0.3);
-  const PreparedTrajectory& traj = v.problem->trajectories[0];
   for (auto _ : state) {
     BranchOutcome o;
     evaluate_branch_dynamics(*v.problem, traj, c, b, o, scratch);
