@@ -56,7 +56,8 @@ class TimedPath {
   // the sample where the TCP first is at arc length s (0 <= s <= length): the geometry at exactly s, the
   // time and s derivatives from the profile
   PathSample at_arc_length(double s) const;
-  // times of piece joins and profile phase changes, ascending, from 0 to T
+  // times of piece joins, profile phase changes, orientation windows and (following the tangent) the
+  // ends of the turn-rate ramps on arcs, ascending, from 0 to T: where accelerations or their rates jump
   std::vector<double> breakpoints() const;
 
   const PathSpec& spec() const { return spec_; }

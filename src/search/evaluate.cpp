@@ -169,6 +169,14 @@ std::unique_ptr<SearchProblem> SearchProblem::build(const StudySpec& study) {
     }
     for (std::size_t k = 0; k < N; ++k)
       if (exact[k]) pt.dynamics_samples.push_back(static_cast<int>(k));
+    // which intervals between consecutive dynamics samples hold a breakpoint (interpolation stops there)
+    pt.dynamics_break.assign(pt.dynamics_samples.size(), 0);
+    for (const double tb : path.breakpoints())
+      for (std::size_t m = 0; m + 1 < pt.dynamics_samples.size(); ++m) {
+        const double t0 = pt.samples[static_cast<std::size_t>(pt.dynamics_samples[m])].t;
+        const double t1 = pt.samples[static_cast<std::size_t>(pt.dynamics_samples[m + 1])].t;
+        if (tb > t0 - 1e-9 && tb < t1 + 1e-9) pt.dynamics_break[m] = 1;
+      }
   }
 
   // the payload in the tip frame
@@ -240,52 +248,71 @@ void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajec
   const std::size_t slot = dynamics_slot(problem, candidate.mounting, candidate.yaw);
   const int n = problem.model.dof();
   const bool check_torque = problem.study.simulation.torque_limits;
-  const std::size_t last = b.q.size() - 1;
+  const PathTiming& timing = traj.timing;
+  const std::size_t count = series ? b.q.size() : traj.dynamics_samples.size();
+  auto sample = [&](std::size_t m) { return series ? m : static_cast<std::size_t>(traj.dynamics_samples[m]); };
+  // a breakpoint between dynamics samples m and m + 1 (never with series: every sample is exact)
+  auto breaks_after = [&](std::size_t m) { return !series && traj.dynamics_break[m] != 0; };
   WearIntegrator integ(problem.tau_max, problem.omega_max);
+  std::vector<JointVector>& taus = scratch.taus;
+  taus.resize(count);
   VectorX tau(n);
-  JointVector tau_prev(n), tau_k(n);
-  double t_prev = 0.0;
-  std::size_t k_prev = 0;
-  const std::size_t count = series ? last + 1 : traj.dynamics_samples.size();
-  for (std::size_t m = 0; m < count; ++m) {
-    const std::size_t d = series ? m : static_cast<std::size_t>(traj.dynamics_samples[m]);
-    const PathTiming& timing = traj.timing;
-    const double t_d = timing.t[d];
-    const JointVector qd = b.qd(d, timing), qdd = b.qdd(d, timing);
-    calc_inverse_dynamics(*problem.dynamics[slot], *scratch.dynamics[slot], b.q[d], qd, qdd, tau, traj.wrench[d]);
-    if (check_torque) {
-      int over = -1;
-      for (int j = 0; j < n && over < 0; ++j)
-        if (std::abs(tau[j]) > problem.tau_max[j]) over = j;
-      if (over >= 0) {
-        o.status = Rejection::kTorqueLimit;
-        o.failed_sample = static_cast<int>(d);
-        o.failed_time = t_d;
-        o.samples_done = static_cast<int>(d);
-        o.detail = fmt::format("joint {} torque {:.4g} N m > {:.4g}", over + 1, std::abs(tau[over]), problem.tau_max[over]);
-        return;
+  std::size_t computed = 0;
+  // exact torques at dynamics samples 0..m; false when one is over its limit (checked)
+  auto compute_through = [&](std::size_t m) {
+    for (; computed <= m && computed < count; ++computed) {
+      const std::size_t d = sample(computed);
+      const JointVector qd = b.qd(d, timing), qdd = b.qdd(d, timing);
+      calc_inverse_dynamics(*problem.dynamics[slot], *scratch.dynamics[slot], b.q[d], qd, qdd, tau, traj.wrench[d]);
+      taus[computed] = tau;
+      if (check_torque) {
+        int over = -1;
+        for (int j = 0; j < n && over < 0; ++j)
+          if (std::abs(tau[j]) > problem.tau_max[j]) over = j;
+        if (over >= 0) {
+          o.status = Rejection::kTorqueLimit;
+          o.failed_sample = static_cast<int>(d);
+          o.failed_time = timing.t[d];
+          o.samples_done = static_cast<int>(d);
+          o.detail = fmt::format("joint {} torque {:.4g} N m > {:.4g}", over + 1, std::abs(tau[over]), problem.tau_max[over]);
+          return false;
+        }
+      }
+      if (series) {
+        series->t.push_back(timing.t[d]);
+        series->q.push_back(b.q[d]);
+        series->qd.push_back(qd);
+        series->qdd.push_back(qdd);
+        series->tau.push_back(tau);
       }
     }
-    // the samples after the previous dynamics sample, up to this one
-    for (std::size_t k = m == 0 ? d : k_prev + 1; k <= d; ++k) {
-      if (k == d) {
-        tau_k = tau;
-      } else {
-        const double u = (timing.t[k] - t_prev) / (t_d - t_prev);
-        tau_k = tau_prev + u * (tau - tau_prev);
+    return true;
+  };
+  if (!compute_through(0)) return;
+  integ.add(timing.t[sample(0)], taus[0], b.qd(sample(0), timing));
+  JointVector tau_k(n);
+  for (std::size_t m = 0; m + 1 < count; ++m) {
+    // the torques inside [d_m, d_m+1]: the cubic through the neighbouring exact samples of the same
+    // smooth stretch (no breakpoint between them), fewer points at its ends
+    std::size_t first = m, end = m + 2;  // the points used: [first, end)
+    if (!breaks_after(m)) {
+      if (m > 0 && !breaks_after(m - 1)) first = m - 1;
+      if (m + 2 < count && !breaks_after(m + 1)) end = m + 3;
+    }
+    if (!compute_through(end - 1)) return;
+    const std::size_t d0 = sample(m), d1 = sample(m + 1);
+    for (std::size_t k = d0 + 1; k < d1; ++k) {
+      const double t = timing.t[k];
+      tau_k.setZero();
+      for (std::size_t i = first; i < end; ++i) {
+        double w = 1.0;
+        for (std::size_t j = first; j < end; ++j)
+          if (j != i) w *= (t - timing.t[sample(j)]) / (timing.t[sample(i)] - timing.t[sample(j)]);
+        tau_k += w * taus[i];
       }
-      integ.add(timing.t[k], tau_k, b.qd(k, timing));
+      integ.add(t, tau_k, b.qd(k, timing));
     }
-    if (series) {
-      series->t.push_back(t_d);
-      series->q.push_back(b.q[d]);
-      series->qd.push_back(qd);
-      series->qdd.push_back(qdd);
-      series->tau.push_back(tau);
-    }
-    tau_prev = tau;
-    t_prev = t_d;
-    k_prev = d;
+    integ.add(timing.t[d1], taus[m + 1], b.qd(d1, timing));
     // the margin keeps rounding (partial_ff and the final ff are computed differently) from stopping
     // the branch that ends lowest
     if (integ.partial_ff() > bound * (1.0 + 1e-9)) {

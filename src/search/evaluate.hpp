@@ -34,8 +34,10 @@ struct PreparedTrajectory {
   std::vector<Wrench> wrench;       // per sample, in the TCP frame
   // the samples with exact inverse dynamics, ascending: every dynamics_every-th, the two either side of
   // every breakpoint (where accelerations or the process wrench may jump), and the last; the torques of
-  // the samples between two of them are interpolated linearly in time
+  // the samples between two of them are interpolated in time (the cubic through the neighbouring
+  // dynamics samples up to the nearest breakpoints)
   std::vector<int> dynamics_samples;
+  std::vector<char> dynamics_break;  // per dynamics sample: a breakpoint lies between it and the next
   Vector3 centre = Vector3::Zero(); // of the TCP positions' bounding sphere
   double radius = 0.0;
 };
@@ -89,7 +91,8 @@ struct EvaluationScratch {
   std::vector<PathPoint> points;             // the group's samples in the candidate's base frame
   std::vector<SharedBranchResult> tracked;
   std::vector<ClearanceTrack> tracks;  // per tracked branch
-  std::vector<const SharedBranchResult*> kept;  // tracked branches behind the outcome's branches (this call)
+  std::vector<const SharedBranchResult*> kept;
+  std::vector<JointVector> taus;              // torques at the dynamics samples of one branch  // tracked branches behind the outcome's branches (this call)
   std::vector<std::string> lead;       // per trajectory: the policy branch of this thread's last valid evaluation,
                                        // whose dynamics go first (its ff bounds the others'; any order gives the same result)
   StageSeconds seconds;
@@ -144,7 +147,7 @@ void evaluate_group(const SearchProblem& problem, const Candidate& candidate, st
                     std::vector<Outcome>& out);
 
 // The dynamics of one valid branch along `traj` as the search does them: inverse dynamics (Simbody) at
-// traj.dynamics_samples, torques interpolated linearly in time between them, the wear integral over
+// traj.dynamics_samples, torques interpolated between them (cubic), the wear integral over
 // every kinematic sample with the exact joint speeds; into o.wear. With `series`, exact dynamics at every
 // sample, written to it. Stops early (o.outranked) once the ff so far exceeds `bound`; with torque limits
 // checked, a torque over its limit at a dynamics sample rejects the branch.
