@@ -129,6 +129,13 @@ std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& u
                                     double q1_seed, unsigned branches) {
   std::vector<IkSolution> out;
   out.reserve(8);
+  solve_ur_ik(model, ur, X_RTip, out, q6_seed, q1_seed, branches);
+  return out;
+}
+
+void solve_ur_ik(const RobotModel& model, const UrGeometry& ur, const Pose& X_RTip, std::vector<IkSolution>& out,
+                 double q6_seed, double q1_seed, unsigned branches) {
+  out.clear();
   auto wanted = [&](char shoulder, char elbow, char wrist) {
     return (branches >> ur_branch_index(std::string{shoulder, elbow, wrist})) & 1u;
   };
@@ -149,7 +156,7 @@ std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& u
   TrigRoots s1 = solve_trig(n0.dot(r) - k1, w[0].cross(n0).dot(r), ur.c - k1, slack);
   if (!s1.ok && std::hypot(n0.dot(r) - k1, w[0].cross(n0).dot(r)) < 1e-9 && std::abs(ur.c - k1) < 1e-9)
     s1 = {true, q1_seed, 0.0};  // shoulder singularity: every q1 reaches; keep the seed
-  if (!s1.ok) return out;
+  if (!s1.ok) return;
   // names compare the two roots of each step (distinct names, swapping only where the roots meet):
   // shoulder L: the wrist point further in front of the arm's plane; wrist N: the larger sin q5;
   // elbow U: the elbow higher above the shoulder-wrist line along axis 1 (the base's up)
@@ -215,7 +222,7 @@ std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& u
         const std::optional<double> theta2 = theta2_roots[elbow];
         const double q2 = wrap_to_pi(s2 * *theta2), q3 = wrap_to_pi(s3 * theta3);
         const double q4 = wrap_to_pi(s4 * (q234 - *theta2 - theta3));
-        VectorX q(6);
+        JointVector q(6);
         q << q1, q2, q3, q4, q5, q6;
 
         // calibrated models: damped Newton (Levenberg-Marquardt) steps on the true model from the
@@ -237,12 +244,12 @@ std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& u
         }
         for (int i = 0; i < 6; ++i) q[i] = wrap_to_pi(q[i]);
 
-        const std::string name{shoulder_name, elbow_name, wrist_name};
-        out.push_back({name, q});
+        out.emplace_back();
+        out.back().branch = std::string{shoulder_name, elbow_name, wrist_name};
+        out.back().q = q;
       }
     }
   }
-  return out;
 }
 
 std::optional<VectorX> solve_numeric_ik(const RobotModel& model, const Pose& X_RTip, const VectorX& seed,

@@ -54,6 +54,9 @@ struct IkSolution {
 // `branches`: a bit set of ur_branch_index() values; only those branches are solved (all by default).
 std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& ur, const Pose& X_RTip,
                                     double q6_seed = 0.0, double q1_seed = 0.0, unsigned branches = kAllUrBranches);
+// The same into `out` (cleared first; its capacity is reused: no allocation per call once grown).
+void solve_ur_ik(const RobotModel& model, const UrGeometry& ur, const Pose& X_RTip, std::vector<IkSolution>& out,
+                 double q6_seed = 0.0, double q1_seed = 0.0, unsigned branches = kAllUrBranches);
 
 struct NumericIkOptions {
   double position_tolerance = 1e-10;  // m

@@ -191,12 +191,14 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
   KinematicsData data(model);
   Jacobian J(6, n), scaled(6, n);
   JointVector q(n), dq(n), ddq(n), candidate(n), q_pred(n), qd(n);
+  std::vector<IkSolution> common, common_all, mine;  // reused from sample to sample
   for (std::size_t k = 0; k < points.size(); ++k) {
     const Pose X_tip = tip_pose(k);
     // the closed form for the branches still followed; all 8 (once per sample, when needed) where a
     // branch's nearest solution carries another name or is not close, as near a place where two roots
     // meet and their names swap: the choice is then the nearest of all 8, as without the restriction
-    std::vector<IkSolution> common, common_all;
+    common.clear();
+    common_all.clear();
     unsigned live = 0;
     if (k > 0 && ur) {
       for (const Tracker& tr : trackers) {
@@ -204,7 +206,7 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
         if (tr.live) live |= i < 0 ? kAllUrBranches : 1u << i;
       }
       if (live == 0) break;
-      common = solve_ur_ik(model, *ur, X_tip, 0.0, 0.0, live);
+      solve_ur_ik(model, *ur, X_tip, common, 0.0, 0.0, live);
       if (live == kAllUrBranches) common_all = common;
     }
     for (Tracker& tr : trackers) {
@@ -236,7 +238,8 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
         const double du = points[k].u - points[k - 1].u;
         q_pred = tr.q_prev + tr.dq_prev * du + 0.5 * tr.ddq_prev * du * du;
         const bool own = !ur || std::abs(std::sin(tr.q_prev[4])) < 1e-3;
-        const std::vector<IkSolution> mine = own ? solutions_at(model, ur, X_tip, &tr.q_prev) : std::vector<IkSolution>{};
+        mine.clear();
+        if (own) mine = solutions_at(model, ur, X_tip, &tr.q_prev);
         double best = 1e300;
         auto nearest = [&](const std::vector<IkSolution>& found) {
           const IkSolution* chosen = nullptr;
@@ -260,7 +263,7 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
         // all 8 also where the branch's own solution is not close to its prediction (1e-4 rad; a smooth
         // path at 125 Hz predicts to about 1e-8): there another branch's root may be nearer
         if (!own && ur && live != kAllUrBranches && (!chosen || chosen->branch != b.name || best > 1e-4)) {
-          if (common_all.empty()) common_all = solve_ur_ik(model, *ur, X_tip, 0.0);
+          if (common_all.empty()) solve_ur_ik(model, *ur, X_tip, common_all, 0.0);
           chosen = nearest(common_all);
         }
         if (!chosen) {

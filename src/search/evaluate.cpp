@@ -177,6 +177,30 @@ std::unique_ptr<SearchProblem> SearchProblem::build(const StudySpec& study) {
         const double t1 = pt.samples[static_cast<std::size_t>(pt.dynamics_samples[m + 1])].t;
         if (tb > t0 - 1e-9 && tb < t1 + 1e-9) pt.dynamics_break[m] = 1;
       }
+    // the cubic (Lagrange) weights of the samples inside each interval: through the neighbouring
+    // dynamics samples of the same smooth stretch, fewer next to a breakpoint (the same for every candidate)
+    const std::size_t M = pt.dynamics_samples.size();
+    const auto& D = pt.dynamics_samples;
+    pt.dynamics_stencil.assign(M, {0, 0});
+    pt.dynamics_weights.assign(N, {0.0, 0.0, 0.0, 0.0});
+    for (std::size_t m = 0; m + 1 < M; ++m) {
+      std::size_t first = m, end = m + 2;
+      if (!pt.dynamics_break[m]) {
+        if (m > 0 && !pt.dynamics_break[m - 1]) first = m - 1;
+        if (m + 2 < M && !pt.dynamics_break[m + 1]) end = m + 3;
+      }
+      pt.dynamics_stencil[m] = {static_cast<int>(first), static_cast<int>(end)};
+      for (std::size_t k = static_cast<std::size_t>(D[m]) + 1; k < static_cast<std::size_t>(D[m + 1]); ++k)
+        for (std::size_t a = first; a < end; ++a) {
+          double w = 1.0;
+          for (std::size_t c = first; c < end; ++c)
+            if (c != a) {
+              const double tc = pt.samples[static_cast<std::size_t>(D[c])].t;
+              w *= (pt.samples[k].t - tc) / (pt.samples[static_cast<std::size_t>(D[a])].t - tc);
+            }
+          pt.dynamics_weights[k][a - first] = w;
+        }
+    }
   }
 
   // the payload in the tip frame
@@ -251,8 +275,6 @@ void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajec
   const PathTiming& timing = traj.timing;
   const std::size_t count = series ? b.q.size() : traj.dynamics_samples.size();
   auto sample = [&](std::size_t m) { return series ? m : static_cast<std::size_t>(traj.dynamics_samples[m]); };
-  // a breakpoint between dynamics samples m and m + 1 (never with series: every sample is exact)
-  auto breaks_after = [&](std::size_t m) { return !series && traj.dynamics_break[m] != 0; };
   WearIntegrator integ(problem.tau_max, problem.omega_max);
   std::vector<JointVector>& taus = scratch.taus;
   taus.resize(count);
@@ -292,25 +314,19 @@ void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajec
   integ.add(timing.t[sample(0)], taus[0], b.qd(sample(0), timing));
   JointVector tau_k(n);
   for (std::size_t m = 0; m + 1 < count; ++m) {
-    // the torques inside [d_m, d_m+1]: the cubic through the neighbouring exact samples of the same
-    // smooth stretch (no breakpoint between them), fewer points at its ends
-    std::size_t first = m, end = m + 2;  // the points used: [first, end)
-    if (!breaks_after(m)) {
-      if (m > 0 && !breaks_after(m - 1)) first = m - 1;
-      if (m + 2 < count && !breaks_after(m + 1)) end = m + 3;
-    }
-    if (!compute_through(end - 1)) return;
     const std::size_t d0 = sample(m), d1 = sample(m + 1);
-    for (std::size_t k = d0 + 1; k < d1; ++k) {
-      const double t = timing.t[k];
-      tau_k.setZero();
-      for (std::size_t i = first; i < end; ++i) {
-        double w = 1.0;
-        for (std::size_t j = first; j < end; ++j)
-          if (j != i) w *= (t - timing.t[sample(j)]) / (timing.t[sample(i)] - timing.t[sample(j)]);
-        tau_k += w * taus[i];
+    if (series) {
+      if (!compute_through(m + 1)) return;
+    } else {
+      // the torques inside [d_m, d_m+1] from the precomputed cubic weights (PreparedTrajectory)
+      const auto [first, end] = traj.dynamics_stencil[m];
+      if (!compute_through(static_cast<std::size_t>(end) - 1)) return;
+      for (std::size_t k = d0 + 1; k < d1; ++k) {
+        const std::array<double, 4>& w = traj.dynamics_weights[k];
+        tau_k = w[0] * taus[static_cast<std::size_t>(first)];
+        for (int i = 1; i < end - first; ++i) tau_k += w[static_cast<std::size_t>(i)] * taus[static_cast<std::size_t>(first + i)];
+        integ.add(timing.t[k], tau_k, b.qd(k, timing));
       }
-      integ.add(t, tau_k, b.qd(k, timing));
     }
     integ.add(timing.t[d1], taus[m + 1], b.qd(d1, timing));
     // the margin keeps rounding (partial_ff and the final ff are computed differently) from stopping
@@ -460,9 +476,12 @@ void evaluate_members(const SearchProblem& problem, const Candidate& candidate, 
       for (std::size_t i = 0; i < branches; ++i) world.reset(scratch.tracks[i]);
     }
     bool accept(std::size_t i, std::size_t, const JointVector& q, const KinematicsData& fk, Rejection& reason, std::string& detail) override {
-      const double t0 = seconds_now();
+      // its CPU time from every 16th call, times 16: two clock reads per call would cost a third of
+      // the check itself
+      const bool timed = (scratch.clearance_calls++ & 15u) == 0;
+      const double t0 = timed ? seconds_now() : 0.0;
       const bool clear = world.step(scratch.tracks[i], q, fk, X_CB, *scratch.clearance);
-      scratch.seconds.clearance += seconds_now() - t0;
+      if (timed) scratch.seconds.clearance += 16.0 * (seconds_now() - t0);
       if (!clear) {
         reason = Rejection::kCollision;
         detail = scratch.tracks[i].result.what;

@@ -4,6 +4,7 @@
 // wear criterion. One function serves `run` and `inspect` (DESIGN.md, Data flow). Model/data split: a
 // SearchProblem is built once and shared by threads; each thread owns an EvaluationScratch.
 
+#include <array>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -38,6 +39,9 @@ struct PreparedTrajectory {
   // dynamics samples up to the nearest breakpoints)
   std::vector<int> dynamics_samples;
   std::vector<char> dynamics_break;  // per dynamics sample: a breakpoint lies between it and the next
+  std::vector<std::pair<int, int>> dynamics_stencil;    // per dynamics sample m: the dynamics samples [first, end)
+                                                        // whose cubic gives the torques inside [m, m + 1]
+  std::vector<std::array<double, 4>> dynamics_weights;  // per kinematic sample inside an interval: their weights
   Vector3 centre = Vector3::Zero(); // of the TCP positions' bounding sphere
   double radius = 0.0;
 };
@@ -92,7 +96,8 @@ struct EvaluationScratch {
   std::vector<SharedBranchResult> tracked;
   std::vector<ClearanceTrack> tracks;  // per tracked branch
   std::vector<const SharedBranchResult*> kept;
-  std::vector<JointVector> taus;              // torques at the dynamics samples of one branch  // tracked branches behind the outcome's branches (this call)
+  std::vector<JointVector> taus;              // torques at the dynamics samples of one branch
+  unsigned long clearance_calls = 0;          // clearance checks so far (every 16th is timed)  // tracked branches behind the outcome's branches (this call)
   std::vector<std::string> lead;       // per trajectory: the policy branch of this thread's last valid evaluation,
                                        // whose dynamics go first (its ff bounds the others'; any order gives the same result)
   StageSeconds seconds;

@@ -23,20 +23,25 @@ WearIntegrator::WearIntegrator(const VectorX& tau_max, const VectorX& omega_max)
       last_tau_(VectorX::Zero(tau_max.size())) {}
 
 void WearIntegrator::add(double t, const Eigen::Ref<const VectorX>& tau, const Eigen::Ref<const VectorX>& omega) {
-  const JointVector power = tau.cwiseProduct(omega);
-  const double positive = power.array().max(0.0).sum();
-  if (samples_ == 0) {
-    t0_ = t;
-  } else {
-    const double dt = t - last_t_;
-    W_.array() += 0.5 * dt * (power.array().abs() + last_power_.array().abs());
-    tau2_.array() += 0.5 * dt * (tau.array().square() + last_tau_.array().square());
-    energy_ += 0.5 * dt * (positive + last_positive_);
+  // plain loops over the joints: this runs at every kinematic sample of every valid branch, where
+  // Eigen's expressions on 6-vectors of run-time size cost several times more
+  const Eigen::Index n = W_.size();
+  const double dt = samples_ == 0 ? 0.0 : t - last_t_;
+  if (samples_ == 0) t0_ = t;
+  double positive = 0.0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double power = tau[j] * omega[j];
+    positive += power > 0.0 ? power : 0.0;
+    if (samples_ > 0) {
+      W_[j] += 0.5 * dt * (std::abs(power) + std::abs(last_power_[j]));
+      tau2_[j] += 0.5 * dt * (tau[j] * tau[j] + last_tau_[j] * last_tau_[j]);
+    }
+    peak_tau_[j] = std::max(peak_tau_[j], std::abs(tau[j]));
+    peak_omega_[j] = std::max(peak_omega_[j], std::abs(omega[j]));
+    last_power_[j] = power;
+    last_tau_[j] = tau[j];
   }
-  peak_tau_ = peak_tau_.cwiseMax(tau.cwiseAbs());
-  peak_omega_ = peak_omega_.cwiseMax(omega.cwiseAbs());
-  last_power_ = power;
-  last_tau_ = tau;
+  if (samples_ > 0) energy_ += 0.5 * dt * (positive + last_positive_);
   last_positive_ = positive;
   last_t_ = t;
   ++samples_;
