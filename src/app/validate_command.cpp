@@ -52,10 +52,15 @@ int run_validate(const ValidateRequest& request, std::ostream& out, Diagnostics&
   long samples = 0;
   out << fmt::format("trajectories: {}\n", p.trajectories.size());
   for (const PreparedTrajectory& t : p.trajectories) {
-    out << fmt::format("  {:<10} length {:.4g} m, duration {:.4g} s at {:.4g} m/s, {} samples, weight {:.4g}\n", t.name, t.length, t.duration,
-                       t.speed, t.samples.size(), t.weight);
-    samples += static_cast<long>(t.samples.size());
+    // the speeds of one path share their samples' arc lengths (kinematics once for all of them)
+    const PreparedGroup& g = p.groups[t.group];
+    std::string shared;
+    for (const std::size_t other : g.trajectories)
+      if (&p.trajectories[other] != &t) shared += (shared.empty() ? "" : ", ") + p.trajectories[other].name;
+    out << fmt::format("  {:<10} length {:.4g} m, duration {:.4g} s at {:.4g} m/s, {} samples{}, weight {:.4g}\n", t.name, t.length,
+                       t.duration, t.speed, t.samples.size(), shared.empty() ? "" : " (the same arc lengths as " + shared + ")", t.weight);
   }
+  for (const PreparedGroup& g : p.groups) samples += static_cast<long>(g.s.size());
   const long n = static_cast<long>(p.candidate_count());
   std::string mountings;
   for (const Mounting& m : study.search.mountings) mountings += (mountings.empty() ? "" : ", ") + m.name;
@@ -75,7 +80,8 @@ int run_validate(const ValidateRequest& request, std::ostream& out, Diagnostics&
     long evaluated = 0;
     for (long i = 0; i < want; ++i) {
       const Candidate cand = candidate_at(p, (2 * i + 1) * n / (2 * want));
-      for (std::size_t t = 0; t < p.trajectories.size(); ++t) evaluate_candidate(p, cand, t, scratch);
+      std::vector<Outcome> outcomes;
+      for (std::size_t g = 0; g < p.groups.size(); ++g) evaluate_group(p, cand, g, scratch, outcomes);  // as the search does
       ++evaluated;
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -85,7 +91,7 @@ int run_validate(const ValidateRequest& request, std::ostream& out, Diagnostics&
                        "few seconds)\n",
                        format_duration(estimate), threads, evaluated);
   }
-  out << fmt::format("{} samples per candidate over all trajectories; {} warnings\n", samples, diagnostics.warning_count());
+  out << fmt::format("{} kinematic samples per candidate over all paths; {} warnings\n", samples, diagnostics.warning_count());
   out << "valid: the study loads; `wearplace run " << request.study << "` searches it\n";
   return 0;
 }
