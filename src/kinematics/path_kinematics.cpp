@@ -10,6 +10,8 @@ namespace wearplace {
 
 namespace {
 
+const double kWristSingular = std::asin(1e-3);  // rad
+
 // IK solutions at one sample: the closed form, or numeric (all seeds at the first sample, one seed after)
 std::vector<IkSolution> solutions_at(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X,
                                      const JointVector* seed) {
@@ -237,7 +239,9 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
         // closed form needs this branch's own q6
         const double du = points[k].u - points[k - 1].u;
         q_pred = tr.q_prev + tr.dq_prev * du + 0.5 * tr.ddq_prev * du * du;
-        const bool own = !ur || std::abs(std::sin(tr.q_prev[4])) < 1e-3;
+        // |sin q5| < 1e-3, without the sine: q5 within asin(1e-3) of 0 or of +-pi
+        const double q5 = std::abs(wrap_to_pi(tr.q_prev[4]));
+        const bool own = !ur || q5 < kWristSingular || M_PI - q5 < kWristSingular;
         mine.clear();
         if (own) mine = solutions_at(model, ur, X_tip, &tr.q_prev);
         double best = 1e300;
