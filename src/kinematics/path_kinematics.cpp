@@ -129,12 +129,7 @@ void track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur
     BranchResult& b = out[i];
     const TrackedTrajectory& on = s.on[0];
     b.name = s.name;
-    b.status = on.status;
-    b.failed_sample = on.failed_sample;
-    b.failed_time = on.failed_time;
-    b.detail = on.detail;
-    b.samples_done = on.samples_done;
-    b.min_singularity_measure = on.min_singularity_measure;
+    static_cast<TrackedTrajectory&>(b) = on;
     // the fully tracked samples before the failure
     const std::size_t keep = std::min(s.dq.size(), static_cast<std::size_t>(on.samples_done));
     b.q.assign(s.q.begin(), s.q.begin() + static_cast<long>(keep));

@@ -33,16 +33,6 @@ struct KinematicChecks {
   double singularity_threshold = 0.01;
 };
 
-struct BranchResult {
-  std::string name;
-  Rejection status = Rejection::kValid;
-  int failed_sample = -1;  // first failing sample (-1 when valid)
-  double failed_time = 0.0;
-  std::string detail;      // e.g. "joint 3 speed 3.3 rad/s > 3.14"
-  int samples_done = 0;    // samples tracked before the failure (all when valid)
-  std::vector<JointVector> q, qd, qdd;  // per tracked sample; q with the 2 pi offsets that fit the limits
-  double min_singularity_measure = 0.0;
-};
 
 // Reach of the arm from the origin of body 1 (on joint 1's axis, fixed in the base): the sum of the
 // distances between consecutive joint origins and to the tip, plus prismatic travel. Conservative: no
@@ -77,6 +67,11 @@ struct TrackedTrajectory {  // one branch on one trajectory
   std::string detail;
   int samples_done = 0;
   double min_singularity_measure = 0.0;
+};
+// One branch along one trajectory (the time as the parameter): its outcome and its joint trajectory.
+struct BranchResult : TrackedTrajectory {  // status, failed_sample/time, detail ("joint 3 speed 3.3 rad/s > 3.14"), ...
+  std::string name;
+  std::vector<JointVector> q, qd, qdd;  // per tracked sample; q with the 2 pi offsets that fit the limits
 };
 struct SharedBranchResult {
   std::string name;
