@@ -123,6 +123,66 @@ TEST(Search, StoppingTheDynamicsOfOutrankedBranchesChangesNoResult) {
   EXPECT_GT(several, 20) << "locations with more than one valid branch, where the early stop can act";
 }
 
+TEST(Search, TheSpeedsOfOnePathShareArcLengthsAndEachGetsWhatItWouldAlone) {
+  // A at 0.1 and 0.2 m/s (one group) and B at 0.2 m/s (its own)
+  const std::string more = fmt::format("  - {{name: A2, path: {}, speed: 0.2}}\n  - {{name: B2, path: {}, speed: 0.2}}\n",
+                                       source_path("examples/paths/A.yaml"), source_path("examples/paths/B.yaml"));
+  const StudySpec s = study("  spacing: 0.1\n  region: {min: [-0.2, 0.1, -0.4], max: [0.2, 0.4, -0.2]}", "dt: 0.008", more);
+  const std::unique_ptr<SearchProblem> p = SearchProblem::build(s);
+  ASSERT_EQ(p->groups.size(), 2u);
+  EXPECT_EQ(p->groups[0].trajectories, (std::vector<std::size_t>{0, 1}));
+  EXPECT_EQ(p->groups[1].trajectories, (std::vector<std::size_t>{2}));
+  // the slowest keeps its own samples every dt; the faster one steps at most dt at the same arc lengths
+  const TimedPath a1 = TimedPath::build(s.trajectories[0].path);
+  const std::vector<PathSample> own = a1.sample(0.008);
+  const PreparedTrajectory& slow = p->trajectories[0];
+  const PreparedTrajectory& fast = p->trajectories[1];
+  ASSERT_EQ(slow.samples.size(), own.size());
+  ASSERT_EQ(fast.samples.size(), own.size());
+  int finer = 0;
+  for (std::size_t k = 0; k < own.size(); ++k) {
+    EXPECT_EQ(slow.samples[k].t, own[k].t);
+    EXPECT_EQ(slow.samples[k].s, own[k].s);
+    EXPECT_EQ(fast.samples[k].s, own[k].s);
+    EXPECT_EQ(fast.samples[k].p, own[k].p);
+    if (k > 0) {
+      EXPECT_LE(fast.samples[k].t - fast.samples[k - 1].t, 0.008 * (1 + 1e-9));
+      finer += fast.samples[k].t - fast.samples[k - 1].t < 0.006;
+    }
+  }
+  EXPECT_GT(finer, static_cast<int>(own.size()) / 2) << "at twice the speed most steps are near 4 ms";
+  // followed together, each trajectory gets exactly what it gets followed alone
+  EvaluationScratch scratch(*p);
+  std::vector<Outcome> together;
+  int valid = 0, rejected = 0;
+  for (long c = 0; c < static_cast<long>(p->candidate_count()); ++c) {
+    const Candidate cand = candidate_at(*p, c);
+    evaluate_group(*p, cand, 0, scratch, together);
+    ASSERT_EQ(together.size(), 2u);
+    for (std::size_t m = 0; m < 2; ++m) {
+      const Outcome alone = evaluate_candidate(*p, cand, m, scratch);
+      const Outcome& o = together[m];
+      ASSERT_EQ(o.status, alone.status) << c << " " << m;
+      EXPECT_EQ(o.failed_sample, alone.failed_sample) << c;
+      EXPECT_EQ(o.failed_time, alone.failed_time) << c;
+      ASSERT_EQ(o.branches.size(), alone.branches.size()) << c;
+      for (std::size_t i = 0; i < o.branches.size(); ++i) {
+        EXPECT_EQ(o.branches[i].status, alone.branches[i].status) << c << " " << o.branches[i].name;
+        EXPECT_EQ(o.branches[i].failed_sample, alone.branches[i].failed_sample) << c << " " << o.branches[i].name;
+      }
+      if (o.status == Rejection::kValid) {
+        ++valid;
+        EXPECT_EQ(o.chosen()->name, alone.chosen()->name) << c;
+        EXPECT_EQ(o.chosen()->wear.ff, alone.chosen()->wear.ff) << c;
+      } else {
+        rejected += !o.screened;
+      }
+    }
+  }
+  EXPECT_GT(valid, 10);
+  EXPECT_GT(rejected, 10);
+}
+
 TEST(Search, TranslatingEverythingTogetherLeavesFfUnchanged) {
   const StudySpec base = study(kSmallGrid);
   StudySpec moved = base;
