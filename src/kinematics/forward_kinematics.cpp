@@ -27,7 +27,14 @@ void calc_forward_kinematics(const RobotModel& model, const Eigen::Ref<const Vec
     Pose& X_RC = data.X_RB[static_cast<std::size_t>(i) + 1];
     const Matrix3 R_RJ = X_RP.linear() * joint.X_PJ.linear();
     const Vector3 p_RJ = X_RP.translation() + X_RP.linear() * joint.X_PJ.translation();
-    if (joint.is_revolute()) {
+    if (joint.is_revolute() && joint.axis_J == Vector3::UnitZ()) {
+      // about z of the joint frame (every joint of most URDFs): R_RJ Rz(q) turns two columns
+      const double c = std::cos(q[i]), s = std::sin(q[i]);
+      X_RC.linear().col(0) = c * R_RJ.col(0) + s * R_RJ.col(1);
+      X_RC.linear().col(1) = c * R_RJ.col(1) - s * R_RJ.col(0);
+      X_RC.linear().col(2) = R_RJ.col(2);
+      X_RC.translation() = p_RJ;
+    } else if (joint.is_revolute()) {
       const Matrix3 R = rotation_about(joint.axis_J, q[i]);
       X_RC.linear() = R_RJ * R;
       X_RC.translation() = p_RJ;

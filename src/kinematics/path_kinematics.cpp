@@ -109,19 +109,23 @@ std::vector<BranchResult> track_branches(const RobotModel& model, const std::opt
 void track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp,
                     const std::vector<TcpSample>& samples, const KinematicChecks& checks, std::vector<BranchResult>& out,
                     SampleCheck* extra) {
-  // the time itself as the parameter: u = t, u_dot = 1, u_ddot = 0
-  std::vector<PathPoint> points(samples.size());
-  PathTiming timing;
+  // the time itself as the parameter: u = t, u_dot = 1, u_ddot = 0 (buffers kept by the thread)
+  thread_local std::vector<PathPoint> points;
+  thread_local PathTiming timing;
+  points.resize(samples.size());
+  timing.t.resize(samples.size());
   for (std::size_t k = 0; k < samples.size(); ++k) {
     points[k].u = samples[k].t;
     points[k].X_BaseTcp = samples[k].X_BaseTcp;
     points[k].V_u = samples[k].V;
     points[k].A_u = samples[k].A;
-    timing.t.push_back(samples[k].t);
+    timing.t[k] = samples[k].t;
   }
   timing.ud.assign(samples.size(), 1.0);
   timing.udd.assign(samples.size(), 0.0);
-  std::vector<SharedBranchResult> shared;
+  // the shared results' buffers stay with the thread and trade places with `out`'s (swap, no copy): a
+  // caller that reuses `out` allocates nothing once both have grown
+  thread_local std::vector<SharedBranchResult> shared;
   track_branches_shared(model, ur, X_TipTcp, points, {&timing}, checks, shared, extra);
   out.resize(shared.size());
   for (std::size_t i = 0; i < shared.size(); ++i) {
@@ -132,9 +136,12 @@ void track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur
     static_cast<TrackedTrajectory&>(b) = on;
     // the fully tracked samples before the failure
     const std::size_t keep = std::min(s.dq.size(), static_cast<std::size_t>(on.samples_done));
-    b.q.assign(s.q.begin(), s.q.begin() + static_cast<long>(keep));
-    b.qd.assign(s.dq.begin(), s.dq.begin() + static_cast<long>(keep));
-    b.qdd.assign(s.ddq.begin(), s.ddq.begin() + static_cast<long>(keep));
+    b.q.swap(s.q);
+    b.qd.swap(s.dq);
+    b.qdd.swap(s.ddq);
+    b.q.resize(keep);
+    b.qd.resize(keep);
+    b.qdd.resize(keep);
   }
 }
 

@@ -84,8 +84,9 @@ void BM_TrackBranches_PerSamplePerBranch(benchmark::State& state) {
   const std::vector<PathSample> path = TimedPath::build(spec).sample(0.008);
   const std::vector<TcpSample> samples = testing::in_base_frame(path, make_pose(Vector3(0.0, -0.25, -0.05)));
   double branch_samples = 0;
+  std::vector<BranchResult> r;  // reused, as the search reuses its buffers
   for (auto _ : state) {
-    const std::vector<BranchResult> r = track_branches(arm.model, g, Pose::Identity(), samples);
+    track_branches(arm.model, g, Pose::Identity(), samples, {}, r);
     for (const BranchResult& b : r) branch_samples += b.samples_done;
     benchmark::DoNotOptimize(r.data());
   }
