@@ -35,7 +35,7 @@ struct TrigRoots {
   bool clamped = false;  // |C / R| was a little above 1: the roots meet, with a small pose error
 };
 TrigRoots solve_trig(double A, double B, double C, double slack = 1e-10) {
-  const double R = std::hypot(A, B);
+  const double R = std::sqrt(A * A + B * B);  // hypot's care for overflow costs several times more
   if (R < 1e-12) return {};
   double ratio = C / R;
   if (std::abs(ratio) > 1.0 + slack) return {};
@@ -136,8 +136,8 @@ std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& u
 void solve_ur_ik(const RobotModel& model, const UrGeometry& ur, const Pose& X_RTip, std::vector<IkSolution>& out,
                  double q6_seed, double q1_seed, unsigned branches) {
   out.clear();
-  auto wanted = [&](char shoulder, char elbow, char wrist) {
-    return (branches >> ur_branch_index(std::string{shoulder, elbow, wrist})) & 1u;
+  auto wanted = [&](char shoulder, char elbow, char wrist) {  // ur_branch_index without a string
+    return (branches >> (4 * (shoulder == 'R') + 2 * (elbow == 'D') + (wrist == 'N'))) & 1u;
   };
   std::optional<KinematicsData> data;  // made only when a solution needs checking
   // a calibrated model is solved on its nominal structure: allow the roots a little slack, then polish
