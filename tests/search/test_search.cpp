@@ -313,7 +313,9 @@ TEST(Search, ClearanceWhileTrackingEqualsTheWholeTrajectoryCheck) {
         EXPECT_EQ(b.detail, oracle.what);
       } else if (k.status == Rejection::kValid) {
         EXPECT_EQ(b.status, Rejection::kValid) << c << " " << b.name;
-        EXPECT_EQ(b.min_clearance, oracle.min_clearance) << c << " " << b.name;
+        // the search follows the path by arc length from its exact geometry, the oracle by time from
+        // the sampled poses (a quaternion round trip): the same joint values to rounding
+        EXPECT_NEAR(b.min_clearance, oracle.min_clearance, 1e-12) << c << " " << b.name;
       } else {
         EXPECT_EQ(b.status, k.status) << c << " " << b.name;
         EXPECT_EQ(b.failed_sample, k.failed_sample) << c << " " << b.name;
