@@ -369,12 +369,16 @@ bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const Kinemat
   const double margin = w.cell.collision.margin, self_margin = w.cell.collision.self_margin;
   const int n = w.model.dof();
   const std::size_t k = t.samples++;
-  if (k > 0)
+  if (k > 0) {
+    double step[kMaxJointVector];  // |dq| once, then each capsule's bound (only joints before it have reach)
+    for (int j = 0; j < n; ++j) step[j] = std::abs(q[j] - t.q_prev[j]);
     for (std::size_t c = 0; c < nc; ++c) {
+      const std::vector<double>& r = w.reach[c];
       double d = 0.0;
-      for (int j = 0; j < n; ++j) d += w.reach[c][static_cast<std::size_t>(j)] * std::abs(q[j] - t.q_prev[j]);
+      for (int j = 0; j < n; ++j) d += r[static_cast<std::size_t>(j)] * step[j];
       t.moved[c] += d;
     }
+  }
   t.q_prev = q;
   bool placed = false;
   auto place = [&] {
