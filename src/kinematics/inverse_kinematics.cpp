@@ -116,14 +116,15 @@ std::optional<UrGeometry> detect_ur_geometry(const RobotModel& model) {
   return g;
 }
 
-int ur_branch_index(const std::string& name) {
-  if (name.size() != 3) return -1;
-  const int shoulder = name[0] == 'L' ? 0 : name[0] == 'R' ? 1 : -1;
-  const int elbow = name[1] == 'U' ? 0 : name[1] == 'D' ? 1 : -1;
-  const int wrist = name[2] == 'F' ? 0 : name[2] == 'N' ? 1 : -1;
+int ur_branch_index(char shoulder_letter, char elbow_letter, char wrist_letter) {
+  const int shoulder = shoulder_letter == 'L' ? 0 : shoulder_letter == 'R' ? 1 : -1;
+  const int elbow = elbow_letter == 'U' ? 0 : elbow_letter == 'D' ? 1 : -1;
+  const int wrist = wrist_letter == 'F' ? 0 : wrist_letter == 'N' ? 1 : -1;
   if (shoulder < 0 || elbow < 0 || wrist < 0) return -1;
   return 4 * shoulder + 2 * elbow + wrist;
 }
+
+int ur_branch_index(const std::string& name) { return name.size() == 3 ? ur_branch_index(name[0], name[1], name[2]) : -1; }
 
 std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& ur, const Pose& X_RTip, double q6_seed,
                                     double q1_seed, unsigned branches) {
@@ -136,9 +137,7 @@ std::vector<IkSolution> solve_ur_ik(const RobotModel& model, const UrGeometry& u
 void solve_ur_ik(const RobotModel& model, const UrGeometry& ur, const Pose& X_RTip, std::vector<IkSolution>& out,
                  double q6_seed, double q1_seed, unsigned branches) {
   out.clear();
-  auto wanted = [&](char shoulder, char elbow, char wrist) {  // ur_branch_index without a string
-    return (branches >> (4 * (shoulder == 'R') + 2 * (elbow == 'D') + (wrist == 'N'))) & 1u;
-  };
+  auto wanted = [&](char shoulder, char elbow, char wrist) { return (branches >> ur_branch_index(shoulder, elbow, wrist)) & 1u; };
   std::optional<KinematicsData> data;  // made only when a solution needs checking
   // a calibrated model is solved on its nominal structure: allow the roots a little slack, then polish
   const double slack = ur.exact ? 1e-10 : 1e-3;

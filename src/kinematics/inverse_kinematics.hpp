@@ -40,6 +40,7 @@ std::optional<UrGeometry> detect_ur_geometry(const RobotModel& model);
 // Index 0..7 of a closed-form branch name (4 shoulder + 2 elbow + wrist, with L U F = 0), -1 for
 // anything else.
 int ur_branch_index(const std::string& name);
+int ur_branch_index(char shoulder, char elbow, char wrist);  // the same from the three letters
 inline constexpr unsigned kAllUrBranches = 0xFFu;
 
 struct IkSolution {

@@ -371,7 +371,9 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
 
   for (Tracker& tr : trackers) {
     SharedBranchResult& b = *tr.b;
-    bool any_valid = false;
+    // the offsets of a timing still valid after its fit: valid timings cover every sample, so one set
+    // serves them all
+    std::optional<JointVector> valid_shift;
     for (std::size_t i = 0; i < T; ++i) {
       TrackedTrajectory& on = b.on[i];
       if (tr.following[i]) {
@@ -379,9 +381,9 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
         on.min_singularity_measure = tr.min_measure;
       }
       // position limits over what this timing followed: the 2 pi offsets that fit, or the first sample outside
+      JointVector shift = JointVector::Zero(n);
       if (checks.position_limits) {
         std::string detail;
-        JointVector shift;
         const std::optional<int> bad = fit_position_limits(model, b.q, tr.limits_count[i], shift, detail);
         if (bad && (on.status == Rejection::kValid || *bad <= on.failed_sample)) {
           on.status = Rejection::kPositionLimit;
@@ -391,15 +393,10 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
         }
       }
       on.samples_done = on.status == Rejection::kValid ? static_cast<int>(points.size()) : on.failed_sample;
-      any_valid |= on.status == Rejection::kValid;
+      if (on.status == Rejection::kValid && checks.position_limits) valid_shift = shift;
     }
-    // the valid timings cover every sample: one set of offsets serves them all
-    if (any_valid && checks.position_limits) {
-      std::string detail;
-      JointVector shift;
-      fit_position_limits(model, b.q, points.size(), shift, detail);
-      for (JointVector& q_k : b.q) q_k += shift;
-    }
+    if (valid_shift)
+      for (JointVector& q_k : b.q) q_k += *valid_shift;
     // keep the fully followed samples
     b.q.resize(b.dq.size());
   }

@@ -36,7 +36,6 @@ std::size_t dynamics_slot(const SearchProblem& problem, int mounting, int yaw) {
 
 }  // namespace
 
-
 std::unique_ptr<SearchProblem> SearchProblem::build(const StudySpec& study) {
   auto problem = std::make_unique<SearchProblem>();
   SearchProblem& p = *problem;
@@ -133,8 +132,6 @@ std::unique_ptr<SearchProblem> SearchProblem::build(const StudySpec& study) {
     const TrajectorySpec& t = study.trajectories[i];
     const TimedPath& path = paths[i];
     PreparedTrajectory& pt = p.trajectories[i];
-    pt.centre = p.groups[pt.group].centre;
-    pt.radius = p.groups[pt.group].radius;
     for (const PathSample& smp : pt.samples) {
       Wrench w;
       const int segment = path.geometry().pieces[path.geometry().piece_at(smp.s)].segment;
@@ -158,7 +155,8 @@ std::unique_ptr<SearchProblem> SearchProblem::build(const StudySpec& study) {
         next = pt.samples[k].t + spacing;
       }
     exact[N - 1] = 1;
-    for (const double tb : path.breakpoints()) {
+    const std::vector<double> breaks = path.breakpoints();
+    for (const double tb : breaks) {
       const auto after = std::lower_bound(pt.samples.begin(), pt.samples.end(), tb - 1e-12,
                                           [](const PathSample& smp, double time) { return smp.t < time; });
       const std::size_t k = static_cast<std::size_t>(after - pt.samples.begin());
@@ -170,12 +168,12 @@ std::unique_ptr<SearchProblem> SearchProblem::build(const StudySpec& study) {
     for (std::size_t k = 0; k < N; ++k)
       if (exact[k]) pt.dynamics_samples.push_back(static_cast<int>(k));
     // which intervals between consecutive dynamics samples hold a breakpoint (interpolation stops there)
-    pt.dynamics_break.assign(pt.dynamics_samples.size(), 0);
-    for (const double tb : path.breakpoints())
+    std::vector<char> breaks_after(pt.dynamics_samples.size(), 0);
+    for (const double tb : breaks)
       for (std::size_t m = 0; m + 1 < pt.dynamics_samples.size(); ++m) {
         const double t0 = pt.samples[static_cast<std::size_t>(pt.dynamics_samples[m])].t;
         const double t1 = pt.samples[static_cast<std::size_t>(pt.dynamics_samples[m + 1])].t;
-        if (tb > t0 - 1e-9 && tb < t1 + 1e-9) pt.dynamics_break[m] = 1;
+        if (tb > t0 - 1e-9 && tb < t1 + 1e-9) breaks_after[m] = 1;
       }
     // the cubic (Lagrange) weights of the samples inside each interval: through the neighbouring
     // dynamics samples of the same smooth stretch, fewer next to a breakpoint (the same for every candidate)
@@ -185,9 +183,9 @@ std::unique_ptr<SearchProblem> SearchProblem::build(const StudySpec& study) {
     pt.dynamics_weights.assign(N, {0.0, 0.0, 0.0, 0.0});
     for (std::size_t m = 0; m + 1 < M; ++m) {
       std::size_t first = m, end = m + 2;
-      if (!pt.dynamics_break[m]) {
-        if (m > 0 && !pt.dynamics_break[m - 1]) first = m - 1;
-        if (m + 2 < M && !pt.dynamics_break[m + 1]) end = m + 3;
+      if (!breaks_after[m]) {
+        if (m > 0 && !breaks_after[m - 1]) first = m - 1;
+        if (m + 2 < M && !breaks_after[m + 1]) end = m + 3;
       }
       pt.dynamics_stencil[m] = {static_cast<int>(first), static_cast<int>(end)};
       for (std::size_t k = static_cast<std::size_t>(D[m]) + 1; k < static_cast<std::size_t>(D[m + 1]); ++k)
@@ -339,7 +337,6 @@ void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajec
   o.wear = integ.finish();
 }
 
-
 namespace {
 
 // The outcome of one trajectory from the shared tracking: its branches' results, their dynamics, and
@@ -435,7 +432,7 @@ void evaluate_members(const SearchProblem& problem, const Candidate& candidate, 
       out[i].status = Rejection::kUnreachable;
       out[i].screened = true;
       out[i].failed_sample = static_cast<int>(k);
-      out[i].failed_time = k == 0 ? 0.0 : problem.trajectories[group.trajectories[members[i]]].timing.t[k];
+      out[i].failed_time = problem.trajectories[group.trajectories[members[i]]].timing.t[k];
     }
   };
 

@@ -38,12 +38,9 @@ struct PreparedTrajectory {
   // the samples between two of them are interpolated in time (the cubic through the neighbouring
   // dynamics samples up to the nearest breakpoints)
   std::vector<int> dynamics_samples;
-  std::vector<char> dynamics_break;  // per dynamics sample: a breakpoint lies between it and the next
   std::vector<std::pair<int, int>> dynamics_stencil;    // per dynamics sample m: the dynamics samples [first, end)
                                                         // whose cubic gives the torques inside [m, m + 1]
   std::vector<std::array<double, 4>> dynamics_weights;  // per kinematic sample inside an interval: their weights
-  Vector3 centre = Vector3::Zero(); // of the TCP positions' bounding sphere
-  double radius = 0.0;
 };
 
 // The trajectories of one path geometry (speeds of one path): followed together, q(s) computed once
