@@ -171,7 +171,21 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
     double min_measure = 1e300;
   };
   const std::vector<IkSolution> starts = solutions_at(model, ur, tip_pose(0), nullptr);
-  out.resize(starts.size());
+  // results beyond this call's branches wait with the thread, buffers and all, for a call with more:
+  // resizing would free the buffers and the next call would fault in fresh pages for them
+  thread_local std::vector<SharedBranchResult> spare;
+  while (out.size() > starts.size()) {
+    spare.push_back(std::move(out.back()));
+    out.pop_back();
+  }
+  while (out.size() < starts.size()) {
+    if (spare.empty()) {
+      out.emplace_back();
+    } else {
+      out.push_back(std::move(spare.back()));
+      spare.pop_back();
+    }
+  }
   std::vector<Tracker> trackers(starts.size());
   for (std::size_t i = 0; i < starts.size(); ++i) {
     Tracker& t = trackers[i];
