@@ -118,6 +118,7 @@ DynamicsData::DynamicsData(const DynamicsModel& model) : impl_(std::make_unique<
   impl_->udot.resize(m.dof);
   impl_->tau.resize(m.dof);
   impl_->body_forces.resize(m.matter.getNumBodies());
+  impl_->wrench_forces.resize(m.matter.getNumBodies());
   impl_->body_accelerations.resize(m.matter.getNumBodies());
 }
 
@@ -126,6 +127,16 @@ DynamicsData::DynamicsData(DynamicsData&&) noexcept = default;
 DynamicsData& DynamicsData::operator=(DynamicsData&&) noexcept = default;
 
 namespace {
+
+// the wrench on the tool at the TCP as Simbody wants it: in Ground, moment about the body origin
+SimTK::SpatialVec tool_force(const DynamicsModel::Impl& m, const DynamicsData::Impl& d, const Wrench& W_Tcp) {
+  const SimTK::Transform& X_GTool = m.matter.getMobilizedBody(m.tool_index).getBodyTransform(d.state);
+  const SimTK::Rotation R_GTcp = X_GTool.R() * m.X_ToolTcp.R();
+  const SimTK::Vec3 p_ToolTcp_G = X_GTool.R() * m.X_ToolTcp.p();
+  const SimTK::Vec3 f_G = R_GTcp * to_simtk(W_Tcp.force);
+  const SimTK::Vec3 t_G = R_GTcp * to_simtk(W_Tcp.torque) + SimTK::cross(p_ToolTcp_G, f_G);
+  return SimTK::SpatialVec(t_G, f_G);
+}
 
 // write q and qd into the state, realize velocities, and gather gravity plus the process wrench
 void prepare(const DynamicsModel::Impl& m, DynamicsData::Impl& d, const Eigen::Ref<const VectorX>& q,
@@ -138,15 +149,7 @@ void prepare(const DynamicsModel::Impl& m, DynamicsData::Impl& d, const Eigen::R
 
   const SimTK::Vector_<SimTK::SpatialVec>& gravity = m.gravity.getBodyForces(d.state);
   for (int b = 0; b < gravity.size(); ++b) d.body_forces[b] = gravity[b];
-  if (!W_Tcp.is_zero()) {
-    // the wrench acts on the tool at the TCP; Simbody wants it in Ground, moment about the body origin
-    const SimTK::Transform& X_GTool = m.matter.getMobilizedBody(m.tool_index).getBodyTransform(d.state);
-    const SimTK::Rotation R_GTcp = X_GTool.R() * m.X_ToolTcp.R();
-    const SimTK::Vec3 p_ToolTcp_G = X_GTool.R() * m.X_ToolTcp.p();
-    const SimTK::Vec3 f_G = R_GTcp * to_simtk(W_Tcp.force);
-    const SimTK::Vec3 t_G = R_GTcp * to_simtk(W_Tcp.torque) + SimTK::cross(p_ToolTcp_G, f_G);
-    d.body_forces[m.tool_index] += SimTK::SpatialVec(t_G, f_G);
-  }
+  if (!W_Tcp.is_zero()) d.body_forces[m.tool_index] += tool_force(m, d, W_Tcp);
 }
 
 }  // namespace
@@ -161,6 +164,34 @@ void calc_inverse_dynamics(const DynamicsModel& model, DynamicsData& data, const
   // residual = M qdd + c - applied: the joint forces that produce qdd
   m.matter.calcResidualForceIgnoringConstraints(d.state, d.no_mobility_forces, d.body_forces, d.udot, d.tau);
   for (int i = 0; i < m.dof; ++i) tau[i] = d.tau[i];
+}
+
+void calc_path_dynamics_terms(const DynamicsModel& model, DynamicsData& data, const Eigen::Ref<const VectorX>& q,
+                              const Eigen::Ref<const VectorX>& q_s, const Eigen::Ref<const VectorX>& q_ss,
+                              Eigen::Ref<VectorX> a, Eigen::Ref<VectorX> b, Eigen::Ref<VectorX> g) {
+  const DynamicsModel::Impl& m = model.impl();
+  DynamicsData::Impl& d = data.impl();
+  prepare(m, d, q, q_s, {});  // the speeds q_s: c(q, q_s)
+  // b: the residual with udot = q_ss and no applied force, M q_ss + c(q, q_s)
+  for (int i = 0; i < m.dof; ++i) d.udot[i] = q_ss[i];
+  m.matter.calcResidualForceIgnoringConstraints(d.state, d.no_mobility_forces, d.no_body_forces, d.udot, d.tau);
+  for (int i = 0; i < m.dof; ++i) b[i] = d.tau[i];
+  // a = M q_s
+  for (int i = 0; i < m.dof; ++i) d.udot[i] = q_s[i];
+  m.matter.multiplyByM(d.state, d.udot, d.tau);
+  for (int i = 0; i < m.dof; ++i) a[i] = d.tau[i];
+  // g = -J^T F_gravity: the applied forces enter the residual with a minus sign
+  m.matter.multiplyBySystemJacobianTranspose(d.state, d.body_forces, d.tau);
+  for (int i = 0; i < m.dof; ++i) g[i] = -d.tau[i];
+}
+
+void calc_wrench_term(const DynamicsModel& model, DynamicsData& data, const Wrench& W_Tcp, Eigen::Ref<VectorX> w) {
+  const DynamicsModel::Impl& m = model.impl();
+  DynamicsData::Impl& d = data.impl();
+  for (int b = 0; b < d.wrench_forces.size(); ++b) d.wrench_forces[b] = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
+  d.wrench_forces[m.tool_index] = tool_force(m, d, W_Tcp);
+  m.matter.multiplyBySystemJacobianTranspose(d.state, d.wrench_forces, d.tau);
+  for (int i = 0; i < m.dof; ++i) w[i] = -d.tau[i];
 }
 
 void calc_forward_dynamics(const DynamicsModel& model, DynamicsData& data, const Eigen::Ref<const VectorX>& q,

@@ -70,6 +70,19 @@ void calc_inverse_dynamics(const DynamicsModel& model, DynamicsData& data, const
                            const Eigen::Ref<const VectorX>& qd, const Eigen::Ref<const VectorX>& qdd,
                            Eigen::Ref<VectorX> tau, const Wrench& W_Tcp = {});
 
+// The inverse dynamics of a path q(s) for every timing s(t) at once. With qd = q_s s_dot and
+// qdd = q_s s_ddot + q_ss s_dot^2 (q_s = dq/ds, q_ss = d2q/ds2), the joint forces are
+//   tau = a s_ddot + b s_dot^2 + g,
+// a = M(q) q_s, b = M(q) q_ss + c(q, q_s) (c: the Coriolis and centrifugal forces, quadratic in the speeds),
+// g = the joint forces that hold gravity (with the payload). One Simbody state serves all three: about
+// the cost of one calc_inverse_dynamics plus two O(n) products. Vectors have dof() entries.
+void calc_path_dynamics_terms(const DynamicsModel& model, DynamicsData& data, const Eigen::Ref<const VectorX>& q,
+                              const Eigen::Ref<const VectorX>& q_s, const Eigen::Ref<const VectorX>& q_ss,
+                              Eigen::Ref<VectorX> a, Eigen::Ref<VectorX> b, Eigen::Ref<VectorX> g);
+// After calc_path_dynamics_terms at q: the joint forces that hold the wrench W_Tcp (TCP frame, moment
+// about the TCP) acting on the tool, to add to g.
+void calc_wrench_term(const DynamicsModel& model, DynamicsData& data, const Wrench& W_Tcp, Eigen::Ref<VectorX> w);
+
 // Accelerations qdd produced by joint forces tau at (q, qd), same forces as above (articulated-body
 // algorithm). Needs a positive-definite mass matrix: a massless last body makes it singular.
 void calc_forward_dynamics(const DynamicsModel& model, DynamicsData& data, const Eigen::Ref<const VectorX>& q,

@@ -32,6 +32,8 @@ struct DynamicsData::Impl {
   SimTK::Vector udot;
   SimTK::Vector tau;
   SimTK::Vector_<SimTK::SpatialVec> body_forces;
+  SimTK::Vector_<SimTK::SpatialVec> wrench_forces;      // the process wrench alone (calc_wrench_term)
+  SimTK::Vector_<SimTK::SpatialVec> no_body_forces;     // empty: none
   SimTK::Vector_<SimTK::SpatialVec> body_accelerations;  // forward dynamics output
 };
 

@@ -59,6 +59,23 @@ void BM_Wearplace_InverseDynamicsWithWrench(benchmark::State& state) {
 }
 BENCHMARK(BM_Wearplace_InverseDynamicsWithWrench);
 
+// the three terms of a path's dynamics (a, b, g: every timing of the path from one call)
+void BM_Wearplace_PathDynamicsTerms(benchmark::State& state) {
+  const DynamicsModel model(ur3());
+  DynamicsData data(model);
+  const States s(6);
+  VectorX a(6), b(6), g(6);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    calc_path_dynamics_terms(model, data, s.q[i], s.qd[i], s.qdd[i], a, b, g);
+    benchmark::DoNotOptimize(a.data());
+    benchmark::DoNotOptimize(b.data());
+    benchmark::DoNotOptimize(g.data());
+    i = (i + 1) % s.size();
+  }
+}
+BENCHMARK(BM_Wearplace_PathDynamicsTerms);
+
 // the bare Simbody recipe (DESIGN.md): Q, U into one state, realize Velocity, residual with gravity
 void BM_SimbodyBare_InverseDynamics(benchmark::State& state) {
   const DynamicsModel model(ur3());

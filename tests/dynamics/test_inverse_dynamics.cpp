@@ -114,6 +114,38 @@ TEST(InverseDynamics, ProcessWrenchAgreesWithKdlAndWithTheJacobianTranspose) {
   }
 }
 
+// a s_ddot + b s_dot^2 + g (+ the wrench term) is the inverse dynamics of qd = q_s s_dot,
+// qdd = q_s s_ddot + q_ss s_dot^2, for any timing: one set of terms serves every speed of a path
+TEST(InverseDynamics, PathTermsGiveTheTorquesOfEveryTiming) {
+  for (const Arm& arm : {ur3_arm(), tilted_arm()}) {
+    const int n = arm.model.dof();
+    DynamicsOptions options;
+    options.X_TipTcp = make_pose(Vector3(0.02, -0.01, 0.15), Vector3(0.3, 0.2, -0.4));
+    options.payload.mass = 1.2;
+    options.payload.p_TipCom = Vector3(0.01, 0.0, 0.05);
+    options.gravity_R = Vector3(1.0, -2.0, -9.0);
+    const DynamicsModel model(arm.model, options);
+    DynamicsData data(model);
+    RandomStates random(11);
+    const Wrench W{Vector3(12.0, -4.0, 30.0), Vector3(0.5, 1.5, -0.8)};
+    VectorX a(n), b(n), g(n), w(n);
+    double worst = 0.0;
+    for (int s = 0; s < 50; ++s) {
+      const VectorX q = random.uniform(n, M_PI), q_s = random.uniform(n, 20.0), q_ss = random.uniform(n, 200.0);
+      calc_path_dynamics_terms(model, data, q, q_s, q_ss, a, b, g);
+      calc_wrench_term(model, data, W, w);
+      for (const double s_dot : {0.0, 0.05, 0.2}) {
+        for (const double s_ddot : {-0.5, 0.0, 1.0}) {
+          const VectorX qd = q_s * s_dot, qdd = q_s * s_ddot + q_ss * s_dot * s_dot;
+          worst = std::max(worst, relative_error(VectorX(a * s_ddot + b * s_dot * s_dot + g), tau_of(model, q, qd, qdd), 1e-3));
+          worst = std::max(worst, relative_error(VectorX(a * s_ddot + b * s_dot * s_dot + g + w), tau_of(model, q, qd, qdd, W), 1e-3));
+        }
+      }
+    }
+    EXPECT_LT(worst, 1e-12) << arm.model.name;
+  }
+}
+
 TEST(InverseDynamics, PayloadAgreesWithKdlOnALinkFixedToTheTip) {
   // the same payload once as our option, once as a URDF link fixed to tool0 for KDL
   const Arm arm = ur3_arm();
