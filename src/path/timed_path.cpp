@@ -312,19 +312,31 @@ bool same_geometry(const PathSpec& a, const PathSpec& b) {
   return true;
 }
 
-std::vector<double> TimedPath::breakpoints() const {
-  std::vector<double> times;
-  for (const ProfilePhase& p : profile_.phases) times.push_back(p.t0);
-  for (const PathPiece& piece : geometry_.pieces) times.push_back(profile_.time_at(piece.s0));
-  for (const Window& w : windows_) times.push_back(profile_.time_at(w.s_a));
+std::vector<double> TimedPath::geometric_breakpoints() const {
+  std::vector<double> at;
+  for (const PathPiece& piece : geometry_.pieces) at.push_back(piece.s0);
+  for (const Window& w : windows_) {
+    at.push_back(w.s_a);
+    at.push_back(w.s_b);
+  }
   // a tool following the tangent: the ends of the turn-rate ramps on arcs, where the angular jerk jumps
   if (windows_.empty() && spec_.orientation.kind == OrientationSpec::Kind::kFollowTangent)
     for (const PathPiece& piece : geometry_.pieces)
       if (piece.kind == PathPiece::Kind::kArc) {
         const double l = ramp_length(piece, spec_.orientation.tangent_ramp);
-        times.push_back(profile_.time_at(piece.s0 + l));
-        times.push_back(profile_.time_at(piece.s0 + piece.length - l));
+        at.push_back(piece.s0 + l);
+        at.push_back(piece.s0 + piece.length - l);
       }
+  at.push_back(length());
+  std::sort(at.begin(), at.end());
+  at.erase(std::unique(at.begin(), at.end(), [](double a, double b) { return std::abs(a - b) < 1e-12; }), at.end());
+  return at;
+}
+
+std::vector<double> TimedPath::breakpoints() const {
+  std::vector<double> times;
+  for (const ProfilePhase& p : profile_.phases) times.push_back(p.t0);
+  for (const double s : geometric_breakpoints()) times.push_back(profile_.time_at(s));
   times.push_back(duration());
   std::sort(times.begin(), times.end());
   times.erase(std::unique(times.begin(), times.end(), [](double a, double b) { return std::abs(a - b) < 1e-12; }),

@@ -59,6 +59,9 @@ class TimedPath {
   // times of piece joins, profile phase changes, orientation windows and (following the tangent) the
   // ends of the turn-rate ramps on arcs, ascending, from 0 to T: where accelerations or their rates jump
   std::vector<double> breakpoints() const;
+  // the arc lengths where the geometry's derivatives by s (or their rates) jump, whatever the timing:
+  // piece joins, orientation windows' ends, turn-rate ramp ends; ascending, from 0 to the length
+  std::vector<double> geometric_breakpoints() const;
 
   const PathSpec& spec() const { return spec_; }
   const PathGeometry& geometry() const { return geometry_; }

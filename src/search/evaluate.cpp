@@ -34,6 +34,56 @@ std::size_t dynamics_slot(const SearchProblem& problem, int mounting, int yaw) {
   return static_cast<std::size_t>(mounting) * problem.study.search.yaw.size() + static_cast<std::size_t>(yaw);
 }
 
+// The cubic (Lagrange) weights of the samples between the dynamics samples D, in the coordinate x (arc
+// length or time) of the samples: through the neighbouring dynamics samples of the same smooth stretch,
+// fewer next to a breakpoint (`breaks`, in x). Also which intervals hold a breakpoint.
+void interpolation_weights(const std::vector<double>& x, const std::vector<int>& D, const std::vector<double>& breaks,
+                           DynamicsInterpolation& out) {
+  const std::size_t M = D.size();
+  auto at = [&](std::size_t m) { return x[static_cast<std::size_t>(D[m])]; };
+  out.broken.assign(M, 0);
+  for (const double b : breaks)
+    for (std::size_t m = 0; m + 1 < M; ++m)
+      if (b > at(m) - 1e-9 && b < at(m + 1) + 1e-9) out.broken[m] = 1;
+  out.stencil.assign(M, {0, 0});
+  out.weights.assign(x.size(), {0.0, 0.0, 0.0, 0.0});
+  for (std::size_t m = 0; m + 1 < M; ++m) {
+    std::size_t first = m, end = m + 2;
+    if (!out.broken[m]) {
+      if (m > 0 && !out.broken[m - 1]) first = m - 1;
+      if (m + 2 < M && !out.broken[m + 1]) end = m + 3;
+    }
+    out.stencil[m] = {static_cast<int>(first), static_cast<int>(end)};
+    for (std::size_t k = static_cast<std::size_t>(D[m]) + 1; k < static_cast<std::size_t>(D[m + 1]); ++k)
+      for (std::size_t a = first; a < end; ++a) {
+        double w = 1.0;
+        for (std::size_t c = first; c < end; ++c)
+          if (c != a) w *= (x[k] - at(c)) / (at(a) - at(c));
+        out.weights[k][a - first] = w;
+      }
+  }
+}
+
+// The group's dynamics samples: every `every`-th shared sample, the last, and either side of every
+// geometric breakpoint (arc lengths).
+std::vector<int> dynamics_samples(const std::vector<double>& s, const std::vector<double>& breaks, int every) {
+  const std::size_t N = s.size();
+  std::vector<char> exact(N, 0);
+  for (std::size_t k = 0; k < N; k += static_cast<std::size_t>(every)) exact[k] = 1;
+  exact[N - 1] = 1;
+  for (const double sb : breaks) {
+    const std::size_t k = static_cast<std::size_t>(std::lower_bound(s.begin(), s.end(), sb - 1e-12) - s.begin());
+    if (k < N) exact[k] = 1;
+    if (k > 0) exact[k - 1] = 1;
+    // a sample on the breakpoint itself may carry either side's derivatives: both neighbours exact
+    if (k + 1 < N && s[k] - sb < 1e-9) exact[k + 1] = 1;
+  }
+  std::vector<int> D;
+  for (std::size_t k = 0; k < N; ++k)
+    if (exact[k]) D.push_back(static_cast<int>(k));
+  return D;
+}
+
 }  // namespace
 
 std::unique_ptr<SearchProblem> SearchProblem::build(const StudySpec& study) {
@@ -142,65 +192,17 @@ std::unique_ptr<SearchProblem> SearchProblem::build(const StudySpec& study) {
         }
       pt.wrench.push_back(w);
     }
-    // exact dynamics at the first sample, then at the first sample at least dynamics_every x dt later
-    // (every dynamics_every-th sample of the slowest trajectory), either side of every breakpoint, and
-    // the last
-    const std::size_t N = pt.samples.size();
-    std::vector<char> exact(N, 0);
-    const double spacing = study.simulation.dynamics_every * dt * (1.0 - 1e-9);
-    double next = 0.0;
-    for (std::size_t k = 0; k < N; ++k)
-      if (pt.samples[k].t >= next) {
-        exact[k] = 1;
-        next = pt.samples[k].t + spacing;
-      }
-    exact[N - 1] = 1;
-    const std::vector<double> breaks = path.breakpoints();
-    for (const double tb : breaks) {
-      const auto after = std::lower_bound(pt.samples.begin(), pt.samples.end(), tb - 1e-12,
-                                          [](const PathSample& smp, double time) { return smp.t < time; });
-      const std::size_t k = static_cast<std::size_t>(after - pt.samples.begin());
-      if (k < N) exact[k] = 1;
-      if (k > 0) exact[k - 1] = 1;
-      // a sample on the breakpoint itself may carry either side's acceleration: both neighbours exact
-      if (k + 1 < N && pt.samples[k].t - tb < 1e-9) exact[k + 1] = 1;
-    }
-    for (std::size_t k = 0; k < N; ++k)
-      if (exact[k]) pt.dynamics_samples.push_back(static_cast<int>(k));
-    // which intervals between consecutive dynamics samples hold a breakpoint (interpolation stops there)
-    std::vector<char> breaks_after(pt.dynamics_samples.size(), 0);
-    for (const double tb : breaks)
-      for (std::size_t m = 0; m + 1 < pt.dynamics_samples.size(); ++m) {
-        const double t0 = pt.samples[static_cast<std::size_t>(pt.dynamics_samples[m])].t;
-        const double t1 = pt.samples[static_cast<std::size_t>(pt.dynamics_samples[m + 1])].t;
-        if (tb > t0 - 1e-9 && tb < t1 + 1e-9) breaks_after[m] = 1;
-      }
-    // the cubic (Lagrange) weights of the samples inside each interval: through the neighbouring
-    // dynamics samples of the same smooth stretch, fewer next to a breakpoint (the same for every candidate)
-    const std::size_t M = pt.dynamics_samples.size();
-    const auto& D = pt.dynamics_samples;
-    pt.dynamics_stencil.assign(M, {0, 0});
-    pt.dynamics_weights.assign(N, {0.0, 0.0, 0.0, 0.0});
-    for (std::size_t m = 0; m + 1 < M; ++m) {
-      std::size_t first = m, end = m + 2;
-      if (!breaks_after[m]) {
-        if (m > 0 && !breaks_after[m - 1]) first = m - 1;
-        if (m + 2 < M && !breaks_after[m + 1]) end = m + 3;
-      }
-      pt.dynamics_stencil[m] = {static_cast<int>(first), static_cast<int>(end)};
-      for (std::size_t k = static_cast<std::size_t>(D[m]) + 1; k < static_cast<std::size_t>(D[m + 1]); ++k)
-        for (std::size_t a = first; a < end; ++a) {
-          double w = 1.0;
-          for (std::size_t c = first; c < end; ++c)
-            if (c != a) {
-              const double tc = pt.samples[static_cast<std::size_t>(D[c])].t;
-              w *= (pt.samples[k].t - tc) / (pt.samples[static_cast<std::size_t>(D[a])].t - tc);
-            }
-          pt.dynamics_weights[k][a - first] = w;
-        }
-    }
+    pt.has_wrench = std::any_of(pt.wrench.begin(), pt.wrench.end(), [](const Wrench& w) { return !w.is_zero(); });
   }
-
+  // the dynamics samples of each group, with the terms' weights in s (across the timings' breakpoints)
+  // and each trajectory's torques' weights in its time (up to its breakpoints)
+  for (PreparedGroup& group : p.groups) {
+    const std::vector<double> breaks = paths[group.trajectories[0]].geometric_breakpoints();
+    group.dynamics_samples = dynamics_samples(group.s, breaks, study.simulation.dynamics_every);
+    interpolation_weights(group.s, group.dynamics_samples, breaks, group.terms);
+    for (const std::size_t i : group.trajectories)
+      interpolation_weights(p.trajectories[i].timing.t, group.dynamics_samples, paths[i].breakpoints(), p.trajectories[i].torques);
+  }
   // the payload in the tip frame
   DynamicsOptions options;
   options.X_TipTcp = p.X_TipTcp;
@@ -265,64 +267,125 @@ Candidate candidate_at(const SearchProblem& p, long index) {
 }
 
 void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajectory& traj, const Candidate& candidate,
-                              const SharedBranchResult& b, BranchOutcome& o, EvaluationScratch& scratch, Series* series, double bound) {
+                              const SharedBranchResult& b, BranchOutcome& o, EvaluationScratch& scratch, Series* series, double bound,
+                              BranchDynamicsTerms* shared) {
   StageTimer timer(scratch.seconds.dynamics);
   const std::size_t slot = dynamics_slot(problem, candidate.mounting, candidate.yaw);
+  const DynamicsModel& model = *problem.dynamics[slot];
+  DynamicsData& data = *scratch.dynamics[slot];
   const int n = problem.model.dof();
   const bool check_torque = problem.study.simulation.torque_limits;
   const PathTiming& timing = traj.timing;
-  const std::size_t count = series ? b.q.size() : traj.dynamics_samples.size();
-  auto sample = [&](std::size_t m) { return series ? m : static_cast<std::size_t>(traj.dynamics_samples[m]); };
   WearIntegrator integ(problem.tau_max, problem.omega_max);
-  std::vector<JointVector>& taus = scratch.taus;
-  taus.resize(count);
-  VectorX tau(n);
-  std::size_t computed = 0;
-  // exact torques at dynamics samples 0..m; false when one is over its limit (checked)
-  auto compute_through = [&](std::size_t m) {
-    for (; computed <= m && computed < count; ++computed) {
-      const std::size_t d = sample(computed);
+  // false (and the branch rejected) when a torque at sample d is over its limit (checked)
+  auto within_limits = [&](const VectorX& tau, std::size_t d) {
+    if (!check_torque) return true;
+    int over = -1;
+    for (int j = 0; j < n && over < 0; ++j)
+      if (std::abs(tau[j]) > problem.tau_max[j]) over = j;
+    if (over < 0) return true;
+    o.status = Rejection::kTorqueLimit;
+    o.failed_sample = static_cast<int>(d);
+    o.failed_time = timing.t[d];
+    o.samples_done = static_cast<int>(d);
+    o.detail = fmt::format("joint {} torque {:.4g} N m > {:.4g}", over + 1, std::abs(tau[over]), problem.tau_max[over]);
+    return false;
+  };
+
+  if (series) {
+    // exact dynamics at every sample
+    VectorX tau(n);
+    for (std::size_t d = 0; d < b.q.size(); ++d) {
       const JointVector qd = b.qd(d, timing), qdd = b.qdd(d, timing);
-      calc_inverse_dynamics(*problem.dynamics[slot], *scratch.dynamics[slot], b.q[d], qd, qdd, tau, traj.wrench[d]);
-      taus[computed] = tau;
-      if (check_torque) {
-        int over = -1;
-        for (int j = 0; j < n && over < 0; ++j)
-          if (std::abs(tau[j]) > problem.tau_max[j]) over = j;
-        if (over >= 0) {
-          o.status = Rejection::kTorqueLimit;
-          o.failed_sample = static_cast<int>(d);
-          o.failed_time = timing.t[d];
-          o.samples_done = static_cast<int>(d);
-          o.detail = fmt::format("joint {} torque {:.4g} N m > {:.4g}", over + 1, std::abs(tau[over]), problem.tau_max[over]);
-          return false;
+      calc_inverse_dynamics(model, data, b.q[d], qd, qdd, tau, traj.wrench[d]);
+      if (!within_limits(tau, d)) return;
+      series->t.push_back(timing.t[d]);
+      series->q.push_back(b.q[d]);
+      series->qd.push_back(qd);
+      series->qdd.push_back(qdd);
+      series->tau.push_back(tau);
+      integ.add(timing.t[d], tau, qd);
+    }
+    o.wear = integ.finish();
+    return;
+  }
+
+  const PreparedGroup& group = problem.groups[traj.group];
+  const std::vector<int>& D = group.dynamics_samples;
+  const std::size_t M = D.size();
+  BranchDynamicsTerms& terms = shared ? *shared : scratch.own_terms;
+  if (!shared) terms.computed = 0;
+  if (terms.a.size() < M) {
+    terms.a.resize(M, JointVector::Zero(n));
+    terms.b.resize(M, JointVector::Zero(n));
+    terms.g.resize(M, JointVector::Zero(n));
+  }
+  if (terms.gw.size() < group.trajectories.size()) terms.gw.resize(group.trajectories.size());
+  const std::vector<JointVector>& g = traj.has_wrench ? terms.gw[traj.member] : terms.g;
+  std::vector<JointVector>& taus = scratch.taus;  // this trajectory's, at the dynamics samples
+  if (taus.size() < M) taus.resize(M, JointVector::Zero(n));
+  std::size_t done = 0;  // dynamics samples with this trajectory's torques
+  VectorX w(n);
+  // the terms (shared by the group) and this trajectory's torques at dynamics samples 0..m
+  auto compute_through = [&](std::size_t m) {
+    for (; terms.computed <= m && terms.computed < M; ++terms.computed) {
+      const std::size_t c = terms.computed, d = static_cast<std::size_t>(D[c]);
+      calc_path_dynamics_terms(model, data, b.q[d], b.dq[d], b.ddq[d], terms.a[c], terms.b[c], terms.g[c]);
+      for (std::size_t member = 0; member < group.trajectories.size(); ++member) {
+        const PreparedTrajectory& other = problem.trajectories[group.trajectories[member]];
+        if (!other.has_wrench) continue;
+        std::vector<JointVector>& gw = terms.gw[member];
+        if (gw.size() < M) gw.resize(M, JointVector::Zero(n));
+        gw[c] = terms.g[c];
+        if (!other.wrench[d].is_zero()) {
+          calc_wrench_term(model, data, other.wrench[d], w);
+          gw[c] += w;
         }
       }
-      if (series) {
-        series->t.push_back(timing.t[d]);
-        series->q.push_back(b.q[d]);
-        series->qd.push_back(qd);
-        series->qdd.push_back(qdd);
-        series->tau.push_back(tau);
-      }
+    }
+    for (; done <= m && done < M; ++done) {
+      const std::size_t d = static_cast<std::size_t>(D[done]);
+      const double sdd = timing.udd[d], sd2 = timing.ud[d] * timing.ud[d];
+      JointVector& tau = taus[done];
+      for (int j = 0; j < n; ++j) tau[j] = terms.a[done][j] * sdd + terms.b[done][j] * sd2 + g[done][j];
+      if (!within_limits(tau, d)) return false;
     }
     return true;
   };
   if (!compute_through(0)) return;
-  integ.add(timing.t[sample(0)], taus[0], b.qd(sample(0), timing));
+  integ.add(timing.t[static_cast<std::size_t>(D[0])], taus[0], b.qd(static_cast<std::size_t>(D[0]), timing));
   JointVector tau_k(n);
-  for (std::size_t m = 0; m + 1 < count; ++m) {
-    const std::size_t d0 = sample(m), d1 = sample(m + 1);
-    if (series) {
-      if (!compute_through(m + 1)) return;
-    } else {
-      // the torques inside [d_m, d_m+1] from the precomputed cubic weights (PreparedTrajectory)
-      const auto [first, end] = traj.dynamics_stencil[m];
+  for (std::size_t m = 0; m + 1 < M; ++m) {
+    const std::size_t d0 = static_cast<std::size_t>(D[m]), d1 = static_cast<std::size_t>(D[m + 1]);
+    if (!traj.torques.broken[m]) {
+      // a smooth stretch of this timing: its torques' cubic in time (PreparedTrajectory::torques)
+      const auto [first, end] = traj.torques.stencil[m];
       if (!compute_through(static_cast<std::size_t>(end) - 1)) return;
       for (std::size_t k = d0 + 1; k < d1; ++k) {
-        const std::array<double, 4>& w = traj.dynamics_weights[k];
-        tau_k = w[0] * taus[static_cast<std::size_t>(first)];
-        for (int i = 1; i < end - first; ++i) tau_k += w[static_cast<std::size_t>(i)] * taus[static_cast<std::size_t>(first + i)];
+        const std::array<double, 4>& wk = traj.torques.weights[k];
+        for (int j = 0; j < n; ++j) {
+          double sum = 0.0;
+          for (int i = first; i < end; ++i) sum += wk[static_cast<std::size_t>(i - first)] * taus[static_cast<std::size_t>(i)][j];
+          tau_k[j] = sum;
+        }
+        integ.add(timing.t[k], tau_k, b.qd(k, timing));
+      }
+    } else {
+      // s_ddot jumps inside: the terms' cubic in s (PreparedGroup::terms) with this trajectory's own
+      // s_dot and s_ddot at each sample
+      const auto [first, end] = group.terms.stencil[m];
+      if (!compute_through(static_cast<std::size_t>(end) - 1)) return;
+      for (std::size_t k = d0 + 1; k < d1; ++k) {
+        const std::array<double, 4>& wk = group.terms.weights[k];
+        const double sdd = timing.udd[k], sd2 = timing.ud[k] * timing.ud[k];
+        for (int j = 0; j < n; ++j) {
+          double sum = 0.0;
+          for (int i = first; i < end; ++i) {
+            const std::size_t c = static_cast<std::size_t>(i);
+            sum += wk[static_cast<std::size_t>(i - first)] * (terms.a[c][j] * sdd + terms.b[c][j] * sd2 + g[c][j]);
+          }
+          tau_k[j] = sum;
+        }
         integ.add(timing.t[k], tau_k, b.qd(k, timing));
       }
     }
@@ -383,7 +446,9 @@ void finish_outcome(const SearchProblem& problem, const Candidate& candidate, st
       o.outranked = true;  // another branch was asked for
       continue;
     }
-    evaluate_branch_dynamics(problem, traj, candidate, *scratch.kept[i], o, scratch, series, may_stop_early ? bound : INFINITY);
+    const std::size_t tracked = static_cast<std::size_t>(scratch.kept[i] - scratch.tracked.data());
+    evaluate_branch_dynamics(problem, traj, candidate, *scratch.kept[i], o, scratch, series, may_stop_early ? bound : INFINITY,
+                             &scratch.terms[tracked]);
     if (o.status == Rejection::kValid && !o.outranked) bound = std::min(bound, o.wear.ff);
   }
   scratch.kept.clear();
@@ -496,6 +561,9 @@ void evaluate_members(const SearchProblem& problem, const Candidate& candidate, 
                         clearance ? &*clearance : nullptr);
   timer.reset();
   scratch.seconds.kinematics -= scratch.seconds.clearance - clearance_before;  // the clearance inside it, counted apart
+  // the dynamics terms of each branch, shared by the trajectories of the group
+  if (scratch.terms.size() < scratch.tracked.size()) scratch.terms.resize(scratch.tracked.size());
+  for (BranchDynamicsTerms& terms : scratch.terms) terms.computed = 0;
   for (std::size_t i = 0; i < members.size(); ++i)
     finish_outcome(problem, candidate, group.trajectories[members[i]], i, scratch, series, branch_name, out[i]);
 }

@@ -21,6 +21,14 @@
 
 namespace wearplace {
 
+// Cubic interpolation between a group's dynamics samples (in arc length or in time).
+struct DynamicsInterpolation {
+  std::vector<std::pair<int, int>> stencil;    // per dynamics sample m: the dynamics samples [first, end)
+                                               // whose cubic gives the values inside [m, m + 1]
+  std::vector<std::array<double, 4>> weights;  // per sample inside an interval: their weights
+  std::vector<char> broken;                    // per dynamics sample m: a breakpoint inside [m, m + 1]
+};
+
 struct PreparedTrajectory {
   std::string name;
   double weight = 1.0;
@@ -33,14 +41,10 @@ struct PreparedTrajectory {
   PathTiming timing;                // t, s_dot, s_ddot of the samples
   std::size_t group = 0, member = 0;  // its group, and its place in the group's trajectories
   std::vector<Wrench> wrench;       // per sample, in the TCP frame
-  // the samples with exact inverse dynamics, ascending: every dynamics_every-th, the two either side of
-  // every breakpoint (where accelerations or the process wrench may jump), and the last; the torques of
-  // the samples between two of them are interpolated in time (the cubic through the neighbouring
-  // dynamics samples up to the nearest breakpoints)
-  std::vector<int> dynamics_samples;
-  std::vector<std::pair<int, int>> dynamics_stencil;    // per dynamics sample m: the dynamics samples [first, end)
-                                                        // whose cubic gives the torques inside [m, m + 1]
-  std::vector<std::array<double, 4>> dynamics_weights;  // per kinematic sample inside an interval: their weights
+  bool has_wrench = false;          // some sample has a process wrench
+  // the torques between its group's dynamics samples: interpolated in time up to its breakpoints
+  // (profile phases, geometric); inside an interval that holds one, from the group's terms
+  DynamicsInterpolation torques;
 };
 
 // The trajectories of one path geometry (speeds of one path): followed together, q(s) computed once
@@ -52,6 +56,24 @@ struct PreparedGroup {
   std::vector<Vector6> V_s, A_s;                      // its first and second derivatives by s: [p'; w_s], [p''; w_s']
   Vector3 centre = Vector3::Zero();                   // of the TCP positions' bounding sphere
   double radius = 0.0;
+  // the samples with exact inverse dynamics (Simbody), ascending, the same for every timing of the path
+  // (calc_path_dynamics_terms: tau = a s_ddot + b s_dot^2 + g, the terms functions of s alone): every
+  // dynamics_every-th sample (of the slowest trajectory's, every dt), the two either side of every
+  // geometric breakpoint (where the derivatives by s or the process wrench may jump), and the last.
+  // Between them each trajectory interpolates its torques in its own time, except across its own
+  // profile breakpoints (where s_ddot jumps), where it interpolates the terms in s instead (`terms`).
+  // Interpolating the terms everywhere would drop fewer samples but fails near singular poses, where
+  // q' and q'' grow without bound while the path slows to a stop and keeps the torques finite.
+  std::vector<int> dynamics_samples;
+  DynamicsInterpolation terms;  // in s, up to the geometric breakpoints
+};
+
+// The dynamics terms of one branch at its group's dynamics samples, computed as far as some trajectory
+// of the group needs them and shared by all of them.
+struct BranchDynamicsTerms {
+  std::size_t computed = 0;                  // dynamics samples done
+  std::vector<JointVector> a, b, g;          // per dynamics sample
+  std::vector<std::vector<JointVector>> gw;  // per member with a process wrench: g plus its wrench's term
 };
 
 struct SearchProblem {
@@ -93,8 +115,10 @@ struct EvaluationScratch {
   std::vector<SharedBranchResult> tracked;
   std::vector<ClearanceTrack> tracks;  // per tracked branch
   std::vector<const SharedBranchResult*> kept;
-  std::vector<JointVector> taus;              // torques at the dynamics samples of one branch
-  unsigned long clearance_calls = 0;          // clearance checks so far (every 16th is timed)  // tracked branches behind the outcome's branches (this call)
+  std::vector<JointVector> taus;              // one trajectory's torques at the dynamics samples of one branch
+  std::vector<BranchDynamicsTerms> terms;     // per tracked branch (this call)
+  BranchDynamicsTerms own_terms;              // for a branch evaluated alone
+  unsigned long clearance_calls = 0;          // clearance checks so far (every 16th is timed)
   std::vector<std::string> lead;       // per trajectory: the policy branch of this thread's last valid evaluation,
                                        // whose dynamics go first (its ff bounds the others'; any order gives the same result)
   StageSeconds seconds;
@@ -148,14 +172,17 @@ Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candid
 void evaluate_group(const SearchProblem& problem, const Candidate& candidate, std::size_t group, EvaluationScratch& scratch,
                     std::vector<Outcome>& out);
 
-// The dynamics of one valid branch along `traj` as the search does them: inverse dynamics (Simbody) at
-// traj.dynamics_samples, torques interpolated between them (cubic), the wear integral over
-// every kinematic sample with the exact joint speeds; into o.wear. With `series`, exact dynamics at every
-// sample, written to it. Stops early (o.outranked) once the ff so far exceeds `bound`; with torque limits
-// checked, a torque over its limit at a dynamics sample rejects the branch.
+// The dynamics of one valid branch along `traj` as the search does them: the path's dynamics terms
+// (Simbody) at its group's dynamics_samples, interpolated between them (cubic in s), the torques at every
+// kinematic sample from the terms and the trajectory's own s_dot and s_ddot, the wear integral over
+// every kinematic sample with the exact joint speeds; into o.wear. `terms` holds what the group's other
+// trajectories computed of this branch already (null: computed here alone). With `series`, exact
+// dynamics (calc_inverse_dynamics) at every sample, written to it. Stops early (o.outranked) once the
+// ff so far exceeds `bound`; with torque limits checked, a torque over its limit at a dynamics sample
+// rejects the branch.
 void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajectory& traj, const Candidate& candidate,
                               const SharedBranchResult& b, BranchOutcome& o, EvaluationScratch& scratch, Series* series = nullptr,
-                              double bound = INFINITY);
+                              double bound = INFINITY, BranchDynamicsTerms* terms = nullptr);
 
 // The base pose of a candidate.
 Pose candidate_pose(const SearchProblem& problem, const Candidate& candidate);

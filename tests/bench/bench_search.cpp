@@ -46,7 +46,7 @@ void BM_ValidCandidateDynamics_SearchWay(benchmark::State& state) {
     benchmark::DoNotOptimize(o.wear.ff);
   }
   state.counters["samples"] = static_cast<double>(v.series.t.size());
-  state.counters["dynamics_samples"] = static_cast<double>(traj.dynamics_samples.size());
+  state.counters["dynamics_samples"] = static_cast<double>(v.problem->groups[traj.group].dynamics_samples.size());
 }
 BENCHMARK(BM_ValidCandidateDynamics_SearchWay)->Unit(benchmark::kMicrosecond);
 
