@@ -65,19 +65,21 @@ void interpolation_weights(const std::vector<double>& x, const std::vector<int>&
 }
 
 // The group's dynamics samples: every `every`-th shared sample, the last, and either side of every
-// geometric breakpoint (arc lengths).
-std::vector<int> dynamics_samples(const std::vector<double>& s, const std::vector<double>& breaks, int every) {
-  const std::size_t N = s.size();
+// breakpoint of each of its trajectories (`breaks[m]`: the m-th trajectory's, times in `t[m]`).
+std::vector<int> dynamics_samples(std::size_t N, const std::vector<const std::vector<double>*>& t,
+                                  const std::vector<std::vector<double>>& breaks, int every) {
   std::vector<char> exact(N, 0);
   for (std::size_t k = 0; k < N; k += static_cast<std::size_t>(every)) exact[k] = 1;
   exact[N - 1] = 1;
-  for (const double sb : breaks) {
-    const std::size_t k = static_cast<std::size_t>(std::lower_bound(s.begin(), s.end(), sb - 1e-12) - s.begin());
-    if (k < N) exact[k] = 1;
-    if (k > 0) exact[k - 1] = 1;
-    // a sample on the breakpoint itself may carry either side's derivatives: both neighbours exact
-    if (k + 1 < N && s[k] - sb < 1e-9) exact[k + 1] = 1;
-  }
+  for (std::size_t m = 0; m < t.size(); ++m)
+    for (const double tb : breaks[m]) {
+      const std::vector<double>& times = *t[m];
+      const std::size_t k = static_cast<std::size_t>(std::lower_bound(times.begin(), times.end(), tb - 1e-12) - times.begin());
+      if (k < N) exact[k] = 1;
+      if (k > 0) exact[k - 1] = 1;
+      // a sample on the breakpoint itself may carry either side's accelerations: both neighbours exact
+      if (k + 1 < N && times[k] - tb < 1e-9) exact[k + 1] = 1;
+    }
   std::vector<int> D;
   for (std::size_t k = 0; k < N; ++k)
     if (exact[k]) D.push_back(static_cast<int>(k));
@@ -194,14 +196,17 @@ std::unique_ptr<SearchProblem> SearchProblem::build(const StudySpec& study) {
     }
     pt.has_wrench = std::any_of(pt.wrench.begin(), pt.wrench.end(), [](const Wrench& w) { return !w.is_zero(); });
   }
-  // the dynamics samples of each group, with the terms' weights in s (across the timings' breakpoints)
-  // and each trajectory's torques' weights in its time (up to its breakpoints)
+  // the dynamics samples of each group, and each trajectory's torques' weights in its time
   for (PreparedGroup& group : p.groups) {
-    const std::vector<double> breaks = paths[group.trajectories[0]].geometric_breakpoints();
-    group.dynamics_samples = dynamics_samples(group.s, breaks, study.simulation.dynamics_every);
-    interpolation_weights(group.s, group.dynamics_samples, breaks, group.terms);
-    for (const std::size_t i : group.trajectories)
-      interpolation_weights(p.trajectories[i].timing.t, group.dynamics_samples, paths[i].breakpoints(), p.trajectories[i].torques);
+    std::vector<const std::vector<double>*> times;
+    std::vector<std::vector<double>> breaks;
+    for (const std::size_t i : group.trajectories) {
+      times.push_back(&p.trajectories[i].timing.t);
+      breaks.push_back(paths[i].breakpoints());
+    }
+    group.dynamics_samples = dynamics_samples(group.s.size(), times, breaks, study.simulation.dynamics_every);
+    for (std::size_t m = 0; m < group.trajectories.size(); ++m)
+      interpolation_weights(*times[m], group.dynamics_samples, breaks[m], p.trajectories[group.trajectories[m]].torques);
   }
   // the payload in the tip frame
   DynamicsOptions options;
@@ -357,37 +362,17 @@ void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajec
   JointVector tau_k(n);
   for (std::size_t m = 0; m + 1 < M; ++m) {
     const std::size_t d0 = static_cast<std::size_t>(D[m]), d1 = static_cast<std::size_t>(D[m + 1]);
-    if (!traj.torques.broken[m]) {
-      // a smooth stretch of this timing: its torques' cubic in time (PreparedTrajectory::torques)
-      const auto [first, end] = traj.torques.stencil[m];
-      if (!compute_through(static_cast<std::size_t>(end) - 1)) return;
-      for (std::size_t k = d0 + 1; k < d1; ++k) {
-        const std::array<double, 4>& wk = traj.torques.weights[k];
-        for (int j = 0; j < n; ++j) {
-          double sum = 0.0;
-          for (int i = first; i < end; ++i) sum += wk[static_cast<std::size_t>(i - first)] * taus[static_cast<std::size_t>(i)][j];
-          tau_k[j] = sum;
-        }
-        integ.add(timing.t[k], tau_k, b.qd(k, timing));
+    // the torques inside [d_m, d_m+1]: the cubic in time (PreparedTrajectory::torques)
+    const auto [first, end] = traj.torques.stencil[m];
+    if (!compute_through(static_cast<std::size_t>(end) - 1)) return;
+    for (std::size_t k = d0 + 1; k < d1; ++k) {
+      const std::array<double, 4>& wk = traj.torques.weights[k];
+      for (int j = 0; j < n; ++j) {
+        double sum = 0.0;
+        for (int i = first; i < end; ++i) sum += wk[static_cast<std::size_t>(i - first)] * taus[static_cast<std::size_t>(i)][j];
+        tau_k[j] = sum;
       }
-    } else {
-      // s_ddot jumps inside: the terms' cubic in s (PreparedGroup::terms) with this trajectory's own
-      // s_dot and s_ddot at each sample
-      const auto [first, end] = group.terms.stencil[m];
-      if (!compute_through(static_cast<std::size_t>(end) - 1)) return;
-      for (std::size_t k = d0 + 1; k < d1; ++k) {
-        const std::array<double, 4>& wk = group.terms.weights[k];
-        const double sdd = timing.udd[k], sd2 = timing.ud[k] * timing.ud[k];
-        for (int j = 0; j < n; ++j) {
-          double sum = 0.0;
-          for (int i = first; i < end; ++i) {
-            const std::size_t c = static_cast<std::size_t>(i);
-            sum += wk[static_cast<std::size_t>(i - first)] * (terms.a[c][j] * sdd + terms.b[c][j] * sd2 + g[c][j]);
-          }
-          tau_k[j] = sum;
-        }
-        integ.add(timing.t[k], tau_k, b.qd(k, timing));
-      }
+      integ.add(timing.t[k], tau_k, b.qd(k, timing));
     }
     integ.add(timing.t[d1], taus[m + 1], b.qd(d1, timing));
     // the margin keeps rounding (partial_ff and the final ff are computed differently) from stopping

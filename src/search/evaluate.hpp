@@ -42,8 +42,7 @@ struct PreparedTrajectory {
   std::size_t group = 0, member = 0;  // its group, and its place in the group's trajectories
   std::vector<Wrench> wrench;       // per sample, in the TCP frame
   bool has_wrench = false;          // some sample has a process wrench
-  // the torques between its group's dynamics samples: interpolated in time up to its breakpoints
-  // (profile phases, geometric); inside an interval that holds one, from the group's terms
+  // its torques between its group's dynamics samples: the cubic in time up to its breakpoints
   DynamicsInterpolation torques;
 };
 
@@ -56,16 +55,15 @@ struct PreparedGroup {
   std::vector<Vector6> V_s, A_s;                      // its first and second derivatives by s: [p'; w_s], [p''; w_s']
   Vector3 centre = Vector3::Zero();                   // of the TCP positions' bounding sphere
   double radius = 0.0;
-  // the samples with exact inverse dynamics (Simbody), ascending, the same for every timing of the path
-  // (calc_path_dynamics_terms: tau = a s_ddot + b s_dot^2 + g, the terms functions of s alone): every
-  // dynamics_every-th sample (of the slowest trajectory's, every dt), the two either side of every
-  // geometric breakpoint (where the derivatives by s or the process wrench may jump), and the last.
-  // Between them each trajectory interpolates its torques in its own time, except across its own
-  // profile breakpoints (where s_ddot jumps), where it interpolates the terms in s instead (`terms`).
-  // Interpolating the terms everywhere would drop fewer samples but fails near singular poses, where
-  // q' and q'' grow without bound while the path slows to a stop and keeps the torques finite.
+  // the samples with exact inverse dynamics (Simbody), ascending, shared by every timing of the path
+  // (calc_path_dynamics_terms: tau = a s_ddot + b s_dot^2 + g, the terms functions of s alone, so one
+  // call serves every speed): every dynamics_every-th sample (of the slowest trajectory's, every dt),
+  // the two either side of every breakpoint of each trajectory (where its accelerations, their rates
+  // or the process wrench may jump), and the last. Between them each trajectory interpolates its own
+  // torques in its own time. (Interpolating the terms in s instead, which would need no samples at
+  // the profiles' breakpoints, fails near singular poses: there q' and q'' grow without bound while
+  // the path slows to a stop and keeps the torques finite.)
   std::vector<int> dynamics_samples;
-  DynamicsInterpolation terms;  // in s, up to the geometric breakpoints
 };
 
 // The dynamics terms of one branch at its group's dynamics samples, computed as far as some trajectory
