@@ -171,9 +171,9 @@ void evaluate_group(const SearchProblem& problem, const Candidate& candidate, st
                     std::vector<Outcome>& out);
 
 // The dynamics of one valid branch along `traj` as the search does them: the path's dynamics terms
-// (Simbody) at its group's dynamics_samples, interpolated between them (cubic in s), the torques at every
-// kinematic sample from the terms and the trajectory's own s_dot and s_ddot, the wear integral over
-// every kinematic sample with the exact joint speeds; into o.wear. `terms` holds what the group's other
+// (Simbody) at its group's dynamics_samples, this trajectory's torques there from the terms and its own
+// s_dot and s_ddot, interpolated between them (cubic in time), the wear integral over every kinematic
+// sample with the exact joint speeds; into o.wear. `terms` holds what the group's other
 // trajectories computed of this branch already (null: computed here alone). With `series`, exact
 // dynamics (calc_inverse_dynamics) at every sample, written to it. Stops early (o.outranked) once the
 // ff so far exceeds `bound`; with torque limits checked, a torque over its limit at a dynamics sample
