@@ -183,6 +183,37 @@ TEST(Search, TheSpeedsOfOnePathShareArcLengthsAndEachGetsWhatItWouldAlone) {
   EXPECT_GT(rejected, 10);
 }
 
+TEST(Search, AProcessWrenchOnOneSpeedOfAPathActsOnThatOneOnly) {
+  // A at 0.1 m/s bare and at 0.2 m/s pressed on segments 2 and 3: one group, one set of dynamics terms
+  // per branch, the wrench's term only in A2's torques; each against exact dynamics at every sample
+  const std::string pressed = fmt::format(
+      "  - name: A2\n    path: {}\n    speed: 0.2\n    process_wrench:\n      - {{segments: [2, 3], force: [5, 0, -20], torque: [0, 0.5, 0]}}\n",
+      source_path("examples/paths/A.yaml"));
+  const std::string bare = fmt::format("  - {{name: A2, path: {}, speed: 0.2}}\n", source_path("examples/paths/A.yaml"));
+  const std::unique_ptr<SearchProblem> with = SearchProblem::build(study(kSmallGrid, "dt: 0.008", pressed));
+  const std::unique_ptr<SearchProblem> without = SearchProblem::build(study(kSmallGrid, "dt: 0.008", bare));
+  ASSERT_EQ(with->groups.size(), 1u);
+  EvaluationScratch scratch(*with), scratch_without(*without);
+  int valid = 0;
+  for (long c = 0; c < static_cast<long>(with->candidate_count()); ++c) {
+    std::vector<Outcome> out, out_without;
+    evaluate_group(*with, candidate_at(*with, c), 0, scratch, out);
+    evaluate_group(*without, candidate_at(*without, c), 0, scratch_without, out_without);
+    ASSERT_EQ(out.size(), 2u);
+    if (out[1].status != Rejection::kValid || out_without[1].status != Rejection::kValid) continue;
+    ++valid;
+    EXPECT_EQ(out[0].chosen()->wear.ff, out_without[0].chosen()->wear.ff) << c;  // A1 untouched
+    for (std::size_t t = 0; t < 2; ++t) {
+      Series series;
+      const Outcome exact = evaluate_candidate(*with, candidate_at(*with, c), t, scratch, &series, out[t].chosen()->name);
+      EXPECT_NEAR(out[t].chosen()->wear.ff / exact.chosen()->wear.ff, 1.0, 2e-3) << c << " " << t;
+    }
+    // the wrench matters: more than the sampling's error
+    EXPECT_GT(std::abs(out[1].chosen()->wear.ff / out_without[1].chosen()->wear.ff - 1.0), 1e-2) << c;
+  }
+  EXPECT_GT(valid, 3);
+}
+
 TEST(Search, TranslatingEverythingTogetherLeavesFfUnchanged) {
   const StudySpec base = study(kSmallGrid);
   StudySpec moved = base;
