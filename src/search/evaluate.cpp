@@ -36,22 +36,22 @@ std::size_t dynamics_slot(const SearchProblem& problem, int mounting, int yaw) {
 
 // The cubic (Lagrange) weights of the samples between the dynamics samples D, in the coordinate x (arc
 // length or time) of the samples: through the neighbouring dynamics samples of the same smooth stretch,
-// fewer next to a breakpoint (`breaks`, in x). Also which intervals hold a breakpoint.
+// fewer next to a breakpoint (`breaks`, in x).
 void interpolation_weights(const std::vector<double>& x, const std::vector<int>& D, const std::vector<double>& breaks,
                            DynamicsInterpolation& out) {
   const std::size_t M = D.size();
   auto at = [&](std::size_t m) { return x[static_cast<std::size_t>(D[m])]; };
-  out.broken.assign(M, 0);
+  std::vector<char> broken(M, 0);  // a breakpoint inside [m, m + 1]
   for (const double b : breaks)
     for (std::size_t m = 0; m + 1 < M; ++m)
-      if (b > at(m) - 1e-9 && b < at(m + 1) + 1e-9) out.broken[m] = 1;
+      if (b > at(m) - 1e-9 && b < at(m + 1) + 1e-9) broken[m] = 1;
   out.stencil.assign(M, {0, 0});
   out.weights.assign(x.size(), {0.0, 0.0, 0.0, 0.0});
   for (std::size_t m = 0; m + 1 < M; ++m) {
     std::size_t first = m, end = m + 2;
-    if (!out.broken[m]) {
-      if (m > 0 && !out.broken[m - 1]) first = m - 1;
-      if (m + 2 < M && !out.broken[m + 1]) end = m + 3;
+    if (!broken[m]) {
+      if (m > 0 && !broken[m - 1]) first = m - 1;
+      if (m + 2 < M && !broken[m + 1]) end = m + 3;
     }
     out.stencil[m] = {static_cast<int>(first), static_cast<int>(end)};
     for (std::size_t k = static_cast<std::size_t>(D[m]) + 1; k < static_cast<std::size_t>(D[m + 1]); ++k)
@@ -283,7 +283,7 @@ void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajec
   const PathTiming& timing = traj.timing;
   WearIntegrator integ(problem.tau_max, problem.omega_max);
   // false (and the branch rejected) when a torque at sample d is over its limit (checked)
-  auto within_limits = [&](const VectorX& tau, std::size_t d) {
+  auto within_limits = [&](const auto& tau, std::size_t d) {
     if (!check_torque) return true;
     int over = -1;
     for (int j = 0; j < n && over < 0; ++j)

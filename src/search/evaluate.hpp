@@ -21,12 +21,11 @@
 
 namespace wearplace {
 
-// Cubic interpolation between a group's dynamics samples (in arc length or in time).
+// Cubic interpolation in time between a group's dynamics samples.
 struct DynamicsInterpolation {
   std::vector<std::pair<int, int>> stencil;    // per dynamics sample m: the dynamics samples [first, end)
                                                // whose cubic gives the values inside [m, m + 1]
   std::vector<std::array<double, 4>> weights;  // per sample inside an interval: their weights
-  std::vector<char> broken;                    // per dynamics sample m: a breakpoint inside [m, m + 1]
 };
 
 struct PreparedTrajectory {
