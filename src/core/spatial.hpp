@@ -31,10 +31,11 @@ inline double wrap_to_pi(double a) {
   return a <= -M_PI ? a + 2.0 * M_PI : a;
 }
 
-// Rotation by `angle` (rad) about the unit axis k: Rodrigues' c I + s [k]x + (1 - c) k k^T. Inline: forward
-// and inverse kinematics call it per joint and sample (an Eigen angle-axis conversion costs more).
-inline Matrix3 rotation_about(const Vector3& k, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
+// Rotation about the unit axis k by the angle whose cosine and sine are c and s: Rodrigues'
+// c I + s [k]x + (1 - c) k k^T. Inline: forward and inverse kinematics call it per joint and sample, and
+// where the cosine and sine are known already (the closed form has them without a trigonometric call)
+// this is all the work.
+inline Matrix3 rotation_about(const Vector3& k, double c, double s) {
   Matrix3 R = (1.0 - c) * (k * k.transpose());
   R.diagonal().array() += c;
   R(0, 1) -= s * k.z();
@@ -45,6 +46,8 @@ inline Matrix3 rotation_about(const Vector3& k, double angle) {
   R(2, 1) += s * k.x();
   return R;
 }
+// The same by `angle` (rad); an Eigen angle-axis conversion costs more.
+inline Matrix3 rotation_about(const Vector3& k, double angle) { return rotation_about(k, std::cos(angle), std::sin(angle)); }
 
 // Pose from a translation (m) and roll-pitch-yaw (rad).
 Pose make_pose(const Vector3& p, const Vector3& rpy = Vector3::Zero());

@@ -16,33 +16,48 @@ Pose joint_motion(const Joint& joint, double q) {
   return X;
 }
 
+namespace {
+
+// body i + 1 = body i * X_PJ * motion(q_i), with c, s the cosine and sine of q_i for a revolute joint
+// (rotation and translation composed by hand: the same product as X_P * X_PJ * motion(q), without the
+// homogeneous 4 x 4 work of Eigen's Isometry product)
+inline void place_child(const Joint& joint, const Pose& X_RP, double q, double c, double s, Pose& X_RC) {
+  const Matrix3 R_RJ = X_RP.linear() * joint.X_PJ.linear();
+  const Vector3 p_RJ = X_RP.translation() + X_RP.linear() * joint.X_PJ.translation();
+  if (joint.is_revolute() && joint.axis_J == Vector3::UnitZ()) {
+    // about z of the joint frame (every joint of most URDFs): R_RJ Rz(q) turns two columns
+    X_RC.linear().col(0) = c * R_RJ.col(0) + s * R_RJ.col(1);
+    X_RC.linear().col(1) = c * R_RJ.col(1) - s * R_RJ.col(0);
+    X_RC.linear().col(2) = R_RJ.col(2);
+    X_RC.translation() = p_RJ;
+  } else if (joint.is_revolute()) {
+    X_RC.linear() = R_RJ * rotation_about(joint.axis_J, c, s);
+    X_RC.translation() = p_RJ;
+  } else {
+    X_RC.linear() = R_RJ;
+    X_RC.translation() = p_RJ + R_RJ * (q * joint.axis_J);
+  }
+}
+
+}  // namespace
+
 void calc_forward_kinematics(const RobotModel& model, const Eigen::Ref<const VectorX>& q, KinematicsData& data) {
-  // body 0 is the root itself; body i + 1 = body i * X_PJ * motion(q_i)
-  // (rotation and translation composed by hand: the same product as X_P * X_PJ * motion(q), without
-  // the homogeneous 4 x 4 work of Eigen's Isometry product)
-  data.X_RB[0].setIdentity();
+  data.X_RB[0].setIdentity();  // body 0 is the root itself
   for (int i = 0; i < model.dof(); ++i) {
     const Joint& joint = model.joints[static_cast<std::size_t>(i)];
-    const Pose& X_RP = data.X_RB[static_cast<std::size_t>(i)];
-    Pose& X_RC = data.X_RB[static_cast<std::size_t>(i) + 1];
-    const Matrix3 R_RJ = X_RP.linear() * joint.X_PJ.linear();
-    const Vector3 p_RJ = X_RP.translation() + X_RP.linear() * joint.X_PJ.translation();
-    if (joint.is_revolute() && joint.axis_J == Vector3::UnitZ()) {
-      // about z of the joint frame (every joint of most URDFs): R_RJ Rz(q) turns two columns
-      const double c = std::cos(q[i]), s = std::sin(q[i]);
-      X_RC.linear().col(0) = c * R_RJ.col(0) + s * R_RJ.col(1);
-      X_RC.linear().col(1) = c * R_RJ.col(1) - s * R_RJ.col(0);
-      X_RC.linear().col(2) = R_RJ.col(2);
-      X_RC.translation() = p_RJ;
-    } else if (joint.is_revolute()) {
-      const Matrix3 R = rotation_about(joint.axis_J, q[i]);
-      X_RC.linear() = R_RJ * R;
-      X_RC.translation() = p_RJ;
-    } else {
-      X_RC.linear() = R_RJ;
-      X_RC.translation() = p_RJ + R_RJ * (q[i] * joint.axis_J);
-    }
+    const bool turns = joint.is_revolute();
+    place_child(joint, data.X_RB[static_cast<std::size_t>(i)], q[i], turns ? std::cos(q[i]) : 1.0, turns ? std::sin(q[i]) : 0.0,
+                data.X_RB[static_cast<std::size_t>(i) + 1]);
   }
+  data.X_RTip = get_frame_pose(model, data, model.tip_index);
+}
+
+void calc_forward_kinematics(const RobotModel& model, const Eigen::Ref<const VectorX>& q, const Eigen::Ref<const VectorX>& cos_q,
+                             const Eigen::Ref<const VectorX>& sin_q, KinematicsData& data) {
+  data.X_RB[0].setIdentity();
+  for (int i = 0; i < model.dof(); ++i)
+    place_child(model.joints[static_cast<std::size_t>(i)], data.X_RB[static_cast<std::size_t>(i)], q[i], cos_q[i], sin_q[i],
+                data.X_RB[static_cast<std::size_t>(i) + 1]);
   data.X_RTip = get_frame_pose(model, data, model.tip_index);
 }
 

@@ -26,6 +26,11 @@ Pose joint_motion(const Joint& joint, double q);
 
 // Poses of every body and of the tip for joint positions q (rad, m).
 void calc_forward_kinematics(const RobotModel& model, const Eigen::Ref<const VectorX>& q, KinematicsData& data);
+// The same with the cosines and sines of q given (revolute joints; ignored for prismatic ones): the
+// trigonometric calls are most of the work, and the UR closed form has them already. The caller vouches
+// that they are those of q; the two forms agree to rounding.
+void calc_forward_kinematics(const RobotModel& model, const Eigen::Ref<const VectorX>& q, const Eigen::Ref<const VectorX>& cos_q,
+                             const Eigen::Ref<const VectorX>& sin_q, KinematicsData& data);
 
 // Pose of any frame (URDF link) in the root frame; needs calc_forward_kinematics first.
 Pose get_frame_pose(const RobotModel& model, const KinematicsData& data, int frame_index);

@@ -11,27 +11,38 @@ namespace {
 
 constexpr double kPi = M_PI;
 
-Matrix3 rot(const Vector3& w, double angle) { return rotation_about(w, angle); }
+// An angle with its cosine and sine. The closed form gets the cosine and sine of every root from the
+// coefficients of its equation (no trigonometric call) and needs the angle itself only for the answer.
+struct Angle {
+  double q = 0.0, c = 1.0, s = 0.0;
+  static Angle of(double angle) { return {angle, std::cos(angle), std::sin(angle)}; }
+  Angle operator-() const { return {-q, c, -s}; }
+  Angle operator+(const Angle& o) const { return {q + o.q, c * o.c - s * o.s, s * o.c + c * o.s}; }
+  Angle operator-(const Angle& o) const { return *this + (-o); }
+};
+
+Matrix3 rot(const Vector3& w, const Angle& a) { return rotation_about(w, a.c, a.s); }
 
 // rotation of point p about the line through o along the unit axis w (Rodrigues on the vector)
-Vector3 rotate_point(const Vector3& p, const Vector3& o, const Vector3& w, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
+Vector3 rotate_point(const Vector3& p, const Vector3& o, const Vector3& w, const Angle& a) {
   const Vector3 v = p - o;
-  return o + c * v + s * w.cross(v) + ((1.0 - c) * w.dot(v)) * w;
+  return o + a.c * v + a.s * w.cross(v) + ((1.0 - a.c) * w.dot(v)) * w;
 }
 
 // the angle about unit w that turns vector a towards b (components along w ignored);
 // nullopt when either is (nearly) parallel to w
-std::optional<double> angle_between_about(const Vector3& a, const Vector3& b, const Vector3& w, double eps = 1e-9) {
+std::optional<Angle> angle_between_about(const Vector3& a, const Vector3& b, const Vector3& w, double eps = 1e-9) {
   const Vector3 ap = a - w * w.dot(a), bp = b - w * w.dot(b);
   if (ap.norm() < eps || bp.norm() < eps) return std::nullopt;
-  return std::atan2(w.dot(ap.cross(bp)), ap.dot(bp));
+  const double y = w.dot(ap.cross(bp)), x = ap.dot(bp), r = std::sqrt(x * x + y * y);
+  return Angle{std::atan2(y, x), x / r, y / r};
 }
 
-// the solutions theta of A cos(theta) + B sin(theta) = C: phi +- psi, with phi = atan2(B, A)
+// the solutions theta of A cos(theta) + B sin(theta) = C: phi +- psi, with phi = atan2(B, A) and
+// cos psi = C / R; their cosines and sines by the sum formulas, from cos phi = A / R, sin phi = B / R
 struct TrigRoots {
   bool ok = false;
-  double phi = 0.0, psi = 0.0;
+  Angle plus, minus;     // phi + psi, phi - psi (not wrapped)
   bool clamped = false;  // |C / R| was a little above 1: the roots meet, with a small pose error
 };
 TrigRoots solve_trig(double A, double B, double C, double slack = 1e-10) {
@@ -41,7 +52,9 @@ TrigRoots solve_trig(double A, double B, double C, double slack = 1e-10) {
   if (std::abs(ratio) > 1.0 + slack) return {};
   const bool clamped = std::abs(ratio) > 1.0;
   ratio = std::clamp(ratio, -1.0, 1.0);
-  return {true, std::atan2(B, A), std::acos(ratio), clamped};
+  const Angle phi{std::atan2(B, A), A / R, B / R};
+  const Angle psi{std::acos(ratio), ratio, std::sqrt((1.0 - ratio) * (1.0 + ratio))};
+  return {true, phi + psi, phi - psi, clamped};
 }
 
 // closest points of two lines (p + s u, q + t v); returns their midpoint and distance
@@ -75,6 +88,15 @@ Eigen::Matrix<double, 6, 1> pose_error(const Pose& X_target, const Pose& X) {
   const Eigen::AngleAxisd aa(Matrix3(X_target.linear() * X.linear().transpose()));
   e.tail<3>() = aa.axis() * aa.angle();
   return e;
+}
+
+IkSolution make_ik_solution(std::string branch, const JointVector& q) {
+  IkSolution s{std::move(branch), q, q, q};
+  for (int i = 0; i < q.size(); ++i) {
+    s.cos_q[i] = std::cos(q[i]);
+    s.sin_q[i] = std::sin(q[i]);
+  }
+  return s;
 }
 
 std::optional<UrGeometry> detect_ur_geometry(const RobotModel& model) {
@@ -153,16 +175,22 @@ void solve_ur_ik(const RobotModel& model, const UrGeometry& ur, const Pose& X_RT
   const Vector3 r = W - o[0];
   const double k1 = w[0].dot(n0) * w[0].dot(r);
   TrigRoots s1 = solve_trig(n0.dot(r) - k1, w[0].cross(n0).dot(r), ur.c - k1, slack);
-  if (!s1.ok && std::hypot(n0.dot(r) - k1, w[0].cross(n0).dot(r)) < 1e-9 && std::abs(ur.c - k1) < 1e-9)
-    s1 = {true, q1_seed, 0.0};  // shoulder singularity: every q1 reaches; keep the seed
+  if (!s1.ok && std::hypot(n0.dot(r) - k1, w[0].cross(n0).dot(r)) < 1e-9 && std::abs(ur.c - k1) < 1e-9) {
+    s1.ok = true;  // shoulder singularity: every q1 reaches; keep the seed
+    s1.plus = s1.minus = Angle::of(q1_seed);
+  }
   if (!s1.ok) return;
   // names compare the two roots of each step (distinct names, swapping only where the roots meet):
   // shoulder L: the wrist point further in front of the arm's plane; wrist N: the larger sin q5;
   // elbow U: the elbow higher above the shoulder-wrist line along axis 1 (the base's up)
-  const Matrix3 R1_roots[2] = {rot(w[0], s1.phi + s1.psi), rot(w[0], s1.phi - s1.psi)};
+  const Angle q1_roots[2] = {s1.plus, s1.minus};
+  const Matrix3 R1_roots[2] = {rot(w[0], q1_roots[0]), rot(w[0], q1_roots[1])};
   const double side[2] = {w[0].cross(R1_roots[0] * n0).dot(r), w[0].cross(R1_roots[1] * n0).dot(r)};
+  // axes 2, 3, 4 may point along n0 or against it
+  const double s2 = w[1].dot(n0) >= 0 ? 1.0 : -1.0, s3 = w[2].dot(n0) >= 0 ? 1.0 : -1.0, s4 = w[3].dot(n0) >= 0 ? 1.0 : -1.0;
+  auto signed_angle = [](double sign, const Angle& a) { return sign > 0 ? a : -a; };
   for (int shoulder = 0; shoulder < 2; ++shoulder) {
-    const double q1 = wrap_to_pi(s1.phi + (shoulder == 0 ? s1.psi : -s1.psi));
+    const Angle& q1 = q1_roots[shoulder];
     const char shoulder_name = (shoulder == 0) == (side[0] >= side[1]) ? 'L' : 'R';
     const Matrix3& R1 = R1_roots[shoulder];
     const Vector3 n1 = R1 * n0;
@@ -170,25 +198,23 @@ void solve_ur_ik(const RobotModel& model, const UrGeometry& ur, const Pose& X_RT
     const double m5 = n0.dot(w[4]) * w[4].dot(w[5]);
     const TrigRoots s5 = solve_trig(n0.dot(w[5]) - m5, n0.dot(w[4].cross(w[5])), n1.dot(z6) - m5, slack);
     if (!s5.ok) continue;
-    const bool plus_has_larger_sine = std::sin(s5.phi + s5.psi) >= std::sin(s5.phi - s5.psi);
+    const bool plus_has_larger_sine = s5.plus.s >= s5.minus.s;
     for (int wrist = 0; wrist < 2; ++wrist) {
-      const double q5 = wrap_to_pi(s5.phi + (wrist == 0 ? s5.psi : -s5.psi));
+      const Angle& q5 = wrist == 0 ? s5.plus : s5.minus;
       const char wrist_name = (wrist == 0) == plus_has_larger_sine ? 'N' : 'F';
       if (!wanted(shoulder_name, 'U', wrist_name) && !wanted(shoulder_name, 'D', wrist_name)) continue;
       const Matrix3 R5 = rot(w[4], q5);
       // q6: Rot(w6, -q6) (R5^T n0) = R_tip0 R_target^T n1
       const Vector3 a = R5.transpose() * n0;
       const Vector3 b = ur.X_RTip0.linear() * R_target.transpose() * n1;
-      const std::optional<double> minus_q6 = angle_between_about(a, b, w[5], 1e-7);
-      const double q6 = minus_q6 ? wrap_to_pi(-*minus_q6) : q6_seed;  // wrist singularity: keep the seed
+      const std::optional<Angle> minus_q6 = angle_between_about(a, b, w[5], 1e-7);
+      const Angle q6 = minus_q6 ? -*minus_q6 : Angle::of(q6_seed);  // wrist singularity: keep the seed
       const Matrix3 R6 = rot(w[5], q6);
       // q2 + q3 + q4: the rotation left about n0
       const Matrix3 R234 = R1.transpose() * R_target * ur.X_RTip0.linear().transpose() * R6.transpose() * R5.transpose();
       const Vector3 e = n0.unitOrthogonal();
-      const double q234 = std::atan2(n0.dot(e.cross(R234 * e)), e.dot(R234 * e));  // about n0
-      // axes 2, 3, 4 may point along n0 or against it
-      const double s2 = w[1].dot(n0) >= 0 ? 1.0 : -1.0, s3 = w[2].dot(n0) >= 0 ? 1.0 : -1.0,
-                   s4 = w[3].dot(n0) >= 0 ? 1.0 : -1.0;
+      const double y234 = n0.dot(e.cross(R234 * e)), x234 = e.dot(R234 * e), r234 = std::sqrt(x234 * x234 + y234 * y234);
+      const Angle q234{std::atan2(y234, x234), x234 / r234, y234 / r234};  // about n0
       // the planar arm: e2 e3 o4 = T with T = e1^-1 G e6^-1 e5^-1 o4
       const Vector3 p5 = rotate_point(o[3], o[4], w[4], -q5);
       const Vector3 p6 = rotate_point(p5, o[5], w[5], -q6);
@@ -202,27 +228,32 @@ void solve_ur_ik(const RobotModel& model, const UrGeometry& ur, const Pose& X_RT
       if (!s3_roots.ok) continue;
       // both elbow roots: theta3 and theta2 about n0, and the elbow's height above the shoulder-wrist
       // line in the arm's plane (T is in the frame before q1, where heights along axis 1 are the same)
-      double theta3_roots[2], theta2_roots[2], height[2];
+      Angle theta3_roots[2], theta2_roots[2];
+      double height[2];
       bool has_theta2[2];
       const Vector3 line = planar(T - o[1]);
       for (int e3 = 0; e3 < 2; ++e3) {
-        theta3_roots[e3] = s3_roots.phi + (e3 == 0 ? s3_roots.psi : -s3_roots.psi);
+        theta3_roots[e3] = e3 == 0 ? s3_roots.plus : s3_roots.minus;
         const Vector3 P = rotate_point(o[3], o[2], n0, theta3_roots[e3]);
-        const std::optional<double> t2 = angle_between_about(P - o[1], T - o[1], n0);
+        const std::optional<Angle> t2 = angle_between_about(P - o[1], T - o[1], n0);
         has_theta2[e3] = t2.has_value();
-        theta2_roots[e3] = t2.value_or(0.0);
+        theta2_roots[e3] = t2.value_or(Angle{});
         const Vector3 to_elbow = planar(rotate_point(o[2], o[1], n0, theta2_roots[e3]) - o[1]);
         height[e3] = t2 ? (to_elbow - line * (line.dot(to_elbow) / line.squaredNorm())).dot(w[0]) : 0.0;
       }
       for (int elbow = 0; elbow < 2; ++elbow) {
         const char elbow_name = (elbow == 0) == (height[0] >= height[1]) ? 'U' : 'D';
         if (!has_theta2[elbow] || !wanted(shoulder_name, elbow_name, wrist_name)) continue;
-        const double theta3 = theta3_roots[elbow];
-        const std::optional<double> theta2 = theta2_roots[elbow];
-        const double q2 = wrap_to_pi(s2 * *theta2), q3 = wrap_to_pi(s3 * theta3);
-        const double q4 = wrap_to_pi(s4 * (q234 - *theta2 - theta3));
-        JointVector q(6);
-        q << q1, q2, q3, q4, q5, q6;
+        const Angle& theta3 = theta3_roots[elbow];
+        const Angle& theta2 = theta2_roots[elbow];
+        const Angle joints[6] = {q1, signed_angle(s2, theta2), signed_angle(s3, theta3), signed_angle(s4, q234 - theta2 - theta3),
+                                 q5, q6};
+        JointVector q(6), cos_q(6), sin_q(6);
+        for (int i = 0; i < 6; ++i) {
+          q[i] = wrap_to_pi(joints[i].q);
+          cos_q[i] = joints[i].c;
+          sin_q[i] = joints[i].s;
+        }
 
         // calibrated models: damped Newton (Levenberg-Marquardt) steps on the true model from the
         // closed form of the nominal structure; keep only what meets the tolerances
@@ -232,20 +263,25 @@ void solve_ur_ik(const RobotModel& model, const UrGeometry& ur, const Pose& X_RT
           const std::optional<VectorX> polished = solve_numeric_ik(model, X_RTip, q, polish);
           if (!polished) continue;
           q = *polished;
+          for (int i = 0; i < 6; ++i) {
+            cos_q[i] = std::cos(q[i]);
+            sin_q[i] = std::sin(q[i]);
+          }
         } else if (s1.clamped || s5.clamped || s3_roots.clamped || !minus_q6) {
           // the exact closed form is exact but where a root was clamped at the edge of reach or the
           // wrist is singular: check those by forward kinematics (position, |R - R_target|_F / sqrt(2))
           if (!data) data.emplace(model);
-          calc_forward_kinematics(model, q, *data);
+          calc_forward_kinematics(model, q, cos_q, sin_q, *data);
           const double dp = (data->X_RTip.translation() - X_RTip.translation()).norm();
           const double dR = (data->X_RTip.linear() - R_target).norm() / std::sqrt(2.0);
           if (!(dp <= 1e-10 && dR <= 1e-9)) continue;
         }
-        for (int i = 0; i < 6; ++i) q[i] = wrap_to_pi(q[i]);
 
         out.emplace_back();
         out.back().branch = std::string{shoulder_name, elbow_name, wrist_name};
         out.back().q = q;
+        out.back().cos_q = cos_q;
+        out.back().sin_q = sin_q;
       }
     }
   }
@@ -305,7 +341,7 @@ std::vector<IkSolution> solve_numeric_ik_all(const RobotModel& model, const Pose
       for (int i = 0; i < n; ++i) d = std::max(d, std::abs(wrap_to_pi((*q)[i] - other.q[i])));
       known = known || d < 1e-6;
     }
-    if (!known) out.push_back({"n" + std::to_string(out.size()), *q});
+    if (!known) out.push_back(make_ik_solution("n" + std::to_string(out.size()), *q));
   }
   return out;
 }

@@ -44,9 +44,12 @@ int ur_branch_index(char shoulder, char elbow, char wrist);  // the same from th
 inline constexpr unsigned kAllUrBranches = 0xFFu;
 
 struct IkSolution {
-  std::string branch;  // "LUF", ... or "n0", ...
-  JointVector q;       // joint angles, each in (-pi, pi]
+  std::string branch;      // "LUF", ... or "n0", ...
+  JointVector q;           // joint angles, each in (-pi, pi]
+  JointVector cos_q, sin_q;  // their cosines and sines, for forward kinematics without trigonometric calls
 };
+// An IkSolution of q, with its cosines and sines computed.
+IkSolution make_ik_solution(std::string branch, const JointVector& q);
 
 // All closed-form solutions for the tip pose X_RTip (up to 8; fewer where the pose is out of reach).
 // At the wrist singularity (sin q5 ~ 0) joint 6 takes q6_seed; at the shoulder singularity (the wrist

@@ -18,7 +18,7 @@ std::vector<IkSolution> solutions_at(const RobotModel& model, const std::optiona
   if (ur) return solve_ur_ik(model, *ur, X, seed ? (*seed)[5] : 0.0, seed ? (*seed)[0] : 0.0);
   if (!seed) return solve_numeric_ik_all(model, X);
   std::vector<IkSolution> out;
-  if (const std::optional<VectorX> q = solve_numeric_ik(model, X, VectorX(*seed))) out.push_back({"", *q});
+  if (const std::optional<VectorX> q = solve_numeric_ik(model, X, VectorX(*seed))) out.push_back(make_ik_solution("", *q));
   return out;
 }
 
@@ -248,6 +248,7 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
         if (with_q) b.q.push_back(q);
         tr.live = false;
       };
+      const IkSolution* solution = &starts[static_cast<std::size_t>(&tr - trackers.data())];  // its cosines and sines
       if (k == 0) {
         q = tr.q_prev;
       } else {
@@ -290,8 +291,10 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
           stop_all(Rejection::kUnreachable, "no inverse kinematics solution", false);
           continue;
         }
+        solution = chosen;
       }
-      calc_forward_kinematics(model, q, data);
+      // q differs from the solution's angles by multiples of 2 pi at most: the same cosines and sines
+      calc_forward_kinematics(model, q, solution->cos_q, solution->sin_q, data);
       calc_tip_jacobian(model, data, p_TipTcp, J);
       // one inverse of the scaled Jacobian S = D J (linear rows / reach) serves both the rates,
       // J^-1 x = S^-1 D x, and the singularity bound: 1 / |S^-1|_F <= sigma_min <= sqrt(6) / |S^-1|_F;
