@@ -135,6 +135,21 @@ std::optional<UrGeometry> detect_ur_geometry(const RobotModel& model) {
   g.c = n0.dot(W - g.o[0]);
   g.deviation = deviation;
   g.exact = deviation < 1e-9;
+  UrGeometry::Constants& k = g.k;
+  k.m5 = n0.dot(g.w[4]) * g.w[4].dot(g.w[5]);
+  k.A5 = n0.dot(g.w[5]) - k.m5;
+  k.B5 = n0.dot(g.w[4].cross(g.w[5]));
+  auto planar = [&](const Vector3& v) { return Vector3(v - n0 * n0.dot(v)); };
+  k.l = planar(g.o[2] - g.o[1]);
+  k.u = planar(g.o[3] - g.o[2]);
+  k.A3 = k.l.dot(k.u);
+  k.B3 = k.l.dot(n0.cross(k.u));
+  k.C3 = 0.5 * (k.l.squaredNorm() + k.u.squaredNorm());
+  k.e = n0.unitOrthogonal();
+  k.f = n0.cross(k.e);
+  k.s2 = g.w[1].dot(n0) >= 0 ? 1.0 : -1.0;
+  k.s3 = g.w[2].dot(n0) >= 0 ? 1.0 : -1.0;
+  k.s4 = g.w[3].dot(n0) >= 0 ? 1.0 : -1.0;
   return g;
 }
 
@@ -170,6 +185,9 @@ void solve_ur_ik(const RobotModel& model, const UrGeometry& ur, const Pose& X_RT
   const Vector3 W = X_RTip * ur.p_TipW;
   const Vector3 z6 = R_target * ur.w6_Tip;
   const Pose G = X_RTip * ur.X_RTip0.inverse();  // target times M^-1 (product of exponentials)
+  const UrGeometry::Constants& k = ur.k;
+  const Matrix3 R0_Rt = ur.X_RTip0.linear() * R_target.transpose();  // R_tip0 R_target^T
+  const Matrix3 Rt_R0 = R0_Rt.transpose();
 
   // q1: n(q1) . (W - o1) = c, n(q1) = Rot(w1, q1) n0, written A cos + B sin = C
   const Vector3 r = W - o[0];
@@ -187,7 +205,7 @@ void solve_ur_ik(const RobotModel& model, const UrGeometry& ur, const Pose& X_RT
   const Matrix3 R1_roots[2] = {rot(w[0], q1_roots[0]), rot(w[0], q1_roots[1])};
   const double side[2] = {w[0].cross(R1_roots[0] * n0).dot(r), w[0].cross(R1_roots[1] * n0).dot(r)};
   // axes 2, 3, 4 may point along n0 or against it
-  const double s2 = w[1].dot(n0) >= 0 ? 1.0 : -1.0, s3 = w[2].dot(n0) >= 0 ? 1.0 : -1.0, s4 = w[3].dot(n0) >= 0 ? 1.0 : -1.0;
+  const double s2 = k.s2, s3 = k.s3, s4 = k.s4;
   auto signed_angle = [](double sign, const Angle& a) { return sign > 0 ? a : -a; };
   for (int shoulder = 0; shoulder < 2; ++shoulder) {
     const Angle& q1 = q1_roots[shoulder];
@@ -195,8 +213,7 @@ void solve_ur_ik(const RobotModel& model, const UrGeometry& ur, const Pose& X_RT
     const Matrix3& R1 = R1_roots[shoulder];
     const Vector3 n1 = R1 * n0;
     // q5: n1 . z6 = n0 . Rot(w5, q5) w6
-    const double m5 = n0.dot(w[4]) * w[4].dot(w[5]);
-    const TrigRoots s5 = solve_trig(n0.dot(w[5]) - m5, n0.dot(w[4].cross(w[5])), n1.dot(z6) - m5, slack);
+    const TrigRoots s5 = solve_trig(k.A5, k.B5, n1.dot(z6) - k.m5, slack);
     if (!s5.ok) continue;
     const bool plus_has_larger_sine = s5.plus.s >= s5.minus.s;
     for (int wrist = 0; wrist < 2; ++wrist) {
@@ -206,32 +223,27 @@ void solve_ur_ik(const RobotModel& model, const UrGeometry& ur, const Pose& X_RT
       const Matrix3 R5 = rot(w[4], q5);
       // q6: Rot(w6, -q6) (R5^T n0) = R_tip0 R_target^T n1
       const Vector3 a = R5.transpose() * n0;
-      const Vector3 b = ur.X_RTip0.linear() * R_target.transpose() * n1;
+      const Vector3 b = R0_Rt * n1;
       const std::optional<Angle> minus_q6 = angle_between_about(a, b, w[5], 1e-7);
       const Angle q6 = minus_q6 ? -*minus_q6 : Angle::of(q6_seed);  // wrist singularity: keep the seed
       const Matrix3 R6 = rot(w[5], q6);
-      // q2 + q3 + q4: the rotation left about n0
-      const Matrix3 R234 = R1.transpose() * R_target * ur.X_RTip0.linear().transpose() * R6.transpose() * R5.transpose();
-      const Vector3 e = n0.unitOrthogonal();
-      const double y234 = n0.dot(e.cross(R234 * e)), x234 = e.dot(R234 * e), r234 = std::sqrt(x234 * x234 + y234 * y234);
+      // q2 + q3 + q4: the rotation left about n0, R234 = R1^T R_target R_tip0^T R6^T R5^T, applied to e
+      const Vector3 R234_e = R1.transpose() * (Rt_R0 * (R6.transpose() * (R5.transpose() * k.e)));
+      const double y234 = k.f.dot(R234_e), x234 = k.e.dot(R234_e), r234 = std::sqrt(x234 * x234 + y234 * y234);
       const Angle q234{std::atan2(y234, x234), x234 / r234, y234 / r234};  // about n0
       // the planar arm: e2 e3 o4 = T with T = e1^-1 G e6^-1 e5^-1 o4
       const Vector3 p5 = rotate_point(o[3], o[4], w[4], -q5);
       const Vector3 p6 = rotate_point(p5, o[5], w[5], -q6);
       const Vector3 T = rotate_point(G * p6, o[0], w[0], -q1);
       auto planar = [&](const Vector3& v) { return Vector3(v - n0 * n0.dot(v)); };
-      const Vector3 l = planar(o[2] - o[1]);
-      const Vector3 u = planar(o[3] - o[2]);
-      const double delta2 = planar(T - o[1]).squaredNorm();
-      const TrigRoots s3_roots =
-          solve_trig(l.dot(u), l.dot(n0.cross(u)), 0.5 * (delta2 - l.squaredNorm() - u.squaredNorm()), slack);
+      const Vector3 line = planar(T - o[1]);
+      const TrigRoots s3_roots = solve_trig(k.A3, k.B3, 0.5 * line.squaredNorm() - k.C3, slack);
       if (!s3_roots.ok) continue;
       // both elbow roots: theta3 and theta2 about n0, and the elbow's height above the shoulder-wrist
       // line in the arm's plane (T is in the frame before q1, where heights along axis 1 are the same)
       Angle theta3_roots[2], theta2_roots[2];
       double height[2];
       bool has_theta2[2];
-      const Vector3 line = planar(T - o[1]);
       for (int e3 = 0; e3 < 2; ++e3) {
         theta3_roots[e3] = e3 == 0 ? s3_roots.plus : s3_roots.minus;
         const Vector3 P = rotate_point(o[3], o[2], n0, theta3_roots[e3]);

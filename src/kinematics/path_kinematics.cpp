@@ -207,7 +207,7 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
   }
   if (extra) extra->begin(trackers.size());
   KinematicsData data(model);
-  Jacobian J(6, n), scaled(6, n);
+  Jacobian J(6, n);
   JointVector q(n), dq(n), ddq(n), candidate(n), q_pred(n), qd(n);
   std::vector<IkSolution> common, common_all, mine;  // reused from sample to sample
   for (std::size_t k = 0; k < points.size(); ++k) {
@@ -299,9 +299,9 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
       // one inverse of the scaled Jacobian S = D J (linear rows / reach) serves both the rates,
       // J^-1 x = S^-1 D x, and the singularity bound: 1 / |S^-1|_F <= sigma_min <= sqrt(6) / |S^-1|_F;
       // the exact measure (an eigen solve) only where the bound cannot decide
-      scaled = J;
-      scaled.topRows<3>() /= reach;
-      const Matrix6 S = scaled;
+      Matrix6 S;
+      S.topRows<3>() = J.topRows<3>() / reach;
+      S.bottomRows<3>() = J.bottomRows<3>();
       Matrix6 S_inv;
       const bool invertible = invert6(S, S_inv);
       const double inv_norm = invertible ? S_inv.norm() : INFINITY;
@@ -319,8 +319,10 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
         return x;
       };
       // derivatives with respect to u; the bias acceleration is quadratic in the joint rates
-      dq = S_inv * scale_rows(points[k].V_u);
-      ddq = S_inv * scale_rows(points[k].A_u - calc_tip_bias_acceleration(model, data, dq, p_TipTcp));
+      const Vector6 dq6 = S_inv * scale_rows(points[k].V_u);
+      dq = dq6;
+      const Vector6 ddq6 = S_inv * scale_rows(points[k].A_u - calc_tip_bias_acceleration(model, data, dq, p_TipTcp));
+      ddq = ddq6;
       // per timing: a jump (the step differs from what its joint speeds explain by the trapezoid rule
       // in its own time: where the path stops at a corner q' jumps, q' s_dot does not), then its speed limits
       bool any = false;
