@@ -73,7 +73,7 @@ void calc_tip_jacobian(const RobotModel& model, const KinematicsData& data, cons
     const Joint& joint = model.joints[static_cast<std::size_t>(i)];
     // the child body's frame carries the axis and sits on it
     const Pose& X_RC = data.X_RB[static_cast<std::size_t>(i) + 1];
-    const Vector3 axis_R = X_RC.linear() * joint.axis_J;
+    const Vector3 axis_R = joint_axis_in_root(joint, X_RC);
     if (joint.is_revolute()) {
       J.col(i).head<3>() = axis_R.cross(p_RP - X_RC.translation());
       J.col(i).tail<3>() = axis_R;

@@ -32,6 +32,13 @@ void calc_forward_kinematics(const RobotModel& model, const Eigen::Ref<const Vec
 void calc_forward_kinematics(const RobotModel& model, const Eigen::Ref<const VectorX>& q, const Eigen::Ref<const VectorX>& cos_q,
                              const Eigen::Ref<const VectorX>& sin_q, KinematicsData& data);
 
+// Joint i's axis in the root frame from its child body's pose X_RC (the axis is fixed in that body):
+// a column of the rotation for the usual z axis, no product.
+inline Vector3 joint_axis_in_root(const Joint& joint, const Pose& X_RC) {
+  if (joint.axis_J == Vector3::UnitZ()) return X_RC.linear().col(2);
+  return X_RC.linear() * joint.axis_J;
+}
+
 // Pose of any frame (URDF link) in the root frame; needs calc_forward_kinematics first.
 Pose get_frame_pose(const RobotModel& model, const KinematicsData& data, int frame_index);
 

@@ -16,7 +16,7 @@ Vector6 calc_tip_bias_acceleration(const RobotModel& model, const KinematicsData
   for (int i = 0; i < model.dof(); ++i) {
     const Joint& joint = model.joints[static_cast<std::size_t>(i)];
     const Pose& X = data.X_RB[static_cast<std::size_t>(i) + 1];
-    const Vector3 axis = X.linear() * joint.axis_J;
+    const Vector3 axis = joint_axis_in_root(joint, X);
     const Vector3 r = X.translation() - o_prev;
     // the child origin as a point of the parent body ...
     a += al.cross(r) + w.cross(w.cross(r));
