@@ -22,6 +22,34 @@ std::vector<IkSolution> solutions_at(const RobotModel& model, const std::optiona
   return out;
 }
 
+// The tracker's Newton step from its prediction (see track_branches_shared): accepted where it moves no
+// joint more than kNewtonStep (rad or m), and tried only where the last sample's singularity bound was
+// at least kNewtonMeasure (well clear of any place where two IK roots meet).
+constexpr double kNewtonStep = 1e-7;
+constexpr double kNewtonMeasure = 1e-3;
+
+// cos and sin of q_new from those of q_old, by the sum formulas where the joint moved little (the
+// series of cos and sin of the difference, exact to rounding below 0.02 rad), else directly
+void advance_angles(const JointVector& q_old, const JointVector& c_old, const JointVector& s_old, const JointVector& q_new,
+                    JointVector& c_new, JointVector& s_new) {
+  for (Eigen::Index j = 0; j < q_new.size(); ++j) {
+    const double d = q_new[j] - q_old[j], d2 = d * d;
+    if (std::abs(d) < 0.02) {
+      const double sd = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0 * (1.0 - d2 / 72.0))));
+      const double cd = 1.0 - d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0 * (1.0 - d2 / 56.0 * (1.0 - d2 / 90.0))));
+      c_new[j] = c_old[j] * cd - s_old[j] * sd;
+      s_new[j] = s_old[j] * cd + c_old[j] * sd;
+    } else {
+      c_new[j] = std::cos(q_new[j]);
+      s_new[j] = std::sin(q_new[j]);
+    }
+  }
+}
+
+// the rotation vector of a rotation within about 1e-4 rad of the identity (the neglected terms are of
+// third order in the angle)
+Vector3 small_rotation_vector(const Matrix3& R) { return 0.5 * Vector3(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1)); }
+
 // the 2 pi offsets (revolute joints with limits) that put the range swept by q[0..count) inside the
 // limits, into `shift`; the first failing sample when there is none
 std::optional<int> fit_position_limits(const RobotModel& model, const std::vector<JointVector>& qs, std::size_t count,
@@ -133,6 +161,7 @@ void track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur
     BranchResult& b = out[i];
     const TrackedTrajectory& on = s.on[0];
     b.name = s.name;
+    b.newton_steps = s.newton_steps;
     static_cast<TrackedTrajectory&>(b) = on;
     // the fully tracked samples before the failure
     const std::size_t keep = std::min(s.dq.size(), static_cast<std::size_t>(on.samples_done));
@@ -165,6 +194,10 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
   struct Tracker {
     SharedBranchResult* b = nullptr;
     JointVector q_prev, dq_prev, ddq_prev;
+    JointVector cos_prev, sin_prev;  // of q_prev
+    JointVector dddq_prev;           // the third derivative, from the last two second ones (has_dddq)
+    bool has_dddq = false;
+    double lower_prev = 0.0;         // the singularity bound 1 / |S^-1|_F at q_prev
     std::vector<char> following;  // per timing
     std::vector<std::size_t> limits_count;  // per timing: samples its position limits cover
     bool live = true;              // some timing still follows it
@@ -192,6 +225,7 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
     SharedBranchResult& b = out[i];
     t.b = &b;
     b.name = starts[i].branch;
+    b.newton_steps = 0;
     b.on.assign(T, TrackedTrajectory{});
     b.q.clear();
     b.dq.clear();
@@ -204,29 +238,49 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
     t.q_prev = starts[i].q;
     t.dq_prev = JointVector::Zero(n);
     t.ddq_prev = JointVector::Zero(n);
+    t.cos_prev = starts[i].cos_q;
+    t.sin_prev = starts[i].sin_q;
+    t.dddq_prev = JointVector::Zero(n);
   }
   if (extra) extra->begin(trackers.size());
   KinematicsData data(model);
   Jacobian J(6, n);
-  JointVector q(n), dq(n), ddq(n), candidate(n), q_pred(n), qd(n);
+  JointVector q(n), dq(n), ddq(n), candidate(n), q_pred(n), q_newton(n), qd(n), cos_q(n), sin_q(n), cos_pred(n), sin_pred(n);
+  Matrix6 S, S_inv;
+  bool invertible = false;
+  // forward kinematics, the Jacobian and the inverse of the scaled Jacobian S = D J (linear rows / reach)
+  // at x, whose cosines and sines are c and s
+  auto evaluate_at = [&](const JointVector& x, const JointVector& c, const JointVector& s) {
+    calc_forward_kinematics(model, x, c, s, data);
+    calc_tip_jacobian(model, data, p_TipTcp, J);
+    S.topRows<3>() = J.topRows<3>() / reach;
+    S.bottomRows<3>() = J.bottomRows<3>();
+    invertible = invert6(S, S_inv);
+  };
   std::vector<IkSolution> common, common_all, mine;  // reused from sample to sample
   for (std::size_t k = 0; k < points.size(); ++k) {
     const Pose X_tip = tip_pose(k);
-    // the closed form for the branches still followed; all 8 (once per sample, when needed) where a
-    // branch's nearest solution carries another name or is not close, as near a place where two roots
-    // meet and their names swap: the choice is then the nearest of all 8, as without the restriction
+    // the closed form for the branches still followed, solved when a branch first needs it in this
+    // sample; all 8 (once per sample, when needed) where a branch's nearest solution carries another name
+    // or is not close, as near a place where two roots meet and their names swap: the choice is then the
+    // nearest of all 8, as without the restriction
     common.clear();
     common_all.clear();
     unsigned live = 0;
-    if (k > 0 && ur) {
+    bool solved = false;
+    if (k > 0) {
       for (const Tracker& tr : trackers) {
         const int i = ur_branch_index(tr.b->name);
         if (tr.live) live |= i < 0 ? kAllUrBranches : 1u << i;
       }
       if (live == 0) break;
+    }
+    auto solve_common = [&] {
+      if (solved) return;
+      solved = true;
       solve_ur_ik(model, *ur, X_tip, common, 0.0, 0.0, live);
       if (live == kAllUrBranches) common_all = common;
-    }
+    };
     for (Tracker& tr : trackers) {
       if (!tr.live) continue;
       SharedBranchResult& b = *tr.b;
@@ -248,62 +302,88 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
         if (with_q) b.q.push_back(q);
         tr.live = false;
       };
-      const IkSolution* solution = &starts[static_cast<std::size_t>(&tr - trackers.data())];  // its cosines and sines
+      bool evaluated = false;  // evaluate_at done (at the prediction, by the Newton step)
       if (k == 0) {
         q = tr.q_prev;
+        cos_q = tr.cos_prev;
+        sin_q = tr.sin_prev;
       } else {
-        // the solution nearest the prediction, unwrapped onto it; near the wrist singularity the
-        // closed form needs this branch's own q6
         const double du = points[k].u - points[k - 1].u;
         q_pred = tr.q_prev + tr.dq_prev * du + 0.5 * tr.ddq_prev * du * du;
         // |sin q5| < 1e-3, without the sine: q5 within asin(1e-3) of 0 or of +-pi
         const double q5 = std::abs(wrap_to_pi(tr.q_prev[4]));
-        const bool own = !ur || q5 < kWristSingular || M_PI - q5 < kWristSingular;
-        mine.clear();
-        if (own) mine = solutions_at(model, ur, X_tip, &tr.q_prev);
-        double best = 1e300;
-        auto nearest = [&](const std::vector<IkSolution>& found) {
-          const IkSolution* chosen = nullptr;
-          best = 1e300;
-          for (const IkSolution& s : found) {
-            double d = 0.0;
-            for (int j = 0; j < n; ++j) {
-              candidate[j] = model.joints[static_cast<std::size_t>(j)].is_revolute() ? q_pred[j] + wrap_to_pi(s.q[j] - q_pred[j])
-                                                                                   : s.q[j];
-              d = std::max(d, std::abs(candidate[j] - q_pred[j]));
-            }
-            if (d < best) {
-              best = d;
-              q = candidate;
-              chosen = &s;
+        const bool wrist_singular = ur && (q5 < kWristSingular || M_PI - q5 < kWristSingular);
+        // Newton's step from the prediction where the branch is clear of singular places: a smooth
+        // path's prediction is within about 1e-9 of the solution, and one step with the Jacobian there
+        // leaves an error of the order of the step squared. Accepted when it moves no joint more than
+        // kNewtonStep: q is then the solution to about 1e-13, and the rates and the forward kinematics (for
+        // the clearance) are those at the prediction, within kNewtonStep of q. Anything else (a corner, a
+        // change of the speed profile's phase, a singular place) is solved by the closed form as before.
+        if (!wrist_singular && tr.lower_prev >= kNewtonMeasure) {
+          // to third order where the last two samples give the third derivative by their difference
+          q_newton = q_pred;
+          if (tr.has_dddq) q_newton += tr.dddq_prev * (du * du * du / 6.0);
+          advance_angles(tr.q_prev, tr.cos_prev, tr.sin_prev, q_newton, cos_pred, sin_pred);
+          evaluate_at(q_newton, cos_pred, sin_pred);
+          if (invertible) {
+            Vector6 e;
+            e.head<3>() = (points[k].X_BaseTcp.translation() - data.X_RTip * p_TipTcp) / reach;
+            e.tail<3>() = small_rotation_vector(X_tip.linear() * data.X_RTip.linear().transpose());
+            const Vector6 step = S_inv * e;
+            if (step.cwiseAbs().maxCoeff() <= kNewtonStep) {
+              q = q_newton + step;
+              advance_angles(q_newton, cos_pred, sin_pred, q, cos_q, sin_q);
+              evaluated = true;
+              ++b.newton_steps;
             }
           }
-          return chosen;
-        };
-        const IkSolution* chosen = nearest(own ? mine : common);
-        // all 8 also where the branch's own solution is not close to its prediction (1e-4 rad; a smooth
-        // path at 125 Hz predicts to about 1e-8): there another branch's root may be nearer
-        if (!own && ur && live != kAllUrBranches && (!chosen || chosen->branch != b.name || best > 1e-4)) {
-          if (common_all.empty()) solve_ur_ik(model, *ur, X_tip, common_all, 0.0);
-          chosen = nearest(common_all);
         }
-        if (!chosen) {
-          stop_all(Rejection::kUnreachable, "no inverse kinematics solution", false);
-          continue;
+        if (!evaluated) {
+          // the solution nearest the prediction, unwrapped onto it; near the wrist singularity the
+          // closed form needs this branch's own q6
+          const bool own = !ur || wrist_singular;
+          if (!own) solve_common();
+          mine.clear();
+          if (own) mine = solutions_at(model, ur, X_tip, &tr.q_prev);
+          double best = 1e300;
+          auto nearest = [&](const std::vector<IkSolution>& found) {
+            const IkSolution* chosen = nullptr;
+            best = 1e300;
+            for (const IkSolution& sol : found) {
+              double d = 0.0;
+              for (int j = 0; j < n; ++j) {
+                candidate[j] = model.joints[static_cast<std::size_t>(j)].is_revolute() ? q_pred[j] + wrap_to_pi(sol.q[j] - q_pred[j])
+                                                                                     : sol.q[j];
+                d = std::max(d, std::abs(candidate[j] - q_pred[j]));
+              }
+              if (d < best) {
+                best = d;
+                q = candidate;
+                chosen = &sol;
+              }
+            }
+            return chosen;
+          };
+          const IkSolution* chosen = nearest(own ? mine : common);
+          // all 8 also where the branch's own solution is not close to its prediction (1e-4 rad; a
+          // smooth path at 125 Hz predicts to about 1e-8): there another branch's root may be nearer
+          if (!own && live != kAllUrBranches && (!chosen || chosen->branch != b.name || best > 1e-4)) {
+            if (common_all.empty()) solve_ur_ik(model, *ur, X_tip, common_all, 0.0);
+            chosen = nearest(common_all);
+          }
+          if (!chosen) {
+            stop_all(Rejection::kUnreachable, "no inverse kinematics solution", false);
+            continue;
+          }
+          // q differs from the solution's angles by multiples of 2 pi at most: the same cosines and sines
+          cos_q = chosen->cos_q;
+          sin_q = chosen->sin_q;
         }
-        solution = chosen;
       }
-      // q differs from the solution's angles by multiples of 2 pi at most: the same cosines and sines
-      calc_forward_kinematics(model, q, solution->cos_q, solution->sin_q, data);
-      calc_tip_jacobian(model, data, p_TipTcp, J);
-      // one inverse of the scaled Jacobian S = D J (linear rows / reach) serves both the rates,
-      // J^-1 x = S^-1 D x, and the singularity bound: 1 / |S^-1|_F <= sigma_min <= sqrt(6) / |S^-1|_F;
-      // the exact measure (an eigen solve) only where the bound cannot decide
-      Matrix6 S;
-      S.topRows<3>() = J.topRows<3>() / reach;
-      S.bottomRows<3>() = J.bottomRows<3>();
-      Matrix6 S_inv;
-      const bool invertible = invert6(S, S_inv);
+      if (!evaluated) evaluate_at(q, cos_q, sin_q);
+      // one inverse of the scaled Jacobian serves both the rates, J^-1 x = S^-1 D x, and the singularity
+      // bound: 1 / |S^-1|_F <= sigma_min <= sqrt(6) / |S^-1|_F; the exact measure (an eigen solve) only
+      // where the bound cannot decide
       const double inv_norm = invertible ? S_inv.norm() : INFINITY;
       const double lower = std::isfinite(inv_norm) && inv_norm > 0 ? 1.0 / inv_norm : 0.0;
       const bool decides = checks.singularity && lower < checks.singularity_threshold;
@@ -382,9 +462,15 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
       b.q.push_back(q);
       b.dq.push_back(dq);
       b.ddq.push_back(ddq);
+      const double du_last = k > 0 ? points[k].u - points[k - 1].u : 0.0;
+      tr.has_dddq = du_last > 0.0;
+      if (tr.has_dddq) tr.dddq_prev = (ddq - tr.ddq_prev) / du_last;
       tr.q_prev = q;
       tr.dq_prev = dq;
       tr.ddq_prev = ddq;
+      tr.cos_prev = cos_q;
+      tr.sin_prev = sin_q;
+      tr.lower_prev = lower;
     }
   }
 

@@ -71,10 +71,12 @@ struct TrackedTrajectory {  // one branch on one trajectory
 // One branch along one trajectory (the time as the parameter): its outcome and its joint trajectory.
 struct BranchResult : TrackedTrajectory {  // status, failed_sample/time, detail ("joint 3 speed 3.3 rad/s > 3.14"), ...
   std::string name;
+  int newton_steps = 0;  // samples solved by the Newton step from the prediction (the others: the closed form)
   std::vector<JointVector> q, qd, qdd;  // per tracked sample; q with the 2 pi offsets that fit the limits
 };
 struct SharedBranchResult {
   std::string name;
+  int newton_steps = 0;  // samples solved by the Newton step from the prediction (the others: the closed form)
   std::vector<JointVector> q, dq, ddq;  // q, q', q'' per sample while any trajectory followed the branch;
                                         // q with the 2 pi offsets that fit the limits when one is valid
   std::vector<TrackedTrajectory> on;    // per timing
@@ -83,6 +85,15 @@ struct SharedBranchResult {
 };
 
 class SampleCheck;
+// How a branch's next sample is solved: from its prediction (the Taylor series of q in u to third order,
+// the third derivative by the difference of the last two second ones), one Newton step with the Jacobian
+// at the prediction. It is taken when it moves no joint more than 1e-7 rad (or m) and the last sample's
+// singularity bound was at least 1e-3: q is then the solution to about 1e-13 (the error of a Newton step
+// is of the order of the step squared), and q', q'' and the forward kinematics the clearance checks come
+// from the prediction, within 1e-7 of q (rates within 1e-6 relative of those at q: measured 7e-7 on the
+// example paths, PathKinematics.NewtonStepsGiveTheClosedFormsSolutionAndItsRates). Every other sample (the
+// first, a corner, a change of the speed profile's phase, near a singular place, the wrist singularity of
+// the UR) is solved by the closed form (or the numeric solver), nearest the second-order prediction.
 // Follows every branch of the first point for every timing: a check that does not depend on speed
 // (reach, singularity, the extra check) stops a branch for all; a jump or a speed limit (judged in each
 // timing's own time) only the timings that fail it; a branch is followed while one timing still follows it. Each timing's result

@@ -74,6 +74,49 @@ TEST(PathKinematics, TrackedBranchesFollowThePoseAndSpeedsMatchFiniteDifferences
   EXPECT_LT(err_qdd[1], err_qdd[0] / 3 + 1e-9) << "errors fall like dt^2";
 }
 
+TEST(PathKinematics, NewtonStepsGiveTheClosedFormsSolutionAndItsRates) {
+  // most samples are solved by one Newton step from the prediction; each q must be a closed-form solution
+  // to 1e-12 (the nearest of all 8), and q', q'' (evaluated at the prediction, within 1e-7 rad of q)
+  // within 1e-6 of the exact rates at q (calc_joint_rates), relative to their size
+  const RobotModel ur3 = load_robot("ur3");
+  const std::optional<UrGeometry> g = detect_ur_geometry(ur3);
+  ASSERT_TRUE(g);
+  KinematicsData data(ur3);
+  long samples = 0, newton = 0;
+  double q_err = 0.0, qd_err = 0.0, qdd_err = 0.0;
+  for (const char* letter : {"A", "C", "E"}) {
+    for (const Vector3& p : {Vector3(0.0, -0.25, -0.05), Vector3(0.1, -0.3, 0.0)}) {
+      const std::vector<TcpSample> samples_k = in_base_frame(example(letter, 0.1, 0.008), make_pose(p));
+      for (const BranchResult& b : track(ur3, samples_k)) {
+        samples += static_cast<long>(b.q.size());
+        newton += b.newton_steps;
+        for (std::size_t k = 0; k < b.q.size(); ++k) {
+          double nearest = 1e9;
+          for (const IkSolution& s : solve_ur_ik(ur3, *g, samples_k[k].X_BaseTcp, b.q[k][5], b.q[k][0])) {
+            double d = 0.0;
+            for (int j = 0; j < 6; ++j) d = std::max(d, std::abs(wrap_to_pi(s.q[j] - b.q[k][j])));
+            nearest = std::min(nearest, d);
+          }
+          q_err = std::max(q_err, nearest);
+          calc_forward_kinematics(ur3, b.q[k], data);
+          VectorX qd(6), qdd(6);
+          ASSERT_TRUE(calc_joint_rates(ur3, data, Vector3::Zero(), samples_k[k].V, samples_k[k].A, qd, qdd));
+          qd_err = std::max(qd_err, (qd - b.qd[k]).norm() / std::max(1.0, qd.norm()));
+          qdd_err = std::max(qdd_err, (qdd - b.qdd[k]).norm() / std::max(1.0, qdd.norm()));
+        }
+      }
+    }
+  }
+  ASSERT_GT(samples, 10000);
+  EXPECT_GT(newton, samples * 8 / 10) << "the Newton step solves most samples";
+  EXPECT_LT(newton, samples) << "the closed form solves some (the first, corners)";
+  EXPECT_LT(q_err, 1e-12);
+  EXPECT_LT(qd_err, 1e-6);
+  EXPECT_LT(qdd_err, 1e-6);
+  fmt::print("samples {} newton {} ({:.1f} %), q error {:.2g} rad, rate errors {:.2g} {:.2g}\n", samples, newton,
+             100.0 * static_cast<double>(newton) / static_cast<double>(samples), q_err, qd_err, qdd_err);
+}
+
 TEST(PathKinematics, UnreachablePartOfAPathIsReportedAtItsFirstSample) {
   const RobotModel ur3 = load_robot("ur3");
   // from a base 0.45 m from the middle of path A, its far side is out of reach

@@ -345,8 +345,10 @@ TEST(Search, ClearanceWhileTrackingEqualsTheWholeTrajectoryCheck) {
       } else if (k.status == Rejection::kValid) {
         EXPECT_EQ(b.status, Rejection::kValid) << c << " " << b.name;
         // the search follows the path by arc length from its exact geometry, the oracle by time from
-        // the sampled poses (a quaternion round trip): the same joint values to rounding
-        EXPECT_NEAR(b.min_clearance, oracle.min_clearance, 1e-12) << c << " " << b.name;
+        // the sampled poses (a quaternion round trip); and the search's clearance comes from the forward
+        // kinematics at the Newton step's prediction, within 1e-7 rad per joint of q: a point of the arm
+        // then moves at most 6 joints x 1e-7 rad x 0.7 m (the UR3's reach), about 4e-7 m
+        EXPECT_NEAR(b.min_clearance, oracle.min_clearance, 5e-7) << c << " " << b.name;
       } else {
         EXPECT_EQ(b.status, k.status) << c << " " << b.name;
         EXPECT_EQ(b.failed_sample, k.failed_sample) << c << " " << b.name;
