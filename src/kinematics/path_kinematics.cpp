@@ -29,14 +29,17 @@ constexpr double kNewtonStep = 1e-7;
 constexpr double kNewtonMeasure = 1e-3;
 
 // cos and sin of q_new from those of q_old, by the sum formulas where the joint moved little (the
-// series of cos and sin of the difference, exact to rounding below 0.02 rad), else directly
+// Taylor series of cos and sin of the difference in Horner form, exact to rounding below 0.02 rad), else
+// directly
 void advance_angles(const JointVector& q_old, const JointVector& c_old, const JointVector& s_old, const JointVector& q_new,
                     JointVector& c_new, JointVector& s_new) {
+  constexpr double s3 = -1.0 / 6, s5 = 1.0 / 120, s7 = -1.0 / 5040, s9 = 1.0 / 362880;
+  constexpr double c2 = -0.5, c4 = 1.0 / 24, c6 = -1.0 / 720, c8 = 1.0 / 40320, c10 = -1.0 / 3628800;
   for (Eigen::Index j = 0; j < q_new.size(); ++j) {
     const double d = q_new[j] - q_old[j], d2 = d * d;
     if (std::abs(d) < 0.02) {
-      const double sd = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0 * (1.0 - d2 / 72.0))));
-      const double cd = 1.0 - d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0 * (1.0 - d2 / 56.0 * (1.0 - d2 / 90.0))));
+      const double sd = d * (1.0 + d2 * (s3 + d2 * (s5 + d2 * (s7 + d2 * s9))));
+      const double cd = 1.0 + d2 * (c2 + d2 * (c4 + d2 * (c6 + d2 * (c8 + d2 * c10))));
       c_new[j] = c_old[j] * cd - s_old[j] * sd;
       s_new[j] = s_old[j] * cd + c_old[j] * sd;
     } else {
