@@ -29,23 +29,32 @@ constexpr double kNewtonStep = 1e-7;
 constexpr double kNewtonMeasure = 1e-3;
 
 // cos and sin of q_new from those of q_old, by the sum formulas where the joint moved little (the
-// Taylor series of cos and sin of the difference in Horner form, exact to rounding below 0.02 rad), else
-// directly
+// Taylor series of cos and sin of the difference d in Horner form: below 0.02 rad the first term left
+// out, d^9 / 9! or d^8 / 8!, is under 1e-18), else directly
 void advance_angles(const JointVector& q_old, const JointVector& c_old, const JointVector& s_old, const JointVector& q_new,
                     JointVector& c_new, JointVector& s_new) {
-  constexpr double s3 = -1.0 / 6, s5 = 1.0 / 120, s7 = -1.0 / 5040, s9 = 1.0 / 362880;
-  constexpr double c2 = -0.5, c4 = 1.0 / 24, c6 = -1.0 / 720, c8 = 1.0 / 40320, c10 = -1.0 / 3628800;
+  constexpr double s3 = -1.0 / 6, s5 = 1.0 / 120, s7 = -1.0 / 5040;
+  constexpr double c2 = -0.5, c4 = 1.0 / 24, c6 = -1.0 / 720;
   for (Eigen::Index j = 0; j < q_new.size(); ++j) {
     const double d = q_new[j] - q_old[j], d2 = d * d;
     if (std::abs(d) < 0.02) {
-      const double sd = d * (1.0 + d2 * (s3 + d2 * (s5 + d2 * (s7 + d2 * s9))));
-      const double cd = 1.0 + d2 * (c2 + d2 * (c4 + d2 * (c6 + d2 * (c8 + d2 * c10))));
+      const double sd = d * (1.0 + d2 * (s3 + d2 * (s5 + d2 * s7)));
+      const double cd = 1.0 + d2 * (c2 + d2 * (c4 + d2 * c6));
       c_new[j] = c_old[j] * cd - s_old[j] * sd;
       s_new[j] = s_old[j] * cd + c_old[j] * sd;
     } else {
       c_new[j] = std::cos(q_new[j]);
       s_new[j] = std::sin(q_new[j]);
     }
+  }
+}
+
+// the same for a step d of at most 1e-7 (the Newton step): sin d = d and cos d = 1 - d^2 / 2 to rounding
+void advance_angles_by_step(const Vector6& d, JointVector& c, JointVector& s) {
+  for (int j = 0; j < 6; ++j) {
+    const double cd = 1.0 - 0.5 * d[j] * d[j], c_old = c[j];
+    c[j] = c_old * cd - s[j] * d[j];
+    s[j] = s[j] * cd + c_old * d[j];
   }
 }
 
@@ -335,7 +344,9 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
             const Vector6 step = S_inv * e;
             if (step.cwiseAbs().maxCoeff() <= kNewtonStep) {
               q = q_newton + step;
-              advance_angles(q_newton, cos_pred, sin_pred, q, cos_q, sin_q);
+              cos_q = cos_pred;
+              sin_q = sin_pred;
+              advance_angles_by_step(step, cos_q, sin_q);
               evaluated = true;
               ++b.newton_steps;
             }
