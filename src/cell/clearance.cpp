@@ -42,6 +42,9 @@ struct CollisionWorld::Impl {
   std::vector<std::vector<Bounds>> bounds;           // per object, per triangle
   std::vector<std::vector<char>> applies;            // [capsule][object]: the capsule must keep clear of it
   std::vector<std::vector<double>> reach;            // [capsule][joint]: displacement per radian (or metre)
+  // [pair][joint]: how far one capsule of the pair moves against the other per radian (or metre): the
+  // later body's reach for the joints between the two bodies, 0 for the joints that move both together
+  std::vector<std::vector<double>> pair_reach;
   std::vector<int> analytic;                         // spheres and planes
 
   Impl(const RobotModel& m, const Cell& cell_in, RobotShapes s) : model(m), cell(cell_in), shapes(std::move(s)) {
@@ -116,6 +119,17 @@ struct CollisionWorld::Impl {
         r[static_cast<std::size_t>(j)] = chain;
       }
       reach.push_back(std::move(r));
+    }
+    for (const auto& [i, k] : shapes.checked) {
+      const Capsule& ci = shapes.capsules[static_cast<std::size_t>(i)];
+      const Capsule& ck = shapes.capsules[static_cast<std::size_t>(k)];
+      const bool k_later = ck.body >= ci.body;
+      const int first = std::min(ci.body, ck.body), last = std::max(ci.body, ck.body);
+      const std::vector<double>& r = reach[static_cast<std::size_t>(k_later ? k : i)];
+      std::vector<double> pr(static_cast<std::size_t>(n), 0.0);
+      // joint j moves body j + 1: the joints first .. last - 1 turn the later body against the earlier
+      for (int j = first; j < last && j < n; ++j) pr[static_cast<std::size_t>(j)] = r[static_cast<std::size_t>(j)];
+      pair_reach.push_back(std::move(pr));
     }
   }
 
@@ -355,8 +369,9 @@ void CollisionWorld::reset(ClearanceTrack& t) const {
   t.moved.assign(nc, 0.0);
   t.moved_at_check.assign(nc, 0.0);
   t.known.assign(nc, 0.0);
-  t.pair_moved_at_check.assign(np, 0.0);
+  t.pair_relative_at_check.assign(np, 0.0);
   t.pair_known.assign(np, 0.0);
+  t.swept.assign(static_cast<std::size_t>(w.model.dof()), 0.0);
   t.samples = 0;
   t.result = TrajectoryClearance{};
   t.result.min_clearance = kInf;
@@ -371,7 +386,10 @@ bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const Kinemat
   const std::size_t k = t.samples++;
   if (k > 0) {
     double step[kMaxJointVector];  // |dq| once, then each capsule's bound (only joints before it have reach)
-    for (int j = 0; j < n; ++j) step[j] = std::abs(q[j] - t.q_prev[j]);
+    for (int j = 0; j < n; ++j) {
+      step[j] = std::abs(q[j] - t.q_prev[j]);
+      t.swept[static_cast<std::size_t>(j)] += step[j];
+    }
     for (std::size_t c = 0; c < nc; ++c) {
       const std::vector<double>& r = w.reach[c];
       double d = 0.0;
@@ -404,9 +422,11 @@ bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const Kinemat
     t.moved_at_check[c] = t.moved[c];
   }
   for (std::size_t p = 0; p < np; ++p) {
-    const auto [i, j] = w.shapes.checked[p];
-    const double since = t.moved[static_cast<std::size_t>(i)] + t.moved[static_cast<std::size_t>(j)] - t.pair_moved_at_check[p];
-    if (skip && k > 0 && t.pair_known[p] - since >= self_margin) continue;
+    // only the joints between the two bodies move one link of the pair against the other
+    const std::vector<double>& pr = w.pair_reach[p];
+    double relative = 0.0;
+    for (int m = 0; m < n; ++m) relative += pr[static_cast<std::size_t>(m)] * t.swept[static_cast<std::size_t>(m)];
+    if (skip && k > 0 && t.pair_known[p] - (relative - t.pair_relative_at_check[p]) >= self_margin) continue;
     place();
     const double d = w.pair_clearance(p, data);
     if (d < self_margin) {
@@ -415,7 +435,7 @@ bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const Kinemat
       return false;
     }
     t.pair_known[p] = d;
-    t.pair_moved_at_check[p] = t.moved[static_cast<std::size_t>(i)] + t.moved[static_cast<std::size_t>(j)];
+    t.pair_relative_at_check[p] = relative;
   }
   return true;
 }

@@ -46,7 +46,9 @@ struct TrajectoryClearance {
 // while it is being tracked): each capsule's displacement bound since its last check and the clearance
 // known then.
 struct ClearanceTrack {
-  std::vector<double> moved, moved_at_check, known, pair_moved_at_check, pair_known;
+  std::vector<double> moved, moved_at_check, known, pair_known;
+  std::vector<double> pair_relative_at_check;  // the pairs' relative displacement bounds at their last check
+  std::vector<double> swept;                   // per joint: the sum of |dq| over the samples so far
   JointVector q_prev;
   std::size_t samples = 0;  // samples stepped so far
   TrajectoryClearance result;

@@ -387,5 +387,36 @@ TEST(Trajectory, SkippingByDisplacementFindsTheSameFirstCollisionWithFewerChecks
   EXPECT_LT(checks_skip * 3, checks_all);  // at least 3 times fewer capsule checks
 }
 
+TEST(Trajectory, SkippingSelfCollisionPairsFindsTheSameFirstSelfCollision) {
+  // the pairs are skipped by the motion of one link against the other (only the joints between their
+  // bodies): folding motions of the elbow and the wrist, far from any cell object
+  CellSpec spec;
+  spec.objects.push_back(box_object("floor", ObjectRole::kObstacle, Vector3(2, 2, 0.1), Vector3(0, 0, -3.0)));
+  CellSpec no_skip = spec;
+  no_skip.collision.skip_by_displacement = false;
+  World a(spec), b(no_skip);
+  std::mt19937_64 rng(11);
+  auto u = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  int self_collided = 0, clear = 0;
+  for (int t = 0; t < 60; ++t) {
+    VectorX q0(6), amp(6), f(6);
+    for (int j = 0; j < 6; ++j) q0[j] = u(-1, 1), amp[j] = u(0, 1.5), f[j] = u(0.5, 2.0);
+    q0[2] = u(0.8, 1.8);  // the elbow half folded, swinging towards the upper arm
+    std::vector<JointVector> q;
+    for (int k = 0; k < 1000; ++k) q.push_back(q0 + amp.cwiseProduct((f * (k * 0.004)).array().sin().matrix()));
+    const TrajectoryClearance ra = a.world->check_trajectory(q, Pose::Identity(), *a.data);
+    const TrajectoryClearance rb = b.world->check_trajectory(q, Pose::Identity(), *b.data);
+    ASSERT_EQ(ra.first_collision, rb.first_collision) << t << ": " << ra.what << " / " << rb.what;
+    EXPECT_EQ(ra.what, rb.what);
+    // a self-collision names two links; a collision with the cell names the object in quotes
+    // (after some motion: the skipping has had samples to skip)
+    const bool self = ra.first_collision > 10 && ra.what.find('\'') == std::string::npos;
+    self_collided += self;
+    clear += ra.first_collision < 0;
+  }
+  EXPECT_GT(self_collided, 5);
+  EXPECT_GT(clear, 5);
+}
+
 }  // namespace
 }  // namespace wearplace
