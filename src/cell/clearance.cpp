@@ -42,9 +42,10 @@ struct CollisionWorld::Impl {
   std::vector<std::vector<Bounds>> bounds;           // per object, per triangle
   std::vector<std::vector<char>> applies;            // [capsule][object]: the capsule must keep clear of it
   std::vector<std::vector<double>> reach;            // [capsule][joint]: displacement per radian (or metre)
-  // [pair][joint]: how far one capsule of the pair moves against the other per radian (or metre): the
-  // later body's reach for the joints between the two bodies, 0 for the joints that move both together
-  std::vector<std::vector<double>> pair_reach;
+  // per pair: the capsule on the later body and the earlier body: only joints earlier .. later body - 1
+  // move the one against the other, so the pair's displacement bound is the later capsule's bound summed
+  // from joint `first` on
+  std::vector<std::pair<int, int>> pair_later_first;
   std::vector<int> analytic;                         // spheres and planes
 
   Impl(const RobotModel& m, const Cell& cell_in, RobotShapes s) : model(m), cell(cell_in), shapes(std::move(s)) {
@@ -123,13 +124,9 @@ struct CollisionWorld::Impl {
     for (const auto& [i, k] : shapes.checked) {
       const Capsule& ci = shapes.capsules[static_cast<std::size_t>(i)];
       const Capsule& ck = shapes.capsules[static_cast<std::size_t>(k)];
+      // joint j moves body j + 1, and a capsule's reach is 0 for joints at or after its body
       const bool k_later = ck.body >= ci.body;
-      const int first = std::min(ci.body, ck.body), last = std::max(ci.body, ck.body);
-      const std::vector<double>& r = reach[static_cast<std::size_t>(k_later ? k : i)];
-      std::vector<double> pr(static_cast<std::size_t>(n), 0.0);
-      // joint j moves body j + 1: the joints first .. last - 1 turn the later body against the earlier
-      for (int j = first; j < last && j < n; ++j) pr[static_cast<std::size_t>(j)] = r[static_cast<std::size_t>(j)];
-      pair_reach.push_back(std::move(pr));
+      pair_later_first.push_back({k_later ? k : i, std::min({ci.body, ck.body, n})});
     }
   }
 
@@ -385,16 +382,20 @@ bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const Kinemat
   const int n = w.model.dof();
   const std::size_t k = t.samples++;
   if (k > 0) {
-    double step[kMaxJointVector];  // |dq| once, then each capsule's bound (only joints before it have reach)
-    for (int j = 0; j < n; ++j) {
-      step[j] = std::abs(q[j] - t.q_prev[j]);
-      t.swept[static_cast<std::size_t>(j)] += step[j];
-    }
+    for (int j = 0; j < n; ++j) t.swept[static_cast<std::size_t>(j)] += std::abs(q[j] - t.q_prev[j]);
+    // each capsule's bound summed from joint j on, for every j (suffix sums over the joints' travel so
+    // far): from 0 it is the capsule's own bound, from a pair's earlier body the pair's
+    t.suffix.resize(nc * static_cast<std::size_t>(n + 1));
     for (std::size_t c = 0; c < nc; ++c) {
       const std::vector<double>& r = w.reach[c];
+      double* suffix = &t.suffix[c * static_cast<std::size_t>(n + 1)];
       double d = 0.0;
-      for (int j = 0; j < n; ++j) d += r[static_cast<std::size_t>(j)] * step[j];
-      t.moved[c] += d;
+      suffix[n] = 0.0;
+      for (int j = n - 1; j >= 0; --j) {
+        d += r[static_cast<std::size_t>(j)] * t.swept[static_cast<std::size_t>(j)];
+        suffix[j] = d;
+      }
+      t.moved[c] = d;
     }
   }
   t.q_prev = q;
@@ -423,9 +424,8 @@ bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const Kinemat
   }
   for (std::size_t p = 0; p < np; ++p) {
     // only the joints between the two bodies move one link of the pair against the other
-    const std::vector<double>& pr = w.pair_reach[p];
-    double relative = 0.0;
-    for (int m = 0; m < n; ++m) relative += pr[static_cast<std::size_t>(m)] * t.swept[static_cast<std::size_t>(m)];
+    const auto [later, first] = w.pair_later_first[p];
+    const double relative = k > 0 ? t.suffix[static_cast<std::size_t>(later) * static_cast<std::size_t>(n + 1) + static_cast<std::size_t>(first)] : 0.0;
     if (skip && k > 0 && t.pair_known[p] - (relative - t.pair_relative_at_check[p]) >= self_margin) continue;
     place();
     const double d = w.pair_clearance(p, data);

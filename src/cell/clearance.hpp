@@ -49,6 +49,7 @@ struct ClearanceTrack {
   std::vector<double> moved, moved_at_check, known, pair_known;
   std::vector<double> pair_relative_at_check;  // the pairs' relative displacement bounds at their last check
   std::vector<double> swept;                   // per joint: the sum of |dq| over the samples so far
+  std::vector<double> suffix;                  // [capsule][joint]: its bound summed from that joint on
   JointVector q_prev;
   std::size_t samples = 0;  // samples stepped so far
   TrajectoryClearance result;
