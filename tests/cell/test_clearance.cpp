@@ -353,34 +353,45 @@ TEST(SelfCollision, AGivenAllowedListReplacesTheSampledOneAndUnknownLinksAreErro
   EXPECT_NE(m.find("did you mean 'upper_arm_link'"), std::string::npos) << m;
 }
 
-TEST(Trajectory, SkippingByDisplacementFindsTheSameFirstCollisionWithFewerChecks) {
-  CellSpec spec;
-  spec.objects.push_back(box_object("table", ObjectRole::kMount, Vector3(2, 2, 0.1), Vector3(0, 0, -0.05)));
-  spec.objects.push_back(box_object("post", ObjectRole::kObstacle, Vector3(0.08, 0.08, 1.0), Vector3(0.35, 0.1, 0.5)));
+// Smooth random joint motions (1000 samples each; joint `bent` starts in [lo, hi], the others in [-1, 1],
+// amplitudes up to `amplitude`) checked with and without skipping by displacement: the same first
+// collision and verdict; the results with skipping.
+std::vector<TrajectoryClearance> compare_skipping(const CellSpec& spec, unsigned seed, int motions, int bent, double lo,
+                                                  double hi, double amplitude, long* checks_all = nullptr) {
   CellSpec no_skip = spec;
   no_skip.collision.skip_by_displacement = false;
   World a(spec), b(no_skip);
-  std::mt19937_64 rng(5);
-  auto u = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
-  long checks_skip = 0, checks_all = 0;
-  int collided = 0;
-  for (int t = 0; t < 40; ++t) {
-    // a smooth random joint motion, 1000 samples
+  std::mt19937_64 rng(seed);
+  auto u = [&](double from, double to) { return std::uniform_real_distribution<double>(from, to)(rng); };
+  std::vector<TrajectoryClearance> out;
+  for (int t = 0; t < motions; ++t) {
     VectorX q0(6), amp(6), f(6);
-    for (int j = 0; j < 6; ++j) q0[j] = u(-1, 1), amp[j] = u(0, 0.8), f[j] = u(0.5, 2.0);
-    q0[1] = u(-2.0, -1.0);
+    for (int j = 0; j < 6; ++j) q0[j] = u(-1, 1), amp[j] = u(0, amplitude), f[j] = u(0.5, 2.0);
+    q0[bent] = u(lo, hi);
     std::vector<JointVector> q;
     for (int k = 0; k < 1000; ++k) q.push_back(q0 + amp.cwiseProduct((f * (k * 0.004)).array().sin().matrix()));
     const TrajectoryClearance ra = a.world->check_trajectory(q, Pose::Identity(), *a.data);
     const TrajectoryClearance rb = b.world->check_trajectory(q, Pose::Identity(), *b.data);
-    ASSERT_EQ(ra.first_collision, rb.first_collision) << t << ": " << ra.what << " / " << rb.what;
+    EXPECT_EQ(ra.first_collision, rb.first_collision) << t << ": " << ra.what << " / " << rb.what;
     EXPECT_EQ(ra.what, rb.what);
     if (ra.first_collision < 0) {
       EXPECT_GE(ra.min_clearance, rb.min_clearance - 1e-12);
     }
-    collided += ra.first_collision >= 0;
-    checks_skip += ra.capsule_checks;
-    checks_all += rb.capsule_checks;
+    if (checks_all) *checks_all += rb.capsule_checks;
+    out.push_back(ra);
+  }
+  return out;
+}
+
+TEST(Trajectory, SkippingByDisplacementFindsTheSameFirstCollisionWithFewerChecks) {
+  CellSpec spec;
+  spec.objects.push_back(box_object("table", ObjectRole::kMount, Vector3(2, 2, 0.1), Vector3(0, 0, -0.05)));
+  spec.objects.push_back(box_object("post", ObjectRole::kObstacle, Vector3(0.08, 0.08, 1.0), Vector3(0.35, 0.1, 0.5)));
+  long checks_skip = 0, checks_all = 0;
+  int collided = 0;
+  for (const TrajectoryClearance& r : compare_skipping(spec, 5, 40, 1, -2.0, -1.0, 0.8, &checks_all)) {
+    collided += r.first_collision >= 0;
+    checks_skip += r.capsule_checks;
   }
   EXPECT_GT(collided, 3);
   EXPECT_LT(collided, 37);
@@ -389,30 +400,16 @@ TEST(Trajectory, SkippingByDisplacementFindsTheSameFirstCollisionWithFewerChecks
 
 TEST(Trajectory, SkippingSelfCollisionPairsFindsTheSameFirstSelfCollision) {
   // the pairs are skipped by the motion of one link against the other (only the joints between their
-  // bodies): folding motions of the elbow and the wrist, far from any cell object
+  // bodies): folding motions of the elbow (half folded, swinging towards the upper arm) and the wrist, far
+  // from any cell object
   CellSpec spec;
   spec.objects.push_back(box_object("floor", ObjectRole::kObstacle, Vector3(2, 2, 0.1), Vector3(0, 0, -3.0)));
-  CellSpec no_skip = spec;
-  no_skip.collision.skip_by_displacement = false;
-  World a(spec), b(no_skip);
-  std::mt19937_64 rng(11);
-  auto u = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
   int self_collided = 0, clear = 0;
-  for (int t = 0; t < 60; ++t) {
-    VectorX q0(6), amp(6), f(6);
-    for (int j = 0; j < 6; ++j) q0[j] = u(-1, 1), amp[j] = u(0, 1.5), f[j] = u(0.5, 2.0);
-    q0[2] = u(0.8, 1.8);  // the elbow half folded, swinging towards the upper arm
-    std::vector<JointVector> q;
-    for (int k = 0; k < 1000; ++k) q.push_back(q0 + amp.cwiseProduct((f * (k * 0.004)).array().sin().matrix()));
-    const TrajectoryClearance ra = a.world->check_trajectory(q, Pose::Identity(), *a.data);
-    const TrajectoryClearance rb = b.world->check_trajectory(q, Pose::Identity(), *b.data);
-    ASSERT_EQ(ra.first_collision, rb.first_collision) << t << ": " << ra.what << " / " << rb.what;
-    EXPECT_EQ(ra.what, rb.what);
-    // a self-collision names two links; a collision with the cell names the object in quotes
-    // (after some motion: the skipping has had samples to skip)
-    const bool self = ra.first_collision > 10 && ra.what.find('\'') == std::string::npos;
-    self_collided += self;
-    clear += ra.first_collision < 0;
+  for (const TrajectoryClearance& r : compare_skipping(spec, 11, 60, 2, 0.8, 1.8, 1.5)) {
+    // a self-collision names two links, a collision with the cell the object in quotes; after some
+    // motion, so that the skipping has had samples to skip
+    self_collided += r.first_collision > 10 && r.what.find('\'') == std::string::npos;
+    clear += r.first_collision < 0;
   }
   EXPECT_GT(self_collided, 5);
   EXPECT_GT(clear, 5);
