@@ -23,6 +23,19 @@ struct Angle {
 
 Matrix3 rot(const Vector3& w, const Angle& a) { return rotation_about(w, a.c, a.s); }
 
+// v without its component along the unit vector n (in the plane of the parallel axes 2, 3, 4)
+Vector3 in_plane(const Vector3& n, const Vector3& v) { return v - n * n.dot(v); }
+
+// the cosines and sines of q
+void set_cos_sin(const JointVector& q, JointVector& cos_q, JointVector& sin_q) {
+  cos_q.resize(q.size());
+  sin_q.resize(q.size());
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    cos_q[i] = std::cos(q[i]);
+    sin_q[i] = std::sin(q[i]);
+  }
+}
+
 // rotation of point p about the line through o along the unit axis w (Rodrigues on the vector)
 Vector3 rotate_point(const Vector3& p, const Vector3& o, const Vector3& w, const Angle& a) {
   const Vector3 v = p - o;
@@ -91,11 +104,8 @@ Eigen::Matrix<double, 6, 1> pose_error(const Pose& X_target, const Pose& X) {
 }
 
 IkSolution make_ik_solution(std::string branch, const JointVector& q) {
-  IkSolution s{std::move(branch), q, q, q};
-  for (int i = 0; i < q.size(); ++i) {
-    s.cos_q[i] = std::cos(q[i]);
-    s.sin_q[i] = std::sin(q[i]);
-  }
+  IkSolution s{std::move(branch), q, {}, {}};
+  set_cos_sin(q, s.cos_q, s.sin_q);
   return s;
 }
 
@@ -139,12 +149,10 @@ std::optional<UrGeometry> detect_ur_geometry(const RobotModel& model) {
   k.m5 = n0.dot(g.w[4]) * g.w[4].dot(g.w[5]);
   k.A5 = n0.dot(g.w[5]) - k.m5;
   k.B5 = n0.dot(g.w[4].cross(g.w[5]));
-  auto planar = [&](const Vector3& v) { return Vector3(v - n0 * n0.dot(v)); };
-  k.l = planar(g.o[2] - g.o[1]);
-  k.u = planar(g.o[3] - g.o[2]);
-  k.A3 = k.l.dot(k.u);
-  k.B3 = k.l.dot(n0.cross(k.u));
-  k.C3 = 0.5 * (k.l.squaredNorm() + k.u.squaredNorm());
+  const Vector3 l = in_plane(n0, g.o[2] - g.o[1]), u = in_plane(n0, g.o[3] - g.o[2]);  // upper arm, forearm
+  k.A3 = l.dot(u);
+  k.B3 = l.dot(n0.cross(u));
+  k.C3 = 0.5 * (l.squaredNorm() + u.squaredNorm());
   k.e = n0.unitOrthogonal();
   k.f = n0.cross(k.e);
   k.s2 = g.w[1].dot(n0) >= 0 ? 1.0 : -1.0;
@@ -235,8 +243,7 @@ void solve_ur_ik(const RobotModel& model, const UrGeometry& ur, const Pose& X_RT
       const Vector3 p5 = rotate_point(o[3], o[4], w[4], -q5);
       const Vector3 p6 = rotate_point(p5, o[5], w[5], -q6);
       const Vector3 T = rotate_point(G * p6, o[0], w[0], -q1);
-      auto planar = [&](const Vector3& v) { return Vector3(v - n0 * n0.dot(v)); };
-      const Vector3 line = planar(T - o[1]);
+      const Vector3 line = in_plane(n0, T - o[1]);
       const TrigRoots s3_roots = solve_trig(k.A3, k.B3, 0.5 * line.squaredNorm() - k.C3, slack);
       if (!s3_roots.ok) continue;
       // both elbow roots: theta3 and theta2 about n0, and the elbow's height above the shoulder-wrist
@@ -250,7 +257,7 @@ void solve_ur_ik(const RobotModel& model, const UrGeometry& ur, const Pose& X_RT
         const std::optional<Angle> t2 = angle_between_about(P - o[1], T - o[1], n0);
         has_theta2[e3] = t2.has_value();
         theta2_roots[e3] = t2.value_or(Angle{});
-        const Vector3 to_elbow = planar(rotate_point(o[2], o[1], n0, theta2_roots[e3]) - o[1]);
+        const Vector3 to_elbow = in_plane(n0, rotate_point(o[2], o[1], n0, theta2_roots[e3]) - o[1]);
         height[e3] = t2 ? (to_elbow - line * (line.dot(to_elbow) / line.squaredNorm())).dot(w[0]) : 0.0;
       }
       for (int elbow = 0; elbow < 2; ++elbow) {
@@ -275,10 +282,7 @@ void solve_ur_ik(const RobotModel& model, const UrGeometry& ur, const Pose& X_RT
           const std::optional<VectorX> polished = solve_numeric_ik(model, X_RTip, q, polish);
           if (!polished) continue;
           q = *polished;
-          for (int i = 0; i < 6; ++i) {
-            cos_q[i] = std::cos(q[i]);
-            sin_q[i] = std::sin(q[i]);
-          }
+          set_cos_sin(q, cos_q, sin_q);
         } else if (s1.clamped || s5.clamped || s3_roots.clamped || !minus_q6) {
           // the exact closed form is exact but where a root was clamped at the edge of reach or the
           // wrist is singular: check those by forward kinematics (position, |R - R_target|_F / sqrt(2))

@@ -31,7 +31,6 @@ struct UrGeometry {
   struct Constants {
     double A5 = 0, B5 = 0, m5 = 0;  // q5: A5 cos + B5 sin = n1 . z6 - m5
     double A3 = 0, B3 = 0, C3 = 0;  // elbow: A3 cos + B3 sin = |T - o2|^2 / 2 - C3 (in the plane of n0)
-    Vector3 l = Vector3::Zero(), u = Vector3::Zero();  // upper arm and forearm in the plane of n0
     Vector3 e = Vector3::Zero(), f = Vector3::Zero();  // e perpendicular to n0, f = n0 x e
     double s2 = 1, s3 = 1, s4 = 1;  // axes 2, 3, 4 along n0 (+1) or against it (-1)
   } k;

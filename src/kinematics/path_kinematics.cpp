@@ -205,6 +205,7 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
   // once they have grown).
   struct Tracker {
     SharedBranchResult* b = nullptr;
+    unsigned branch_bit = 0;  // its closed-form branch as a bit of ur_branch_index (all 8 for another name)
     JointVector q_prev, dq_prev, ddq_prev;
     JointVector cos_prev, sin_prev;  // of q_prev
     JointVector dddq_prev;           // the third derivative, from the last two second ones (has_dddq)
@@ -237,6 +238,8 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
     SharedBranchResult& b = out[i];
     t.b = &b;
     b.name = starts[i].branch;
+    const int index = ur_branch_index(b.name);
+    t.branch_bit = index < 0 ? kAllUrBranches : 1u << index;
     b.newton_steps = 0;
     b.on.assign(T, TrackedTrajectory{});
     b.q.clear();
@@ -281,10 +284,8 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
     unsigned live = 0;
     bool solved = false;
     if (k > 0) {
-      for (const Tracker& tr : trackers) {
-        const int i = ur_branch_index(tr.b->name);
-        if (tr.live) live |= i < 0 ? kAllUrBranches : 1u << i;
-      }
+      for (const Tracker& tr : trackers)
+        if (tr.live) live |= tr.branch_bit;
       if (live == 0) break;
     }
     auto solve_common = [&] {
