@@ -36,8 +36,10 @@ Vector6 calc_tip_bias_acceleration(const RobotModel& model, const KinematicsData
   return bias;
 }
 
-bool invert6(const Matrix6& A, Matrix6& inv) {
-  // row operations on [M | inv], row-major so that a row is contiguous
+namespace {
+
+// Gauss-Jordan elimination with partial pivoting on [A | inv], row-major so that a row is contiguous
+bool invert6_gauss_jordan(const Matrix6& A, Matrix6& inv) {
   Eigen::Matrix<double, 6, 6, Eigen::RowMajor> M = A;
   Eigen::Matrix<double, 6, 6, Eigen::RowMajor> R = Eigen::Matrix<double, 6, 6, Eigen::RowMajor>::Identity();
   for (int c = 0; c < 6; ++c) {
@@ -63,6 +65,45 @@ bool invert6(const Matrix6& A, Matrix6& inv) {
   }
   inv = R;
   return true;
+}
+
+// the inverse of a 3 x 3 matrix by its adjugate; false where the determinant is not at least
+// `min_ratio` times the product of the column norms (then the columns are far from independent)
+bool invert3(const Matrix3& M, double min_ratio, Matrix3& inv) {
+  const Vector3 c0 = M.col(1).cross(M.col(2)), c1 = M.col(2).cross(M.col(0)), c2 = M.col(0).cross(M.col(1));
+  const double det = M.col(0).dot(c0);
+  const double scale = M.col(0).norm() * M.col(1).norm() * M.col(2).norm();
+  if (!(std::abs(det) >= min_ratio * scale) || !(scale > 0.0) || !std::isfinite(det)) return false;
+  const double s = 1.0 / det;
+  inv.row(0) = s * c0.transpose();
+  inv.row(1) = s * c1.transpose();
+  inv.row(2) = s * c2.transpose();
+  return true;
+}
+
+}  // namespace
+
+bool invert6(const Matrix6& A, Matrix6& inv) {
+  // by 3 x 3 blocks A = [P Q; R D] where D is well conditioned (a 6R arm's Jacobian: D holds the wrist
+  // axes, independent away from the wrist singularity): with the Schur complement C = P - Q D^-1 R,
+  // A^-1 = [C^-1, -C^-1 Q D^-1; -D^-1 R C^-1, D^-1 + D^-1 R C^-1 Q D^-1]. Its error is that of
+  // elimination pivoted on D; C^-1 is the top-left block of A^-1, as well conditioned as A itself.
+  // Elsewhere Gauss-Jordan with partial pivoting.
+  Matrix3 Di, Ci;
+  if (invert3(A.bottomRightCorner<3, 3>(), 0.05, Di)) {
+    const Matrix3 X = A.topRightCorner<3, 3>() * Di;     // Q D^-1
+    const Matrix3 Y = Di * A.bottomLeftCorner<3, 3>();   // D^-1 R
+    const Matrix3 C = A.topLeftCorner<3, 3>() - X * A.bottomLeftCorner<3, 3>();
+    if (invert3(C, 1e-12, Ci)) {
+      const Matrix3 lower = -Y * Ci;
+      inv.topLeftCorner<3, 3>() = Ci;
+      inv.topRightCorner<3, 3>() = -Ci * X;
+      inv.bottomLeftCorner<3, 3>() = lower;
+      inv.bottomRightCorner<3, 3>() = Di - lower * X;
+      return true;
+    }
+  }
+  return invert6_gauss_jordan(A, inv);
 }
 
 double calc_singularity_measure(const Jacobian& J, double reach) {

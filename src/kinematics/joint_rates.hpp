@@ -20,7 +20,9 @@ Vector6 calc_tip_bias_acceleration(const RobotModel& model, const KinematicsData
 
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
-// Inverse of a 6 x 6 matrix by Gauss-Jordan elimination with partial pivoting, in fixed-size loops
+// Inverse of a 6 x 6 matrix: by 3 x 3 blocks through the Schur complement of the bottom-right block
+// where that block's columns are far from dependent (a 6R arm's Jacobian: its wrist axes, away from the
+// wrist singularity), else by Gauss-Jordan elimination with partial pivoting in fixed-size loops
 // (Eigen's PartialPivLU::inverse() goes through its general blocked triangular solves, several times
 // slower at this size). Returns false, leaving `inv` unspecified, when a pivot is zero or not finite.
 bool invert6(const Matrix6& A, Matrix6& inv);

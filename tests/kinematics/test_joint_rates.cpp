@@ -71,6 +71,36 @@ TEST(JointRates, Invert6AgreesWithEigenAndRefusesASingularMatrix) {
   EXPECT_FALSE(invert6(singular, inv));
 }
 
+TEST(JointRates, Invert6OfArmJacobiansAgreesWithEigenOnBothSidesOfTheWristBlocksThreshold) {
+  // invert6 pivots on the wrist block (the angular rows of joints 4 to 6) while its columns are far
+  // from dependent (the UR: |sin q5| >= 0.05) and eliminates with partial pivoting elsewhere: both
+  // must give the inverse, for the scaled Jacobians the tracker inverts
+  for (const testing::Arm& arm : {testing::ur3_arm(), testing::tilted_arm()}) {
+    if (arm.model.dof() != 6) continue;
+    KinematicsData data(arm.model);
+    Jacobian J(6, 6);
+    RandomStates random(43);
+    int checked = 0;
+    for (int s = 0; s < 300; ++s) {
+      VectorX q = random.uniform(6, M_PI);
+      if (s % 3 == 1) q[4] = (s % 2 ? 1 : -1) * 0.049;  // just inside the elimination side
+      if (s % 3 == 2) q[4] = (s % 2 ? 1 : -1) * 0.051;  // just inside the block side
+      calc_forward_kinematics(arm.model, q, data);
+      calc_tip_jacobian(arm.model, data, Vector3(0.0, 0.0, 0.1), J);
+      Matrix6 S = J;
+      S.topRows<3>() /= 0.5;
+      if (calc_singularity_measure(J, 0.5) < 1e-3) continue;
+      Matrix6 inv;
+      ASSERT_TRUE(invert6(S, inv)) << arm.model.name << " sample " << s;
+      const Matrix6 eigen = S.inverse();
+      EXPECT_LT((inv - eigen).norm() / eigen.norm(), 1e-11) << arm.model.name << " sample " << s;
+      EXPECT_LT((S * inv - Matrix6::Identity()).norm(), 1e-11 * eigen.norm()) << arm.model.name << " sample " << s;
+      ++checked;
+    }
+    EXPECT_GT(checked, 250) << arm.model.name;
+  }
+}
+
 TEST(JointRates, SingularityMeasureIsZeroAtTheWristSingularity) {
   const testing::Arm arm = testing::ur3_arm();
   KinematicsData data(arm.model);
