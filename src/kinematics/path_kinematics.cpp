@@ -49,15 +49,6 @@ void advance_angles(const JointVector& q_old, const JointVector& c_old, const Jo
   }
 }
 
-// the same for a step d of at most 1e-7 (the Newton step): sin d = d and cos d = 1 - d^2 / 2 to rounding
-void advance_angles_by_step(const Vector6& d, JointVector& c, JointVector& s) {
-  for (int j = 0; j < 6; ++j) {
-    const double cd = 1.0 - 0.5 * d[j] * d[j], c_old = c[j];
-    c[j] = c_old * cd - s[j] * d[j];
-    s[j] = s[j] * cd + c_old * d[j];
-  }
-}
-
 // the rotation vector of a rotation within about 1e-4 rad of the identity (the neglected terms are of
 // third order in the angle)
 Vector3 small_rotation_vector(const Matrix3& R) { return 0.5 * Vector3(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1)); }
@@ -207,7 +198,8 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
     SharedBranchResult* b = nullptr;
     unsigned branch_bit = 0;  // its closed-form branch as a bit of ur_branch_index (all 8 for another name)
     JointVector q_prev, dq_prev, ddq_prev;
-    JointVector cos_prev, sin_prev;  // of q_prev
+    JointVector q_angles, cos_prev, sin_prev;  // cos_prev and sin_prev are those of q_angles: q_prev, or
+                                               // after a Newton step the prediction it started from
     JointVector dddq_prev;           // the third derivative, from the last two second ones (has_dddq)
     bool has_dddq = false;
     double lower_prev = 0.0;         // the singularity bound 1 / |S^-1|_F at q_prev
@@ -253,6 +245,7 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
     t.q_prev = starts[i].q;
     t.dq_prev = JointVector::Zero(n);
     t.ddq_prev = JointVector::Zero(n);
+    t.q_angles = starts[i].q;
     t.cos_prev = starts[i].cos_q;
     t.sin_prev = starts[i].sin_q;
     t.dddq_prev = JointVector::Zero(n);
@@ -336,7 +329,7 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
           // to third order where the last two samples give the third derivative by their difference
           q_newton = q_pred;
           if (tr.has_dddq) q_newton += tr.dddq_prev * (du * du * du / 6.0);
-          advance_angles(tr.q_prev, tr.cos_prev, tr.sin_prev, q_newton, cos_pred, sin_pred);
+          advance_angles(tr.q_angles, tr.cos_prev, tr.sin_prev, q_newton, cos_pred, sin_pred);
           evaluate_at(q_newton, cos_pred, sin_pred);
           if (invertible) {
             Vector6 e;
@@ -345,9 +338,6 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
             const Vector6 step = S_inv * e;
             if (step.cwiseAbs().maxCoeff() <= kNewtonStep) {
               q = q_newton + step;
-              cos_q = cos_pred;
-              sin_q = sin_pred;
-              advance_angles_by_step(step, cos_q, sin_q);
               evaluated = true;
               ++b.newton_steps;
             }
@@ -483,8 +473,15 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
       tr.q_prev = q;
       tr.dq_prev = dq;
       tr.ddq_prev = ddq;
-      tr.cos_prev = cos_q;
-      tr.sin_prev = sin_q;
+      if (evaluated) {
+        tr.q_angles = q_newton;  // the next sample's angles follow on from the prediction's
+        tr.cos_prev = cos_pred;
+        tr.sin_prev = sin_pred;
+      } else {
+        tr.q_angles = q;
+        tr.cos_prev = cos_q;
+        tr.sin_prev = sin_q;
+      }
       tr.lower_prev = lower;
     }
   }
