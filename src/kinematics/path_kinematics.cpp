@@ -129,6 +129,14 @@ ReachScreen make_reach_screen(const RobotModel& model) {
   return {data.X_RB[1].translation(), arm_reach(model)};
 }
 
+bool has_first_solution(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp,
+                        const Pose& X_BaseTcp) {
+  if (!ur) return true;
+  thread_local std::vector<IkSolution> found;
+  solve_ur_ik(model, *ur, Pose(X_BaseTcp * X_TipTcp.inverse()), found);  // as solutions_at for the first sample
+  return !found.empty();
+}
+
 std::vector<BranchResult> track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur,
                                          const Pose& X_TipTcp, const std::vector<TcpSample>& samples,
                                          const KinematicChecks& checks) {

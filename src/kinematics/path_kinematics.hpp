@@ -47,6 +47,12 @@ struct ReachScreen {
 };
 ReachScreen make_reach_screen(const RobotModel& model);
 
+// Whether the tracker would start any branch at the TCP pose X_BaseTcp (its first sample): the UR's
+// closed form has a solution there. True without the closed form (the numeric solver's seeds are costly
+// and the tracker tries them anyway).
+bool has_first_solution(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp,
+                        const Pose& X_BaseTcp);
+
 // The shared form: the TCP path against a parameter u (the arc length, shared by every speed of one
 // path; or the time itself), followed once for several trajectories (timings) along it. q(u) is the same
 // for all of them; joint speeds and accelerations of trajectory i are q' u_dot_i and q' u_ddot_i +

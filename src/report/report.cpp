@@ -842,8 +842,8 @@ std::string render_html(const Folder& f, const ReportOptions& o, const Level& le
                               grid["region_is_default"].boolean() ? " (default: the paths' box grown by the reach)" : "",
                               grid["points"].integer(), grid["excluded_points"].integer(), mountings, yaws, candidates, grid["branches"].str()));
     const Json& sim = R["simulation"];
-    d.set("simulation", fmt::format("dt {} s (the speeds of one path share its slowest one's arc lengths); exact dynamics every {} samples "
-                                    "and either side of breakpoints, cubic between, wear by the trapezoid rule over every sample; "
+    d.set("simulation", fmt::format("dt {} s (the speeds of one path share its slowest one's arc lengths); exact dynamics at most {} samples "
+                                    "apart, either side of breakpoints and 5 to a smooth stretch, cubic between, wear by the trapezoid rule over every sample; "
                                     "position limits {}, speed limits {}, singularity {}, collisions {}, torque limits {}",
                                     fnum(sim["dt_s"].number()), sim["dynamics_every"].integer(), sim["position_limits"].boolean() ? "on" : "off",
                                     sim["speed_limits"].boolean() ? "on" : "off",

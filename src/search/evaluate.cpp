@@ -35,8 +35,9 @@ std::size_t dynamics_slot(const SearchProblem& problem, int mounting, int yaw) {
 }
 
 // The cubic (Lagrange) weights of the samples between the dynamics samples D, in the coordinate x (arc
-// length or time) of the samples: through the neighbouring dynamics samples of the same smooth stretch,
-// fewer next to a breakpoint (`breaks`, in x).
+// length or time) of the samples: through the 4 dynamics samples of the same smooth stretch (between two
+// of `breaks`, in x) nearest the interval, two either side where the stretch allows, else shifted inward
+// (one-sided next to a breakpoint); all of the stretch's where it has fewer.
 void interpolation_weights(const std::vector<double>& x, const std::vector<int>& D, const std::vector<double>& breaks,
                            DynamicsInterpolation& out) {
   const std::size_t M = D.size();
@@ -45,13 +46,21 @@ void interpolation_weights(const std::vector<double>& x, const std::vector<int>&
   for (const double b : breaks)
     for (std::size_t m = 0; m + 1 < M; ++m)
       if (b > at(m) - 1e-9 && b < at(m + 1) + 1e-9) broken[m] = 1;
+  constexpr std::size_t P = 4;  // the cubic's points
   out.stencil.assign(M, {0, 0});
   out.weights.assign(x.size(), {0.0, 0.0, 0.0, 0.0});
+  std::size_t lo = 0;  // the first dynamics sample of the smooth stretch that holds [m, m + 1]
   for (std::size_t m = 0; m + 1 < M; ++m) {
+    if (m > 0 && broken[m - 1]) lo = m;
     std::size_t first = m, end = m + 2;
     if (!broken[m]) {
-      if (m > 0 && !broken[m - 1]) first = m - 1;
-      if (m + 2 < M && !broken[m + 1]) end = m + 3;
+      std::size_t hi = m + 1;  // the stretch's last
+      while (hi + 1 < M && !broken[hi]) ++hi;
+      const std::size_t count = std::min(P, hi - lo + 1);
+      // P points centred on the interval, shifted to stay inside the stretch
+      const std::size_t want = m + 1 >= P / 2 ? m + 1 - P / 2 : 0;
+      first = std::max(lo, std::min(want, hi + 1 - count));
+      end = first + count;
     }
     out.stencil[m] = {static_cast<int>(first), static_cast<int>(end)};
     for (std::size_t k = static_cast<std::size_t>(D[m]) + 1; k < static_cast<std::size_t>(D[m + 1]); ++k)
@@ -64,22 +73,56 @@ void interpolation_weights(const std::vector<double>& x, const std::vector<int>&
   }
 }
 
-// The group's dynamics samples: every `every`-th shared sample, the last, and either side of every
-// breakpoint of each of its trajectories (`breaks[m]`: the m-th trajectory's, times in `t[m]`).
+// The group's dynamics samples: either side of every breakpoint of each of its trajectories
+// (`breaks[m]`: the m-th trajectory's, times in `t[m]`), the first and the last; between them evenly
+// spread samples at most `every` apart; and more where a trajectory's smooth stretch (between two of
+// its breakpoints) would hold fewer than 4, the points of its cubic: the longest gap in it halved
 std::vector<int> dynamics_samples(std::size_t N, const std::vector<const std::vector<double>*>& t,
                                   const std::vector<std::vector<double>>& breaks, int every) {
+  constexpr std::size_t min_points = 5;
   std::vector<char> exact(N, 0);
-  for (std::size_t k = 0; k < N; k += static_cast<std::size_t>(every)) exact[k] = 1;
+  exact[0] = 1;
   exact[N - 1] = 1;
-  for (std::size_t m = 0; m < t.size(); ++m)
+  // per trajectory, its stretches as [first, last] sample
+  std::vector<std::pair<std::size_t, std::size_t>> stretches;
+  for (std::size_t m = 0; m < t.size(); ++m) {
+    const std::vector<double>& times = *t[m];
+    std::size_t from = 0;
     for (const double tb : breaks[m]) {
-      const std::vector<double>& times = *t[m];
       const std::size_t k = static_cast<std::size_t>(std::lower_bound(times.begin(), times.end(), tb - 1e-12) - times.begin());
       if (k < N) exact[k] = 1;
       if (k > 0) exact[k - 1] = 1;
       // a sample on the breakpoint itself may carry either side's accelerations: both neighbours exact
-      if (k + 1 < N && times[k] - tb < 1e-9) exact[k + 1] = 1;
+      const bool on = k + 1 < N && times[k] - tb < 1e-9;
+      if (on) exact[k + 1] = 1;
+      if (k > from) stretches.push_back({from, k - 1});
+      from = on ? k + 1 : k;
     }
+    if (from < N) stretches.push_back({from, N - 1});
+  }
+  // evenly spread in every gap between those
+  std::vector<std::size_t> edges;
+  for (std::size_t k = 0; k < N; ++k)
+    if (exact[k]) edges.push_back(k);
+  const std::size_t E = static_cast<std::size_t>(every);
+  for (std::size_t i = 0; i + 1 < edges.size(); ++i) {
+    const std::size_t a = edges[i], L = edges[i + 1] - a;
+    const std::size_t intervals = (L + E - 1) / E;
+    for (std::size_t j = 1; j < intervals; ++j) exact[a + (j * L + intervals / 2) / intervals] = 1;
+  }
+  for (const auto& [first, last] : stretches) {
+    for (;;) {
+      std::size_t count = 0, gap = 0, gap_at = 0, prev = first;
+      for (std::size_t k = first; k <= last; ++k) {
+        if (!exact[k]) continue;
+        ++count;
+        if (k - prev > gap) gap = k - prev, gap_at = prev;
+        prev = k;
+      }
+      if (count >= min_points || gap < 2) break;
+      exact[gap_at + gap / 2] = 1;
+    }
+  }
   std::vector<int> D;
   for (std::size_t k = 0; k < N; ++k)
     if (exact[k]) D.push_back(static_cast<int>(k));
@@ -174,6 +217,8 @@ std::unique_ptr<SearchProblem> SearchProblem::build(const StudySpec& study) {
         pt.timing.udd.push_back(smp.sdd);
       }
     }
+    const Vector3 p_TcpTip = p.X_TipTcp.inverse().translation();
+    for (const Pose& X : group.X_CT) group.p_CTip.push_back(X * p_TcpTip);
     Eigen::AlignedBox3d box;
     for (const Pose& X : group.X_CT) box.extend(X.translation());
     paths_box.extend(box);
@@ -253,6 +298,8 @@ EvaluationScratch::EvaluationScratch(const SearchProblem& problem) {
   for (const auto& d : problem.dynamics) dynamics.push_back(std::make_unique<DynamicsData>(*d));
   if (problem.world) clearance = problem.world->make_data();
   lead.resize(problem.trajectories.size());
+  points.resize(problem.groups.size());
+  for (std::size_t g = 0; g < problem.groups.size(); ++g) points[g].resize(problem.groups[g].s.size());
 }
 
 Pose candidate_pose(const SearchProblem& problem, const Candidate& c) {
@@ -475,7 +522,6 @@ void evaluate_members(const SearchProblem& problem, const Candidate& candidate, 
   const Pose X_CB = candidate_pose(problem, candidate);
   const Pose X_BC = X_CB.inverse();
   const Matrix3 R_BC = X_BC.linear();
-  const Vector3 p_TcpTip = problem.X_TipTcp.inverse().translation();
   out.assign(members.size(), Outcome{});
   auto screened = [&](std::size_t k) {
     for (std::size_t i = 0; i < members.size(); ++i) {
@@ -496,20 +542,34 @@ void evaluate_members(const SearchProblem& problem, const Candidate& candidate, 
     return;
   }
   const bool surely_inside = centre_distance + group.radius + tcp_offset <= problem.screen.reach;
-  std::vector<PathPoint>& points = scratch.points;
   const std::size_t N = group.s.size();
-  points.resize(N);
-  for (std::size_t k = 0; k < N; ++k) {
+  if (!surely_inside)
+    for (std::size_t k = 0; k < N; ++k)
+      if (!problem.screen.passes(Vector3(X_BC * group.p_CTip[k]))) {
+        screened(k);
+        return;
+      }
+  std::vector<PathPoint>& points = scratch.points[g];
+  auto make_point = [&](std::size_t k) {
     PathPoint& pt = points[k];
     pt.u = group.s[k];
     pt.X_BaseTcp = X_BC * group.X_CT[k];
-    if (!surely_inside && !problem.screen.passes(Vector3(pt.X_BaseTcp * p_TcpTip))) {
-      screened(k);
-      return;
-    }
     pt.V_u << R_BC * group.V_s[k].head<3>(), R_BC * group.V_s[k].tail<3>();
     pt.A_u << R_BC * group.A_s[k].head<3>(), R_BC * group.A_s[k].tail<3>();
+  };
+  make_point(0);
+  timer.emplace(scratch.seconds.kinematics);
+  // most candidates that pass the screen have no solution at the first sample: the rest of the path is
+  // not needed for them (the tracker would find no branch to follow)
+  if (!has_first_solution(problem.model, problem.ur, problem.X_TipTcp, points[0].X_BaseTcp)) {
+    for (std::size_t i = 0; i < members.size(); ++i) {
+      out[i].status = Rejection::kUnreachable;  // no IK solution at the first sample
+      out[i].failed_sample = 0;
+    }
+    return;
   }
+  timer.emplace(scratch.seconds.screen);
+  for (std::size_t k = 1; k < N; ++k) make_point(k);
 
   // kinematics with the clearance of every sample a branch passes: a branch that collides stops there
   // (its later samples are never computed), and its first failure is the earliest of all the checks

@@ -21,7 +21,7 @@
 
 namespace wearplace {
 
-// Cubic interpolation in time between a group's dynamics samples.
+// Cubic interpolation in time between a group's dynamics samples (4 points of one smooth stretch).
 struct DynamicsInterpolation {
   std::vector<std::pair<int, int>> stencil;    // per dynamics sample m: the dynamics samples [first, end)
                                                // whose cubic gives the values inside [m, m + 1]
@@ -52,14 +52,16 @@ struct PreparedGroup {
   std::vector<double> s;                              // the shared samples' arc lengths
   std::vector<Pose, Eigen::aligned_allocator<Pose>> X_CT;  // TCP pose, cell frame
   std::vector<Vector6> V_s, A_s;                      // its first and second derivatives by s: [p'; w_s], [p''; w_s']
+  std::vector<Vector3> p_CTip;                        // the tip frame's origin, cell frame (the reach screen's point)
   Vector3 centre = Vector3::Zero();                   // of the TCP positions' bounding sphere
   double radius = 0.0;
   // the samples with exact inverse dynamics (Simbody), ascending, shared by every timing of the path
   // (calc_path_dynamics_terms: tau = a s_ddot + b s_dot^2 + g, the terms functions of s alone, so one
-  // call serves every speed): every dynamics_every-th sample (of the slowest trajectory's, every dt),
-  // the two either side of every breakpoint of each trajectory (where its accelerations, their rates
-  // or the process wrench may jump), and the last. Between them each trajectory interpolates its own
-  // torques in its own time. (Interpolating the terms in s instead, which would need no samples at
+  // call serves every speed): the two either side of every breakpoint of each trajectory (where its
+  // accelerations, their rates or the process wrench may jump), the first and the last; between them
+  // evenly spread samples at most dynamics_every apart (of the slowest trajectory's, every dt), and more
+  // where one of a trajectory's smooth stretches would hold fewer than 5. Between them each trajectory
+  // interpolates its own torques in its own time. (Interpolating the terms in s instead, which would need no samples at
   // the profiles' breakpoints, fails near singular poses: there q' and q'' grow without bound while
   // the path slows to a stop and keeps the torques finite.)
   std::vector<int> dynamics_samples;
@@ -108,7 +110,7 @@ struct StageSeconds {
 struct EvaluationScratch {
   std::vector<std::unique_ptr<DynamicsData>> dynamics;  // per mounting
   std::unique_ptr<ClearanceData> clearance;
-  std::vector<PathPoint> points;             // the group's samples in the candidate's base frame
+  std::vector<std::vector<PathPoint>> points;  // per group: its samples in the candidate's base frame
   std::vector<SharedBranchResult> tracked;
   std::vector<ClearanceTrack> tracks;  // per tracked branch
   std::vector<const SharedBranchResult*> kept;

@@ -1,10 +1,11 @@
 // Convergence of ff with the dynamics sampling (issue 6; docs/PERFORMANCE.md): valid locations of a
-// study on a coarse grid, each evaluated with the study's dt and dynamics every n-th sample, against the
+// study on a coarse grid, each evaluated with the study's dt and dynamics at most n samples apart, against the
 // dt -> 0 limit (dt = 0.5 ms, exact dynamics at every sample) on the same branch.
 //
 //   dynamics_convergence [STUDY.yaml] [--spacing M] [--per-trajectory K]
 //
-// Prints, per trajectory and n, the largest and the mean |relative error| of ff over the locations.
+// Prints, per n, the dynamics samples of all the paths, and per trajectory and n, the largest and the
+// mean |relative error| of ff over the locations.
 
 #include <cmath>
 #include <cstdio>
@@ -30,7 +31,7 @@ int main(int argc, char** argv) {
   }
   StudySpec study = load_study_file(file);
   study.search.spacing = spacing;
-  const std::vector<int> every = {1, 5, 10, 15, 20, 30};  // n
+  const std::vector<int> every = {1, 15, 30, 40, 60, 80};  // n
   std::vector<std::unique_ptr<SearchProblem>> coarse;
   for (const int n : every) {
     StudySpec s = study;
@@ -47,6 +48,13 @@ int main(int argc, char** argv) {
   const long count = static_cast<long>(p.candidate_count());
   std::printf("%s, spacing %.3g m, dt %.4g s against dt 0.0005 s with dynamics at every sample\n", file.c_str(), spacing,
               study.simulation.dt);
+  std::printf("%-6s %9s", "samples", "");
+  for (const auto& c : coarse) {
+    std::size_t total = 0;
+    for (const PreparedGroup& g : c->groups) total += g.dynamics_samples.size();
+    std::printf("   %-17zu", total);
+  }
+  std::printf("\n");
   std::printf("%-6s %9s", "traj", "locations");
   for (const int n : every) std::printf("   n=%-2d max/mean %%", n);
   std::printf("\n");

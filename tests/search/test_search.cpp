@@ -62,8 +62,9 @@ TEST(Search, ThreadCountDoesNotChangeAByte) {
 }
 
 TEST(Search, EveryCandidateAgreesWithADirectEvaluationAtAFineStepWithKdlTorques) {
-  // the search at dt 8 ms with its default dynamics sampling (Simbody at every 15th sample and either side
-  // of every breakpoint, torques interpolated between by cubics); the oracle at dt 1 ms, KDL's tree RNE
+  // the search at dt 8 ms with its default dynamics sampling (Simbody at most 40 samples apart, either
+  // side of every breakpoint and 5 to a smooth stretch, torques interpolated between by cubics); the
+  // oracle at dt 1 ms, KDL's tree RNE
   // at every sample, trapezoid
   const StudySpec coarse = study(kSmallGrid, "dt: 0.008");
   const SearchResults r = run_search(coarse, {});
