@@ -253,5 +253,32 @@ TEST(PathKinematics, ReachScreenNeverRejectsASolvablePose) {
   }
 }
 
+TEST(PathKinematics, FirstSolutionCheckAgreesWithTheBranchesTheTrackerStarts) {
+  // the search skips building a path whose first sample has no closed-form solution: that must be
+  // exactly where the tracker would start no branch, in reach, out of reach and at its edge
+  const testing::Arm arm = testing::ur3_arm();
+  const std::optional<UrGeometry> ur = detect_ur_geometry(arm.model);
+  ASSERT_TRUE(ur.has_value());
+  const Pose X_TipTcp = make_pose(Vector3(0.0, 0.0, 0.1));
+  KinematicsData data(arm.model);
+  testing::RandomStates random(47);
+  int reachable = 0, unreachable = 0;
+  for (int s = 0; s < 600; ++s) {
+    calc_forward_kinematics(arm.model, random.uniform(6, M_PI), data);
+    TcpSample sample;
+    sample.X_BaseTcp = data.X_RTip * X_TipTcp;
+    // stretched away from the shoulder by 0 to 30 %: from inside the workspace to beyond its boundary
+    const double stretch = 1.0 + 0.3 * (s % 7) / 6.0;
+    sample.X_BaseTcp.translation() *= stretch;
+    const bool expected = !track_branches(arm.model, ur, X_TipTcp, {sample}, {}).empty();
+    EXPECT_EQ(has_first_solution(arm.model, ur, X_TipTcp, sample.X_BaseTcp), expected) << "sample " << s;
+    (expected ? reachable : unreachable)++;
+  }
+  EXPECT_GT(reachable, 100);
+  EXPECT_GT(unreachable, 100);
+  // no closed form: the tracker decides
+  EXPECT_TRUE(has_first_solution(arm.model, std::nullopt, X_TipTcp, make_pose(Vector3(10.0, 0.0, 0.0))));
+}
+
 }  // namespace
 }  // namespace wearplace
