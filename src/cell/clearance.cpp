@@ -42,10 +42,12 @@ struct CollisionWorld::Impl {
   std::vector<std::vector<Bounds>> bounds;           // per object, per triangle
   std::vector<std::vector<char>> applies;            // [capsule][object]: the capsule must keep clear of it
   std::vector<std::vector<double>> reach;            // [capsule][joint]: displacement per radian (or metre)
+  std::vector<double> reach_by_joint;                // the same as [joint][capsule], row after row
   // per pair: the capsule on the later body and the earlier body: only joints earlier .. later body - 1
   // move the one against the other, so the pair's displacement bound is the later capsule's bound summed
   // from joint `first` on
   std::vector<std::pair<int, int>> pair_later_first;
+  std::vector<std::size_t> pair_suffix_index;        // per pair: where its bound is in a track's suffix
   std::vector<int> analytic;                         // spheres and planes
 
   Impl(const RobotModel& m, const Cell& cell_in, RobotShapes s) : model(m), cell(cell_in), shapes(std::move(s)) {
@@ -128,6 +130,10 @@ struct CollisionWorld::Impl {
       const bool k_later = ck.body >= ci.body;
       pair_later_first.push_back({k_later ? k : i, std::min({ci.body, ck.body, n})});
     }
+    for (int j = 0; j < n; ++j)
+      for (const std::vector<double>& r : reach) reach_by_joint.push_back(r[static_cast<std::size_t>(j)]);
+    for (const auto& [later, first] : pair_later_first)
+      pair_suffix_index.push_back(static_cast<std::size_t>(first) * reach.size() + static_cast<std::size_t>(later));
   }
 
   ~Impl() {
@@ -363,8 +369,8 @@ PoseClearance CollisionWorld::check_pose(const KinematicsData& fk, const Pose& X
 void CollisionWorld::reset(ClearanceTrack& t) const {
   const Impl& w = *impl_;
   const std::size_t nc = w.shapes.capsules.size(), np = w.shapes.checked.size();
-  t.moved.assign(nc, 0.0);
   t.moved_at_check.assign(nc, 0.0);
+  t.suffix.assign(nc * static_cast<std::size_t>(w.model.dof() + 1), 0.0);
   t.known.assign(nc, 0.0);
   t.pair_relative_at_check.assign(np, 0.0);
   t.pair_known.assign(np, 0.0);
@@ -384,20 +390,17 @@ bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const Kinemat
   if (k > 0) {
     for (int j = 0; j < n; ++j) t.swept[static_cast<std::size_t>(j)] += std::abs(q[j] - t.q_prev[j]);
     // each capsule's bound summed from joint j on, for every j (suffix sums over the joints' travel so
-    // far): from 0 it is the capsule's own bound, from a pair's earlier body the pair's
-    t.suffix.resize(nc * static_cast<std::size_t>(n + 1));
-    for (std::size_t c = 0; c < nc; ++c) {
-      const std::vector<double>& r = w.reach[c];
-      double* suffix = &t.suffix[c * static_cast<std::size_t>(n + 1)];
-      double d = 0.0;
-      suffix[n] = 0.0;
-      for (int j = n - 1; j >= 0; --j) {
-        d += r[static_cast<std::size_t>(j)] * t.swept[static_cast<std::size_t>(j)];
-        suffix[j] = d;
-      }
-      t.moved[c] = d;
+    // far, row j for all capsules; row n stays 0): from 0 it is the capsule's own bound, from a pair's
+    // earlier body the pair's
+    for (int j = n - 1; j >= 0; --j) {
+      const double swept = t.swept[static_cast<std::size_t>(j)];
+      const double* __restrict__ r = &w.reach_by_joint[static_cast<std::size_t>(j) * nc];
+      double* __restrict__ row = &t.suffix[static_cast<std::size_t>(j) * nc];
+      const double* __restrict__ next = row + nc;
+      for (std::size_t c = 0; c < nc; ++c) row[c] = next[c] + r[c] * swept;
     }
   }
+  const double* moved = t.suffix.data();  // row 0: each capsule's own bound
   t.q_prev = q;
   bool placed = false;
   auto place = [&] {
@@ -405,10 +408,13 @@ bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const Kinemat
     placed = true;
   };
   TrajectoryClearance& out = t.result;
+  double* known = t.known.data();
+  double* moved_at_check = t.moved_at_check.data();
+  const bool skip_capsules = skip && k > 0;
+  out.capsule_checks_possible += static_cast<long>(nc);
   for (std::size_t c = 0; c < nc; ++c) {
-    ++out.capsule_checks_possible;
     // clear of every surface by `known` at the last check and moved at most this much since
-    if (skip && k > 0 && t.known[c] - (t.moved[c] - t.moved_at_check[c]) >= margin) continue;
+    if (skip_capsules && known[c] - (moved[c] - moved_at_check[c]) >= margin) continue;
     ++out.capsule_checks;
     place();
     int object = -1;
@@ -419,14 +425,20 @@ bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const Kinemat
       out.what = w.describe(static_cast<int>(c), object, d);
       return false;
     }
-    t.known[c] = std::min(d, w.cell.collision.horizon);
-    t.moved_at_check[c] = t.moved[c];
+    known[c] = std::min(d, w.cell.collision.horizon);
+    moved_at_check[c] = moved[c];
   }
+  // the arrays read on every sample, once (a check's calls could touch anything through `t` as far as
+  // the compiler knows, and the vectors' buffers stay where they are)
+  const double* suffix = t.suffix.data();
+  const std::size_t* pair_index = w.pair_suffix_index.data();
+  double* pair_known = t.pair_known.data();
+  double* pair_relative_at_check = t.pair_relative_at_check.data();
+  const bool skip_pairs = skip && k > 0;
   for (std::size_t p = 0; p < np; ++p) {
     // only the joints between the two bodies move one link of the pair against the other
-    const auto [later, first] = w.pair_later_first[p];
-    const double relative = k > 0 ? t.suffix[static_cast<std::size_t>(later) * static_cast<std::size_t>(n + 1) + static_cast<std::size_t>(first)] : 0.0;
-    if (skip && k > 0 && t.pair_known[p] - (relative - t.pair_relative_at_check[p]) >= self_margin) continue;
+    const double relative = suffix[pair_index[p]];
+    if (skip_pairs && pair_known[p] - (relative - pair_relative_at_check[p]) >= self_margin) continue;
     place();
     const double d = w.pair_clearance(p, data);
     if (d < self_margin) {
@@ -434,8 +446,8 @@ bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const Kinemat
       out.what = w.describe_pair(p, d);
       return false;
     }
-    t.pair_known[p] = d;
-    t.pair_relative_at_check[p] = relative;
+    pair_known[p] = d;
+    pair_relative_at_check[p] = relative;
   }
   return true;
 }

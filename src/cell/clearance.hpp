@@ -46,10 +46,11 @@ struct TrajectoryClearance {
 // while it is being tracked): each capsule's displacement bound since its last check and the clearance
 // known then.
 struct ClearanceTrack {
-  std::vector<double> moved, moved_at_check, known, pair_known;
+  std::vector<double> moved_at_check, known, pair_known;
   std::vector<double> pair_relative_at_check;  // the pairs' relative displacement bounds at their last check
   std::vector<double> swept;                   // per joint: the sum of |dq| over the samples so far
-  std::vector<double> suffix;                  // [capsule][joint]: its bound summed from that joint on
+  std::vector<double> suffix;                  // [joint][capsule]: the capsule's displacement bound summed
+                                               // from that joint on (row 0: its own, row dof: 0)
   JointVector q_prev;
   std::size_t samples = 0;  // samples stepped so far
   TrajectoryClearance result;
