@@ -76,10 +76,10 @@ void interpolation_weights(const std::vector<double>& x, const std::vector<int>&
 // The group's dynamics samples: either side of every breakpoint of each of its trajectories
 // (`breaks[m]`: the m-th trajectory's, times in `t[m]`), the first and the last; between them evenly
 // spread samples at most `every` apart; and more where a trajectory's smooth stretch (between two of
-// its breakpoints) would hold fewer than 4, the points of its cubic: the longest gap in it halved
+// its breakpoints) would hold fewer than 5 with a gap of 10 samples or more: its longest gap halved
 std::vector<int> dynamics_samples(std::size_t N, const std::vector<const std::vector<double>*>& t,
                                   const std::vector<std::vector<double>>& breaks, int every) {
-  constexpr std::size_t min_points = 5;
+  constexpr std::size_t min_points = 5, min_gap = 10;
   std::vector<char> exact(N, 0);
   exact[0] = 1;
   exact[N - 1] = 1;
@@ -119,7 +119,7 @@ std::vector<int> dynamics_samples(std::size_t N, const std::vector<const std::ve
         if (k - prev > gap) gap = k - prev, gap_at = prev;
         prev = k;
       }
-      if (count >= min_points || gap < 2) break;
+      if (count >= min_points || gap < min_gap) break;
       exact[gap_at + gap / 2] = 1;
     }
   }

@@ -60,10 +60,11 @@ struct PreparedGroup {
   // call serves every speed): the two either side of every breakpoint of each trajectory (where its
   // accelerations, their rates or the process wrench may jump), the first and the last; between them
   // evenly spread samples at most dynamics_every apart (of the slowest trajectory's, every dt), and more
-  // where one of a trajectory's smooth stretches would hold fewer than 5. Between them each trajectory
-  // interpolates its own torques in its own time. (Interpolating the terms in s instead, which would need no samples at
-  // the profiles' breakpoints, fails near singular poses: there q' and q'' grow without bound while
-  // the path slows to a stop and keeps the torques finite.)
+  // where one of a trajectory's smooth stretches would hold fewer than 5 with a gap of 10 or more.
+  // Between them each trajectory interpolates its own torques in its own time. (Interpolating the
+  // terms in s instead, which would need no samples at the profiles' breakpoints, fails near singular
+  // poses: there q' and q'' grow without bound while the path slows to a stop and keeps the torques
+  // finite.)
   std::vector<int> dynamics_samples;
 };
 
