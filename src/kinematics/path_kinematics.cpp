@@ -1,6 +1,7 @@
 #include "kinematics/path_kinematics.hpp"
 
 #include <cmath>
+#include <type_traits>
 
 #include <Eigen/LU>
 
@@ -13,8 +14,8 @@ namespace {
 const double kWristSingular = std::asin(1e-3);  // rad
 
 // IK solutions at one sample: the closed form, or numeric (all seeds at the first sample, one seed after)
-std::vector<IkSolution> solutions_at(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X,
-                                     const JointVector* seed) {
+template <class V>
+std::vector<IkSolution> solutions_at(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X, const V* seed) {
   if (ur) return solve_ur_ik(model, *ur, X, seed ? (*seed)[5] : 0.0, seed ? (*seed)[0] : 0.0);
   if (!seed) return solve_numeric_ik_all(model, X);
   std::vector<IkSolution> out;
@@ -31,8 +32,8 @@ constexpr double kNewtonMeasure = 1e-3;
 // cos and sin of q_new from those of q_old, by the sum formulas where the joint moved little (the
 // Taylor series of cos and sin of the difference d in Horner form: below 0.02 rad the first term left
 // out, d^9 / 9! or d^8 / 8!, is under 1e-18), else directly
-void advance_angles(const JointVector& q_old, const JointVector& c_old, const JointVector& s_old, const JointVector& q_new,
-                    JointVector& c_new, JointVector& s_new) {
+template <class V>
+void advance_angles(const V& q_old, const V& c_old, const V& s_old, const V& q_new, V& c_new, V& s_new) {
   constexpr double s3 = -1.0 / 6, s5 = 1.0 / 120, s7 = -1.0 / 5040;
   constexpr double c2 = -0.5, c4 = 1.0 / 24, c6 = -1.0 / 720;
   for (Eigen::Index j = 0; j < q_new.size(); ++j) {
@@ -185,9 +186,15 @@ void track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur
   }
 }
 
-void track_branches_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp,
-                           const std::vector<PathPoint>& points, const std::vector<const PathTiming*>& timings,
-                           const KinematicChecks& checks, std::vector<SharedBranchResult>& out, SampleCheck* extra) {
+namespace {
+
+// The tracker for N joints (Eigen::Dynamic: any number): fixed-size vectors where the arm has 6, which
+// Eigen unrolls and keeps in registers
+template <int N>
+void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp,
+                  const std::vector<PathPoint>& points, const std::vector<const PathTiming*>& timings,
+                  const KinematicChecks& checks, std::vector<SharedBranchResult>& out, SampleCheck* extra) {
+  using Vec = std::conditional_t<N == Eigen::Dynamic, JointVector, Eigen::Matrix<double, N, 1>>;
   const int n = model.dof();
   const std::size_t T = timings.size();
   const double reach = arm_reach(model);
@@ -205,10 +212,10 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
   struct Tracker {
     SharedBranchResult* b = nullptr;
     unsigned branch_bit = 0;  // its closed-form branch as a bit of ur_branch_index (all 8 for another name)
-    JointVector q_prev, dq_prev, ddq_prev;
-    JointVector q_angles, cos_prev, sin_prev;  // cos_prev and sin_prev are those of q_angles: q_prev, or
+    Vec q_prev, dq_prev, ddq_prev;
+    Vec q_angles, cos_prev, sin_prev;  // cos_prev and sin_prev are those of q_angles: q_prev, or
                                                // after a Newton step the prediction it started from
-    JointVector dddq_prev;           // the third derivative, from the last two second ones (has_dddq)
+    Vec dddq_prev;           // the third derivative, from the last two second ones (has_dddq)
     bool has_dddq = false;
     double lower_prev = 0.0;         // the singularity bound 1 / |S^-1|_F at q_prev
     std::vector<char> following;  // per timing
@@ -216,7 +223,7 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
     bool live = true;              // some timing still follows it
     double min_measure = 1e300;
   };
-  const std::vector<IkSolution> starts = solutions_at(model, ur, tip_pose(0), nullptr);
+  const std::vector<IkSolution> starts = solutions_at<Vec>(model, ur, tip_pose(0), nullptr);
   // results beyond this call's branches wait with the thread, buffers and all, for a call with more:
   // resizing would free the buffers and the next call would fault in fresh pages for them
   thread_local std::vector<SharedBranchResult> spare;
@@ -251,22 +258,23 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
     t.following.assign(T, 1);
     t.limits_count.assign(T, 0);
     t.q_prev = starts[i].q;
-    t.dq_prev = JointVector::Zero(n);
-    t.ddq_prev = JointVector::Zero(n);
+    t.dq_prev = Vec::Zero(n);
+    t.ddq_prev = Vec::Zero(n);
     t.q_angles = starts[i].q;
     t.cos_prev = starts[i].cos_q;
     t.sin_prev = starts[i].sin_q;
-    t.dddq_prev = JointVector::Zero(n);
+    t.dddq_prev = Vec::Zero(n);
   }
   if (extra) extra->begin(trackers.size());
   KinematicsData data(model);
   Jacobian J(6, n);
-  JointVector q(n), dq(n), ddq(n), candidate(n), q_pred(n), q_newton(n), qd(n), cos_q(n), sin_q(n), cos_pred(n), sin_pred(n);
+  Vec q = Vec::Zero(n), dq = q, ddq = q, candidate = q, q_pred = q, q_newton = q, qd = q, cos_q = q, sin_q = q, cos_pred = q,
+      sin_pred = q;
   Matrix6 S, S_inv;
   bool invertible = false;
   // forward kinematics, the Jacobian and the inverse of the scaled Jacobian S = D J (linear rows / reach)
   // at x, whose cosines and sines are c and s
-  auto evaluate_at = [&](const JointVector& x, const JointVector& c, const JointVector& s) {
+  auto evaluate_at = [&](const Vec& x, const Vec& c, const Vec& s) {
     calc_forward_kinematics(model, x, c, s, data);
     calc_tip_jacobian(model, data, p_TipTcp, J);
     S.topRows<3>() = J.topRows<3>() / reach;
@@ -524,6 +532,18 @@ void track_branches_shared(const RobotModel& model, const std::optional<UrGeomet
       for (JointVector& q_k : b.q) q_k += *valid_shift;
     // keep the fully followed samples
     b.q.resize(b.dq.size());
+  }
+}
+
+}  // namespace
+
+void track_branches_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp,
+                           const std::vector<PathPoint>& points, const std::vector<const PathTiming*>& timings,
+                           const KinematicChecks& checks, std::vector<SharedBranchResult>& out, SampleCheck* extra) {
+  if (model.dof() == 6) {
+    track_shared<6>(model, ur, X_TipTcp, points, timings, checks, out, extra);
+  } else {
+    track_shared<Eigen::Dynamic>(model, ur, X_TipTcp, points, timings, checks, out, extra);
   }
 }
 
