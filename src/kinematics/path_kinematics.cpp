@@ -36,6 +36,17 @@ template <class V>
 void advance_angles(const V& q_old, const V& c_old, const V& s_old, const V& q_new, V& c_new, V& s_new) {
   constexpr double s3 = -1.0 / 6, s5 = 1.0 / 120, s7 = -1.0 / 5040;
   constexpr double c2 = -0.5, c4 = 1.0 / 24, c6 = -1.0 / 720;
+  using A = Eigen::Array<double, V::RowsAtCompileTime, 1, 0, V::MaxRowsAtCompileTime, 1>;
+  const A step = q_new.array() - q_old.array();
+  if (step.abs().maxCoeff() < 0.02) {
+    // every joint (the usual case): the same series as below, joint by joint in vector form
+    const A step2 = step * step;
+    const A sd = step * (1.0 + step2 * (s3 + step2 * (s5 + step2 * s7)));
+    const A cd = 1.0 + step2 * (c2 + step2 * (c4 + step2 * c6));
+    c_new = (c_old.array() * cd - s_old.array() * sd).matrix();
+    s_new = (s_old.array() * cd + c_old.array() * sd).matrix();
+    return;
+  }
   for (Eigen::Index j = 0; j < q_new.size(); ++j) {
     const double d = q_new[j] - q_old[j], d2 = d * d;
     if (std::abs(d) < 0.02) {
@@ -269,7 +280,12 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
   KinematicsData data(model);
   Jacobian J(6, n);
   Vec q = Vec::Zero(n), dq = q, ddq = q, candidate = q, q_pred = q, q_newton = q, qd = q, cos_q = q, sin_q = q, cos_pred = q,
-      sin_pred = q;
+      sin_pred = q, step = q, expected = q;
+  Vec omega_limit(n);  // the speed limits, +infinity where a joint has none
+  for (int j = 0; j < n; ++j) {
+    const double limit = model.joints[static_cast<std::size_t>(j)].omega_max;
+    omega_limit[j] = limit > 0 ? limit : INFINITY;
+  }
   Matrix6 S, S_inv;
   bool invertible = false;
   // forward kinematics, the Jacobian and the inverse of the scaled Jacobian S = D J (linear rows / reach)
@@ -351,9 +367,9 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
             Vector6 e;
             e.head<3>() = (points[k].X_BaseTcp.translation() - data.X_RTip * p_TipTcp) / reach;
             e.tail<3>() = small_rotation_vector(X_tip.linear() * data.X_RTip.linear().transpose());
-            const Vector6 step = S_inv * e;
-            if (step.cwiseAbs().maxCoeff() <= kNewtonStep) {
-              q = q_newton + step;
+            const Vector6 newton = S_inv * e;
+            if (newton.cwiseAbs().maxCoeff() <= kNewtonStep) {
+              q = q_newton + newton;
               evaluated = true;
               ++b.newton_steps;
             }
@@ -427,32 +443,28 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
       // per timing: a jump (the step differs from what its joint speeds explain by the trapezoid rule
       // in its own time: where the path stops at a corner q' jumps, q' s_dot does not), then its speed limits
       bool any = false;
+      if (k > 0) step = q - tr.q_prev;
       for (std::size_t i = 0; i < T; ++i) {
         if (!tr.following[i]) continue;
         const PathTiming& timing = *timings[i];
         if (k > 0) {
           const double dt = timing.t[k] - timing.t[k - 1];
-          int jumped = -1;
-          double step = 0.0, expected = 0.0;
-          for (int j = 0; j < n && jumped < 0; ++j) {
-            expected = 0.5 * (tr.dq_prev[j] * timing.ud[k - 1] + dq[j] * timing.ud[k]) * dt;
-            step = q[j] - tr.q_prev[j];
-            if (std::abs(step - expected) > std::max(1e-3, 0.1 * std::abs(expected))) jumped = j;
-          }
-          if (jumped >= 0) {
-            stop(i, Rejection::kJump, fmt::format("joint {} steps {:.4g} rad where its speed gives {:.4g}", jumped + 1, step, expected),
-                 false);
+          expected = ((tr.dq_prev * timing.ud[k - 1] + dq * timing.ud[k]) * 0.5) * dt;
+          const auto off = (step - expected).cwiseAbs().array() > (0.1 * expected.cwiseAbs()).cwiseMax(1e-3).array();
+          if (off.any()) {
+            int jumped = 0;
+            while (!off[jumped]) ++jumped;
+            stop(i, Rejection::kJump,
+                 fmt::format("joint {} steps {:.4g} rad where its speed gives {:.4g}", jumped + 1, step[jumped], expected[jumped]), false);
             continue;
           }
         }
         if (checks.speed_limits) {
           qd = dq * timing.ud[k];
-          int over = -1;
-          for (int j = 0; j < n && over < 0; ++j) {
-            const double limit = model.joints[static_cast<std::size_t>(j)].omega_max;
-            if (limit > 0 && std::abs(qd[j]) > limit) over = j;
-          }
-          if (over >= 0) {
+          const auto fast = qd.cwiseAbs().array() > omega_limit.array();
+          if (fast.any()) {
+            int over = 0;
+            while (!fast[over]) ++over;
             stop(i, Rejection::kSpeedLimit,
                  fmt::format("joint {} speed {:.4g} > {:.4g}", over + 1, std::abs(qd[over]),
                              model.joints[static_cast<std::size_t>(over)].omega_max),
