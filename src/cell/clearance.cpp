@@ -42,12 +42,11 @@ struct CollisionWorld::Impl {
   std::vector<std::vector<Bounds>> bounds;           // per object, per triangle
   std::vector<std::vector<char>> applies;            // [capsule][object]: the capsule must keep clear of it
   std::vector<std::vector<double>> reach;            // [capsule][joint]: displacement per radian (or metre)
-  std::vector<double> reach_by_joint;                // the same as [joint][capsule], row after row
   // per pair: the capsule on the later body and the earlier body: only joints earlier .. later body - 1
   // move the one against the other, so the pair's displacement bound is the later capsule's bound summed
   // from joint `first` on
   std::vector<std::pair<int, int>> pair_later_first;
-  std::vector<std::size_t> pair_suffix_index;        // per pair: where its bound is in a track's suffix
+  std::vector<double> capsule_lever, pair_lever;     // the largest displacement per unit of any joint's travel
   std::vector<int> analytic;                         // spheres and planes
 
   Impl(const RobotModel& m, const Cell& cell_in, RobotShapes s) : model(m), cell(cell_in), shapes(std::move(s)) {
@@ -130,10 +129,11 @@ struct CollisionWorld::Impl {
       const bool k_later = ck.body >= ci.body;
       pair_later_first.push_back({k_later ? k : i, std::min({ci.body, ck.body, n})});
     }
-    for (int j = 0; j < n; ++j)
-      for (const std::vector<double>& r : reach) reach_by_joint.push_back(r[static_cast<std::size_t>(j)]);
-    for (const auto& [later, first] : pair_later_first)
-      pair_suffix_index.push_back(static_cast<std::size_t>(first) * reach.size() + static_cast<std::size_t>(later));
+    for (const std::vector<double>& r : reach) capsule_lever.push_back(*std::max_element(r.begin(), r.end()));
+    for (const auto& [later, first] : pair_later_first) {
+      const std::vector<double>& r = reach[static_cast<std::size_t>(later)];
+      pair_lever.push_back(first < n ? *std::max_element(r.begin() + first, r.end()) : 0.0);
+    }
   }
 
   ~Impl() {
@@ -370,10 +370,12 @@ void CollisionWorld::reset(ClearanceTrack& t) const {
   const Impl& w = *impl_;
   const std::size_t nc = w.shapes.capsules.size(), np = w.shapes.checked.size();
   t.moved_at_check.assign(nc, 0.0);
-  t.suffix.assign(nc * static_cast<std::size_t>(w.model.dof() + 1), 0.0);
   t.known.assign(nc, 0.0);
   t.pair_relative_at_check.assign(np, 0.0);
   t.pair_known.assign(np, 0.0);
+  t.capsule_due.assign(nc, 0.0);
+  t.pair_due.assign(np, 0.0);
+  t.travel = 0.0;
   t.swept.assign(static_cast<std::size_t>(w.model.dof()), 0.0);
   t.samples = 0;
   t.result = TrajectoryClearance{};
@@ -387,21 +389,30 @@ bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const Kinemat
   const double margin = w.cell.collision.margin, self_margin = w.cell.collision.self_margin;
   const int n = w.model.dof();
   const std::size_t k = t.samples++;
+  double* swept = t.swept.data();
   if (k > 0) {
-    for (int j = 0; j < n; ++j) t.swept[static_cast<std::size_t>(j)] += std::abs(q[j] - t.q_prev[j]);
-    // each capsule's bound summed from joint j on, for every j (suffix sums over the joints' travel so
-    // far, row j for all capsules; row n stays 0): from 0 it is the capsule's own bound, from a pair's
-    // earlier body the pair's
-    for (int j = n - 1; j >= 0; --j) {
-      const double swept = t.swept[static_cast<std::size_t>(j)];
-      const double* __restrict__ r = &w.reach_by_joint[static_cast<std::size_t>(j) * nc];
-      double* __restrict__ row = &t.suffix[static_cast<std::size_t>(j) * nc];
-      const double* __restrict__ next = row + nc;
-      for (std::size_t c = 0; c < nc; ++c) row[c] = next[c] + r[c] * swept;
+    for (int j = 0; j < n; ++j) {
+      const double dq = std::abs(q[j] - t.q_prev[j]);
+      swept[j] += dq;
+      t.travel += dq;
     }
   }
-  const double* moved = t.suffix.data();  // row 0: each capsule's own bound
   t.q_prev = q;
+  const double travel = t.travel;
+  // capsule c's displacement bound from joint `first` on: the sum over joints j >= first of its lever
+  // arm times the joint's travel so far; from 0 the capsule's own bound, from a pair's earlier body the
+  // pair's (summed from the last joint down, always in the same order)
+  auto bound = [&](std::size_t c, int first) {
+    const double* r = w.reach[c].data();
+    double d = 0.0;
+    for (int j = n - 1; j >= first; --j) d += r[j] * swept[j];
+    return d;
+  };
+  // A capsule (or pair) whose bound can grow by at most R times the joints' total travel (R: its
+  // largest lever arm) cannot use up a slack s before the travel has grown by s / R: until then its
+  // exact test would skip it as well, and it is not made (the deadline comes a hair early, for
+  // rounding). So the decisions are those of the exact test at every sample.
+  auto deadline = [&](double slack, double lever) { return lever > 0 ? travel + slack / lever * (1.0 - 1e-9) : INFINITY; };
   bool placed = false;
   auto place = [&] {
     if (!placed) w.place(fk, data);
@@ -410,11 +421,20 @@ bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const Kinemat
   TrajectoryClearance& out = t.result;
   double* known = t.known.data();
   double* moved_at_check = t.moved_at_check.data();
-  const bool skip_capsules = skip && k > 0;
+  double* capsule_due = t.capsule_due.data();
+  const bool skipping = skip && k > 0;
   out.capsule_checks_possible += static_cast<long>(nc);
   for (std::size_t c = 0; c < nc; ++c) {
-    // clear of every surface by `known` at the last check and moved at most this much since
-    if (skip_capsules && known[c] - (moved[c] - moved_at_check[c]) >= margin) continue;
+    if (skipping && travel < capsule_due[c]) continue;
+    const double moved = bound(c, 0);
+    if (skipping) {
+      // clear of every surface by `known` at the last check and moved at most this much since
+      const double slack = known[c] - (moved - moved_at_check[c]);
+      if (slack >= margin) {
+        capsule_due[c] = deadline(slack - margin, w.capsule_lever[c]);
+        continue;
+      }
+    }
     ++out.capsule_checks;
     place();
     int object = -1;
@@ -426,19 +446,24 @@ bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const Kinemat
       return false;
     }
     known[c] = std::min(d, w.cell.collision.horizon);
-    moved_at_check[c] = moved[c];
+    moved_at_check[c] = moved;
+    capsule_due[c] = deadline(known[c] - margin, w.capsule_lever[c]);
   }
-  // the arrays read on every sample, once (a check's calls could touch anything through `t` as far as
-  // the compiler knows, and the vectors' buffers stay where they are)
-  const double* suffix = t.suffix.data();
-  const std::size_t* pair_index = w.pair_suffix_index.data();
   double* pair_known = t.pair_known.data();
   double* pair_relative_at_check = t.pair_relative_at_check.data();
-  const bool skip_pairs = skip && k > 0;
+  double* pair_due = t.pair_due.data();
   for (std::size_t p = 0; p < np; ++p) {
+    if (skipping && travel < pair_due[p]) continue;
     // only the joints between the two bodies move one link of the pair against the other
-    const double relative = suffix[pair_index[p]];
-    if (skip_pairs && pair_known[p] - (relative - pair_relative_at_check[p]) >= self_margin) continue;
+    const auto [later, first] = w.pair_later_first[p];
+    const double relative = bound(static_cast<std::size_t>(later), first);
+    if (skipping) {
+      const double slack = pair_known[p] - (relative - pair_relative_at_check[p]);
+      if (slack >= self_margin) {
+        pair_due[p] = deadline(slack - self_margin, w.pair_lever[p]);
+        continue;
+      }
+    }
     place();
     const double d = w.pair_clearance(p, data);
     if (d < self_margin) {
@@ -448,6 +473,7 @@ bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const Kinemat
     }
     pair_known[p] = d;
     pair_relative_at_check[p] = relative;
+    pair_due[p] = deadline(d - self_margin, w.pair_lever[p]);
   }
   return true;
 }

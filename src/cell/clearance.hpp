@@ -49,8 +49,8 @@ struct ClearanceTrack {
   std::vector<double> moved_at_check, known, pair_known;
   std::vector<double> pair_relative_at_check;  // the pairs' relative displacement bounds at their last check
   std::vector<double> swept;                   // per joint: the sum of |dq| over the samples so far
-  std::vector<double> suffix;                  // [joint][capsule]: the capsule's displacement bound summed
-                                               // from that joint on (row 0: its own, row dof: 0)
+  double travel = 0.0;                         // the sum of swept over the joints
+  std::vector<double> capsule_due, pair_due;   // the travel before which each needs no test (see step)
   JointVector q_prev;
   std::size_t samples = 0;  // samples stepped so far
   TrajectoryClearance result;
