@@ -225,8 +225,8 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
     unsigned branch_bit = 0;  // its closed-form branch as a bit of ur_branch_index (all 8 for another name)
     Vec q_prev, dq_prev, ddq_prev;
     Vec q_angles, cos_prev, sin_prev;  // cos_prev and sin_prev are those of q_angles: q_prev, or
-                                               // after a Newton step the prediction it started from
-    Vec dddq_prev;           // the third derivative, from the last two second ones (has_dddq)
+                                       // after a Newton step the prediction it started from
+    Vec dddq_prev;                     // the third derivative, from the last two second ones (has_dddq)
     bool has_dddq = false;
     double lower_prev = 0.0;         // the singularity bound 1 / |S^-1|_F at q_prev
     std::vector<char> following;  // per timing
@@ -281,7 +281,7 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
   Jacobian J(6, n);
   Vec q = Vec::Zero(n), dq = q, ddq = q, candidate = q, q_pred = q, q_newton = q, qd = q, cos_q = q, sin_q = q, cos_pred = q,
       sin_pred = q, step = q, expected = q;
-  Vec omega_limit(n);  // the speed limits, +infinity where a joint has none
+  Vec omega_limit = Vec::Zero(n);  // the speed limits, +infinity where a joint has none
   for (int j = 0; j < n; ++j) {
     const double limit = model.joints[static_cast<std::size_t>(j)].omega_max;
     omega_limit[j] = limit > 0 ? limit : INFINITY;
