@@ -76,6 +76,8 @@ wearplace_module(app
   PUBLIC wearplace_core
   PRIVATE wearplace_io wearplace_path wearplace_robot wearplace_kinematics wearplace_cell wearplace_dynamics wearplace_study wearplace_search wearplace_report CLI11::CLI11 spdlog::spdlog)
 
+add_dependencies(wearplace_app wearplace_version)  # cli.cpp and run_command.cpp include the version header
+
 add_executable(wearplace app/main.cpp)
 target_link_libraries(wearplace PRIVATE wearplace_app wearplace_options)
 set_target_properties(wearplace PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
