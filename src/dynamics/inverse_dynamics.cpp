@@ -152,6 +152,26 @@ void prepare(const DynamicsModel::Impl& m, DynamicsData::Impl& d, const Eigen::R
   if (!W_Tcp.is_zero()) d.body_forces[m.tool_index] += tool_force(m, d, W_Tcp);
 }
 
+// the same for calc_path_dynamics_terms, whose operators read only the bodies' poses and velocities:
+// those realized alone (Simbody's position and velocity kinematics, not the whole stages), and
+// gravity on each body, m g at its centre of mass, from its pose
+void prepare_kinematics(const DynamicsModel::Impl& m, DynamicsData::Impl& d, const Eigen::Ref<const VectorX>& q,
+                        const Eigen::Ref<const VectorX>& qd) {
+  SimTK::Vector& Q = d.state.updQ();
+  for (int i = 0; i < m.dof; ++i) Q[i] = q[i];
+  SimTK::Vector& U = d.state.updU();
+  for (int i = 0; i < m.dof; ++i) U[i] = qd[i];
+  m.matter.realizePositionKinematics(d.state);
+  m.matter.realizeVelocityKinematics(d.state);
+  const SimTK::Vec3 g = m.gravity.getDefaultGravityVector();
+  d.body_forces[0] = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));  // Ground
+  for (const SimTK::MobilizedBody& body : m.mobods) {
+    const SimTK::Rotation& R_GB = body.getBodyRotation(d.state);
+    const SimTK::Vec3 f = body.getBodyMass(d.state) * g;
+    d.body_forces[body.getMobilizedBodyIndex()] = SimTK::SpatialVec(SimTK::cross(R_GB * body.getBodyMassCenterStation(d.state), f), f);
+  }
+}
+
 }  // namespace
 
 void calc_inverse_dynamics(const DynamicsModel& model, DynamicsData& data, const Eigen::Ref<const VectorX>& q,
@@ -171,7 +191,7 @@ void calc_path_dynamics_terms(const DynamicsModel& model, DynamicsData& data, co
                               Eigen::Ref<VectorX> a, Eigen::Ref<VectorX> b, Eigen::Ref<VectorX> g) {
   const DynamicsModel::Impl& m = model.impl();
   DynamicsData::Impl& d = data.impl();
-  prepare(m, d, q, q_s, {});  // the speeds q_s: c(q, q_s)
+  prepare_kinematics(m, d, q, q_s);  // the speeds q_s: c(q, q_s)
   // b: the residual with udot = q_ss and no applied force, M q_ss + c(q, q_s)
   for (int i = 0; i < m.dof; ++i) d.udot[i] = q_ss[i];
   m.matter.calcResidualForceIgnoringConstraints(d.state, d.no_mobility_forces, d.no_body_forces, d.udot, d.tau);
