@@ -138,13 +138,19 @@ SimTK::SpatialVec tool_force(const DynamicsModel::Impl& m, const DynamicsData::I
   return SimTK::SpatialVec(t_G, f_G);
 }
 
-// write q and qd into the state, realize velocities, and gather gravity plus the process wrench
-void prepare(const DynamicsModel::Impl& m, DynamicsData::Impl& d, const Eigen::Ref<const VectorX>& q,
-             const Eigen::Ref<const VectorX>& qd, const Wrench& W_Tcp) {
+// write q and qd into the state (which invalidates everything computed from them)
+void set_state(const DynamicsModel::Impl& m, DynamicsData::Impl& d, const Eigen::Ref<const VectorX>& q,
+               const Eigen::Ref<const VectorX>& qd) {
   SimTK::Vector& Q = d.state.updQ();
   for (int i = 0; i < m.dof; ++i) Q[i] = q[i];
   SimTK::Vector& U = d.state.updU();
   for (int i = 0; i < m.dof; ++i) U[i] = qd[i];
+}
+
+// write q and qd into the state, realize velocities, and gather gravity plus the process wrench
+void prepare(const DynamicsModel::Impl& m, DynamicsData::Impl& d, const Eigen::Ref<const VectorX>& q,
+             const Eigen::Ref<const VectorX>& qd, const Wrench& W_Tcp) {
+  set_state(m, d, q, qd);
   m.system.realize(d.state, SimTK::Stage::Velocity);
 
   const SimTK::Vector_<SimTK::SpatialVec>& gravity = m.gravity.getBodyForces(d.state);
@@ -157,10 +163,7 @@ void prepare(const DynamicsModel::Impl& m, DynamicsData::Impl& d, const Eigen::R
 // gravity on each body, m g at its centre of mass, from its pose
 void prepare_kinematics(const DynamicsModel::Impl& m, DynamicsData::Impl& d, const Eigen::Ref<const VectorX>& q,
                         const Eigen::Ref<const VectorX>& qd) {
-  SimTK::Vector& Q = d.state.updQ();
-  for (int i = 0; i < m.dof; ++i) Q[i] = q[i];
-  SimTK::Vector& U = d.state.updU();
-  for (int i = 0; i < m.dof; ++i) U[i] = qd[i];
+  set_state(m, d, q, qd);
   m.matter.realizePositionKinematics(d.state);
   m.matter.realizeVelocityKinematics(d.state);
   const SimTK::Vec3 g = m.gravity.getDefaultGravityVector();
