@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include <embree3/rtcore.h>
@@ -47,6 +48,10 @@ struct CollisionWorld::Impl {
   // from joint `first` on
   std::vector<std::pair<int, int>> pair_later_first;
   std::vector<double> capsule_lever, pair_lever;     // the largest displacement per unit of any joint's travel
+  // the joints [first, end) that move each capsule (those before its body), or one capsule of a pair
+  // against the other (the pair's `first` to the later body): distinct ranges, and each one's index
+  std::vector<std::pair<int, int>> ranges;
+  std::vector<int> capsule_range, pair_range;
   std::vector<int> analytic;                         // spheres and planes
 
   Impl(const RobotModel& m, const Cell& cell_in, RobotShapes s) : model(m), cell(cell_in), shapes(std::move(s)) {
@@ -134,6 +139,16 @@ struct CollisionWorld::Impl {
       const std::vector<double>& r = reach[static_cast<std::size_t>(later)];
       pair_lever.push_back(first < n ? *std::max_element(r.begin() + first, r.end()) : 0.0);
     }
+    auto range_of = [&](int first, int end) {
+      const std::pair<int, int> range{first, std::max(first, end)};
+      const auto at = std::find(ranges.begin(), ranges.end(), range);
+      if (at != ranges.end()) return static_cast<int>(at - ranges.begin());
+      ranges.push_back(range);
+      return static_cast<int>(ranges.size()) - 1;
+    };
+    for (const Capsule& c : shapes.capsules) capsule_range.push_back(range_of(0, std::min(c.body, n)));
+    for (const auto& [later, first] : pair_later_first)
+      pair_range.push_back(range_of(std::min(first, n), std::min(shapes.capsules[static_cast<std::size_t>(later)].body, n)));
   }
 
   ~Impl() {
@@ -299,14 +314,17 @@ struct CollisionWorld::Impl {
     return fmt::format("{} with '{}' (clearance {:.4g} m < margin {:.4g} m)", capsule_name(c), name, clearance, cell.collision.margin);
   }
 
+  // capsule i's ends in the base frame, from its body's pose
+  void place_one(const KinematicsData& fk, std::size_t i, ClearanceData& data) const {
+    const Pose& X = fk.X_RB[static_cast<std::size_t>(shapes.capsules[i].body)];
+    data.a[i] = X.linear() * shapes.capsules[i].a + X.translation();
+    data.b[i] = X.linear() * shapes.capsules[i].b + X.translation();
+  }
+
   void place(const KinematicsData& fk, ClearanceData& data) const {
     data.a.resize(shapes.capsules.size());
     data.b.resize(shapes.capsules.size());
-    for (std::size_t i = 0; i < shapes.capsules.size(); ++i) {
-      const Pose& X = fk.X_RB[static_cast<std::size_t>(shapes.capsules[i].body)];
-      data.a[i] = X * shapes.capsules[i].a;
-      data.b[i] = X * shapes.capsules[i].b;
-    }
+    for (std::size_t i = 0; i < shapes.capsules.size(); ++i) place_one(fk, i, data);
   }
 
   double pair_clearance(std::size_t p, const ClearanceData& data) const {
@@ -375,12 +393,34 @@ void CollisionWorld::reset(ClearanceTrack& t) const {
   t.pair_known.assign(np, 0.0);
   t.capsule_due.assign(nc, 0.0);
   t.pair_due.assign(np, 0.0);
-  t.travel = 0.0;
+  t.range_travel.assign(w.ranges.size(), 0.0);
   t.swept.assign(static_cast<std::size_t>(w.model.dof()), 0.0);
   t.samples = 0;
   t.result = TrajectoryClearance{};
   t.result.min_clearance = kInf;
 }
+
+namespace {
+
+// Calls `visit(i)` for each i in [0, count) where `due(i)`, in increasing order, until `visit` returns
+// false (then false). The tests are made 64 at a time into a bit mask, without a branch each: at most
+// samples only a few items of many are due, and a branch per item would be mispredicted often.
+template <class Due, class Visit>
+bool for_each_due(std::size_t count, const Due& due, const Visit& visit) {
+  for (std::size_t base = 0; base < count; base += 64) {
+    const std::size_t end = std::min(count, base + 64);
+    std::uint64_t mask = 0;
+    for (std::size_t i = base; i < end; ++i) mask |= static_cast<std::uint64_t>(due(i)) << (i - base);
+    while (mask) {
+      const std::size_t i = base + static_cast<std::size_t>(__builtin_ctzll(mask));
+      mask &= mask - 1;
+      if (!visit(i)) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
 
 bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const KinematicsData& fk, const Pose& X_CB, ClearanceData& data) const {
   const Impl& w = *impl_;
@@ -390,15 +430,20 @@ bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const Kinemat
   const int n = w.model.dof();
   const std::size_t k = t.samples++;
   double* swept = t.swept.data();
+  double* range_travel = t.range_travel.data();
   if (k > 0) {
+    // this sample's |dq| summed over the first j joints, then over each range
+    double moved[kMaxJointVector + 1];
+    moved[0] = 0.0;
     for (int j = 0; j < n; ++j) {
       const double dq = std::abs(q[j] - t.q_prev[j]);
       swept[j] += dq;
-      t.travel += dq;
+      moved[j + 1] = moved[j] + dq;
     }
+    for (std::size_t r = 0; r < w.ranges.size(); ++r)
+      range_travel[r] += moved[w.ranges[r].second] - moved[w.ranges[r].first];
   }
   t.q_prev = q;
-  const double travel = t.travel;
   // capsule c's displacement bound from joint `first` on: the sum over joints j >= first of its lever
   // arm times the joint's travel so far; from 0 the capsule's own bound, from a pair's earlier body the
   // pair's (summed from the last joint down, always in the same order)
@@ -408,15 +453,21 @@ bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const Kinemat
     for (int j = n - 1; j >= first; --j) d += r[j] * swept[j];
     return d;
   };
-  // A capsule (or pair) whose bound can grow by at most R times the joints' total travel (R: its
-  // largest lever arm) cannot use up a slack s before the travel has grown by s / R: until then its
-  // exact test would skip it as well, and it is not made (the deadline comes a hair early, for
-  // rounding). So the decisions are those of the exact test at every sample.
-  auto deadline = [&](double slack, double lever) { return lever > 0 ? travel + slack / lever * (1.0 - 1e-9) : INFINITY; };
-  bool placed = false;
-  auto place = [&] {
-    if (!placed) w.place(fk, data);
-    placed = true;
+  // A capsule (or pair) whose bound can grow by at most R times the travel of the joints that move it
+  // (R: its largest lever arm over them) cannot use up a slack s before that travel has grown by s / R:
+  // until then its exact test would skip it as well, and it is not made (the deadline comes a hair
+  // early, for rounding). So the decisions are those of the exact test at every sample.
+  auto deadline = [&](double slack, double lever, int range) {
+    return lever > 0 ? range_travel[range] + slack / lever * (1.0 - 1e-9) : INFINITY;
+  };
+  // capsules are placed when a test first needs them in this sample (most samples test none or a few)
+  data.a.resize(nc);
+  data.b.resize(nc);
+  t.placed.assign(nc, 0);
+  auto place = [&](std::size_t c) {
+    if (t.placed[c]) return;
+    w.place_one(fk, c, data);
+    t.placed[c] = 1;
   };
   TrajectoryClearance& out = t.result;
   double* known = t.known.data();
@@ -424,58 +475,65 @@ bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const Kinemat
   double* capsule_due = t.capsule_due.data();
   const bool skipping = skip && k > 0;
   out.capsule_checks_possible += static_cast<long>(nc);
-  for (std::size_t c = 0; c < nc; ++c) {
-    if (skipping && travel < capsule_due[c]) continue;
-    const double moved = bound(c, 0);
-    if (skipping) {
-      // clear of every surface by `known` at the last check and moved at most this much since
-      const double slack = known[c] - (moved - moved_at_check[c]);
-      if (slack >= margin) {
-        capsule_due[c] = deadline(slack - margin, w.capsule_lever[c]);
-        continue;
-      }
-    }
-    ++out.capsule_checks;
-    place();
-    int object = -1;
-    const double d = w.capsule_clearance(static_cast<int>(c), data.a[c], data.b[c], X_CB, object);
-    out.min_clearance = std::min(out.min_clearance, d);
-    if (d < margin) {
-      out.first_collision = static_cast<int>(k);
-      out.what = w.describe(static_cast<int>(c), object, d);
-      return false;
-    }
-    known[c] = std::min(d, w.cell.collision.horizon);
-    moved_at_check[c] = moved;
-    capsule_due[c] = deadline(known[c] - margin, w.capsule_lever[c]);
-  }
+  const int* capsule_range = w.capsule_range.data();
+  const bool capsules_clear = for_each_due(
+      nc, [&](std::size_t c) { return !skipping || !(range_travel[capsule_range[c]] < capsule_due[c]); },
+      [&](std::size_t c) {
+        const double moved = bound(c, 0);
+        if (skipping) {
+          // clear of every surface by `known` at the last check and moved at most this much since
+          const double slack = known[c] - (moved - moved_at_check[c]);
+          if (slack >= margin) {
+            capsule_due[c] = deadline(slack - margin, w.capsule_lever[c], capsule_range[c]);
+            return true;
+          }
+        }
+        ++out.capsule_checks;
+        place(c);
+        int object = -1;
+        const double d = w.capsule_clearance(static_cast<int>(c), data.a[c], data.b[c], X_CB, object);
+        out.min_clearance = std::min(out.min_clearance, d);
+        if (d < margin) {
+          out.first_collision = static_cast<int>(k);
+          out.what = w.describe(static_cast<int>(c), object, d);
+          return false;
+        }
+        known[c] = std::min(d, w.cell.collision.horizon);
+        moved_at_check[c] = moved;
+        capsule_due[c] = deadline(known[c] - margin, w.capsule_lever[c], capsule_range[c]);
+        return true;
+      });
+  if (!capsules_clear) return false;
   double* pair_known = t.pair_known.data();
   double* pair_relative_at_check = t.pair_relative_at_check.data();
   double* pair_due = t.pair_due.data();
-  for (std::size_t p = 0; p < np; ++p) {
-    if (skipping && travel < pair_due[p]) continue;
-    // only the joints between the two bodies move one link of the pair against the other
-    const auto [later, first] = w.pair_later_first[p];
-    const double relative = bound(static_cast<std::size_t>(later), first);
-    if (skipping) {
-      const double slack = pair_known[p] - (relative - pair_relative_at_check[p]);
-      if (slack >= self_margin) {
-        pair_due[p] = deadline(slack - self_margin, w.pair_lever[p]);
-        continue;
-      }
-    }
-    place();
-    const double d = w.pair_clearance(p, data);
-    if (d < self_margin) {
-      out.first_collision = static_cast<int>(k);
-      out.what = w.describe_pair(p, d);
-      return false;
-    }
-    pair_known[p] = d;
-    pair_relative_at_check[p] = relative;
-    pair_due[p] = deadline(d - self_margin, w.pair_lever[p]);
-  }
-  return true;
+  const int* pair_range = w.pair_range.data();
+  return for_each_due(
+      np, [&](std::size_t p) { return !skipping || !(range_travel[pair_range[p]] < pair_due[p]); },
+      [&](std::size_t p) {
+        // only the joints between the two bodies move one link of the pair against the other
+        const auto [later, first] = w.pair_later_first[p];
+        const double relative = bound(static_cast<std::size_t>(later), first);
+        if (skipping) {
+          const double slack = pair_known[p] - (relative - pair_relative_at_check[p]);
+          if (slack >= self_margin) {
+            pair_due[p] = deadline(slack - self_margin, w.pair_lever[p], pair_range[p]);
+            return true;
+          }
+        }
+        place(static_cast<std::size_t>(w.shapes.checked[p].first));
+        place(static_cast<std::size_t>(w.shapes.checked[p].second));
+        const double d = w.pair_clearance(p, data);
+        if (d < self_margin) {
+          out.first_collision = static_cast<int>(k);
+          out.what = w.describe_pair(p, d);
+          return false;
+        }
+        pair_known[p] = d;
+        pair_relative_at_check[p] = relative;
+        pair_due[p] = deadline(d - self_margin, w.pair_lever[p], pair_range[p]);
+        return true;
+      });
 }
 
 TrajectoryClearance CollisionWorld::check_trajectory(const std::vector<JointVector>& q, const Pose& X_CB, ClearanceData& data) const {

@@ -49,9 +49,12 @@ struct ClearanceTrack {
   std::vector<double> moved_at_check, known, pair_known;
   std::vector<double> pair_relative_at_check;  // the pairs' relative displacement bounds at their last check
   std::vector<double> swept;                   // per joint: the sum of |dq| over the samples so far
-  double travel = 0.0;                         // the sum of swept over the joints
-  std::vector<double> capsule_due, pair_due;   // the travel before which each needs no test (see step)
+  // per range of joints that can move a capsule (or one capsule of a pair against the other): their
+  // travel so far, the sum of |dq| over the samples and the joints of the range
+  std::vector<double> range_travel;
+  std::vector<double> capsule_due, pair_due;   // its range's travel before which each needs no test (see step)
   JointVector q_prev;
+  std::vector<char> placed;  // per capsule: its ends placed in this sample (ClearanceData::a, b)
   std::size_t samples = 0;  // samples stepped so far
   TrajectoryClearance result;
 };

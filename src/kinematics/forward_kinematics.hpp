@@ -19,6 +19,22 @@ struct KinematicsData {
   explicit KinematicsData(const RobotModel& model);
   std::vector<Pose, Eigen::aligned_allocator<Pose>> X_RB;  // pose of each body in the root frame
   Pose X_RTip = Pose::Identity();                          // pose of the tip frame in the root frame
+
+  // How joint i places its child body, taken from the (immutable) model when the data is made, with
+  // the cases that need no arithmetic marked: a joint frame not turned or not moved from its parent's
+  // (skipping a product with an identity or a zero leaves every number as it was), an axis along z
+  struct Link {
+    Matrix3 R_PJ = Matrix3::Identity();
+    Vector3 p_PJ = Vector3::Zero();
+    Vector3 axis_J = Vector3::UnitZ();
+    bool revolute = true;
+    bool about_z = true;   // axis_J is exactly z
+    bool turned = false;   // R_PJ is not exactly the identity
+    bool moved = false;    // p_PJ is not exactly zero
+  };
+  std::vector<Link> links;  // per joint
+  int tip_body = 0;
+  Pose X_BTip = Pose::Identity();  // the tip frame in its body
 };
 
 // Pose of joint i's child body relative to the joint frame J for position q_i.
@@ -37,6 +53,10 @@ void calc_forward_kinematics(const RobotModel& model, const Eigen::Ref<const Vec
 inline Vector3 joint_axis_in_root(const Joint& joint, const Pose& X_RC) {
   if (joint.axis_J == Vector3::UnitZ()) return X_RC.linear().col(2);
   return X_RC.linear() * joint.axis_J;
+}
+inline Vector3 joint_axis_in_root(const KinematicsData::Link& link, const Pose& X_RC) {
+  if (link.about_z) return X_RC.linear().col(2);
+  return X_RC.linear() * link.axis_J;
 }
 
 // Pose of any frame (URDF link) in the root frame; needs calc_forward_kinematics first.

@@ -14,13 +14,13 @@ Vector6 calc_tip_bias_acceleration(const RobotModel& model, const KinematicsData
   Vector3 w = Vector3::Zero(), al = Vector3::Zero(), a = Vector3::Zero();
   Vector3 o_prev = data.X_RB[0].translation();
   for (int i = 0; i < model.dof(); ++i) {
-    const Joint& joint = model.joints[static_cast<std::size_t>(i)];
+    const KinematicsData::Link& link = data.links[static_cast<std::size_t>(i)];
     const Pose& X = data.X_RB[static_cast<std::size_t>(i) + 1];
-    const Vector3 axis = joint_axis_in_root(joint, X);
+    const Vector3 axis = joint_axis_in_root(link, X);
     const Vector3 r = X.translation() - o_prev;
     // the child origin as a point of the parent body ...
     a += al.cross(r) + w.cross(w.cross(r));
-    if (joint.is_revolute()) {
+    if (link.revolute) {
       // ... on the axis, so the joint adds no linear term; the axis turns with the parent
       al += w.cross(axis * qd[i]);
       w += axis * qd[i];
