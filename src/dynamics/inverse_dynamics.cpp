@@ -120,6 +120,10 @@ DynamicsData::DynamicsData(const DynamicsModel& model) : impl_(std::make_unique<
   impl_->body_forces.resize(m.matter.getNumBodies());
   impl_->wrench_forces.resize(m.matter.getNumBodies());
   impl_->body_accelerations.resize(m.matter.getNumBodies());
+  for (const SimTK::MobilizedBody& body : m.mobods) {
+    impl_->mass.push_back(body.getBodyMass(impl_->state));
+    impl_->mass_center.push_back(body.getBodyMassCenterStation(impl_->state));
+  }
 }
 
 DynamicsData::~DynamicsData() = default;
@@ -168,10 +172,11 @@ void prepare_kinematics(const DynamicsModel::Impl& m, DynamicsData::Impl& d, con
   m.matter.realizeVelocityKinematics(d.state);
   const SimTK::Vec3 g = m.gravity.getDefaultGravityVector();
   d.body_forces[0] = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));  // Ground
-  for (const SimTK::MobilizedBody& body : m.mobods) {
+  for (std::size_t i = 0; i < m.mobods.size(); ++i) {
+    const SimTK::MobilizedBody& body = m.mobods[i];
     const SimTK::Rotation& R_GB = body.getBodyRotation(d.state);
-    const SimTK::Vec3 f = body.getBodyMass(d.state) * g;
-    d.body_forces[body.getMobilizedBodyIndex()] = SimTK::SpatialVec(SimTK::cross(R_GB * body.getBodyMassCenterStation(d.state), f), f);
+    const SimTK::Vec3 f = d.mass[i] * g;
+    d.body_forces[body.getMobilizedBodyIndex()] = SimTK::SpatialVec(SimTK::cross(R_GB * d.mass_center[i], f), f);
   }
 }
 

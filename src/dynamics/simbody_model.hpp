@@ -35,6 +35,10 @@ struct DynamicsData::Impl {
   SimTK::Vector_<SimTK::SpatialVec> wrench_forces;      // the process wrench alone (calc_wrench_term)
   SimTK::Vector_<SimTK::SpatialVec> no_body_forces;     // empty: none
   SimTK::Vector_<SimTK::SpatialVec> body_accelerations;  // forward dynamics output
+  // per chain body (DynamicsModel::Impl::mobods): its mass and centre of mass in its frame, read once
+  // from the Instance stage (they never change after it) instead of at every sample
+  std::vector<double> mass;
+  std::vector<SimTK::Vec3> mass_center;
 };
 
 }  // namespace wearplace
