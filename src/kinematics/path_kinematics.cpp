@@ -209,6 +209,7 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
   const int n = model.dof();
   const std::size_t T = timings.size();
   const double reach = arm_reach(model);
+  const double inv_reach = 1.0 / reach;  // products, not quotients, at every sample
   const Pose X_TcpTip = X_TipTcp.inverse();
   const Vector3 p_TipTcp = X_TipTcp.translation();
   auto tip_pose = [&](std::size_t k) { return Pose(points[k].X_BaseTcp * X_TcpTip); };
@@ -293,13 +294,16 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
   auto evaluate_at = [&](const Vec& x, const Vec& c, const Vec& s) {
     calc_forward_kinematics(model, x, c, s, data);
     calc_tip_jacobian(model, data, p_TipTcp, J);
-    S.topRows<3>() = J.topRows<3>() / reach;
+    S.topRows<3>() = J.topRows<3>() * inv_reach;
     S.bottomRows<3>() = J.bottomRows<3>();
     invertible = invert6(S, S_inv);
   };
   std::vector<IkSolution> common, common_all, mine;  // reused from sample to sample
   for (std::size_t k = 0; k < points.size(); ++k) {
     const Pose X_tip = tip_pose(k);
+    // the step in u from the last sample, and its inverse (for the third derivative by difference)
+    const double du_last = k > 0 ? points[k].u - points[k - 1].u : 0.0;
+    const double inv_du_last = du_last > 0.0 ? 1.0 / du_last : 0.0;
     // the closed form for the branches still followed, solved when a branch first needs it in this
     // sample; all 8 (once per sample, when needed) where a branch's nearest solution carries another name
     // or is not close, as near a place where two roots meet and their names swap: the choice is then the
@@ -365,7 +369,7 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
           evaluate_at(q_newton, cos_pred, sin_pred);
           if (invertible) {
             Vector6 e;
-            e.head<3>() = (points[k].X_BaseTcp.translation() - data.X_RTip * p_TipTcp) / reach;
+            e.head<3>() = (points[k].X_BaseTcp.translation() - data.X_RTip * p_TipTcp) * inv_reach;
             e.tail<3>() = small_rotation_vector(X_tip.linear() * data.X_RTip.linear().transpose());
             const Vector6 newton = S_inv * e;
             if (newton.cwiseAbs().maxCoeff() <= kNewtonStep) {
@@ -432,7 +436,7 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
         continue;
       }
       auto scale_rows = [&](Vector6 x) {
-        x.head<3>() /= reach;
+        x.head<3>() *= inv_reach;
         return x;
       };
       // derivatives with respect to u; the bias acceleration is quadratic in the joint rates
@@ -495,9 +499,8 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
       b.q.push_back(q);
       b.dq.push_back(dq);
       b.ddq.push_back(ddq);
-      const double du_last = k > 0 ? points[k].u - points[k - 1].u : 0.0;
       tr.has_dddq = du_last > 0.0;
-      if (tr.has_dddq) tr.dddq_prev = (ddq - tr.ddq_prev) / du_last;
+      if (tr.has_dddq) tr.dddq_prev = (ddq - tr.ddq_prev) * inv_du_last;
       tr.q_prev = q;
       tr.dq_prev = dq;
       tr.ddq_prev = ddq;
