@@ -341,7 +341,7 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
       auto stop_all = [&](Rejection why, const std::string& detail, bool with_q) {
         for (std::size_t i = 0; i < T; ++i)
           if (tr.following[i]) stop(i, why, detail, with_q);
-        if (with_q) b.q.push_back(q);
+        if (with_q) b.q.emplace_back(q);
         tr.live = false;
       };
       bool evaluated = false;  // evaluate_at done (at the prediction, by the Newton step)
@@ -479,7 +479,7 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
         any = true;
       }
       if (!any) {
-        b.q.push_back(q);
+        b.q.emplace_back(q);
         tr.live = false;
         continue;
       }
@@ -496,9 +496,9 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
           continue;
         }
       }
-      b.q.push_back(q);
-      b.dq.push_back(dq);
-      b.ddq.push_back(ddq);
+      b.q.emplace_back(q);
+      b.dq.emplace_back(dq);
+      b.ddq.emplace_back(ddq);
       tr.has_dddq = du_last > 0.0;
       if (tr.has_dddq) tr.dddq_prev = (ddq - tr.ddq_prev) * inv_du_last;
       tr.q_prev = q;
