@@ -415,5 +415,37 @@ TEST(Trajectory, SkippingSelfCollisionPairsFindsTheSameFirstSelfCollision) {
   EXPECT_GT(clear, 5);
 }
 
+TEST(Trajectory, SkippingByDisplacementCountsEveryJointThatMovesALink) {
+  // one joint at a time swept by 2.5 rad from random poses, the others still: a deadline that left out
+  // the travel of a joint moving a link (each capsule's and pair's deadline is in the travel of its own
+  // joints only) would skip that link into the post or into another link unseen
+  CellSpec spec;
+  spec.objects.push_back(box_object("post", ObjectRole::kObstacle, Vector3(0.08, 0.08, 1.0), Vector3(0.3, 0.1, 0.3)));
+  CellSpec no_skip = spec;
+  no_skip.collision.skip_by_displacement = false;
+  World a(spec), b(no_skip);
+  std::mt19937_64 rng(17);
+  auto u = [&](double from, double to) { return std::uniform_real_distribution<double>(from, to)(rng); };
+  int collided_late = 0;
+  for (int t = 0; t < 60; ++t) {
+    const int joint = t % 6;
+    VectorX q0(6);
+    for (int j = 0; j < 6; ++j) q0[j] = u(-2, 2);
+    const double sign = u(0, 1) < 0.5 ? -1.0 : 1.0;
+    std::vector<JointVector> q;
+    for (int k = 0; k < 1000; ++k) {
+      JointVector qk = q0;
+      qk[joint] += sign * 2.5 * k / 999.0;
+      q.push_back(qk);
+    }
+    const TrajectoryClearance ra = a.world->check_trajectory(q, Pose::Identity(), *a.data);
+    const TrajectoryClearance rb = b.world->check_trajectory(q, Pose::Identity(), *b.data);
+    EXPECT_EQ(ra.first_collision, rb.first_collision) << "joint " << joint + 1 << ": " << ra.what << " / " << rb.what;
+    EXPECT_EQ(ra.what, rb.what);
+    collided_late += ra.first_collision > 50;
+  }
+  EXPECT_GT(collided_late, 10);  // collisions after some motion, where skipping could have missed them
+}
+
 }  // namespace
 }  // namespace wearplace
