@@ -50,10 +50,6 @@ void calc_forward_kinematics(const RobotModel& model, const Eigen::Ref<const Vec
 
 // Joint i's axis in the root frame from its child body's pose X_RC (the axis is fixed in that body):
 // a column of the rotation for the usual z axis, no product.
-inline Vector3 joint_axis_in_root(const Joint& joint, const Pose& X_RC) {
-  if (joint.axis_J == Vector3::UnitZ()) return X_RC.linear().col(2);
-  return X_RC.linear() * joint.axis_J;
-}
 inline Vector3 joint_axis_in_root(const KinematicsData::Link& link, const Pose& X_RC) {
   if (link.about_z) return X_RC.linear().col(2);
   return X_RC.linear() * link.axis_J;
