@@ -7,13 +7,16 @@
 
 namespace wearplace {
 
-Vector6 calc_tip_bias_acceleration(const RobotModel& model, const KinematicsData& data,
-                                   const Eigen::Ref<const VectorX>& qd, const Vector3& p_TipP) {
+namespace {
+
+// the bias acceleration over n joints (qd: a run-time or a fixed-size vector)
+template <class Rates>
+inline Vector6 tip_bias_acceleration(const KinematicsData& data, int n, const Rates& qd, const Vector3& p_TipP) {
   // forward recursion with qddot = 0: angular velocity w, angular acceleration al, acceleration a of
   // each body's origin; body i + 1 hangs on joint i, whose axis is fixed in both bodies
   Vector3 w = Vector3::Zero(), al = Vector3::Zero(), a = Vector3::Zero();
   Vector3 o_prev = data.X_RB[0].translation();
-  for (int i = 0; i < model.dof(); ++i) {
+  for (int i = 0; i < n; ++i) {
     const KinematicsData::Link& link = data.links[static_cast<std::size_t>(i)];
     const Pose& X = data.X_RB[static_cast<std::size_t>(i) + 1];
     const Vector3 axis = joint_axis_in_root(link, X);
@@ -34,6 +37,17 @@ Vector6 calc_tip_bias_acceleration(const RobotModel& model, const KinematicsData
   Vector6 bias;
   bias << a + al.cross(r) + w.cross(w.cross(r)), al;
   return bias;
+}
+
+}  // namespace
+
+Vector6 calc_tip_bias_acceleration(const RobotModel& model, const KinematicsData& data,
+                                   const Eigen::Ref<const VectorX>& qd, const Vector3& p_TipP) {
+  return tip_bias_acceleration(data, model.dof(), qd, p_TipP);
+}
+
+Vector6 calc_tip_bias_acceleration(const KinematicsData& data, const Vector6& qd, const Vector3& p_TipP) {
+  return tip_bias_acceleration(data, 6, qd, p_TipP);
 }
 
 namespace {
@@ -106,18 +120,20 @@ bool invert6(const Matrix6& A, Matrix6& inv) {
   return invert6_gauss_jordan(A, inv);
 }
 
-double calc_singularity_measure(const Jacobian& J, double reach) {
-  Eigen::Matrix<double, 6, Eigen::Dynamic> scaled = J;
+double calc_singularity_measure(const Matrix6& J, double reach) {
+  Matrix6 scaled = J;
   scaled.topRows<3>() /= reach;
   // sigma_min = sqrt(lambda_min(J^T J)); the eigen solver of the normal matrix is several times
   // cheaper than an SVD and exact enough for thresholds far above sqrt(machine epsilon)
-  if (J.cols() == 6) {
-    const Eigen::Matrix<double, 6, 6> J6 = scaled;
-    const Eigen::Matrix<double, 6, 6> normal = J6.transpose() * J6;
-    const double lambda =
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>>(normal, Eigen::EigenvaluesOnly).eigenvalues()[0];
-    return std::sqrt(std::max(0.0, lambda));
-  }
+  const Matrix6 normal = scaled.transpose() * scaled;
+  const double lambda = Eigen::SelfAdjointEigenSolver<Matrix6>(normal, Eigen::EigenvaluesOnly).eigenvalues()[0];
+  return std::sqrt(std::max(0.0, lambda));
+}
+
+double calc_singularity_measure(const Jacobian& J, double reach) {
+  if (J.cols() == 6) return calc_singularity_measure(Matrix6(J), reach);
+  Eigen::Matrix<double, 6, Eigen::Dynamic> scaled = J;
+  scaled.topRows<3>() /= reach;
   const Eigen::MatrixXd normal = scaled.transpose() * scaled;
   const double lambda = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(normal, Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
   return std::sqrt(std::max(0.0, lambda));

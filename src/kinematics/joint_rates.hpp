@@ -17,6 +17,8 @@ using Vector6 = Eigen::Matrix<double, 6, 1>;
 // Needs calc_forward_kinematics at the same q first.
 Vector6 calc_tip_bias_acceleration(const RobotModel& model, const KinematicsData& data,
                                    const Eigen::Ref<const VectorX>& qd, const Vector3& p_TipP);
+// The same for an arm of 6 joints (`data` made for it): the loop unrolled, the same numbers.
+Vector6 calc_tip_bias_acceleration(const KinematicsData& data, const Vector6& qd, const Vector3& p_TipP);
 
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
@@ -30,6 +32,7 @@ bool invert6(const Matrix6& A, Matrix6& inv);
 // Smallest singular value of J with its linear rows divided by `reach` (m), so that both halves are
 // dimensionless; 0 at a singularity.
 double calc_singularity_measure(const Jacobian& J, double reach);
+double calc_singularity_measure(const Matrix6& J, double reach);
 
 // qdot and qddot of a 6-axis arm for the TCP twist V and acceleration A (root frame, [linear; angular],
 // at the point p_TipP of the tip frame). Returns false if J is singular (no unique answer).

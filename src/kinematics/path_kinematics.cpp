@@ -279,7 +279,9 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
   }
   if (extra) extra->begin(trackers.size());
   KinematicsData data(model);
-  Jacobian J(6, n);
+  // fixed-size where the arm has 6 joints (the Jacobian and the bias acceleration unrolled)
+  using Jac = std::conditional_t<N == 6, Matrix6, Jacobian>;
+  Jac J(6, n);
   Vec q = Vec::Zero(n), dq = q, ddq = q, candidate = q, q_pred = q, q_newton = q, qd = q, cos_q = q, sin_q = q, cos_pred = q,
       sin_pred = q, step = q, expected = q;
   Vec omega_limit = Vec::Zero(n);  // the speed limits, +infinity where a joint has none
@@ -293,9 +295,13 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
   // at x, whose cosines and sines are c and s
   auto evaluate_at = [&](const Vec& x, const Vec& c, const Vec& s) {
     calc_forward_kinematics(model, x, c, s, data);
-    calc_tip_jacobian(model, data, p_TipTcp, J);
-    S.topRows<3>() = J.topRows<3>() * inv_reach;
-    S.bottomRows<3>() = J.bottomRows<3>();
+    if constexpr (N == 6) {
+      calc_tip_jacobian(data, p_TipTcp, J);
+    } else {
+      calc_tip_jacobian(model, data, p_TipTcp, J);
+    }
+    S.topRows<3>() = J.template topRows<3>() * inv_reach;
+    S.bottomRows<3>() = J.template bottomRows<3>();
     invertible = invert6(S, S_inv);
   };
   std::vector<IkSolution> common, common_all, mine;  // reused from sample to sample
@@ -442,7 +448,13 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
       // derivatives with respect to u; the bias acceleration is quadratic in the joint rates
       const Vector6 dq6 = S_inv * scale_rows(points[k].V_u);
       dq = dq6;
-      const Vector6 ddq6 = S_inv * scale_rows(points[k].A_u - calc_tip_bias_acceleration(model, data, dq, p_TipTcp));
+      Vector6 bias;
+      if constexpr (N == 6) {
+        bias = calc_tip_bias_acceleration(data, dq, p_TipTcp);
+      } else {
+        bias = calc_tip_bias_acceleration(model, data, dq, p_TipTcp);
+      }
+      const Vector6 ddq6 = S_inv * scale_rows(points[k].A_u - bias);
       ddq = ddq6;
       // per timing: a jump (the step differs from what its joint speeds explain by the trapezoid rule
       // in its own time: where the path stops at a corner q' jumps, q' s_dot does not), then its speed limits
