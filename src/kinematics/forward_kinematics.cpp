@@ -52,6 +52,8 @@ KinematicsData::KinematicsData(const RobotModel& model) : X_RB(model.bodies.size
     link.moved = link.p_PJ != Vector3::Zero();
     link.turn = axis_map_of(link.R_PJ);
     link.offset = sparse_offset_of(link.p_PJ);
+    if (!link.turned) link.turn.exact = true;  // the identity map
+    link.mapped = link.revolute && link.about_z && link.turn.exact;
     links.push_back(link);
   }
   const Frame& tip = model.tip();
@@ -94,6 +96,22 @@ inline Vector3 offset_by(const Matrix3& R, const KinematicsData::SparseOffset& o
 // homogeneous 4 x 4 work of Eigen's Isometry product, nor the products with an identity, a zero or a
 // quarter turn)
 inline void place_child(const KinematicsData::Link& link, const Pose& X_RP, double q, double c, double s, Pose& X_RC) {
+  if (link.mapped) {
+    // R_RJ's columns are R_RP's picked and signed: R_RJ Rz(q) straight from them (a sign is exact in
+    // any product, so the numbers are those of the general form below)
+    const auto R = X_RP.linear();
+    const KinematicsData::AxisMap& m = link.turn;
+    const auto x = R.col(m.index[0]), y = R.col(m.index[1]);
+    X_RC.linear().col(0) = (c * m.sign[0]) * x + (s * m.sign[1]) * y;
+    X_RC.linear().col(1) = (c * m.sign[1]) * y - (s * m.sign[0]) * x;
+    X_RC.linear().col(2) = m.sign[2] * R.col(m.index[2]);
+    if (link.moved) {
+      X_RC.translation() = X_RP.translation() + offset_by(R, link.offset);
+    } else {
+      X_RC.translation() = X_RP.translation();
+    }
+    return;
+  }
   Matrix3 R_RJ;
   if (link.turned) {
     turn_by(X_RP.linear(), link.turn, link.R_PJ, R_RJ);

@@ -51,6 +51,7 @@ struct KinematicsData {
     bool moved = false;    // p_PJ is not exactly zero
     AxisMap turn;          // R_PJ as an axis map, where it is one
     SparseOffset offset;   // p_PJ
+    bool mapped = false;   // revolute about z with R_PJ the identity or an axis map (turn): no product
   };
   std::vector<Link> links;  // per joint
   int tip_body = 0;

@@ -16,7 +16,16 @@ inline Vector6 tip_bias_acceleration(const KinematicsData& data, int n, const Ra
   // each body's origin; body i + 1 hangs on joint i, whose axis is fixed in both bodies
   Vector3 w = Vector3::Zero(), al = Vector3::Zero(), a = Vector3::Zero();
   Vector3 o_prev = data.X_RB[0].translation();
-  for (int i = 0; i < n; ++i) {
+  int first = 0;
+  if (n > 0 && data.links[0].revolute) {
+    // the root is at rest: a revolute first joint adds only its angular velocity (the products with
+    // the zeros of w and al are left out, which leaves every number as it was)
+    const Pose& X = data.X_RB[1];
+    w = joint_axis_in_root(data.links[0], X) * qd[0];
+    o_prev = X.translation();
+    first = 1;
+  }
+  for (int i = first; i < n; ++i) {
     const KinematicsData::Link& link = data.links[static_cast<std::size_t>(i)];
     const Pose& X = data.X_RB[static_cast<std::size_t>(i) + 1];
     const Vector3 axis = joint_axis_in_root(link, X);

@@ -204,7 +204,8 @@ namespace {
 template <int N>
 void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp,
                   const std::vector<PathPoint>& points, const std::vector<const PathTiming*>& timings,
-                  const KinematicChecks& checks, std::vector<SharedBranchResult>& out, SampleCheck* extra) {
+                  const KinematicChecks& checks, std::vector<SharedBranchResult>& out, SampleCheck* extra,
+                  PointSource* source) {
   using Vec = std::conditional_t<N == Eigen::Dynamic, JointVector, Eigen::Matrix<double, N, 1>>;
   const int n = model.dof();
   const std::size_t T = timings.size();
@@ -212,7 +213,9 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
   const double inv_reach = 1.0 / reach;  // products, not quotients, at every sample
   const Pose X_TcpTip = X_TipTcp.inverse();
   const Vector3 p_TipTcp = X_TipTcp.translation();
-  auto tip_pose = [&](std::size_t k) { return Pose(points[k].X_BaseTcp * X_TcpTip); };
+  // without a tool the TCP is the tip: no product (with the identity it would give the same numbers)
+  const bool tcp_is_tip = X_TipTcp.matrix() == Eigen::Matrix4d::Identity();
+  auto tip_pose = [&](std::size_t k) { return tcp_is_tip ? points[k].X_BaseTcp : Pose(points[k].X_BaseTcp * X_TcpTip); };
   if (points.empty()) {
     out.clear();
     return;
@@ -305,7 +308,9 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
     invertible = invert6(S, S_inv);
   };
   std::vector<IkSolution> common, common_all, mine;  // reused from sample to sample
+  std::size_t ready = source ? 1 : points.size();  // points made so far
   for (std::size_t k = 0; k < points.size(); ++k) {
+    if (k >= ready) ready = source->prepare(k);
     const Pose X_tip = tip_pose(k);
     // the step in u from the last sample, and its inverse (for the third derivative by difference)
     const double du_last = k > 0 ? points[k].u - points[k - 1].u : 0.0;
@@ -566,11 +571,12 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
 
 void track_branches_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp,
                            const std::vector<PathPoint>& points, const std::vector<const PathTiming*>& timings,
-                           const KinematicChecks& checks, std::vector<SharedBranchResult>& out, SampleCheck* extra) {
+                           const KinematicChecks& checks, std::vector<SharedBranchResult>& out, SampleCheck* extra,
+                           PointSource* source) {
   if (model.dof() == 6) {
-    track_shared<6>(model, ur, X_TipTcp, points, timings, checks, out, extra);
+    track_shared<6>(model, ur, X_TipTcp, points, timings, checks, out, extra, source);
   } else {
-    track_shared<Eigen::Dynamic>(model, ur, X_TipTcp, points, timings, checks, out, extra);
+    track_shared<Eigen::Dynamic>(model, ur, X_TipTcp, points, timings, checks, out, extra, source);
   }
 }
 

@@ -91,6 +91,14 @@ struct SharedBranchResult {
 };
 
 class SampleCheck;
+// Points made on demand (for loops over many base poses, where most candidates' branches all stop
+// early): before point k is first read, `prepare(k)` makes points from k on, at least point k, and
+// returns the end of those now made. Called in increasing k.
+class PointSource {
+ public:
+  virtual ~PointSource() = default;
+  virtual std::size_t prepare(std::size_t k) = 0;
+};
 // How a branch's next sample is solved: from its prediction (the Taylor series of q in u to third order,
 // the third derivative by the difference of the last two second ones), one Newton step with the Jacobian
 // at the prediction. It is taken when it moves no joint more than 1e-7 rad (or m) and the last sample's
@@ -100,13 +108,15 @@ class SampleCheck;
 // example paths, PathKinematics.NewtonStepsGiveTheClosedFormsSolutionAndItsRates). Every other sample (the
 // first, a corner, a change of the speed profile's phase, near a singular place, the wrist singularity of
 // the UR) is solved by the closed form (or the numeric solver), nearest the second-order prediction.
-// Follows every branch of the first point for every timing: a check that does not depend on speed
+// `points` holds every point, or (with `source`) has their count and is filled by it as the tracker goes
+// (point 0 made before the call). Follows every branch of the first point for every timing: a check that does not depend on speed
 // (reach, singularity, the extra check) stops a branch for all; a jump or a speed limit (judged in each
 // timing's own time) only the timings that fail it; a branch is followed while one timing still follows it. Each timing's result
 // is what following it alone would give. `out` reuses its elements' buffers.
 void track_branches_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp,
                            const std::vector<PathPoint>& points, const std::vector<const PathTiming*>& timings,
-                           const KinematicChecks& checks, std::vector<SharedBranchResult>& out, SampleCheck* extra = nullptr);
+                           const KinematicChecks& checks, std::vector<SharedBranchResult>& out, SampleCheck* extra = nullptr,
+                           PointSource* source = nullptr);
 
 // Follows every branch of the first sample along the samples. `ur`: the closed form when the robot is
 // of the UR family, else the numeric solver. X_TipTcp: the tool's TCP in the tip frame.

@@ -568,8 +568,18 @@ void evaluate_members(const SearchProblem& problem, const Candidate& candidate, 
     }
     return;
   }
-  timer.emplace(scratch.seconds.screen);
-  for (std::size_t k = 1; k < N; ++k) make_point(k);
+  // the other points as the tracker reaches them, 64 at a time: most candidates' branches all stop
+  // early (a collision, a speed limit), and their later points would be made for nothing
+  struct Points final : PointSource {
+    const decltype(make_point)& make;
+    std::size_t count;
+    Points(const decltype(make_point)& m, std::size_t n) : make(m), count(n) {}
+    std::size_t prepare(std::size_t k) override {
+      const std::size_t end = std::min(count, k + 64);
+      for (std::size_t i = k; i < end; ++i) make(i);
+      return end;
+    }
+  } source(make_point, N);
 
   // kinematics with the clearance of every sample a branch passes: a branch that collides stops there
   // (its later samples are never computed), and its first failure is the earliest of all the checks
@@ -603,7 +613,7 @@ void evaluate_members(const SearchProblem& problem, const Candidate& candidate, 
   std::vector<const PathTiming*> timings;
   for (const std::size_t m : members) timings.push_back(&problem.trajectories[group.trajectories[m]].timing);
   track_branches_shared(problem.model, problem.ur, problem.X_TipTcp, points, timings, problem.checks, scratch.tracked,
-                        clearance ? &*clearance : nullptr);
+                        clearance ? &*clearance : nullptr, &source);
   timer.reset();
   scratch.seconds.kinematics -= scratch.seconds.clearance - clearance_before;  // the clearance inside it, counted apart
   // the dynamics terms of each branch, shared by the trajectories of the group
