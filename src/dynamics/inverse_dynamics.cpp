@@ -196,7 +196,7 @@ void calc_inverse_dynamics(const DynamicsModel& model, DynamicsData& data, const
 
 void calc_path_dynamics_terms(const DynamicsModel& model, DynamicsData& data, const Eigen::Ref<const VectorX>& q,
                               const Eigen::Ref<const VectorX>& q_s, const Eigen::Ref<const VectorX>& q_ss,
-                              Eigen::Ref<VectorX> a, Eigen::Ref<VectorX> b, Eigen::Ref<VectorX> g) {
+                              Eigen::Ref<VectorX> a, Eigen::Ref<VectorX> b, Eigen::Ref<VectorX> g, bool with_a) {
   const DynamicsModel::Impl& m = model.impl();
   DynamicsData::Impl& d = data.impl();
   prepare_kinematics(m, d, q, q_s);  // the speeds q_s: c(q, q_s)
@@ -205,9 +205,13 @@ void calc_path_dynamics_terms(const DynamicsModel& model, DynamicsData& data, co
   m.matter.calcResidualForceIgnoringConstraints(d.state, d.no_mobility_forces, d.no_body_forces, d.udot, d.tau);
   for (int i = 0; i < m.dof; ++i) b[i] = d.tau[i];
   // a = M q_s
-  for (int i = 0; i < m.dof; ++i) d.udot[i] = q_s[i];
-  m.matter.multiplyByM(d.state, d.udot, d.tau);
-  for (int i = 0; i < m.dof; ++i) a[i] = d.tau[i];
+  if (with_a) {
+    for (int i = 0; i < m.dof; ++i) d.udot[i] = q_s[i];
+    m.matter.multiplyByM(d.state, d.udot, d.tau);
+    for (int i = 0; i < m.dof; ++i) a[i] = d.tau[i];
+  } else {
+    a.setZero();
+  }
   // g = -J^T F_gravity: the applied forces enter the residual with a minus sign
   m.matter.multiplyBySystemJacobianTranspose(d.state, d.body_forces, d.tau);
   for (int i = 0; i < m.dof; ++i) g[i] = -d.tau[i];

@@ -76,9 +76,11 @@ void calc_inverse_dynamics(const DynamicsModel& model, DynamicsData& data, const
 // a = M(q) q_s, b = M(q) q_ss + c(q, q_s) (c: the Coriolis and centrifugal forces, quadratic in the speeds),
 // g = the joint forces that hold gravity (with the payload). One Simbody state serves all three: about
 // the cost of one calc_inverse_dynamics plus two O(n) products. Vectors have dof() entries.
+// `with_a` false: a is set to zero and its product (M q_s) is not made, for a sample where every
+// timing has s_ddot = 0 (a s_ddot is then zero anyway).
 void calc_path_dynamics_terms(const DynamicsModel& model, DynamicsData& data, const Eigen::Ref<const VectorX>& q,
                               const Eigen::Ref<const VectorX>& q_s, const Eigen::Ref<const VectorX>& q_ss,
-                              Eigen::Ref<VectorX> a, Eigen::Ref<VectorX> b, Eigen::Ref<VectorX> g);
+                              Eigen::Ref<VectorX> a, Eigen::Ref<VectorX> b, Eigen::Ref<VectorX> g, bool with_a = true);
 // After calc_path_dynamics_terms at q: the joint forces that hold the wrench W_Tcp (TCP frame, moment
 // about the TCP) acting on the tool, to add to g.
 void calc_wrench_term(const DynamicsModel& model, DynamicsData& data, const Wrench& W_Tcp, Eigen::Ref<VectorX> w);

@@ -132,7 +132,13 @@ TEST(InverseDynamics, PathTermsGiveTheTorquesOfEveryTiming) {
     double worst = 0.0;
     for (int s = 0; s < 50; ++s) {
       const VectorX q = random.uniform(n, M_PI), q_s = random.uniform(n, 20.0), q_ss = random.uniform(n, 200.0);
+      // without a (every timing at s_ddot = 0): the same b and g, a zero
+      VectorX a0 = VectorX::Constant(n, 1.0), b0(n), g0(n);
+      calc_path_dynamics_terms(model, data, q, q_s, q_ss, a0, b0, g0, false);
       calc_path_dynamics_terms(model, data, q, q_s, q_ss, a, b, g);
+      EXPECT_EQ(a0, VectorX::Zero(n));
+      EXPECT_EQ(b0, b);
+      EXPECT_EQ(g0, g);
       calc_wrench_term(model, data, W, w);
       for (const double s_dot : {0.0, 0.05, 0.2}) {
         for (const double s_ddot : {-0.5, 0.0, 1.0}) {
