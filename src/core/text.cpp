@@ -1,3 +1,4 @@
+#include <charconv>
 #include "core/text.hpp"
 
 #include <algorithm>
@@ -74,6 +75,17 @@ std::string quoted_list(const std::vector<std::string>& items, std::size_t max_i
 
 bool ends_with(std::string_view text, std::string_view suffix) {
   return text.size() >= suffix.size() && text.substr(text.size() - suffix.size()) == suffix;
+}
+
+DecimalParse parse_decimal(std::string_view text, double& value) {
+  // from_chars takes no '+': one is skipped where a digit or a point follows
+  if (text.size() > 1 && text[0] == '+' && text[1] != '+' && text[1] != '-') text.remove_prefix(1);
+  if (text.empty() || text.find_first_not_of("0123456789+-.eE") != std::string_view::npos) return DecimalParse::kNotANumber;
+  const char* end = text.data() + text.size();
+  const std::from_chars_result r = std::from_chars(text.data(), end, value, std::chars_format::general);
+  if (r.ec == std::errc::result_out_of_range) return DecimalParse::kOutOfRange;
+  if (r.ec != std::errc() || r.ptr != end) return DecimalParse::kNotANumber;
+  return DecimalParse::kOk;
 }
 
 }  // namespace wearplace

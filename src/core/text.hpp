@@ -24,4 +24,9 @@ std::string quoted_list(const std::vector<std::string>& items, std::size_t max_i
 // true if `text` ends with `suffix`
 bool ends_with(std::string_view text, std::string_view suffix);
 
+// The whole of `text` as a decimal number (an optional sign, digits, a point, an exponent: no spaces,
+// "inf", "nan" or hexadecimal), correctly rounded like strtod but several times faster (std::from_chars).
+enum class DecimalParse { kOk, kNotANumber, kOutOfRange };
+DecimalParse parse_decimal(std::string_view text, double& value);
+
 }  // namespace wearplace

@@ -1,9 +1,7 @@
 #include "io/csv.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -97,13 +95,11 @@ CsvTable parse_numeric_csv(const std::string& text, const std::string& name) {
       const std::string& cell = cells[c];
       const SourceLocation where{name, line_number, columns[c], table.header[c]};
       if (cell.empty()) throw InputError(Problem{where, "empty cell", "write a number"});
-      errno = 0;
-      char* end = nullptr;
-      const double value = std::strtod(cell.c_str(), &end);
-      const bool decimal = cell.find_first_not_of("0123456789+-.eE") == std::string::npos;
-      if (end == cell.c_str() || *end != '\0' || !decimal)
+      double value = 0.0;
+      const DecimalParse parsed = parse_decimal(cell, value);
+      if (parsed == DecimalParse::kNotANumber)
         throw InputError(Problem{where, fmt::format("'{}' is not a number", cell), "write a decimal number such as 0.25 or -1e-3"});
-      if (!std::isfinite(value) || errno == ERANGE)
+      if (parsed == DecimalParse::kOutOfRange || !std::isfinite(value))
         throw InputError(Problem{where, fmt::format("'{}' is out of range", cell), "write a finite number"});
       row[c] = value;
     }

@@ -19,6 +19,7 @@
 #include <kainjow/mustache.hpp>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "io/csv.hpp"
 #include "io/json_reader.hpp"
 #include "io/stl.hpp"
@@ -84,9 +85,8 @@ Folder load_folder(const std::string& dir) {
 }
 
 double to_double(const std::string& s, const io::TextCsvTable& t, std::size_t row) {
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || *end != '\0') {
+  double v = 0.0;
+  if (parse_decimal(s, v) != DecimalParse::kOk) {
     Problem problem;
     problem.where.file = t.file;
     problem.where.line = t.lines[row];
