@@ -539,6 +539,12 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
     // the offsets of a timing still valid after its fit: valid timings cover every sample, so one set
     // serves them all
     std::optional<JointVector> valid_shift;
+    // the fit over a count of samples, kept for the next timing with the same count
+    std::size_t fitted_count = 0;
+    bool fitted = false;
+    std::optional<int> fitted_bad;
+    JointVector fitted_shift;
+    std::string fitted_detail;
     for (std::size_t i = 0; i < T; ++i) {
       TrackedTrajectory& on = b.on[i];
       if (tr.following[i]) {
@@ -548,8 +554,15 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
       // position limits over what this timing followed: the 2 pi offsets that fit, or the first sample outside
       JointVector shift = JointVector::Zero(n);
       if (checks.position_limits) {
-        std::string detail;
-        const std::optional<int> bad = fit_position_limits(model, b.q, tr.limits_count[i], shift, detail);
+        if (!fitted || fitted_count != tr.limits_count[i]) {
+          fitted_detail.clear();
+          fitted_bad = fit_position_limits(model, b.q, tr.limits_count[i], fitted_shift, fitted_detail);
+          fitted_count = tr.limits_count[i];
+          fitted = true;
+        }
+        shift = fitted_shift;
+        const std::optional<int>& bad = fitted_bad;
+        const std::string& detail = fitted_detail;
         if (bad && (on.status == Rejection::kValid || *bad <= on.failed_sample)) {
           on.status = Rejection::kPositionLimit;
           on.failed_sample = *bad;
