@@ -74,8 +74,11 @@ TEST(Init, WritesAStarterThatRunsAndGivesAReport) {
 
 TEST(DefaultStudy, NoArgumentsRunsThePaperStudyAndCtrlCStopsIt) {
   TempDir dir("default");
-  // SIGINT after 3 s: the embedded study has started (it takes minutes), stops cleanly with 130
-  const testing::CommandResult r = run_script(dir.path().string(), "$W & pid=$!; sleep 3; kill -INT $pid; wait $pid");
+  // SIGINT once its progress shows (within 60 s; on a loaded machine a fixed delay could come before
+  // the search starts): the embedded study takes minutes, and stops cleanly with 130
+  const testing::CommandResult r = run_script(dir.path().string(),
+                                              "$W 2>err & pid=$!; for i in $(seq 600); do grep -q 226005 err && break; sleep 0.1; done; "
+                                              "kill -INT $pid; wait $pid; code=$?; cat err >&2; exit $code");
   EXPECT_EQ(r.exit_code, 130) << r.err;
   EXPECT_NE(r.err.find("running the embedded default, the paper's UR3 study"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("226005"), std::string::npos) << r.err;  // its progress
