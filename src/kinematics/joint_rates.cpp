@@ -95,8 +95,9 @@ bool invert6_gauss_jordan(const Matrix6& A, Matrix6& inv) {
 bool invert3(const Matrix3& M, double min_ratio, Matrix3& inv) {
   const Vector3 c0 = M.col(1).cross(M.col(2)), c1 = M.col(2).cross(M.col(0)), c2 = M.col(0).cross(M.col(1));
   const double det = M.col(0).dot(c0);
-  const double scale = M.col(0).norm() * M.col(1).norm() * M.col(2).norm();
-  if (!(std::abs(det) >= min_ratio * scale) || !(scale > 0.0) || !std::isfinite(det)) return false;
+  // |det| >= min_ratio |c0| |c1| |c2|, squared: no square roots (their latency is most of this test)
+  const double scale2 = M.col(0).squaredNorm() * M.col(1).squaredNorm() * M.col(2).squaredNorm();
+  if (!(det * det >= min_ratio * min_ratio * scale2) || !(scale2 > 0.0) || !std::isfinite(det)) return false;
   const double s = 1.0 / det;
   inv.row(0) = s * c0.transpose();
   inv.row(1) = s * c1.transpose();
