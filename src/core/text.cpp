@@ -1,8 +1,8 @@
-#include <charconv>
 #include "core/text.hpp"
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <numeric>
 
 #include <fmt/format.h>

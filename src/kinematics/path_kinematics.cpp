@@ -1,6 +1,7 @@
 #include "kinematics/path_kinematics.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <type_traits>
 
 #include <Eigen/LU>
@@ -539,9 +540,9 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
     // the offsets of a timing still valid after its fit: valid timings cover every sample, so one set
     // serves them all
     std::optional<JointVector> valid_shift;
-    // the fit over a count of samples, kept for the next timing with the same count
-    std::size_t fitted_count = 0;
-    bool fitted = false;
+    // the fit over a count of samples (none yet: no timing covers SIZE_MAX), kept for the next timing
+    // with the same count
+    std::size_t fitted_count = SIZE_MAX;
     std::optional<int> fitted_bad;
     JointVector fitted_shift;
     std::string fitted_detail;
@@ -554,11 +555,10 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
       // position limits over what this timing followed: the 2 pi offsets that fit, or the first sample outside
       JointVector shift = JointVector::Zero(n);
       if (checks.position_limits) {
-        if (!fitted || fitted_count != tr.limits_count[i]) {
+        if (fitted_count != tr.limits_count[i]) {
           fitted_detail.clear();
           fitted_bad = fit_position_limits(model, b.q, tr.limits_count[i], fitted_shift, fitted_detail);
           fitted_count = tr.limits_count[i];
-          fitted = true;
         }
         shift = fitted_shift;
         const std::optional<int>& bad = fitted_bad;
