@@ -149,6 +149,82 @@ double calc_singularity_measure(const Jacobian& J, double reach) {
   return std::sqrt(std::max(0.0, lambda));
 }
 
+MeasureBounds bound_singularity_measure(const Matrix6& S_inv, double trace, Vector6& v, bool start) {
+  // trace: the sum of B's eigenvalues
+  auto power_step = [&](double& rho, Vector6& y) {
+    const Vector6 x = S_inv * v;
+    rho = x.squaredNorm();  // v' B v
+    y = S_inv.transpose() * x;  // B v
+  };
+  double rho = 0.0;
+  Vector6 y;
+  if (start) {
+    // the largest row of S^-1, whose direction S^-1 stretches at least by its norm
+    Eigen::Index row = 0;
+    S_inv.rowwise().squaredNorm().maxCoeff(&row);
+    v = S_inv.row(row).transpose().normalized();
+    for (int i = 0; i < 3; ++i) {
+      power_step(rho, y);
+      v = y.normalized();
+    }
+  }
+  power_step(rho, y);
+  const double by = y.norm();  // |B v| <= lambda_max
+  const Vector6 r = y - rho * v;
+  // alpha >= lambda_2: lambda_2 <= trace - lambda_max <= trace - |B v|; else from sum lambda_i^2 = |B|_F^2
+  double lambda_max = trace;
+  double alpha = trace - by;
+  if (!(rho > alpha)) {
+    const Matrix6 B = S_inv.transpose() * S_inv;
+    const double b2 = B.squaredNorm();
+    lambda_max = std::min(lambda_max, std::sqrt(b2));
+    alpha = std::sqrt(std::max(0.0, b2 - by * by));
+  }
+  if (rho > alpha) lambda_max = std::min(lambda_max, rho + r.squaredNorm() / (rho - alpha));
+  if (by > 0.0) v = y / by;
+  // a margin for rounding, far above that of these sums and of S^-1 where the bounds are used
+  MeasureBounds b;
+  b.lower = (1.0 - 1e-9) / std::sqrt(lambda_max);
+  b.upper = (1.0 + 1e-9) * std::min(1.0 / std::sqrt(std::max(by, rho)), std::sqrt(6.0 / trace));
+  return b;
+}
+
+void SingularityMinimum::reset(double reach) {
+  reach_ = reach;
+  exact_ = 1e300;
+  pending_ = false;
+}
+
+void SingularityMinimum::resolve() {
+  if (!pending_) return;
+  pending_ = false;
+  ++solves_;
+  exact_ = std::min(exact_, calc_singularity_measure(J_, reach_));
+}
+
+void SingularityMinimum::add_exact(double measure) {
+  exact_ = std::min(exact_, measure);
+  if (pending_ && bounds_.lower > exact_) pending_ = false;
+}
+
+void SingularityMinimum::add_candidate(const Matrix6& J, const MeasureBounds& bounds) {
+  // (not above the least measure known, nor above all the pending sample may be): where the pending
+  // sample is surely above this one, this one takes its place; else they overlap, and the pending one's
+  // measure is solved for
+  if (pending_ && !(bounds.upper < bounds_.lower)) {
+    resolve();
+    if (bounds.lower > exact_) return;
+  }
+  pending_ = true;
+  J_ = J;
+  bounds_ = bounds;
+}
+
+double SingularityMinimum::value() {
+  resolve();
+  return exact_;
+}
+
 bool calc_joint_rates(const RobotModel& model, const KinematicsData& data, const Vector3& p_TipP, const Vector6& V,
                       const Vector6& A, Eigen::Ref<VectorX> qd, Eigen::Ref<VectorX> qdd) {
   Jacobian J(6, model.dof());

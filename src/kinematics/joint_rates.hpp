@@ -7,6 +7,8 @@
 // TCP's acceleration at qddot = 0 (the bias acceleration), from a forward recursion over the bodies,
 // not by differencing J or q.
 
+#include <algorithm>
+
 #include "kinematics/forward_kinematics.hpp"
 
 namespace wearplace {
@@ -33,6 +35,48 @@ bool invert6(const Matrix6& A, Matrix6& inv);
 // dimensionless; 0 at a singularity.
 double calc_singularity_measure(const Jacobian& J, double reach);
 double calc_singularity_measure(const Matrix6& J, double reach);
+
+// Two-sided bounds on the smallest singular value of a 6 x 6 matrix S from its inverse: sigma_min(S) =
+// 1 / sqrt(lambda_max(B)) with B = S^-T S^-1. One power step on B from the unit vector `v` (updated to
+// the step's result, so that a path's next sample starts close) gives lambda_max >= |B v|, and the
+// Kato-Temple inequality bounds it from above, lambda_max <= rho + |B v - rho v|^2 / (rho - alpha), with
+// rho = v' B v and alpha >= lambda_2 (from the trace |S^-1|_F^2, or from |B|_F where that is too weak).
+// Near a singular place, where one singular value is far below the others, the bounds are a few parts
+// in a million apart; elsewhere they may fall back to 1 / |S^-1|_F <= sigma_min <= sqrt(6) / |S^-1|_F.
+// `trace`: |S^-1|_F^2. `start`: v holds nothing yet (it is made from S^-1's largest row, with three
+// power steps).
+struct MeasureBounds {
+  double lower = 0.0, upper = 0.0;
+};
+MeasureBounds bound_singularity_measure(const Matrix6& S_inv, double trace, Vector6& v, bool start);
+
+// The least singularity measure over a path's samples: the value calc_singularity_measure gives at the
+// sample where it is least (samples within 1e-9 of each other may swap), with that eigen solve made
+// only for samples whose bounds do not rule them out. Keeps the one sample that may still be the least
+// (its Jacobian) until a later sample's bounds overlap its own or the value is asked for.
+class SingularityMinimum {
+ public:
+  void reset(double reach);
+  void add_exact(double measure);                          // a sample whose measure is known
+  // a sample whose measure lies within `bounds` (J: its Jacobian, unscaled)
+  void add(const Matrix6& J, const MeasureBounds& bounds) {
+    if (!(bounds.lower > bound())) add_candidate(J, bounds);
+  }
+  double value();                                          // the least so far (1e300 before any sample)
+  // the least so far is at most this (without a solve): a sample surely above it cannot be the least
+  double bound() const { return pending_ ? std::min(exact_, bounds_.upper) : exact_; }
+  long solves() const { return solves_; }                  // eigen solves made here
+
+ private:
+  void add_candidate(const Matrix6& J, const MeasureBounds& bounds);
+  void resolve();
+  double reach_ = 1.0;
+  double exact_ = 1e300;  // the least of the measures known
+  bool pending_ = false;  // a sample that may be below every measure known
+  Matrix6 J_ = Matrix6::Zero();
+  MeasureBounds bounds_;
+  long solves_ = 0;
+};
 
 // qdot and qddot of a 6-axis arm for the TCP twist V and acceleration A (root frame, [linear; angular],
 // at the point p_TipP of the tip frame). Returns false if J is singular (no unique answer).

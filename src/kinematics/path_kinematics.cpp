@@ -29,6 +29,9 @@ std::vector<IkSolution> solutions_at(const RobotModel& model, const std::optiona
 // at least kNewtonMeasure (well clear of any place where two IK roots meet).
 constexpr double kNewtonStep = 1e-7;
 constexpr double kNewtonMeasure = 1e-3;
+// below this bound 1 / |S^-1|_F the singularity measure is solved for (the error of S^-1 grows as the
+// measure falls, and the bounds come from S^-1)
+constexpr double kBoundsFrom = 1e-3;
 
 // cos and sin of q_new from those of q_old, by the sum formulas where the joint moved little (the
 // Taylor series of cos and sin of the difference d in Horner form: below 0.02 rad the first term left
@@ -237,7 +240,9 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
     std::vector<char> following;  // per timing
     std::vector<std::size_t> limits_count;  // per timing: samples its position limits cover
     bool live = true;              // some timing still follows it
-    double min_measure = 1e300;
+    SingularityMinimum minimum;      // the least singularity measure so far
+    Vector6 power;                   // the power step's vector of the singularity bounds (power_ready)
+    bool power_ready = false;
   };
   const std::vector<IkSolution> starts = solutions_at<Vec>(model, ur, tip_pose(0), nullptr);
   // results beyond this call's branches wait with the thread, buffers and all, for a call with more:
@@ -280,6 +285,8 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
     t.cos_prev = starts[i].cos_q;
     t.sin_prev = starts[i].sin_q;
     t.dddq_prev = Vec::Zero(n);
+    t.minimum.reset(reach);
+    t.power_ready = false;
   }
   if (extra) extra->begin(trackers.size());
   KinematicsData data(model);
@@ -346,7 +353,7 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
         on.failed_sample = static_cast<int>(k);
         on.failed_time = timings[i]->t[k];
         on.detail = detail;
-        on.min_singularity_measure = tr.min_measure;
+        on.min_singularity_measure = tr.minimum.value();
         tr.following[i] = 0;
         tr.limits_count[i] = k + (with_q ? 1 : 0);
       };
@@ -435,14 +442,32 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
       }
       if (!evaluated) evaluate_at(q, cos_q, sin_q);
       // one inverse of the scaled Jacobian serves both the rates, J^-1 x = S^-1 D x, and the singularity
-      // bound: 1 / |S^-1|_F <= sigma_min <= sqrt(6) / |S^-1|_F; the exact measure (an eigen solve) only
-      // where the bound cannot decide
+      // bound: 1 / |S^-1|_F <= sigma_min <= sqrt(6) / |S^-1|_F (the Newton step's test). The exact
+      // measure (an eigen solve) only where bounds cannot decide the check, and for the least measure
+      // along the path only where they cannot rule the sample out (SingularityMinimum): the tighter
+      // bounds of bound_singularity_measure where the first ones leave the sample in doubt
       const double inv_norm = invertible ? S_inv.norm() : INFINITY;
       const double lower = std::isfinite(inv_norm) && inv_norm > 0 ? 1.0 / inv_norm : 0.0;
-      const bool decides = checks.singularity && lower < checks.singularity_threshold;
-      const bool may_be_minimum = std::sqrt(6.0) * lower < tr.min_measure;
-      const double measure = decides || may_be_minimum ? calc_singularity_measure(J, reach) : std::sqrt(6.0) * lower;
-      if (decides || may_be_minimum) tr.min_measure = std::min(tr.min_measure, measure);
+      const double threshold = checks.singularity ? checks.singularity_threshold : 0.0;
+      bool exact = true;  // the measure is needed
+      MeasureBounds bounds;
+      if (lower >= kBoundsFrom) {
+        bounds.lower = lower;
+        bounds.upper = std::sqrt(6.0) * lower;
+        if (!(lower > threshold * (1.0 + 1e-9)) || !(lower > tr.minimum.bound())) {
+          bounds = bound_singularity_measure(S_inv, inv_norm * inv_norm, tr.power, !tr.power_ready);
+          tr.power_ready = true;
+        }
+        exact = !(bounds.lower > threshold * (1.0 + 1e-9));
+      }
+      const double measure = exact ? calc_singularity_measure(J, reach) : bounds.upper;
+      if (exact) {
+        tr.minimum.add_exact(measure);
+      } else if constexpr (N == 6) {
+        tr.minimum.add(J, bounds);
+      } else {
+        tr.minimum.add(Matrix6(J), bounds);
+      }
       if (!invertible || !(measure > 1e-9)) {
         stop_all(Rejection::kSingularity, fmt::format("Jacobian singular (measure {:.3g})", measure), false);
         continue;
@@ -501,7 +526,7 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
         tr.live = false;
         continue;
       }
-      if (checks.singularity && measure < checks.singularity_threshold) {
+      if (exact && measure < threshold) {
         stop_all(Rejection::kSingularity, fmt::format("singularity measure {:.3g} < {:.3g}", measure, checks.singularity_threshold),
                  true);
         continue;
@@ -550,7 +575,7 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
       TrackedTrajectory& on = b.on[i];
       if (tr.following[i]) {
         tr.limits_count[i] = points.size();
-        on.min_singularity_measure = tr.min_measure;
+        on.min_singularity_measure = tr.minimum.value();
       }
       // position limits over what this timing followed: the 2 pi offsets that fit, or the first sample outside
       JointVector shift = JointVector::Zero(n);

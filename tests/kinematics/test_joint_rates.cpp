@@ -101,6 +101,93 @@ TEST(JointRates, Invert6OfArmJacobiansAgreesWithEigenOnBothSidesOfTheWristBlocks
   }
 }
 
+// The scaled Jacobian of the UR3 (linear rows / reach) and its inverse at q
+struct Scaled {
+  Matrix6 J, S, S_inv;
+  bool invertible = false;
+};
+Scaled scaled_jacobian(const testing::Arm& arm, KinematicsData& data, const VectorX& q, double reach) {
+  Jacobian J(6, 6);
+  calc_forward_kinematics(arm.model, q, data);
+  calc_tip_jacobian(arm.model, data, Vector3::Zero(), J);
+  Scaled out;
+  out.J = J;
+  out.S = out.J;
+  out.S.topRows<3>() *= 1.0 / reach;
+  out.invertible = invert6(out.S, out.S_inv);
+  return out;
+}
+
+TEST(JointRates, SingularityBoundsHoldEverywhereAndAreTightNearTheWristSingularity) {
+  // lower <= the eigen solve's measure <= upper at random poses; within 1e-5 of each other where q5
+  // is near 0 (one singular value far below the others); a few steps along a path from the last vector
+  const testing::Arm arm = testing::ur3_arm();
+  const double reach = 0.5;
+  KinematicsData data(arm.model);
+  RandomStates random(41);
+  int tight = 0, near = 0;
+  for (int s = 0; s < 400; ++s) {
+    VectorX q = random.uniform(6, M_PI);
+    const bool near_wrist = s % 2 == 0;
+    if (near_wrist) q[4] = 0.02 + 0.04 * std::abs(random.uniform(1, 1.0)[0]);
+    const VectorX qd = random.uniform(6, 1.0);
+    Vector6 v;
+    for (int step = 0; step < 5; ++step) {
+      const VectorX q_k = q + 1e-3 * step * qd;
+      const Scaled m = scaled_jacobian(arm, data, q_k, reach);
+      const double exact = calc_singularity_measure(m.J, reach);
+      ASSERT_TRUE(m.invertible);
+      if (exact < 1e-3) continue;
+      const MeasureBounds b = bound_singularity_measure(m.S_inv, m.S_inv.squaredNorm(), v, step == 0);
+      EXPECT_LE(b.lower, exact) << "pose " << s << " step " << step;
+      EXPECT_GE(b.upper, exact) << "pose " << s << " step " << step;
+      if (near_wrist && step > 0) {
+        ++near;
+        if (b.upper - b.lower < 1e-5 * exact) ++tight;
+      }
+    }
+  }
+  EXPECT_GT(near, 600);
+  EXPECT_GT(tight, near * 9 / 10) << tight << " of " << near;
+}
+
+TEST(JointRates, SingularityMinimumIsTheLeastMeasureOfAPathWithFewSolves) {
+  // smooth joint paths that pass near the wrist singularity and away from it: the least measure equals
+  // the least of the eigen solves at every sample (the same numbers), with far fewer solves
+  const testing::Arm arm = testing::ur3_arm();
+  const double reach = 0.5;
+  KinematicsData data(arm.model);
+  RandomStates random(43);
+  long samples = 0, solves = 0;
+  for (int path = 0; path < 40; ++path) {
+    const VectorX q0 = random.uniform(6, M_PI), amplitude = random.uniform(6, 0.6);
+    SingularityMinimum least;
+    least.reset(reach);
+    Vector6 v;
+    double brute = 1e300;
+    for (int k = 0; k < 400; ++k) {
+      VectorX q = q0;
+      for (int j = 0; j < 6; ++j) q[j] += amplitude[j] * std::sin(0.01 * k * (j + 1));
+      if (path % 2 == 0) q[4] = 0.3 * std::sin(0.01 * k);  // through q5 = 0 and back
+      const Scaled m = scaled_jacobian(arm, data, q, reach);
+      const double exact = calc_singularity_measure(m.J, reach);
+      if (!m.invertible || exact < 1e-3) {
+        least.add_exact(exact);  // as the tracker does where the bounds are not used
+      } else {
+        least.add(m.J, bound_singularity_measure(m.S_inv, m.S_inv.squaredNorm(), v, k == 0));
+      }
+      brute = std::min(brute, exact);
+      if (k % 100 == 99) {
+        EXPECT_EQ(least.value(), brute) << "path " << path << " sample " << k;
+      }
+      ++samples;
+    }
+    EXPECT_EQ(least.value(), brute) << "path " << path;
+    solves += least.solves();
+  }
+  EXPECT_LT(solves, samples / 20) << solves << " solves for " << samples << " samples";
+}
+
 TEST(JointRates, SingularityMeasureIsZeroAtTheWristSingularity) {
   const testing::Arm arm = testing::ur3_arm();
   KinematicsData data(arm.model);

@@ -222,6 +222,32 @@ TEST(PathKinematics, PathThroughTheWristSingularity) {
   EXPECT_GT(singular, 0);
 }
 
+TEST(PathKinematics, LeastSingularityMeasureIsTheLeastOverTheSamples) {
+  // a valid branch's least measure against the eigen solve at every one of its samples (at q; the
+  // tracker's Jacobian is at the Newton step's prediction, within 1e-7 rad of q)
+  const RobotModel ur3 = load_robot("ur3");
+  const double reach = arm_reach(ur3);
+  KinematicsData data(ur3);
+  Jacobian J(6, 6);
+  int checked = 0;
+  for (const std::string letter : {"A", "B", "C", "D", "E"})
+    for (const Vector3& p : {Vector3(0.0, -0.25, -0.05), Vector3(0.1, 0.2, -0.1), Vector3(-0.2, 0.0, 0.05)}) {
+      const std::vector<TcpSample> samples = in_base_frame(example(letter, 0.1, 0.008), make_pose(p));
+      for (const BranchResult& b : track(ur3, samples)) {
+        if (b.status != Rejection::kValid) continue;
+        double least = 1e300;
+        for (const JointVector& q : b.q) {
+          calc_forward_kinematics(ur3, q, data);
+          calc_tip_jacobian(ur3, data, Vector3::Zero(), J);
+          least = std::min(least, calc_singularity_measure(J, reach));
+        }
+        EXPECT_NEAR(b.min_singularity_measure, least, 1e-5 * least + 1e-9) << letter << " " << b.name;
+        ++checked;
+      }
+    }
+  EXPECT_GT(checked, 20);
+}
+
 TEST(PathKinematics, AStepTheSpeedsDoNotExplainIsAJump) {
   const RobotModel ur3 = load_robot("ur3");
   // the TCP moves 20 mm between two samples 8 ms apart while the samples say it stands still
