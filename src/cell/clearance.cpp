@@ -395,6 +395,7 @@ void CollisionWorld::reset(ClearanceTrack& t) const {
   t.pair_due.assign(np, 0.0);
   t.range_travel.assign(w.ranges.size(), 0.0);
   t.swept.assign(static_cast<std::size_t>(w.model.dof()), 0.0);
+  t.placed.assign(nc, 0);
   t.samples = 0;
   t.result = TrajectoryClearance{};
   t.result.min_clearance = kInf;
@@ -461,13 +462,15 @@ bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const Kinemat
     return lever > 0 ? range_travel[range] + slack / lever * (1.0 - 1e-9) : INFINITY;
   };
   // capsules are placed when a test first needs them in this sample (most samples test none or a few)
-  data.a.resize(nc);
-  data.b.resize(nc);
-  t.placed.assign(nc, 0);
+  if (data.a.size() != nc) {
+    data.a.resize(nc);
+    data.b.resize(nc);
+  }
+  std::size_t* placed = t.placed.data();
   auto place = [&](std::size_t c) {
-    if (t.placed[c]) return;
+    if (placed[c] == k + 1) return;
     w.place_one(fk, c, data);
-    t.placed[c] = 1;
+    placed[c] = k + 1;
   };
   TrajectoryClearance& out = t.result;
   double* known = t.known.data();

@@ -54,7 +54,7 @@ struct ClearanceTrack {
   std::vector<double> range_travel;
   std::vector<double> capsule_due, pair_due;   // its range's travel before which each needs no test (see step)
   JointVector q_prev;
-  std::vector<char> placed;  // per capsule: its ends placed in this sample (ClearanceData::a, b)
+  std::vector<std::size_t> placed;  // per capsule: the sample whose ends ClearanceData::a, b hold, + 1 (0: none)
   std::size_t samples = 0;  // samples stepped so far
   TrajectoryClearance result;
 };
