@@ -209,7 +209,7 @@ template <int N>
 void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp,
                   const std::vector<PathPoint>& points, const std::vector<const PathTiming*>& timings,
                   const KinematicChecks& checks, std::vector<SharedBranchResult>& out, SampleCheck* extra,
-                  PointSource* source) {
+                  PointSource* source, const std::vector<char>* solved_ddq) {
   using Vec = std::conditional_t<N == Eigen::Dynamic, JointVector, Eigen::Matrix<double, N, 1>>;
   const int n = model.dof();
   const std::size_t T = timings.size();
@@ -236,6 +236,8 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
                                        // after a Newton step the prediction it started from
     Vec dddq_prev;                     // the third derivative, from the last two second ones (has_dddq)
     bool has_dddq = false;
+    bool ddq_solved = true;            // ddq_prev from the bias acceleration (not extrapolated)
+    bool newton_prev = false;          // the last sample solved by the Newton step
     double lower_prev = 0.0;         // the singularity bound 1 / |S^-1|_F at q_prev
     std::vector<char> following;  // per timing
     std::vector<std::size_t> limits_count;  // per timing: samples its position limits cover
@@ -476,17 +478,27 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
         x.head<3>() *= inv_reach;
         return x;
       };
-      // derivatives with respect to u; the bias acceleration is quadratic in the joint rates
+      // derivatives with respect to u; the bias acceleration is quadratic in the joint rates. Where the
+      // caller needs q'' only at some samples, a sample the Newton step solved between two solved ones
+      // takes q'' from the last one and the third derivative instead (see track_branches_shared)
       const Vector6 dq6 = S_inv * scale_rows(points[k].V_u);
       dq = dq6;
-      Vector6 bias;
-      if constexpr (N == 6) {
-        bias = calc_tip_bias_acceleration(data, dq, p_TipTcp);
+      // (the last sample by the Newton step too, and not a marked one: the third derivative then comes
+      // from two samples of one smooth stretch where the caller marks those either side of each corner)
+      const bool extrapolated = solved_ddq && evaluated && tr.newton_prev && tr.has_dddq && tr.ddq_solved && !(*solved_ddq)[k] &&
+                                !(*solved_ddq)[k - 1];
+      if (extrapolated) {
+        ddq = tr.ddq_prev + tr.dddq_prev * du_last;
       } else {
-        bias = calc_tip_bias_acceleration(model, data, dq, p_TipTcp);
+        Vector6 bias;
+        if constexpr (N == 6) {
+          bias = calc_tip_bias_acceleration(data, dq, p_TipTcp);
+        } else {
+          bias = calc_tip_bias_acceleration(model, data, dq, p_TipTcp);
+        }
+        const Vector6 ddq6 = S_inv * scale_rows(points[k].A_u - bias);
+        ddq = ddq6;
       }
-      const Vector6 ddq6 = S_inv * scale_rows(points[k].A_u - bias);
-      ddq = ddq6;
       // per timing: a jump (the step differs from what its joint speeds explain by the trapezoid rule
       // in its own time: where the path stops at a corner q' jumps, q' s_dot does not), then its speed limits
       bool any = false;
@@ -547,6 +559,8 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
       tr.q_prev = q;
       tr.dq_prev = dq;
       tr.ddq_prev = ddq;
+      tr.ddq_solved = !extrapolated;
+      tr.newton_prev = evaluated;
       if (evaluated) {
         tr.q_angles = q_newton;  // the next sample's angles follow on from the prediction's
         tr.cos_prev = cos_pred;
@@ -610,11 +624,11 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
 void track_branches_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp,
                            const std::vector<PathPoint>& points, const std::vector<const PathTiming*>& timings,
                            const KinematicChecks& checks, std::vector<SharedBranchResult>& out, SampleCheck* extra,
-                           PointSource* source) {
+                           PointSource* source, const std::vector<char>* solved_ddq) {
   if (model.dof() == 6) {
-    track_shared<6>(model, ur, X_TipTcp, points, timings, checks, out, extra, source);
+    track_shared<6>(model, ur, X_TipTcp, points, timings, checks, out, extra, source, solved_ddq);
   } else {
-    track_shared<Eigen::Dynamic>(model, ur, X_TipTcp, points, timings, checks, out, extra, source);
+    track_shared<Eigen::Dynamic>(model, ur, X_TipTcp, points, timings, checks, out, extra, source, solved_ddq);
   }
 }
 

@@ -113,10 +113,17 @@ class PointSource {
 // (reach, singularity, the extra check) stops a branch for all; a jump or a speed limit (judged in each
 // timing's own time) only the timings that fail it; a branch is followed while one timing still follows it. Each timing's result
 // is what following it alone would give. `out` reuses its elements' buffers.
+// `solved_ddq` (per point; null: every point): where q'' must come from the bias acceleration (mark
+// both samples either side of every place where q''' may jump). At the other points, a sample the
+// Newton step solved right after an unmarked one whose q'' was solved (and also by the Newton step)
+// takes q'' = q''_k-1 + q'''_k-1 du instead: about 1e-3 of |q''| off on the example paths at 0.8 mm, which
+// moves the next prediction by some 1e-9 rad, far inside the Newton step's 1e-7. That saves half the
+// bias accelerations where only some samples' q'' is used (the search's dynamics samples). q and q' are
+// as without it; so is q'' at the marked points (all to the rates' 1e-6, through the predictions).
 void track_branches_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp,
                            const std::vector<PathPoint>& points, const std::vector<const PathTiming*>& timings,
                            const KinematicChecks& checks, std::vector<SharedBranchResult>& out, SampleCheck* extra = nullptr,
-                           PointSource* source = nullptr);
+                           PointSource* source = nullptr, const std::vector<char>* solved_ddq = nullptr);
 
 // Follows every branch of the first sample along the samples. `ur`: the closed form when the robot is
 // of the UR family, else the numeric solver. X_TipTcp: the tool's TCP in the tip frame.

@@ -250,6 +250,8 @@ std::unique_ptr<SearchProblem> SearchProblem::build(const StudySpec& study) {
       breaks.push_back(paths[i].breakpoints());
     }
     group.dynamics_samples = dynamics_samples(group.s.size(), times, breaks, study.simulation.dynamics_every);
+    group.at_dynamics_sample.assign(group.s.size(), 0);
+    for (const int d : group.dynamics_samples) group.at_dynamics_sample[static_cast<std::size_t>(d)] = 1;
     for (std::size_t m = 0; m < group.trajectories.size(); ++m)
       interpolation_weights(*times[m], group.dynamics_samples, breaks[m], p.trajectories[group.trajectories[m]].torques);
   }
@@ -615,8 +617,9 @@ void evaluate_members(const SearchProblem& problem, const Candidate& candidate, 
   timer.emplace(scratch.seconds.kinematics);
   std::vector<const PathTiming*> timings;
   for (const std::size_t m : members) timings.push_back(&problem.trajectories[group.trajectories[m]].timing);
+  // q'' is used only at the dynamics samples, but everywhere for a series (its dynamics at every sample)
   track_branches_shared(problem.model, problem.ur, problem.X_TipTcp, points, timings, problem.checks, scratch.tracked,
-                        clearance ? &*clearance : nullptr, &source);
+                        clearance ? &*clearance : nullptr, &source, series ? nullptr : &group.at_dynamics_sample);
   timer.reset();
   scratch.seconds.kinematics -= scratch.seconds.clearance - clearance_before;  // the clearance inside it, counted apart
   // the dynamics terms of each branch, shared by the trajectories of the group

@@ -66,6 +66,7 @@ struct PreparedGroup {
   // poses: there q' and q'' grow without bound while the path slows to a stop and keeps the torques
   // finite.)
   std::vector<int> dynamics_samples;
+  std::vector<char> at_dynamics_sample;  // per shared sample: one of dynamics_samples (q'' used there)
 };
 
 // The dynamics terms of one branch at its group's dynamics samples, computed as far as some trajectory

@@ -248,6 +248,58 @@ TEST(PathKinematics, LeastSingularityMeasureIsTheLeastOverTheSamples) {
   EXPECT_GT(checked, 20);
 }
 
+TEST(PathKinematics, SecondDerivativesAreSolvedWhereMarkedAndExtrapolatedBetween) {
+  // the same path tracked with q'' solved at every sample and with only every 5th sample and those either
+  // side of each breakpoint marked (as the search marks its dynamics samples): the same outcome; q to
+  // rounding, q' and the marked q'' within the rates' own 1e-6 (they come from the predictions, which
+  // differ); the q'' between within the extrapolation's error of a smooth stretch (about 1e-3 of |q''|
+  // at this step: it only feeds the next prediction)
+  const RobotModel ur3 = load_robot("ur3");
+  const std::optional<UrGeometry> ur = detect_ur_geometry(ur3);
+  for (const std::string letter : {"A", "E"}) {
+    PathSpec spec = load_path_file(testing::source_path("examples/paths/" + letter + ".yaml"));
+    spec.timing.speed = 0.1;
+    const TimedPath path = TimedPath::build(spec);
+    const std::vector<TcpSample> samples = in_base_frame(path.sample(0.008), kBase);
+    std::vector<PathPoint> points(samples.size());
+    PathTiming timing;
+    std::vector<char> marked(samples.size(), 0);
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      points[k] = {samples[k].t, samples[k].X_BaseTcp, samples[k].V, samples[k].A};
+      timing.t.push_back(samples[k].t);
+      timing.ud.push_back(1.0);
+      timing.udd.push_back(0.0);
+      marked[k] = k % 5 == 0;
+    }
+    for (const double t : path.breakpoints()) {
+      const std::size_t k = static_cast<std::size_t>(std::lower_bound(timing.t.begin(), timing.t.end(), t - 1e-12) - timing.t.begin());
+      for (std::size_t j = k > 0 ? k - 1 : 0; j <= k + 1 && j < samples.size(); ++j) marked[j] = 1;
+    }
+    std::vector<SharedBranchResult> all, some;
+    track_branches_shared(ur3, ur, Pose::Identity(), points, {&timing}, {}, all);
+    track_branches_shared(ur3, ur, Pose::Identity(), points, {&timing}, {}, some, nullptr, nullptr, &marked);
+    ASSERT_EQ(all.size(), some.size());
+    double dq_err = 0.0, marked_err = 0.0, between_err = 0.0;
+    int valid = 0;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      ASSERT_EQ(all[i].on[0].status, some[i].on[0].status) << letter << " " << all[i].name;
+      ASSERT_EQ(all[i].ddq.size(), some[i].ddq.size());
+      valid += all[i].on[0].status == Rejection::kValid;
+      for (std::size_t k = 0; k < all[i].ddq.size(); ++k) {
+        EXPECT_LT((all[i].q[k] - some[i].q[k]).lpNorm<Eigen::Infinity>(), 1e-12);
+        dq_err = std::max(dq_err, (all[i].dq[k] - some[i].dq[k]).norm() / (1.0 + all[i].dq[k].norm()));
+        double& err = marked[k] ? marked_err : between_err;
+        err = std::max(err, (all[i].ddq[k] - some[i].ddq[k]).norm() / (1.0 + all[i].ddq[k].norm()));
+      }
+    }
+    EXPECT_GT(valid, 0) << letter;
+    EXPECT_LT(dq_err, 1e-6) << letter;
+    EXPECT_LT(marked_err, 1e-6) << letter;
+    EXPECT_LT(between_err, 1e-2) << letter;
+    EXPECT_GT(between_err, 10 * marked_err) << letter << ": no sample extrapolated?";
+  }
+}
+
 TEST(PathKinematics, AStepTheSpeedsDoNotExplainIsAJump) {
   const RobotModel ur3 = load_robot("ur3");
   // the TCP moves 20 mm between two samples 8 ms apart while the samples say it stands still
