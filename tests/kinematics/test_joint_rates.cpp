@@ -101,29 +101,32 @@ TEST(JointRates, Invert6OfArmJacobiansAgreesWithEigenOnBothSidesOfTheWristBlocks
   }
 }
 
-// The scaled Jacobian of the UR3 (linear rows / reach) and its inverse at q
+// The UR3's Jacobian at q, scaled (linear rows / reach), and the scaled one's inverse
 struct Scaled {
   Matrix6 J, S, S_inv;
   bool invertible = false;
 };
-Scaled scaled_jacobian(const testing::Arm& arm, KinematicsData& data, const VectorX& q, double reach) {
-  Jacobian J(6, 6);
-  calc_forward_kinematics(arm.model, q, data);
-  calc_tip_jacobian(arm.model, data, Vector3::Zero(), J);
-  Scaled out;
-  out.J = J;
-  out.S = out.J;
-  out.S.topRows<3>() *= 1.0 / reach;
-  out.invertible = invert6(out.S, out.S_inv);
-  return out;
-}
+struct ScaledUr3 {
+  testing::Arm arm = testing::ur3_arm();
+  double reach = 0.5;
+  KinematicsData data{arm.model};
+  Scaled at(const VectorX& q) {
+    Jacobian J(6, 6);
+    calc_forward_kinematics(arm.model, q, data);
+    calc_tip_jacobian(arm.model, data, Vector3::Zero(), J);
+    Scaled out;
+    out.J = J;
+    out.S = out.J;
+    out.S.topRows<3>() *= 1.0 / reach;
+    out.invertible = invert6(out.S, out.S_inv);
+    return out;
+  }
+};
 
 TEST(JointRates, SingularityBoundsHoldEverywhereAndAreTightNearTheWristSingularity) {
   // lower <= the eigen solve's measure <= upper at random poses; within 1e-5 of each other where q5
   // is near 0 (one singular value far below the others); a few steps along a path from the last vector
-  const testing::Arm arm = testing::ur3_arm();
-  const double reach = 0.5;
-  KinematicsData data(arm.model);
+  ScaledUr3 ur3;
   RandomStates random(41);
   int tight = 0, near = 0;
   for (int s = 0; s < 400; ++s) {
@@ -134,8 +137,8 @@ TEST(JointRates, SingularityBoundsHoldEverywhereAndAreTightNearTheWristSingulari
     Vector6 v;
     for (int step = 0; step < 5; ++step) {
       const VectorX q_k = q + 1e-3 * step * qd;
-      const Scaled m = scaled_jacobian(arm, data, q_k, reach);
-      const double exact = calc_singularity_measure(m.J, reach);
+      const Scaled m = ur3.at(q_k);
+      const double exact = calc_singularity_measure(m.J, ur3.reach);
       ASSERT_TRUE(m.invertible);
       if (exact < 1e-3) continue;
       const MeasureBounds b = bound_singularity_measure(m.S_inv, m.S_inv.squaredNorm(), v, step == 0);
@@ -154,23 +157,21 @@ TEST(JointRates, SingularityBoundsHoldEverywhereAndAreTightNearTheWristSingulari
 TEST(JointRates, SingularityMinimumIsTheLeastMeasureOfAPathWithFewSolves) {
   // smooth joint paths that pass near the wrist singularity and away from it: the least measure equals
   // the least of the eigen solves at every sample (the same numbers), with far fewer solves
-  const testing::Arm arm = testing::ur3_arm();
-  const double reach = 0.5;
-  KinematicsData data(arm.model);
+  ScaledUr3 ur3;
   RandomStates random(43);
   long samples = 0, solves = 0;
   for (int path = 0; path < 40; ++path) {
     const VectorX q0 = random.uniform(6, M_PI), amplitude = random.uniform(6, 0.6);
     SingularityMinimum least;
-    least.reset(reach);
+    least.reset(ur3.reach);
     Vector6 v;
     double brute = 1e300;
     for (int k = 0; k < 400; ++k) {
       VectorX q = q0;
       for (int j = 0; j < 6; ++j) q[j] += amplitude[j] * std::sin(0.01 * k * (j + 1));
       if (path % 2 == 0) q[4] = 0.3 * std::sin(0.01 * k);  // through q5 = 0 and back
-      const Scaled m = scaled_jacobian(arm, data, q, reach);
-      const double exact = calc_singularity_measure(m.J, reach);
+      const Scaled m = ur3.at(q);
+      const double exact = calc_singularity_measure(m.J, ur3.reach);
       if (!m.invertible || exact < 1e-3) {
         least.add_exact(exact);  // as the tracker does where the bounds are not used
       } else {
