@@ -479,8 +479,9 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
         return x;
       };
       // derivatives with respect to u; the bias acceleration is quadratic in the joint rates. Where the
-      // caller needs q'' only at some samples, a sample the Newton step solved between two solved ones
-      // takes q'' from the last one and the third derivative instead (see track_branches_shared)
+      // caller needs q'' only at marked samples, an unmarked sample the Newton step solved right after
+      // an unmarked one whose q'' was solved takes q'' from it and the third derivative instead (see
+      // track_branches_shared)
       const Vector6 dq6 = S_inv * scale_rows(points[k].V_u);
       dq = dq6;
       // (the last sample by the Newton step too, and not a marked one: the third derivative then comes
