@@ -32,6 +32,10 @@ constexpr double kNewtonMeasure = 1e-3;
 // below this bound 1 / |S^-1|_F the singularity measure is solved for (the error of S^-1 grows as the
 // measure falls, and the bounds come from S^-1)
 constexpr double kBoundsFrom = 1e-3;
+// a second Newton step where the first moved no joint more than kSecondStep, with the last sample's
+// singularity bound at least kSecondMeasure
+constexpr double kSecondStep = 1e-4;
+constexpr double kSecondMeasure = 1e-2;
 
 // cos and sin of q_new from those of q_old, by the sum formulas where the joint moved little (the
 // Taylor series of cos and sin of the difference d in Horner form: below 0.02 rad the first term left
@@ -237,7 +241,7 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
     Vec dddq_prev;                     // the third derivative, from the last two second ones (has_dddq)
     bool has_dddq = false;
     bool ddq_solved = true;            // ddq_prev from the bias acceleration (not extrapolated)
-    bool newton_prev = false;          // the last sample solved by the Newton step
+    bool newton_prev = false;          // the last sample solved by one Newton step (a good prediction)
     double lower_prev = 0.0;         // the singularity bound 1 / |S^-1|_F at q_prev
     std::vector<char> following;  // per timing
     std::vector<std::size_t> limits_count;  // per timing: samples its position limits cover
@@ -366,6 +370,7 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
         tr.live = false;
       };
       bool evaluated = false;  // evaluate_at done (at the prediction, by the Newton step)
+      bool one_step = false;   // solved by the first Newton step: the prediction was within 1e-7
       if (k == 0) {
         q = tr.q_prev;
         cos_q = tr.cos_prev;
@@ -388,16 +393,32 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
           if (tr.has_dddq) q_newton += tr.dddq_prev * (du * du * du / 6.0);
           advance_angles(tr.q_angles, tr.cos_prev, tr.sin_prev, q_newton, cos_pred, sin_pred);
           evaluate_at(q_newton, cos_pred, sin_pred);
-          if (invertible) {
+          auto newton_step = [&] {
             Vector6 e;
             e.head<3>() = (points[k].X_BaseTcp.translation() - data.X_RTip * p_TipTcp) * inv_reach;
             e.tail<3>() = small_rotation_vector(X_tip.linear() * data.X_RTip.linear().transpose());
-            const Vector6 newton = S_inv * e;
-            if (newton.cwiseAbs().maxCoeff() <= kNewtonStep) {
-              q = q_newton + newton;
-              evaluated = true;
-              ++b.newton_steps;
-            }
+            return Vector6(S_inv * e);
+          };
+          Vector6 newton = invertible ? newton_step() : Vector6::Zero();
+          double size = invertible ? newton.cwiseAbs().maxCoeff() : INFINITY;
+          // a second step from the first's end where the first was short but not short enough (after a
+          // change of curvature the prediction is off by more than 1e-7, and one step leaves an error
+          // of the order of its square) and the branch is well clear of singular places
+          one_step = size <= kNewtonStep;
+          if (size > kNewtonStep && size <= kSecondStep && tr.lower_prev >= kSecondMeasure) {
+            step = q_newton + newton;
+            advance_angles(q_newton, cos_pred, sin_pred, step, cos_q, sin_q);
+            q_newton = step;
+            cos_pred = cos_q;
+            sin_pred = sin_q;
+            evaluate_at(q_newton, cos_pred, sin_pred);
+            newton = invertible ? newton_step() : Vector6::Zero();
+            size = invertible ? newton.cwiseAbs().maxCoeff() : INFINITY;
+          }
+          if (size <= kNewtonStep) {
+            q = q_newton + newton;
+            evaluated = true;
+            ++b.newton_steps;
           }
         }
         if (!evaluated) {
@@ -484,9 +505,10 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
       // track_branches_shared)
       const Vector6 dq6 = S_inv * scale_rows(points[k].V_u);
       dq = dq6;
-      // (the last sample by the Newton step too, and not a marked one: the third derivative then comes
-      // from two samples of one smooth stretch where the caller marks those either side of each corner)
-      const bool extrapolated = solved_ddq && evaluated && tr.newton_prev && tr.has_dddq && tr.ddq_solved && !(*solved_ddq)[k] &&
+      // (this sample and the last each solved by one Newton step, where the series predicts well, and
+      // the last not a marked one: the third derivative then comes from two samples of one smooth
+      // stretch where the caller marks those either side of each corner)
+      const bool extrapolated = solved_ddq && one_step && tr.newton_prev && tr.has_dddq && tr.ddq_solved && !(*solved_ddq)[k] &&
                                 !(*solved_ddq)[k - 1];
       if (extrapolated) {
         ddq = tr.ddq_prev + tr.dddq_prev * du_last;
@@ -561,7 +583,7 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
       tr.dq_prev = dq;
       tr.ddq_prev = ddq;
       tr.ddq_solved = !extrapolated;
-      tr.newton_prev = evaluated;
+      tr.newton_prev = one_step;
       if (evaluated) {
         tr.q_angles = q_newton;  // the next sample's angles follow on from the prediction's
         tr.cos_prev = cos_pred;

@@ -105,9 +105,13 @@ class PointSource {
 // singularity bound was at least 1e-3: q is then the solution to about 1e-13 (the error of a Newton step
 // is of the order of the step squared), and q', q'' and the forward kinematics the clearance checks come
 // from the prediction, within 1e-7 of q (rates within 1e-6 relative of those at q: measured 7e-7 on the
-// example paths, PathKinematics.NewtonStepsGiveTheClosedFormsSolutionAndItsRates). Every other sample (the
-// first, a corner, a change of the speed profile's phase, near a singular place, the wrist singularity of
-// the UR) is solved by the closed form (or the numeric solver), nearest the second-order prediction.
+// example paths, PathKinematics.NewtonStepsGiveTheClosedFormsSolutionAndItsRates). Where that step moves
+// a joint more than 1e-7 but no more than 1e-4 (after a change of curvature the prediction is off by
+// that much) and the last sample's bound was at least 1e-2, a second step from the first's end, taken on
+// the same terms, with the rates and the forward kinematics at the first's end. Every other sample (the
+// first, a corner where the path stops, near a singular place, the wrist singularity of the UR) is
+// solved by the closed form (or the numeric solver), nearest the second-order prediction. On the
+// example paths the Newton steps solve 99.8 % of the samples.
 // `points` holds every point, or (with `source`) has their count and is filled by it as the tracker goes
 // (point 0 made before the call). Follows every branch of the first point for every timing: a check that does not depend on speed
 // (reach, singularity, the extra check) stops a branch for all; a jump or a speed limit (judged in each

@@ -75,8 +75,9 @@ TEST(PathKinematics, TrackedBranchesFollowThePoseAndSpeedsMatchFiniteDifferences
 }
 
 TEST(PathKinematics, NewtonStepsGiveTheClosedFormsSolutionAndItsRates) {
-  // most samples are solved by one Newton step from the prediction; each q must be a closed-form solution
-  // to 1e-12 (the nearest of all 8), and q', q'' (evaluated at the prediction, within 1e-7 rad of q)
+  // most samples are solved by one or two Newton steps from the prediction; each q must be a closed-form
+  // solution to 1e-12 (the nearest of all 8), and q', q'' (evaluated at the prediction or at the first
+  // step's end, within 1e-7 rad of q)
   // within 1e-6 of the exact rates at q (calc_joint_rates), relative to their size
   const RobotModel ur3 = load_robot("ur3");
   const std::optional<UrGeometry> g = detect_ur_geometry(ur3);
