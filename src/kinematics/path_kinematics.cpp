@@ -500,8 +500,8 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
         return x;
       };
       // derivatives with respect to u; the bias acceleration is quadratic in the joint rates. Where the
-      // caller needs q'' only at marked samples, an unmarked sample the Newton step solved right after
-      // an unmarked one whose q'' was solved takes q'' from it and the third derivative instead (see
+      // caller needs q'' only at marked samples, an unmarked sample solved by one Newton step right after
+      // another such sample whose q'' was solved takes q'' from it and the third derivative instead (see
       // track_branches_shared)
       const Vector6 dq6 = S_inv * scale_rows(points[k].V_u);
       dq = dq6;

@@ -118,8 +118,8 @@ class PointSource {
 // timing's own time) only the timings that fail it; a branch is followed while one timing still follows it. Each timing's result
 // is what following it alone would give. `out` reuses its elements' buffers.
 // `solved_ddq` (per point; null: every point): where q'' must come from the bias acceleration (mark
-// both samples either side of every place where q''' may jump). At the other points, a sample the
-// Newton step solved right after an unmarked one whose q'' was solved (and also by the Newton step)
+// both samples either side of every place where q''' may jump). At the other points, a sample solved
+// by one Newton step right after an unmarked one, also solved by one step and whose q'' was solved,
 // takes q'' = q''_k-1 + q'''_k-1 du instead: about 1e-3 of |q''| off on the example paths at 0.8 mm, which
 // moves the next prediction by some 1e-9 rad, far inside the Newton step's 1e-7. That saves half the
 // bias accelerations where only some samples' q'' is used (the search's dynamics samples). q and q' are
