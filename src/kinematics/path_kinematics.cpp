@@ -300,7 +300,7 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
   using Jac = std::conditional_t<N == 6, Matrix6, Jacobian>;
   Jac J(6, n);
   Vec q = Vec::Zero(n), dq = q, ddq = q, candidate = q, q_pred = q, q_newton = q, qd = q, cos_q = q, sin_q = q, cos_pred = q,
-      sin_pred = q, step = q, expected = q;
+      sin_pred = q, step = q, expected = q, q_second = q, cos_second = q, sin_second = q;
   Vec omega_limit = Vec::Zero(n);  // the speed limits, +infinity where a joint has none
   for (int j = 0; j < n; ++j) {
     const double limit = model.joints[static_cast<std::size_t>(j)].omega_max;
@@ -406,11 +406,11 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
           // of the order of its square) and the branch is well clear of singular places
           one_step = size <= kNewtonStep;
           if (size > kNewtonStep && size <= kSecondStep && tr.lower_prev >= kSecondMeasure) {
-            step = q_newton + newton;
-            advance_angles(q_newton, cos_pred, sin_pred, step, cos_q, sin_q);
-            q_newton = step;
-            cos_pred = cos_q;
-            sin_pred = sin_q;
+            q_second = q_newton + newton;
+            advance_angles(q_newton, cos_pred, sin_pred, q_second, cos_second, sin_second);
+            q_newton = q_second;
+            cos_pred = cos_second;
+            sin_pred = sin_second;
             evaluate_at(q_newton, cos_pred, sin_pred);
             newton = invertible ? newton_step() : Vector6::Zero();
             size = invertible ? newton.cwiseAbs().maxCoeff() : INFINITY;
@@ -472,16 +472,17 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
       const double inv_norm = invertible ? S_inv.norm() : INFINITY;
       const double lower = std::isfinite(inv_norm) && inv_norm > 0 ? 1.0 / inv_norm : 0.0;
       const double threshold = checks.singularity ? checks.singularity_threshold : 0.0;
+      const double surely_clear = threshold * (1.0 + 1e-9);  // a lower bound above this passes the check
       bool exact = true;  // the measure is needed
       MeasureBounds bounds;
       if (lower >= kBoundsFrom) {
         bounds.lower = lower;
         bounds.upper = std::sqrt(6.0) * lower;
-        if (!(lower > threshold * (1.0 + 1e-9)) || !(lower > tr.minimum.bound())) {
+        if (!(lower > surely_clear) || !(lower > tr.minimum.bound())) {
           bounds = bound_singularity_measure(S_inv, inv_norm * inv_norm, tr.power, !tr.power_ready);
           tr.power_ready = true;
         }
-        exact = !(bounds.lower > threshold * (1.0 + 1e-9));
+        exact = !(bounds.lower > surely_clear);
       }
       const double measure = exact ? calc_singularity_measure(J, reach) : bounds.upper;
       if (exact) {
