@@ -115,17 +115,34 @@ bool invert6(const Matrix6& A, Matrix6& inv) {
   // Elsewhere Gauss-Jordan with partial pivoting.
   Matrix3 Di, Ci;
   if (invert3(A.bottomRightCorner<3, 3>(), 0.05, Di)) {
-    const Matrix3 X = A.topRightCorner<3, 3>() * Di;     // Q D^-1
-    const Matrix3 Y = Di * A.bottomLeftCorner<3, 3>();   // D^-1 R
-    const Matrix3 C = A.topLeftCorner<3, 3>() - X * A.bottomLeftCorner<3, 3>();
-    if (invert3(C, 1e-12, Ci)) {
-      const Matrix3 lower = -Y * Ci;
-      inv.topLeftCorner<3, 3>() = Ci;
-      inv.topRightCorner<3, 3>() = -Ci * X;
-      inv.bottomLeftCorner<3, 3>() = lower;
-      inv.bottomRightCorner<3, 3>() = Di - lower * X;
-      return true;
+    const Matrix3 X = A.topRightCorner<3, 3>() * Di;  // Q D^-1
+    // An arm whose joints 2, 3 and 4 turn about parallel axes (the UR's shoulder, elbow and first
+    // wrist joint) has one angular column for all three, bit for bit where the joint frames carry the
+    // axis over unturned: R = [r, d, d] with d the first column of D. Then D^-1 R = [D^-1 r, e0, e0] and
+    // Q D^-1 R = [X r, Q e0, Q e0] exactly, and a third of each product is left
+    const auto d = A.block<3, 1>(3, 3);
+    const bool shared_axis = A.block<3, 1>(3, 1) == d && A.block<3, 1>(3, 2) == d;
+    Matrix3 C, lower;
+    if (shared_axis) {
+      const Vector3 u = Di * A.block<3, 1>(3, 0);  // D^-1 r: Y = D^-1 R = [u, e0, e0]
+      C.col(0) = A.block<3, 1>(0, 0) - X * A.block<3, 1>(3, 0);
+      C.col(1) = A.block<3, 1>(0, 1) - A.block<3, 1>(0, 3);
+      C.col(2) = A.block<3, 1>(0, 2) - A.block<3, 1>(0, 3);
+      if (!invert3(C, 1e-12, Ci)) return invert6_gauss_jordan(A, inv);
+      // -Y C^-1: row i is u_i times C^-1's first row, plus its other two rows in row 0
+      lower.row(0) = -(u[0] * Ci.row(0) + Ci.row(1) + Ci.row(2));
+      lower.row(1) = -u[1] * Ci.row(0);
+      lower.row(2) = -u[2] * Ci.row(0);
+    } else {
+      C = A.topLeftCorner<3, 3>() - X * A.bottomLeftCorner<3, 3>();
+      if (!invert3(C, 1e-12, Ci)) return invert6_gauss_jordan(A, inv);
+      lower = -(Di * A.bottomLeftCorner<3, 3>()) * Ci;  // -(D^-1 R) C^-1
     }
+    inv.topLeftCorner<3, 3>() = Ci;
+    inv.topRightCorner<3, 3>() = -Ci * X;
+    inv.bottomLeftCorner<3, 3>() = lower;
+    inv.bottomRightCorner<3, 3>() = Di - lower * X;
+    return true;
   }
   return invert6_gauss_jordan(A, inv);
 }

@@ -101,6 +101,38 @@ TEST(JointRates, Invert6OfArmJacobiansAgreesWithEigenOnBothSidesOfTheWristBlocks
   }
 }
 
+TEST(JointRates, Invert6TakesTheSharedAxisOfTheUrsParallelJointsAndAgreesWithTheGeneralBlocks) {
+  // the UR's joints 2, 3 and 4 turn about parallel axes: their angular columns are one vector, bit for
+  // bit, and invert6 then leaves out a third of its block products. Its inverse must be Eigen's, and
+  // that of the general block form (reached by moving one entry by an ulp)
+  const testing::Arm arm = testing::ur3_arm();
+  KinematicsData data(arm.model);
+  Jacobian J(6, 6);
+  RandomStates random(11);
+  int checked = 0;
+  for (int s = 0; s < 300; ++s) {
+    const VectorX q = random.uniform(6, M_PI);
+    calc_forward_kinematics(arm.model, q, data);
+    calc_tip_jacobian(arm.model, data, Vector3(0.0, 0.0, 0.1), J);
+    Matrix6 S = J;
+    S.topRows<3>() /= 0.5;
+    const bool shared_axis = S.block<3, 1>(3, 1) == S.block<3, 1>(3, 3) && S.block<3, 1>(3, 2) == S.block<3, 1>(3, 3);
+    ASSERT_TRUE(shared_axis) << s;
+    if (calc_singularity_measure(J, 0.5) < 1e-3 || std::abs(std::sin(q[4])) < 0.06) continue;
+    Matrix6 shared, general;
+    ASSERT_TRUE(invert6(S, shared)) << s;
+    Matrix6 nudged = S;
+    nudged(4, 2) = std::nextafter(nudged(4, 2), 2.0);
+    ASSERT_TRUE(invert6(nudged, general)) << s;
+    const Matrix6 eigen = S.inverse();
+    EXPECT_LT((shared - eigen).norm() / eigen.norm(), 1e-12) << s;
+    EXPECT_LT((shared - general).norm() / eigen.norm(), 1e-12) << s;
+    EXPECT_LT((S * shared - Matrix6::Identity()).norm(), 1e-12 * eigen.norm()) << s;
+    ++checked;
+  }
+  EXPECT_GT(checked, 200);
+}
+
 // The UR3's Jacobian at q, scaled (linear rows / reach), and the scaled one's inverse
 struct Scaled {
   Matrix6 J, S, S_inv;
