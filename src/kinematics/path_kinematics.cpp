@@ -577,7 +577,9 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
       }
       b.q.emplace_back(q);
       b.dq.emplace_back(dq);
-      b.ddq.emplace_back(ddq);
+      // q'' only where the caller reads it (every sample, or the marked ones): the stores of the
+      // per-sample arrays are much of the tracker's memory traffic
+      if (!solved_ddq || (*solved_ddq)[k]) b.ddq.emplace_back(ddq);
       tr.has_dddq = du_last > 0.0;
       if (tr.has_dddq) tr.dddq_prev = (ddq - tr.ddq_prev) * inv_du_last;
       tr.q_prev = q;

@@ -84,9 +84,12 @@ struct SharedBranchResult {
   std::string name;
   int newton_steps = 0;  // samples solved by the Newton step from the prediction (the others: the closed form)
   std::vector<JointVector> q, dq, ddq;  // q, q', q'' per sample while any trajectory followed the branch;
-                                        // q with the 2 pi offsets that fit the limits when one is valid
+                                        // q with the 2 pi offsets that fit the limits when one is valid;
+                                        // q'' tracked with marked samples (solved_ddq): at those only, in
+                                        // order (ddq[c] is that of the c-th marked sample)
   std::vector<TrackedTrajectory> on;    // per timing
   JointVector qd(std::size_t k, const PathTiming& t) const { return dq[k] * t.ud[k]; }
+  // (q'' at every sample: tracked without marked samples)
   JointVector qdd(std::size_t k, const PathTiming& t) const { return dq[k] * t.udd[k] + ddq[k] * (t.ud[k] * t.ud[k]); }
 };
 
@@ -123,7 +126,8 @@ class PointSource {
 // takes q'' = q''_k-1 + q'''_k-1 du instead: about 1e-3 of |q''| off on the example paths at 0.8 mm, which
 // moves the next prediction by some 1e-9 rad, far inside the Newton step's 1e-7. That saves half the
 // bias accelerations where only some samples' q'' is used (the search's dynamics samples). q and q' are
-// as without it; so is q'' at the marked points (all to the rates' 1e-6, through the predictions).
+// as without it; so is q'' at the marked points (all to the rates' 1e-6, through the predictions), which
+// are then the only ones kept in SharedBranchResult::ddq.
 void track_branches_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp,
                            const std::vector<PathPoint>& points, const std::vector<const PathTiming*>& timings,
                            const KinematicChecks& checks, std::vector<SharedBranchResult>& out, SampleCheck* extra = nullptr,

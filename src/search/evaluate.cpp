@@ -387,7 +387,8 @@ void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajec
       // a = M q' only where some trajectory of the group speeds up or slows down (s_ddot != 0)
       bool accelerating = false;
       for (const std::size_t i : group.trajectories) accelerating = accelerating || problem.trajectories[i].timing.udd[d] != 0.0;
-      calc_path_dynamics_terms(model, data, b.q[d], b.dq[d], b.ddq[d], terms.a[c], terms.b[c], terms.g[c], accelerating);
+      // (b was tracked with the dynamics samples marked: its q'' holds those only, ddq[c] at D[c])
+      calc_path_dynamics_terms(model, data, b.q[d], b.dq[d], b.ddq[c], terms.a[c], terms.b[c], terms.g[c], accelerating);
       for (std::size_t member = 0; member < group.trajectories.size(); ++member) {
         const PreparedTrajectory& other = problem.trajectories[group.trajectories[member]];
         if (!other.has_wrench) continue;

@@ -30,10 +30,11 @@ void BM_ValidCandidateDynamics_SearchWay(benchmark::State& state) {
   SharedBranchResult b;
   PreparedTrajectory traj = v.problem->trajectories[0];
   traj.timing = {};
+  const std::vector<char>& marked = v.problem->groups[traj.group].at_dynamics_sample;
   for (std::size_t k = 0; k < v.series.t.size(); ++k) {
     b.q.push_back(v.series.q[k]);
     b.dq.push_back(v.series.qd[k]);
-    b.ddq.push_back(v.series.qdd[k]);
+    if (marked[k]) b.ddq.push_back(v.series.qdd[k]);  // q'' at the dynamics samples, as the search tracks it
     traj.timing.t.push_back(v.series.t[k]);
     traj.timing.ud.push_back(1.0);
     traj.timing.udd.push_back(0.0);

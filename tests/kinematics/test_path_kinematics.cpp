@@ -253,8 +253,8 @@ TEST(PathKinematics, SecondDerivativesAreSolvedWhereMarkedAndExtrapolatedBetween
   // the same path tracked with q'' solved at every sample and with only every 5th sample and those either
   // side of each breakpoint marked (as the search marks its dynamics samples): the same outcome; q to
   // rounding, q' and the marked q'' within the rates' own 1e-6 (they come from the predictions, which
-  // differ); the q'' between within the extrapolation's error of a smooth stretch (about 1e-3 of |q''|
-  // at this step: it only feeds the next prediction)
+  // differ, since q'' between the marked samples is extrapolated: it only feeds the next prediction).
+  // Only the marked samples' q'' is kept, in order
   const RobotModel ur3 = load_robot("ur3");
   const std::optional<UrGeometry> ur = detect_ur_geometry(ur3);
   for (const std::string letter : {"A", "E"}) {
@@ -280,24 +280,29 @@ TEST(PathKinematics, SecondDerivativesAreSolvedWhereMarkedAndExtrapolatedBetween
     track_branches_shared(ur3, ur, Pose::Identity(), points, {&timing}, {}, all);
     track_branches_shared(ur3, ur, Pose::Identity(), points, {&timing}, {}, some, nullptr, nullptr, &marked);
     ASSERT_EQ(all.size(), some.size());
-    double dq_err = 0.0, marked_err = 0.0, between_err = 0.0;
+    double dq_err = 0.0, marked_err = 0.0;
     int valid = 0;
     for (std::size_t i = 0; i < all.size(); ++i) {
       ASSERT_EQ(all[i].on[0].status, some[i].on[0].status) << letter << " " << all[i].name;
-      ASSERT_EQ(all[i].ddq.size(), some[i].ddq.size());
+      ASSERT_EQ(all[i].dq.size(), some[i].dq.size());
+      ASSERT_EQ(all[i].ddq.size(), all[i].dq.size());
       valid += all[i].on[0].status == Rejection::kValid;
-      for (std::size_t k = 0; k < all[i].ddq.size(); ++k) {
+      std::size_t c = 0;  // marked samples so far
+      for (std::size_t k = 0; k < all[i].dq.size(); ++k) {
         EXPECT_LT((all[i].q[k] - some[i].q[k]).lpNorm<Eigen::Infinity>(), 1e-12);
         dq_err = std::max(dq_err, (all[i].dq[k] - some[i].dq[k]).norm() / (1.0 + all[i].dq[k].norm()));
-        double& err = marked[k] ? marked_err : between_err;
-        err = std::max(err, (all[i].ddq[k] - some[i].ddq[k]).norm() / (1.0 + all[i].ddq[k].norm()));
+        if (!marked[k]) continue;
+        ASSERT_LT(c, some[i].ddq.size()) << letter << " " << all[i].name;
+        marked_err = std::max(marked_err, (all[i].ddq[k] - some[i].ddq[c]).norm() / (1.0 + all[i].ddq[k].norm()));
+        ++c;
       }
+      EXPECT_EQ(c, some[i].ddq.size()) << letter << " " << all[i].name << ": q'' kept only at the marked samples";
     }
     EXPECT_GT(valid, 0) << letter;
     EXPECT_LT(dq_err, 1e-6) << letter;
     EXPECT_LT(marked_err, 1e-6) << letter;
-    EXPECT_LT(between_err, 1e-2) << letter;
-    EXPECT_GT(between_err, 10 * marked_err) << letter << ": no sample extrapolated?";
+    // solved at every sample, the predictions would be the same and so would every number
+    EXPECT_GT(dq_err, 0.0) << letter << ": no sample extrapolated?";
   }
 }
 
