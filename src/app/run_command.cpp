@@ -7,6 +7,7 @@
 #include <chrono>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <ostream>
 
@@ -76,6 +77,30 @@ std::string host_name() {
   return gethostname(buf, sizeof buf - 1) == 0 ? std::string(buf) : std::string("?");
 }
 
+// the CPU from /proc/cpuinfo and the load from /proc/loadavg (Linux); fields stay empty elsewhere
+HostCpu host_cpu() {
+  HostCpu cpu;
+  std::ifstream info("/proc/cpuinfo");
+  std::string line, flags;
+  while (std::getline(info, line)) {
+    const std::size_t colon = line.find(':');
+    if (colon == std::string::npos) continue;
+    std::string key = line.substr(0, colon);
+    while (!key.empty() && std::isspace(static_cast<unsigned char>(key.back()))) key.pop_back();
+    const std::size_t start = line.find_first_not_of(' ', colon + 1);
+    const std::string value = start == std::string::npos ? std::string() : line.substr(start);
+    if (key == "processor") ++cpu.logical_cpus;
+    if (key == "model name" && cpu.model.empty()) cpu.model = value;
+    if (key == "flags" && flags.empty()) flags = " " + value + " ";
+  }
+  for (const char* e : {"sse4_2", "avx", "avx2", "fma", "avx512f"})
+    if (flags.find(std::string(" ") + e + " ") != std::string::npos) cpu.vector_extensions.push_back(e);
+  std::ifstream load("/proc/loadavg");
+  double one = -1.0;
+  if (load >> one && one >= 0) cpu.load_average = one;
+  return cpu;
+}
+
 std::string location_text(const LocationSummary& l) {
   return fmt::format("({:.3f}, {:.3f}, {:.3f}) m, {}, yaw {:.3g} deg", l.p.x(), l.p.y(), l.p.z(), l.mounting, l.yaw * 180 / M_PI);
 }
@@ -85,6 +110,7 @@ std::string location_text(const LocationSummary& l) {
 int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, Diagnostics& diagnostics) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::string started = utc_now();
+  const HostCpu cpu = host_cpu();  // before the run loads the machine
   StudySpec study = load_study_file(request.study);
   if (request.spacing > 0) study.search.spacing = request.spacing;
   const std::string base = request.out.empty() ? (std::filesystem::path("reports") / slug(study.name)).string() : request.out;
@@ -134,6 +160,7 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
   info.git_revision = WEARPLACE_GIT_REVISION;
   info.command_line = request.command_line;
   info.host = host_name();
+  info.cpu = cpu;
   info.started_utc = started;
   info.diagnostics = diagnostics.items();
   info.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

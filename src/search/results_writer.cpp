@@ -255,6 +255,12 @@ std::string run_json(const SearchResults& r, const RunInfo& info) {
   j.begin_object();
   j.field("version", info.version).field("git_revision", info.git_revision);
   j.field("command_line", info.command_line).field("host", info.host).field("started_utc", info.started_utc);
+  j.key("cpu").begin_object().field("model", info.cpu.model).field("logical_cpus", info.cpu.logical_cpus);
+  j.key("vector_extensions").begin_array();
+  for (const std::string& e : info.cpu.vector_extensions) j.value(e);
+  j.end_array();
+  if (info.cpu.load_average >= 0) j.field("load_average_at_start", info.cpu.load_average);
+  j.end_object();
   j.field("threads", r.threads);
   j.key("seconds").begin_object();
   j.field("setup", r.times.setup).field("search", r.times.search).field("statistics", r.times.statistics);

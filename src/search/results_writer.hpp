@@ -30,8 +30,17 @@ std::string timeseries_file(const std::string& trajectory, const std::string& wh
 // t, q1..qN, qd1..qdN, qdd1..qddN, tau1..tauN, p1..pN (power tau * omega): inspect's columns
 std::string series_csv(const Series& series, int dof);
 
+// The machine a run ran on, for comparing the timings of runs (a shared machine is not always the same
+// kind of CPU, nor idle): empty or negative where the system does not say.
+struct HostCpu {
+  std::string model;                       // "AMD EPYC 7B13"
+  int logical_cpus = 0;                    // the processors the system lists
+  std::vector<std::string> vector_extensions;  // of sse4_2, avx, avx2, fma, avx512f: those it has
+  double load_average = -1.0;              // the 1-minute load average when the run started
+};
 struct RunInfo {
   std::string version, git_revision, command_line, host, started_utc;
+  HostCpu cpu;
   double total_seconds = 0.0;
   double report_seconds = -1.0;        // < 0: no report (yet)
   std::vector<Diagnostic> diagnostics;  // warnings and notes of loading, for the report

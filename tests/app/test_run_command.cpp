@@ -1,4 +1,6 @@
 // `wearplace run` through the real binary: outputs, exit codes and the output folder's rules.
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -46,6 +48,14 @@ TEST(RunCommand, WritesTheResultsAndSaysWhere) {
   EXPECT_NE(results.find("\"schema_version\": 1"), std::string::npos);
   EXPECT_EQ(results.find(dir.path().string()), std::string::npos) << "results.json holds an absolute path";
   EXPECT_NE(r.err.find("search: 27 of 27 (100 %)"), std::string::npos) << r.err;
+  // run.json names the machine's CPU and its load, so that timings of runs on a shared machine can be
+  // compared
+  const nlohmann::json run_info = nlohmann::json::parse(testing::read_text(out + "/run.json"));
+  const nlohmann::json& cpu = run_info["cpu"];
+  EXPECT_EQ(cpu["logical_cpus"].get<long>(), sysconf(_SC_NPROCESSORS_CONF)) << run_info.dump();
+  EXPECT_FALSE(cpu["model"].get<std::string>().empty()) << run_info.dump();
+  EXPECT_TRUE(cpu["vector_extensions"].is_array()) << run_info.dump();
+  EXPECT_GE(cpu["load_average_at_start"].get<double>(), 0.0) << run_info.dump();
   // a second run replaces the folder it wrote, and gives the same bytes
   const testing::CommandResult again = run("run " + dir.file("study.yaml") + " --out " + out + " --threads 1 --quiet");
   ASSERT_EQ(again.exit_code, 0) << again.err;
