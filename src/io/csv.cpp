@@ -126,33 +126,40 @@ std::size_t TextCsvTable::require_column(const std::string& name) const { return
 TextCsvTable parse_text_csv(const std::string& text, const std::string& name) {
   TextCsvTable t;
   t.file = name;
+  // a row per line at most: room for all of them at once (candidates.csv has a quarter of a million)
+  const std::size_t line_count = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
   std::vector<std::string> row;
   std::string cell;
   int line = 1, row_line = 1;
   bool quoted = false, any = false;
   auto end_row = [&] {
-    row.push_back(cell);
+    row.push_back(std::move(cell));
     cell.clear();
     if (!(row.size() == 1 && row[0].empty())) {  // blank lines are skipped
       if (t.header.empty()) {
         t.header = row;
+        t.rows.reserve(line_count);
+        t.lines.reserve(line_count);
       } else {
         if (row.size() != t.header.size())
           throw InputError(Problem{{name, row_line, 0, {}},
                                    fmt::format("{} cells where the header has {}", row.size(), t.header.size()),
                                    "a text cell with a comma must be in double quotes"});
-        t.rows.push_back(row);
+        t.rows.push_back(std::move(row));
         t.lines.push_back(row_line);
       }
     }
     row.clear();
+    row.reserve(t.header.size());
     any = false;
   };
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
+  const char* const data = text.data();
+  const std::size_t size = text.size();
+  for (std::size_t i = 0; i < size; ++i) {
+    const char c = data[i];
     if (quoted) {
       if (c == '"') {
-        if (i + 1 < text.size() && text[i + 1] == '"') {
+        if (i + 1 < size && data[i + 1] == '"') {
           cell += '"';
           ++i;
         } else {
@@ -169,13 +176,17 @@ TextCsvTable parse_text_csv(const std::string& text, const std::string& name) {
     if (c == '"') {
       quoted = true;
     } else if (c == ',') {
-      row.push_back(cell);
+      row.push_back(std::move(cell));
       cell.clear();
     } else if (c == '\n') {
       end_row();
       ++line;
     } else if (c != '\r') {
-      cell += c;
+      // the run of plain characters up to the next delimiter, at once
+      std::size_t end = i + 1;
+      while (end < size && data[end] != ',' && data[end] != '\n' && data[end] != '\r' && data[end] != '"') ++end;
+      cell.append(data + i, end - i);
+      i = end - 1;
     }
   }
   if (quoted) throw InputError(Problem{{name, row_line, 0, {}}, "a quoted cell is not closed", "the file may be truncated"});
