@@ -145,16 +145,8 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
   folder.write("task.csv", task_csv(results));
   for (const auto& [name, content] : scene_files(results)) folder.write(name, content);
   // time series of B and W per trajectory (the report's Figure 8)
-  EvaluationScratch scratch(p);
-  for (std::size_t t = 0; t < p.trajectories.size(); ++t) {
-    const Statistics& s = results.trajectories[t];
-    for (const auto& [which, loc] : {std::pair<const char*, const std::optional<LocationSummary>*>{"best", &s.best}, {"worst", &s.worst}}) {
-      if (!*loc) continue;
-      Series series;
-      evaluate_candidate(p, results.candidate((*loc)->candidate), t, scratch, &series, (*loc)->branch);
-      folder.write(timeseries_file(p.trajectories[t].name, which), series_csv(series, p.model.dof()));
-    }
-  }
+  for (const LocationSeries& s : best_and_worst_series(results))
+    folder.write(timeseries_file(p.trajectories[s.trajectory].name, s.which), series_csv(s.series, p.model.dof()));
   RunInfo info;
   info.version = WEARPLACE_VERSION;
   info.git_revision = WEARPLACE_GIT_REVISION;

@@ -234,4 +234,30 @@ SearchResults run_search(const StudySpec& study, const SearchOptions& options, b
   return r;
 }
 
+std::vector<LocationSeries> best_and_worst_series(const SearchResults& results) {
+  const SearchProblem& p = *results.problem;
+  std::vector<LocationSeries> out;
+  std::vector<const LocationSummary*> at;
+  for (std::size_t t = 0; t < results.trajectories.size(); ++t) {
+    const Statistics& s = results.trajectories[t];
+    for (const auto& [which, loc] : {std::pair<const char*, const std::optional<LocationSummary>*>{"best", &s.best}, {"worst", &s.worst}}) {
+      if (!*loc) continue;
+      out.push_back({t, which, {}});
+      at.push_back(&**loc);
+    }
+  }
+  // each series alone, in its own slot: the same bytes whatever the thread count
+  tbb::global_control control(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(std::max(1, results.threads)));
+  tbb::enumerable_thread_specific<std::shared_ptr<EvaluationScratch>> scratch([&] { return std::make_shared<EvaluationScratch>(p); });
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, out.size(), 1),
+      [&](const tbb::blocked_range<std::size_t>& range) {
+        EvaluationScratch& s = *scratch.local();
+        for (std::size_t i = range.begin(); i != range.end(); ++i)
+          evaluate_candidate(p, results.candidate(at[i]->candidate), out[i].trajectory, s, &out[i].series, at[i]->branch);
+      },
+      tbb::simple_partitioner());
+  return out;
+}
+
 }  // namespace wearplace

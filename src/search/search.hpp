@@ -92,6 +92,15 @@ struct SearchResults {
 // unless `force`.
 SearchResults run_search(const StudySpec& study, const SearchOptions& options, bool force = false);
 
+// The time series (`inspect`'s exact dynamics at every sample) of each trajectory's best and worst
+// location, those that have one, on results.threads threads: per trajectory, its best then its worst.
+struct LocationSeries {
+  std::size_t trajectory = 0;
+  std::string which;  // "best", "worst"
+  Series series;
+};
+std::vector<LocationSeries> best_and_worst_series(const SearchResults& results);
+
 // The same record from a full evaluation (for the reference and for tests).
 Record make_record(const Outcome& outcome);
 

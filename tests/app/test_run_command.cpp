@@ -56,10 +56,15 @@ TEST(RunCommand, WritesTheResultsAndSaysWhere) {
   EXPECT_FALSE(cpu["model"].get<std::string>().empty()) << run_info.dump();
   EXPECT_TRUE(cpu["vector_extensions"].is_array()) << run_info.dump();
   EXPECT_GE(cpu["load_average_at_start"].get<double>(), 0.0) << run_info.dump();
-  // a second run replaces the folder it wrote, and gives the same bytes
+  // a second run replaces the folder it wrote, and gives the same bytes (the time series too, made in
+  // parallel)
+  const std::string best = testing::read_text(out + "/timeseries/a1-best.csv"), worst = testing::read_text(out + "/timeseries/a1-worst.csv");
   const testing::CommandResult again = run("run " + dir.file("study.yaml") + " --out " + out + " --threads 1 --quiet");
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_EQ(testing::read_text(out + "/results.json"), results);
+  EXPECT_EQ(testing::read_text(out + "/timeseries/a1-best.csv"), best);
+  EXPECT_EQ(testing::read_text(out + "/timeseries/a1-worst.csv"), worst);
+  EXPECT_NE(best, worst);
   EXPECT_EQ(again.err.find("search:"), std::string::npos);
 }
 
