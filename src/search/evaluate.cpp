@@ -367,6 +367,10 @@ void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajec
   const PreparedGroup& group = problem.groups[traj.group];
   const std::vector<int>& D = group.dynamics_samples;
   const std::size_t M = D.size();
+  // a valid branch tracked with the dynamics samples marked holds q'' at each of them, and only there
+  if (b.ddq.size() != M)
+    throw Error(ExitCode::kUnexpected, fmt::format("branch {} holds q'' at {} samples, not at its {} dynamics samples", b.name,
+                                                   b.ddq.size(), M));
   BranchDynamicsTerms& terms = shared ? *shared : scratch.own_terms;
   if (!shared) terms.computed = 0;
   if (terms.a.size() < M) {

@@ -178,10 +178,10 @@ void evaluate_group(const SearchProblem& problem, const Candidate& candidate, st
 // s_dot and s_ddot, interpolated between them (cubic in time), the wear integral over every kinematic
 // sample with the exact joint speeds; into o.wear. `terms` holds what the group's other
 // trajectories computed of this branch already (null: computed here alone). `b` was tracked with the
-// group's dynamics samples marked (its q'' at those only, SharedBranchResult::ddq). With `series`
-// (b tracked with q'' at every sample), exact dynamics (calc_inverse_dynamics) at every sample, written to it. Stops early (o.outranked) once the
-// ff so far exceeds `bound`; with torque limits checked, a torque over its limit at a dynamics sample
-// rejects the branch.
+// group's dynamics samples marked (its q'' at those only, SharedBranchResult::ddq). With `series` (b
+// tracked with q'' at every sample), exact dynamics (calc_inverse_dynamics) at every sample, written to
+// it. Stops early (o.outranked) once the ff so far exceeds `bound`; with torque limits checked, a torque
+// over its limit at a dynamics sample rejects the branch.
 void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajectory& traj, const Candidate& candidate,
                               const SharedBranchResult& b, BranchOutcome& o, EvaluationScratch& scratch, Series* series = nullptr,
                               double bound = INFINITY, BranchDynamicsTerms* terms = nullptr);
