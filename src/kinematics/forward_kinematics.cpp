@@ -169,6 +169,15 @@ void calc_forward_kinematics(const RobotModel& model, const Eigen::Ref<const Vec
   place_tip(data);
 }
 
+void calc_forward_kinematics(const Eigen::Matrix<double, 6, 1>& q, const Eigen::Matrix<double, 6, 1>& cos_q,
+                             const Eigen::Matrix<double, 6, 1>& sin_q, KinematicsData& data) {
+  Pose* X = data.X_RB.data();
+  const KinematicsData::Link* links = data.links.data();
+  X[0].setIdentity();
+  for (int i = 0; i < 6; ++i) place_child(links[i], X[i], q[i], cos_q[i], sin_q[i], X[i + 1]);
+  place_tip(data);
+}
+
 Pose get_frame_pose(const RobotModel& model, const KinematicsData& data, int frame_index) {
   const Frame& frame = model.frames[static_cast<std::size_t>(frame_index)];
   return data.X_RB[static_cast<std::size_t>(frame.body)] * frame.X_BF;

@@ -70,6 +70,9 @@ void calc_forward_kinematics(const RobotModel& model, const Eigen::Ref<const Vec
 // that they are those of q; the two forms agree to rounding.
 void calc_forward_kinematics(const RobotModel& model, const Eigen::Ref<const VectorX>& q, const Eigen::Ref<const VectorX>& cos_q,
                              const Eigen::Ref<const VectorX>& sin_q, KinematicsData& data);
+// The same for an arm of 6 joints (`data` made for it): the loop unrolled, the same numbers.
+void calc_forward_kinematics(const Eigen::Matrix<double, 6, 1>& q, const Eigen::Matrix<double, 6, 1>& cos_q,
+                             const Eigen::Matrix<double, 6, 1>& sin_q, KinematicsData& data);
 
 // Joint i's axis in the root frame from its child body's pose X_RC (the axis is fixed in that body):
 // a column of the rotation for the usual z axis, no product.

@@ -311,10 +311,11 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
   // forward kinematics, the Jacobian and the inverse of the scaled Jacobian S = D J (linear rows / reach)
   // at x, whose cosines and sines are c and s
   auto evaluate_at = [&](const Vec& x, const Vec& c, const Vec& s) {
-    calc_forward_kinematics(model, x, c, s, data);
     if constexpr (N == 6) {
+      calc_forward_kinematics(x, c, s, data);
       calc_tip_jacobian(data, p_TipTcp, J);
     } else {
+      calc_forward_kinematics(model, x, c, s, data);
       calc_tip_jacobian(model, data, p_TipTcp, J);
     }
     S.topRows<3>() = J.template topRows<3>() * inv_reach;
