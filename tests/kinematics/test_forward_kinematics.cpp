@@ -54,6 +54,24 @@ TEST(ForwardKinematics, TipPoseAndJacobianAgreeWithKdl) {
   }
 }
 
+TEST(ForwardKinematics, TheSixJointFormGivesTheGeneralFormsPosesBitForBit) {
+  // the tracker's form (fixed-size angles, the loop unrolled) and the general one, on both test arms
+  for (const Arm& arm : {ur3_arm(), tilted_arm()}) {
+    if (arm.model.dof() != 6) continue;
+    KinematicsData general(arm.model), six(arm.model);
+    RandomStates random(21);
+    for (int s = 0; s < 100; ++s) {
+      const VectorX q = random.uniform(6, 3.0);
+      const VectorX c = q.array().cos(), sn = q.array().sin();
+      calc_forward_kinematics(arm.model, q, c, sn, general);
+      calc_forward_kinematics(Eigen::Matrix<double, 6, 1>(q), Eigen::Matrix<double, 6, 1>(c), Eigen::Matrix<double, 6, 1>(sn), six);
+      for (std::size_t b = 0; b < general.X_RB.size(); ++b)
+        ASSERT_TRUE(general.X_RB[b].matrix() == six.X_RB[b].matrix()) << arm.model.name << " body " << b << " sample " << s;
+      ASSERT_TRUE(general.X_RTip.matrix() == six.X_RTip.matrix()) << arm.model.name << " sample " << s;
+    }
+  }
+}
+
 TEST(ForwardKinematics, JacobianOfAnOffsetPointMatchesFiniteDifferences) {
   for (const Arm& arm : {ur3_arm(), tilted_arm()}) {
     const int n = arm.model.dof();
