@@ -1,5 +1,7 @@
 #include "kinematics/path_kinematics.hpp"
 
+#include "kinematics/arm_lanes.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
@@ -249,6 +251,10 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
     SingularityMinimum minimum;      // the least singularity measure so far
     Vector6 power;                   // the power step's vector of the singularity bounds (power_ready)
     bool power_ready = false;
+    // this sample's prediction, and its Newton start where newton_try (cosines and sines with it)
+    Vec q_pred, q_newton, cos_pred, sin_pred;
+    bool wrist_singular = false;
+    bool newton_try = false;
   };
   const std::vector<IkSolution> starts = solutions_at<Vec>(model, ur, tip_pose(0), nullptr);
   // results beyond this call's branches wait with the thread, buffers and all, for a call with more:
@@ -295,33 +301,96 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
     t.power_ready = false;
   }
   if (extra) extra->begin(trackers.size());
-  KinematicsData data(model);
+  const KinematicsData layout(model);
+  // each branch's evaluation (its own forward kinematics, Jacobian, S^-1, Newton step and rates): where
+  // the arm's joints allow (arm_lanes.hpp), the branches' Newton starts are evaluated together in SIMD
+  // lanes, each with the numbers it would have alone
+  constexpr bool six = N == 6;
+  const bool lanes = six && arm_lanes_supported(layout);
   // fixed-size where the arm has 6 joints (the Jacobian and the bias acceleration unrolled)
-  using Jac = std::conditional_t<N == 6, Matrix6, Jacobian>;
-  Jac J(6, n);
-  Vec q = Vec::Zero(n), dq = q, ddq = q, candidate = q, q_pred = q, q_newton = q, qd = q, cos_q = q, sin_q = q, cos_pred = q,
-      sin_pred = q, step = q, expected = q, q_second = q, cos_second = q, sin_second = q;
+  using Jac = std::conditional_t<six, Matrix6, Jacobian>;
+  struct Evaluation {
+    KinematicsData* data = nullptr;
+    Jac J;
+    Matrix6 S_inv;
+    bool invertible = false;
+    Vector6 newton;  // from the last evaluation at a Newton start (newton_size: its largest entry)
+    double newton_size = INFINITY;
+    double inv_sq_norm = INFINITY;  // |S^-1|_F^2
+    Vector6 rates;                  // S^-1 D V = J^-1 V
+  };
+  using Eval = std::conditional_t<six, ArmEvaluation, Evaluation>;
+  std::vector<KinematicsData> datas(trackers.size(), layout);
+  std::vector<Eval> evals(trackers.size());
+  for (std::size_t i = 0; i < trackers.size(); ++i) {
+    evals[i].data = &datas[i];
+    if constexpr (!six) evals[i].J.resize(6, n);
+  }
+  Vec q = Vec::Zero(n), dq = q, ddq = q, candidate = q, qd = q, cos_q = q, sin_q = q, step = q, expected = q, q_second = q,
+      cos_second = q, sin_second = q;
+  for (Tracker& t : trackers) {
+    t.q_pred = q;
+    t.q_newton = q;
+    t.cos_pred = q;
+    t.sin_pred = q;
+  }
   Vec omega_limit = Vec::Zero(n);  // the speed limits, +infinity where a joint has none
   for (int j = 0; j < n; ++j) {
     const double limit = model.joints[static_cast<std::size_t>(j)].omega_max;
     omega_limit[j] = limit > 0 ? limit : INFINITY;
   }
-  Matrix6 S, S_inv;
-  bool invertible = false;
+  Matrix6 S;
+  ArmTarget target;  // this sample's, for the lanes
+  target.p_TipTcp = p_TipTcp;
+  target.inv_reach = inv_reach;
+  auto scale_rows = [&](Vector6 x) {
+    x.head<3>() *= inv_reach;
+    return x;
+  };
   // forward kinematics, the Jacobian and the inverse of the scaled Jacobian S = D J (linear rows / reach)
-  // at x, whose cosines and sines are c and s
-  auto evaluate_at = [&](const Vec& x, const Vec& c, const Vec& s) {
-    if constexpr (N == 6) {
+  // at x, whose cosines and sines are c and s, with the rates of this sample (`target`); `newton`: the
+  // Newton step towards its pose as well (the lanes make it in any case)
+  auto evaluate_at = [&](Eval& ev, const Vec& x, const Vec& c, const Vec& s, bool newton) {
+    if constexpr (six) {
+      if (lanes) {
+        const Vec* xp = &x;
+        const Vec* cp = &c;
+        const Vec* sp = &s;
+        Eval* ep = &ev;
+        evaluate_arms(target, &xp, &cp, &sp, &ep, 1);
+        return;
+      }
+    }
+    KinematicsData& data = *ev.data;
+    if constexpr (six) {
       calc_forward_kinematics(x, c, s, data);
-      calc_tip_jacobian(data, p_TipTcp, J);
+      calc_tip_jacobian(data, p_TipTcp, ev.J);
     } else {
       calc_forward_kinematics(model, x, c, s, data);
-      calc_tip_jacobian(model, data, p_TipTcp, J);
+      calc_tip_jacobian(model, data, p_TipTcp, ev.J);
     }
-    S.topRows<3>() = J.template topRows<3>() * inv_reach;
-    S.bottomRows<3>() = J.template bottomRows<3>();
-    invertible = invert6(S, S_inv);
+    S.topRows<3>() = ev.J.template topRows<3>() * inv_reach;
+    S.bottomRows<3>() = ev.J.template bottomRows<3>();
+    ev.invertible = invert6(S, ev.S_inv);
+    if (!ev.invertible) {
+      ev.newton.setZero();
+      ev.newton_size = INFINITY;
+      ev.inv_sq_norm = INFINITY;
+      ev.rates.setZero();
+      return;
+    }
+    ev.inv_sq_norm = ev.S_inv.squaredNorm();
+    ev.rates = ev.S_inv * target.V_scaled;
+    if (newton) {
+      Vector6 e;
+      e.head<3>() = (target.p_tcp - data.X_RTip * p_TipTcp) * inv_reach;
+      e.tail<3>() = small_rotation_vector(target.R_tip * data.X_RTip.linear().transpose());
+      ev.newton = ev.S_inv * e;
+      ev.newton_size = ev.newton.cwiseAbs().maxCoeff();
+    }
   };
+  std::vector<const Vec*> batch_q, batch_c, batch_s;
+  std::vector<Eval*> batch_out;
   std::vector<IkSolution> common, common_all, mine;  // reused from sample to sample
   std::size_t ready = source ? 1 : points.size();  // points made so far
   for (std::size_t k = 0; k < points.size(); ++k) {
@@ -343,6 +412,39 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
         if (tr.live) live |= tr.branch_bit;
       if (live == 0) break;
     }
+    target.R_tip = X_tip.linear();
+    target.p_tcp = points[k].X_BaseTcp.translation();
+    target.V_scaled = scale_rows(points[k].V_u);
+    // each branch's prediction, and its Newton start where it is clear of singular places: the Newton
+    // starts of all branches evaluated at once where the lanes take the arm
+    batch_q.clear();
+    batch_c.clear();
+    batch_s.clear();
+    batch_out.clear();
+    if (k > 0)
+      for (Tracker& tr : trackers) {
+        tr.newton_try = false;
+        if (!tr.live) continue;
+        const double du = points[k].u - points[k - 1].u;
+        tr.q_pred = tr.q_prev + tr.dq_prev * du + 0.5 * tr.ddq_prev * du * du;
+        // |sin q5| < 1e-3, without the sine: q5 within asin(1e-3) of 0 or of +-pi
+        const double q5 = std::abs(wrap_to_pi(tr.q_prev[4]));
+        tr.wrist_singular = ur && (q5 < kWristSingular || M_PI - q5 < kWristSingular);
+        tr.newton_try = !tr.wrist_singular && tr.lower_prev >= kNewtonMeasure;
+        if (!tr.newton_try) continue;
+        // to third order where the last two samples give the third derivative by their difference
+        tr.q_newton = tr.q_pred;
+        if (tr.has_dddq) tr.q_newton += tr.dddq_prev * (du * du * du / 6.0);
+        advance_angles(tr.q_angles, tr.cos_prev, tr.sin_prev, tr.q_newton, tr.cos_pred, tr.sin_pred);
+        batch_q.push_back(&tr.q_newton);
+        batch_c.push_back(&tr.cos_pred);
+        batch_s.push_back(&tr.sin_pred);
+        batch_out.push_back(&evals[static_cast<std::size_t>(&tr - trackers.data())]);
+      }
+    if constexpr (six) {
+      if (lanes && !batch_out.empty())
+        evaluate_arms(target, batch_q.data(), batch_c.data(), batch_s.data(), batch_out.data(), static_cast<int>(batch_out.size()));
+    }
     auto solve_common = [&] {
       if (solved) return;
       solved = true;
@@ -352,6 +454,12 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
     for (Tracker& tr : trackers) {
       if (!tr.live) continue;
       SharedBranchResult& b = *tr.b;
+      Eval& ev = evals[static_cast<std::size_t>(&tr - trackers.data())];
+      KinematicsData& data = *ev.data;
+      Vec& q_pred = tr.q_pred;
+      Vec& q_newton = tr.q_newton;
+      Vec& cos_pred = tr.cos_pred;
+      Vec& sin_pred = tr.sin_pred;
       // timing i stops following the branch at sample k; `with_q`: q of this sample counts for its
       // position limits (they come first in the order of reasons)
       auto stop = [&](std::size_t i, Rejection why, const std::string& detail, bool with_q) {
@@ -377,31 +485,18 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
         cos_q = tr.cos_prev;
         sin_q = tr.sin_prev;
       } else {
-        const double du = points[k].u - points[k - 1].u;
-        q_pred = tr.q_prev + tr.dq_prev * du + 0.5 * tr.ddq_prev * du * du;
-        // |sin q5| < 1e-3, without the sine: q5 within asin(1e-3) of 0 or of +-pi
-        const double q5 = std::abs(wrap_to_pi(tr.q_prev[4]));
-        const bool wrist_singular = ur && (q5 < kWristSingular || M_PI - q5 < kWristSingular);
+        const bool wrist_singular = tr.wrist_singular;
         // Newton's step from the prediction where the branch is clear of singular places: a smooth
         // path's prediction is within about 1e-9 of the solution, and one step with the Jacobian there
         // leaves an error of the order of the step squared. Accepted when it moves no joint more than
         // kNewtonStep: q is then the solution to about 1e-13, and the rates and the forward kinematics (for
         // the clearance) are those at the prediction, within kNewtonStep of q. Anything else (a corner, a
         // change of the speed profile's phase, a singular place) is solved by the closed form as before.
-        if (!wrist_singular && tr.lower_prev >= kNewtonMeasure) {
-          // to third order where the last two samples give the third derivative by their difference
-          q_newton = q_pred;
-          if (tr.has_dddq) q_newton += tr.dddq_prev * (du * du * du / 6.0);
-          advance_angles(tr.q_angles, tr.cos_prev, tr.sin_prev, q_newton, cos_pred, sin_pred);
-          evaluate_at(q_newton, cos_pred, sin_pred);
-          auto newton_step = [&] {
-            Vector6 e;
-            e.head<3>() = (points[k].X_BaseTcp.translation() - data.X_RTip * p_TipTcp) * inv_reach;
-            e.tail<3>() = small_rotation_vector(X_tip.linear() * data.X_RTip.linear().transpose());
-            return Vector6(S_inv * e);
-          };
-          Vector6 newton = invertible ? newton_step() : Vector6::Zero();
-          double size = invertible ? newton.cwiseAbs().maxCoeff() : INFINITY;
+        if (tr.newton_try) {
+          // (the lanes evaluated it with the other branches' above)
+          if (!lanes) evaluate_at(ev, q_newton, cos_pred, sin_pred, true);
+          Vector6 newton = ev.newton;
+          double size = ev.newton_size;
           // a second step from the first's end where the first was short but not short enough (after a
           // change of curvature the prediction is off by more than 1e-7, and one step leaves an error
           // of the order of its square) and the branch is well clear of singular places
@@ -412,9 +507,9 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
             q_newton = q_second;
             cos_pred = cos_second;
             sin_pred = sin_second;
-            evaluate_at(q_newton, cos_pred, sin_pred);
-            newton = invertible ? newton_step() : Vector6::Zero();
-            size = invertible ? newton.cwiseAbs().maxCoeff() : INFINITY;
+            evaluate_at(ev, q_newton, cos_pred, sin_pred, true);
+            newton = ev.newton;
+            size = ev.newton_size;
           }
           if (size <= kNewtonStep) {
             q = q_newton + newton;
@@ -464,13 +559,22 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
           sin_q = chosen->sin_q;
         }
       }
-      if (!evaluated) evaluate_at(q, cos_q, sin_q);
+      if (!evaluated) evaluate_at(ev, q, cos_q, sin_q, false);
+      // the Jacobian itself only where it is read (the lanes do not store it)
+      auto jacobian = [&]() -> const Jac& {
+        if constexpr (six) {
+          if (lanes) return arm_jacobian(ev, p_TipTcp);
+        }
+        return ev.J;
+      };
+      const Matrix6& S_inv = ev.S_inv;
+      const bool invertible = ev.invertible;
       // one inverse of the scaled Jacobian serves both the rates, J^-1 x = S^-1 D x, and the singularity
       // bound: 1 / |S^-1|_F <= sigma_min <= sqrt(6) / |S^-1|_F (the Newton step's test). The exact
       // measure (an eigen solve) only where bounds cannot decide the check, and for the least measure
       // along the path only where they cannot rule the sample out (SingularityMinimum): the tighter
       // bounds of bound_singularity_measure where the first ones leave the sample in doubt
-      const double inv_norm = invertible ? S_inv.norm() : INFINITY;
+      const double inv_norm = invertible ? std::sqrt(ev.inv_sq_norm) : INFINITY;
       const double lower = std::isfinite(inv_norm) && inv_norm > 0 ? 1.0 / inv_norm : 0.0;
       const double threshold = checks.singularity ? checks.singularity_threshold : 0.0;
       const double surely_clear = threshold * (1.0 + 1e-9);  // a lower bound above this passes the check
@@ -485,28 +589,26 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
         }
         exact = !(bounds.lower > surely_clear);
       }
-      const double measure = exact ? calc_singularity_measure(J, reach) : bounds.upper;
+      const double measure = exact ? calc_singularity_measure(jacobian(), reach) : bounds.upper;
       if (exact) {
         tr.minimum.add_exact(measure);
-      } else if constexpr (N == 6) {
-        tr.minimum.add(J, bounds);
-      } else {
-        tr.minimum.add(Matrix6(J), bounds);
+      } else if (!(bounds.lower > tr.minimum.bound())) {
+        // (the test of SingularityMinimum::add, here so that the Jacobian is made only where it is kept)
+        if constexpr (six) {
+          tr.minimum.add(jacobian(), bounds);
+        } else {
+          tr.minimum.add(Matrix6(jacobian()), bounds);
+        }
       }
       if (!invertible || !(measure > 1e-9)) {
         stop_all(Rejection::kSingularity, fmt::format("Jacobian singular (measure {:.3g})", measure), false);
         continue;
       }
-      auto scale_rows = [&](Vector6 x) {
-        x.head<3>() *= inv_reach;
-        return x;
-      };
       // derivatives with respect to u; the bias acceleration is quadratic in the joint rates. Where the
       // caller needs q'' only at marked samples, an unmarked sample solved by one Newton step right after
       // another such sample whose q'' was solved takes q'' from it and the third derivative instead (see
       // track_branches_shared)
-      const Vector6 dq6 = S_inv * scale_rows(points[k].V_u);
-      dq = dq6;
+      dq = ev.rates;
       // (this sample and the last each solved by one Newton step, where the series predicts well, and
       // the last not a marked one: the third derivative then comes from two samples of one smooth
       // stretch where the caller marks those either side of each corner)

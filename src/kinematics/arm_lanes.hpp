@@ -1,0 +1,61 @@
+#pragma once
+// The tracker's evaluation of a 6-joint arm, for several arm states at once.
+//
+// At every sample the path tracker evaluates each branch it follows at a predicted q: forward
+// kinematics, the tip Jacobian J, the inverse of the scaled Jacobian S = diag(I / reach, I) J, the
+// Newton step towards the sample's pose and the joint rates. The branches are independent, so they go
+// through the same arithmetic side by side in SIMD lanes (4 doubles, AVX2 where the CPU has it, two
+// SSE2 halves elsewhere). Each lane does exactly the operations a single state does alone, in the same
+// order, and no operation mixes lanes: a state's numbers are the same bit for bit whether it is
+// evaluated alone or with others, and on any x86-64 CPU (the lane arithmetic is compiled without
+// fused multiply-adds).
+//
+// It takes arms whose 6 joints all turn about z of joint frames that their parents' frames carry over
+// unturned or turned by quarter turns (KinematicsData::Link::mapped): every UR, and most 6R URDFs.
+
+#include "kinematics/joint_rates.hpp"
+
+namespace wearplace {
+
+// What is wanted at one sample, shared by every state evaluated there
+struct ArmTarget {
+  Matrix3 R_tip = Matrix3::Identity();  // the tip frame's orientation, root frame
+  Vector3 p_tcp = Vector3::Zero();      // the TCP's position, root frame
+  Vector3 p_TipTcp = Vector3::Zero();   // the TCP in the tip frame
+  double inv_reach = 1.0;               // 1 / reach (1/m): the scale of the linear rows
+  Vector6 V_scaled = Vector6::Zero();   // the TCP's twist (or any 6-vector) with the linear rows times inv_reach
+};
+
+// One arm state's results. `data` (made for the arm) receives the poses of bodies 1 to 6 and the tip.
+struct ArmEvaluation {
+  KinematicsData* data = nullptr;
+  Matrix6 J = Matrix6::Zero();      // the tip Jacobian at p_TipTcp, unscaled, where J_ready (arm_jacobian)
+  bool J_ready = false;
+  Matrix6 S_inv = Matrix6::Zero();  // S^-1 (valid where invertible)
+  bool invertible = false;
+  Vector6 residual = Vector6::Zero();  // [(p_tcp - TCP) * inv_reach; small rotation vector of R_tip R^T]
+  Vector6 newton = Vector6::Zero();    // S^-1 residual: the Newton step in q (zero where not invertible)
+  double newton_size = INFINITY;       // max |newton_j| (infinite where not invertible)
+  double inv_sq_norm = INFINITY;       // |S^-1|_F^2 (infinite where not invertible)
+  Vector6 rates = Vector6::Zero();     // S^-1 V_scaled = J^-1 V (zero where not invertible)
+};
+
+// The evaluation's Jacobian, made from its poses where it is first asked for (calc_tip_jacobian: the
+// same bits as the kernel's own).
+const Matrix6& arm_jacobian(ArmEvaluation& e, const Vector3& p_TipTcp);
+
+// Whether evaluate_arms takes the arm of `data` (6 joints, every one mapped).
+bool arm_lanes_supported(const KinematicsData& data);
+
+// Evaluates `count` states: q[i] with its cosines c[i] and sines s[i] into out[i]. S^-1 by 3 x 3 blocks
+// through the Schur complement of the wrist block (as invert6), with invert6 itself for a state whose
+// blocks are not well conditioned.
+void evaluate_arms(const ArmTarget& target, const Vector6* const* q, const Vector6* const* c, const Vector6* const* s,
+                   ArmEvaluation* const* out, int count);
+
+// The instruction set of the 4-lane kernel: the best the CPU has (the default), or SSE2 halves for
+// tests and benchmarks (the numbers are the same).
+enum class ArmLanesIsa { kBest, kBaseline };
+void set_arm_lanes_isa(ArmLanesIsa isa);
+
+}  // namespace wearplace

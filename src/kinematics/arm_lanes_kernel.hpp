@@ -1,0 +1,314 @@
+#pragma once
+// The lane arithmetic of evaluate_arms (arm_lanes.hpp), written once for a lane type T: double (one
+// state) or a GCC vector of 4 doubles (four states). Included by arm_lanes.cpp and arm_lanes_avx2.cpp
+// only, each of which compiles it for its own instruction set; everything here has internal linkage
+// (an unnamed namespace), so the two compilations never stand in for each other at link time.
+//
+// Only +, -, *, / and comparisons of lanes, each lane on its own: the same IEEE operations in the same
+// order for every lane width. Both files are compiled with -ffp-contract=off (no fused multiply-add).
+
+//
+// No Eigen and no other header's inline functions here: a -mavx2 compilation of an inline function
+// shared with other files (Eigen's, the standard library's) could be the copy the linker keeps for all
+// of them, and fault on a CPU without AVX2. The arm and the target come as plain structs.
+
+#include <cstdint>
+
+namespace wearplace {
+namespace lanes {
+
+// the arm's joints as the kernel reads them (KinematicsData::Link, all mapped)
+struct Layout {
+  struct Link {
+    int index[3];  // the joint frame's turn: column j of R_RJ is sign[j] times column index[j] of R_RP
+    double sign[3];
+    int offset_count;  // the joint frame's offset, its nonzero components
+    int offset_axis[3];
+    double offset_value[3];
+  } links[6];
+  int tip_body;
+  bool tip_exact;  // the tip's turn an axis map (tip_index, tip_sign), else R_BTip[col][row]
+  int tip_index[3];
+  double tip_sign[3];
+  double R_BTip[3][3];
+  int tip_offset_count;
+  int tip_offset_axis[3];
+  double tip_offset_value[3];
+};
+
+// ArmTarget as plain numbers
+struct Target {
+  double R_tip[3][3];  // [row][col]
+  double p_tcp[3], p_TipTcp[3];
+  double inv_reach;
+  double V_scaled[6];
+};
+
+// Where each lane's results go (Eigen's column-major storage)
+struct LaneTargets {
+  double* body[7][4];  // X_RB[1..6] and X_RTip: the 4 x 4 matrix of each
+  double* S_inv[4];
+  double* residual[4];
+  double* newton[4];
+  double* rates[4];
+  double* scalars[4];  // newton_size, inv_sq_norm
+};
+
+// the 4-lane kernel compiled for AVX2 (arm_lanes_avx2.cpp)
+int kernel4_avx2(const Layout& layout, const Target& target, const double* const* c, const double* const* s, const LaneTargets& out);
+
+namespace {
+
+using Lane4 = double __attribute__((vector_size(32)));
+using Mask4 = std::int64_t __attribute__((vector_size(32)));
+
+template <class T>
+struct Lanes;
+
+template <>
+struct Lanes<double> {
+  static constexpr int L = 1;
+  using Mask = bool;
+  static double load(const double* const* p, int offset) { return p[0][offset]; }
+  static double broadcast(double v) { return v; }
+  static void store(double v, double* const* p, int offset) { p[0][offset] = v; }
+  static double select(bool m, double a, double b) { return m ? a : b; }
+  static double abs(double x) { return x < 0.0 ? -x : x; }
+  static int failed(bool ok) { return ok ? 0 : 1; }
+};
+
+template <>
+struct Lanes<Lane4> {
+  static constexpr int L = 4;
+  using Mask = Mask4;
+  static Lane4 load(const double* const* p, int offset) { return Lane4{p[0][offset], p[1][offset], p[2][offset], p[3][offset]}; }
+  static Lane4 broadcast(double v) { return Lane4{v, v, v, v}; }
+  static void store(Lane4 v, double* const* p, int offset) {
+    p[0][offset] = v[0];
+    p[1][offset] = v[1];
+    p[2][offset] = v[2];
+    p[3][offset] = v[3];
+  }
+  static Lane4 select(Mask4 m, Lane4 a, Lane4 b) {
+    return reinterpret_cast<Lane4>((reinterpret_cast<Mask4>(a) & m) | (reinterpret_cast<Mask4>(b) & ~m));
+  }
+  static Lane4 abs(Lane4 x) { return select(x < 0.0, -x, x); }
+  static int failed(Mask4 ok) {
+    int bits = 0;
+    for (int l = 0; l < 4; ++l)
+      if (!ok[l]) bits |= 1 << l;
+    return bits;
+  }
+};
+
+// 3 x 3 matrices as columns: M[col][row]
+template <class T>
+struct M3 {
+  T m[3][3];
+};
+
+template <class T>
+inline void cross(const T* a, const T* b, T* out) {
+  out[0] = a[1] * b[2] - a[2] * b[1];
+  out[1] = a[2] * b[0] - a[0] * b[2];
+  out[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+// A * B, each entry summed over k in order
+template <class T>
+inline M3<T> product(const M3<T>& A, const M3<T>& B) {
+  M3<T> out;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) out.m[c][r] = A.m[0][r] * B.m[c][0] + A.m[1][r] * B.m[c][1] + A.m[2][r] * B.m[c][2];
+  return out;
+}
+
+// the inverse of M where |det M| >= min_ratio |c0| |c1| |c2| (the cofactor columns), as invert3 in
+// joint_rates.cpp; `ok` false elsewhere
+template <class T>
+inline M3<T> invert3(const M3<T>& M, double min_ratio, typename Lanes<T>::Mask& ok) {
+  T c[3][3];
+  cross(M.m[1], M.m[2], c[0]);
+  cross(M.m[2], M.m[0], c[1]);
+  cross(M.m[0], M.m[1], c[2]);
+  const T det = M.m[0][0] * c[0][0] + M.m[0][1] * c[0][1] + M.m[0][2] * c[0][2];
+  auto sq = [](const T* v) { return v[0] * v[0] + v[1] * v[1] + v[2] * v[2]; };
+  const T scale2 = sq(M.m[0]) * sq(M.m[1]) * sq(M.m[2]);
+  const double r2 = min_ratio * min_ratio;
+  // det - det is 0 for a finite det, NaN otherwise
+  ok = (det * det >= r2 * scale2) & (scale2 > 0.0) & (det - det == 0.0);
+  const T s = 1.0 / det;
+  M3<T> inv;  // row i is s times cofactor column i
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) inv.m[j][i] = s * c[i][j];
+  return inv;
+}
+
+// S^-1 e, max |.|, |S^-1|_F^2 and S^-1 V for S^-1 held as inv[col][row]
+template <class T>
+inline void arm_products(const T (&inv)[6][6], const T* e, const T* V, T* newton, T& size, T& sq_norm, T* rates) {
+  for (int r = 0; r < 6; ++r) {
+    T n = inv[0][r] * e[0];
+    T v = inv[0][r] * V[0];
+    for (int k = 1; k < 6; ++k) {
+      n = n + inv[k][r] * e[k];
+      v = v + inv[k][r] * V[k];
+    }
+    newton[r] = n;
+    rates[r] = v;
+  }
+  size = Lanes<T>::abs(newton[0]);
+  for (int r = 1; r < 6; ++r) {
+    const T a = Lanes<T>::abs(newton[r]);
+    size = Lanes<T>::select(size < a, a, size);
+  }
+  sq_norm = inv[0][0] * inv[0][0];
+  for (int c = 0; c < 6; ++c)
+    for (int r = c == 0 ? 1 : 0; r < 6; ++r) sq_norm = sq_norm + inv[c][r] * inv[c][r];
+}
+
+
+// The kernel for Lanes<T>::L states (pointers per lane); returns the lanes whose blocks failed, as
+// bits: their S^-1, newton, newton_size, inv_sq_norm and rates are to be made by the caller.
+template <class T>
+int arm_kernel(const Layout& layout, const Target& target, const double* const* q_c, const double* const* q_s,
+               const LaneTargets& out) {
+  using Ln = Lanes<T>;
+  // forward kinematics: body i + 1 = body i * X_PJ * Rz(q_i), the joint frames' turns as axis maps
+  M3<T> R[7];
+  T p[7][3];
+  for (int col = 0; col < 3; ++col)
+    for (int r = 0; r < 3; ++r) R[0].m[col][r] = Ln::broadcast(col == r ? 1.0 : 0.0);
+  for (int r = 0; r < 3; ++r) p[0][r] = Ln::broadcast(0.0);
+  for (int i = 0; i < 6; ++i) {
+    const Layout::Link& m = layout.links[i];
+    const T c = Ln::load(q_c, i), s = Ln::load(q_s, i);
+    const T* x = R[i].m[m.index[0]];
+    const T* y = R[i].m[m.index[1]];
+    const T* z = R[i].m[m.index[2]];
+    const T cx = c * m.sign[0], sy = s * m.sign[1], cy = c * m.sign[1], sx = s * m.sign[0];
+    for (int r = 0; r < 3; ++r) {
+      R[i + 1].m[0][r] = cx * x[r] + sy * y[r];
+      R[i + 1].m[1][r] = cy * y[r] - sx * x[r];
+      R[i + 1].m[2][r] = m.sign[2] * z[r];
+    }
+    for (int r = 0; r < 3; ++r) {
+      if (m.offset_count == 0) {
+        p[i + 1][r] = p[i][r];
+        continue;
+      }
+      T d = R[i].m[m.offset_axis[0]][r] * m.offset_value[0];
+      for (int a = 1; a < m.offset_count; ++a) d = d + R[i].m[m.offset_axis[a]][r] * m.offset_value[a];
+      p[i + 1][r] = p[i][r] + d;
+    }
+  }
+  // the tip frame in body 6
+  const int tb = layout.tip_body;
+  M3<T> Rt;
+  if (layout.tip_exact) {
+    for (int col = 0; col < 3; ++col)
+      for (int r = 0; r < 3; ++r) Rt.m[col][r] = layout.tip_sign[col] * R[tb].m[layout.tip_index[col]][r];
+  } else {
+    M3<T> B;
+    for (int col = 0; col < 3; ++col)
+      for (int r = 0; r < 3; ++r) B.m[col][r] = Ln::broadcast(layout.R_BTip[col][r]);
+    Rt = product(R[tb], B);
+  }
+  T pt[3];
+  for (int r = 0; r < 3; ++r) {
+    if (layout.tip_offset_count == 0) {
+      pt[r] = p[tb][r];
+      continue;
+    }
+    T d = R[tb].m[layout.tip_offset_axis[0]][r] * layout.tip_offset_value[0];
+    for (int a = 1; a < layout.tip_offset_count; ++a) d = d + R[tb].m[layout.tip_offset_axis[a]][r] * layout.tip_offset_value[a];
+    pt[r] = d + p[tb][r];
+  }
+  for (int b = 0; b < 7; ++b) {
+    const M3<T>& Rb = b < 6 ? R[b + 1] : Rt;
+    const T* pb = b < 6 ? p[b + 1] : pt;
+    for (int col = 0; col < 3; ++col)
+      for (int r = 0; r < 3; ++r) Ln::store(Rb.m[col][r], out.body[b], 4 * col + r);
+    for (int r = 0; r < 3; ++r) Ln::store(pb[r], out.body[b], 12 + r);
+  }
+  // the TCP: R_tip p_TipTcp + p_tip
+  T tcp[3];
+  const double* pc = target.p_TipTcp;
+  for (int r = 0; r < 3; ++r) tcp[r] = Rt.m[0][r] * pc[0] + Rt.m[1][r] * pc[1] + Rt.m[2][r] * pc[2] + pt[r];
+  // the Jacobian's columns [z_i x (tcp - p_i); z_i] with z_i the axis of joint i (z of body i + 1), and
+  // S with the linear rows times 1 / reach (J itself is not stored: calc_tip_jacobian gives its bits
+  // from the poses, where it is needed)
+  T J[6][6], S[6][6];
+  for (int i = 0; i < 6; ++i) {
+    const T* axis = R[i + 1].m[2];
+    T d[3];
+    for (int r = 0; r < 3; ++r) d[r] = tcp[r] - p[i + 1][r];
+    cross(axis, d, J[i]);
+    for (int r = 0; r < 3; ++r) J[i][3 + r] = axis[r];
+    for (int r = 0; r < 3; ++r) {
+      S[i][r] = J[i][r] * target.inv_reach;
+      S[i][3 + r] = J[i][3 + r];
+    }
+  }
+  // the residual towards the target: position (scaled) and the small rotation of R_target R_tip^T
+  T e[6];
+  for (int r = 0; r < 3; ++r) e[r] = (target.p_tcp[r] - tcp[r]) * target.inv_reach;
+  auto rot = [&](int i, int j) {  // (R_target R_tip^T)(i, j)
+    const double* A = target.R_tip[i];
+    return A[0] * Rt.m[0][j] + A[1] * Rt.m[1][j] + A[2] * Rt.m[2][j];
+  };
+  e[3] = 0.5 * (rot(2, 1) - rot(1, 2));
+  e[4] = 0.5 * (rot(0, 2) - rot(2, 0));
+  e[5] = 0.5 * (rot(1, 0) - rot(0, 1));
+  for (int r = 0; r < 6; ++r) Ln::store(e[r], out.residual, r);
+  // S^-1 by blocks S = [P Q; Rw D]: Di = D^-1, X = Q Di, C = P - X Rw, lower = -(Di Rw) C^-1,
+  // S^-1 = [C^-1, -C^-1 X; lower, Di - lower X]
+  M3<T> P, Q, Rw, D;
+  for (int col = 0; col < 3; ++col)
+    for (int r = 0; r < 3; ++r) {
+      P.m[col][r] = S[col][r];
+      Q.m[col][r] = S[3 + col][r];
+      Rw.m[col][r] = S[col][3 + r];
+      D.m[col][r] = S[3 + col][3 + r];
+    }
+  typename Ln::Mask ok_D, ok_C;
+  const M3<T> Di = invert3(D, 0.05, ok_D);
+  const M3<T> X = product(Q, Di);
+  const M3<T> XR = product(X, Rw);
+  M3<T> C;
+  for (int col = 0; col < 3; ++col)
+    for (int r = 0; r < 3; ++r) C.m[col][r] = P.m[col][r] - XR.m[col][r];
+  const M3<T> Ci = invert3(C, 1e-12, ok_C);
+  const M3<T> DiR = product(Di, Rw);
+  const M3<T> DiRCi = product(DiR, Ci);
+  const M3<T> CiX = product(Ci, X);
+  M3<T> lower;
+  for (int col = 0; col < 3; ++col)
+    for (int r = 0; r < 3; ++r) lower.m[col][r] = -DiRCi.m[col][r];
+  const M3<T> lowerX = product(lower, X);
+  T inv[6][6];
+  for (int col = 0; col < 3; ++col)
+    for (int r = 0; r < 3; ++r) {
+      inv[col][r] = Ci.m[col][r];
+      inv[3 + col][r] = -CiX.m[col][r];
+      inv[col][3 + r] = lower.m[col][r];
+      inv[3 + col][3 + r] = Di.m[col][r] - lowerX.m[col][r];
+    }
+  T V[6];
+  for (int r = 0; r < 6; ++r) V[r] = Ln::broadcast(target.V_scaled[r]);
+  T newton[6], rates[6], size, sq_norm;
+  arm_products(inv, e, V, newton, size, sq_norm, rates);
+  for (int col = 0; col < 6; ++col)
+    for (int r = 0; r < 6; ++r) Ln::store(inv[col][r], out.S_inv, 6 * col + r);
+  for (int r = 0; r < 6; ++r) {
+    Ln::store(newton[r], out.newton, r);
+    Ln::store(rates[r], out.rates, r);
+  }
+  Ln::store(size, out.scalars, 0);
+  Ln::store(sq_norm, out.scalars, 1);
+  return Ln::failed(ok_D & ok_C);
+}
+
+}  // namespace
+}  // namespace lanes
+}  // namespace wearplace

@@ -1,0 +1,166 @@
+#include "kinematics/arm_lanes.hpp"
+
+#include <cstring>
+
+#include <gtest/gtest.h>
+
+#include "test_arms.hpp"
+#include "test_support.hpp"
+
+namespace wearplace {
+namespace {
+
+using testing::RandomStates;
+
+// one state's inputs and its evaluation
+struct State {
+  Vector6 q, c, s;
+  KinematicsData data;
+  ArmEvaluation eval;
+  explicit State(const RobotModel& model) : data(model) {}
+};
+
+void set_angles(State& st, const VectorX& q) {
+  st.q = q;
+  for (int j = 0; j < 6; ++j) {
+    st.c[j] = std::cos(q[j]);
+    st.s[j] = std::sin(q[j]);
+  }
+}
+
+void evaluate(const ArmTarget& target, std::vector<State>& states, std::size_t first, std::size_t count) {
+  std::vector<const Vector6*> q, c, s;
+  std::vector<ArmEvaluation*> out;
+  for (std::size_t i = first; i < first + count; ++i) {
+    states[i].eval.data = &states[i].data;  // (the vector may have moved them)
+    q.push_back(&states[i].q);
+    c.push_back(&states[i].c);
+    s.push_back(&states[i].s);
+    out.push_back(&states[i].eval);
+  }
+  evaluate_arms(target, q.data(), c.data(), s.data(), out.data(), static_cast<int>(count));
+}
+
+ArmTarget some_target(RandomStates& random, double reach) {
+  ArmTarget t;
+  const VectorX r = random.uniform(9, 1.0);
+  t.R_tip = rotation_from_rpy(3 * r[0], 3 * r[1], 3 * r[2]);
+  t.p_tcp = Vector3(r[3], r[4], 0.3 + 0.2 * r[5]) * 0.4;
+  t.p_TipTcp = Vector3(0.01, -0.02, 0.08);
+  t.inv_reach = 1.0 / reach;
+  const VectorX v = random.uniform(6, 0.5);
+  t.V_scaled = v;
+  t.V_scaled.head<3>() *= t.inv_reach;
+  return t;
+}
+
+bool same_bits(const double* a, const double* b, std::size_t n) { return std::memcmp(a, b, n * sizeof(double)) == 0; }
+
+TEST(ArmLanes, TakeArmsWhoseJointFramesAreTurnedByQuarterTurnsOnly) {
+  EXPECT_TRUE(arm_lanes_supported(KinematicsData(testing::ur3_arm().model)));
+  // these write pi/2 to 12 digits: a cosine of 5e-12 is not a quarter turn (KinematicsData::AxisMap)
+  for (const char* urdf : {"tests/data/ur5_kinematics.urdf", "tests/data/ur10_kinematics.urdf"})
+    EXPECT_FALSE(arm_lanes_supported(KinematicsData(load_robot(testing::source_path(urdf))))) << urdf;
+  // a calibrated UR: its joint frames are turned by small angles, not quarter turns
+  EXPECT_FALSE(arm_lanes_supported(KinematicsData(load_robot(testing::source_path("tests/data/ur3_calibrated_kinematics.urdf")))));
+  EXPECT_FALSE(arm_lanes_supported(KinematicsData(testing::tilted_arm().model)));
+}
+
+TEST(ArmLanes, AgreeWithTheForwardKinematicsTheJacobianAndEigensInverse) {
+  // every output against an independent computation: our scalar forward kinematics (the same
+  // arithmetic: bit for bit), the Jacobian to rounding, S^-1, the Newton step and the rates against
+  // Eigen's inverse; q5 = 0.03 among them (near the wrist singularity, where the wrist block is too
+  // close to singular for the blocks and invert6 takes over)
+  const testing::Arm arm = testing::ur3_arm();
+  const double reach = 0.5;
+  RandomStates random(5);
+  KinematicsData reference(arm.model);
+  Jacobian J(6, 6);
+  int checked = 0, wrist = 0;
+  for (int round = 0; round < 60; ++round) {
+    const ArmTarget target = some_target(random, reach);
+    std::vector<State> states;
+    for (int i = 0; i < 7; ++i) {
+      states.emplace_back(arm.model);
+      VectorX q = random.uniform(6, M_PI);
+      if (i == 3) q[4] = 0.03;
+      set_angles(states.back(), q);
+    }
+    evaluate(target, states, 0, states.size());
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      State& st = states[i];
+      const ArmEvaluation& e = st.eval;
+      calc_forward_kinematics(arm.model, VectorX(st.q), VectorX(st.c), VectorX(st.s), reference);
+      for (int b = 1; b <= 6; ++b)
+        ASSERT_TRUE(same_bits(st.data.X_RB[b].matrix().data(), reference.X_RB[b].matrix().data(), 16)) << round << " " << i << " body " << b;
+      ASSERT_TRUE(same_bits(st.data.X_RTip.matrix().data(), reference.X_RTip.matrix().data(), 16)) << round << " " << i;
+      calc_tip_jacobian(arm.model, reference, target.p_TipTcp, J);
+      // arm_jacobian makes it from the poses (calc_tip_jacobian itself): the test of the poses above
+      EXPECT_TRUE(same_bits(arm_jacobian(st.eval, target.p_TipTcp).data(), Matrix6(J).data(), 36)) << round << " " << i;
+      Matrix6 S = J;
+      S.topRows<3>() *= target.inv_reach;
+      const Vector3 tcp = reference.X_RTip * target.p_TipTcp;
+      Vector6 residual;
+      residual.head<3>() = (target.p_tcp - tcp) * target.inv_reach;
+      const Matrix3 R = target.R_tip * reference.X_RTip.linear().transpose();
+      residual.tail<3>() = 0.5 * Vector3(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));
+      EXPECT_LT((e.residual - residual).cwiseAbs().maxCoeff(), 1e-14) << round << " " << i;
+      if (calc_singularity_measure(J, reach) < 1e-4) continue;
+      if (std::abs(st.s[4]) < 0.05) ++wrist;
+      ASSERT_TRUE(e.invertible) << round << " " << i;
+      const Matrix6 eigen = S.inverse();
+      const double scale = eigen.norm();
+      EXPECT_LT((e.S_inv - eigen).norm() / scale, 1e-12) << round << " " << i;
+      EXPECT_NEAR(e.inv_sq_norm, eigen.squaredNorm(), 1e-11 * eigen.squaredNorm()) << round << " " << i;
+      const Vector6 newton = eigen * residual, rates = eigen * target.V_scaled;
+      EXPECT_LT((e.newton - newton).norm(), 1e-12 * scale * residual.norm() + 1e-300) << round << " " << i;
+      EXPECT_DOUBLE_EQ(e.newton_size, e.newton.cwiseAbs().maxCoeff()) << round << " " << i;
+      EXPECT_LT((e.rates - rates).norm(), 1e-12 * scale * target.V_scaled.norm()) << round << " " << i;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 300);
+  EXPECT_GE(wrist, 60);  // every q5 = 0.03 state (invert6's Gauss-Jordan) was checked
+}
+
+TEST(ArmLanes, GiveEachStateTheSameBitsAloneAndInLanesOfFour) {
+  // 11 states: two batches of four and one of three (padded), against each alone; one in each batch
+  // near the wrist singularity, whose blocks fail and which invert6 finishes. The four lanes with
+  // AVX2 (where this CPU has it) and in SSE2 halves.
+  const testing::Arm arm = testing::ur3_arm();
+  RandomStates random(9);
+  for (int round = 0; round < 40; ++round) {
+    const bool baseline = round % 2 == 1;
+    if (baseline) set_arm_lanes_isa(ArmLanesIsa::kBaseline);
+    const ArmTarget target = some_target(random, 0.6);
+    std::vector<State> together, alone;
+    for (int i = 0; i < 11; ++i) {
+      together.emplace_back(arm.model);
+      alone.emplace_back(arm.model);
+      VectorX q = random.uniform(6, M_PI);
+      if (i % 4 == 1) q[4] = M_PI - 0.02;
+      set_angles(together.back(), q);
+      set_angles(alone.back(), q);
+    }
+    evaluate(target, together, 0, together.size());
+    set_arm_lanes_isa(ArmLanesIsa::kBest);
+    for (std::size_t i = 0; i < alone.size(); ++i) evaluate(target, alone, i, 1);
+    for (std::size_t i = 0; i < alone.size(); ++i) {
+      const ArmEvaluation &a = alone[i].eval, &b = together[i].eval;
+      EXPECT_TRUE(same_bits(arm_jacobian(alone[i].eval, target.p_TipTcp).data(), arm_jacobian(together[i].eval, target.p_TipTcp).data(), 36));
+      for (int body = 1; body <= 6; ++body)
+        EXPECT_TRUE(same_bits(alone[i].data.X_RB[body].data(), together[i].data.X_RB[body].data(), 16)) << round << " " << i;
+      EXPECT_TRUE(same_bits(alone[i].data.X_RTip.data(), together[i].data.X_RTip.data(), 16)) << round << " " << i;
+      EXPECT_EQ(a.invertible, b.invertible) << round << " " << i;
+      EXPECT_TRUE(same_bits(a.S_inv.data(), b.S_inv.data(), 36)) << round << " " << i;
+      EXPECT_TRUE(same_bits(a.residual.data(), b.residual.data(), 6)) << round << " " << i;
+      EXPECT_TRUE(same_bits(a.newton.data(), b.newton.data(), 6)) << round << " " << i;
+      EXPECT_TRUE(same_bits(a.rates.data(), b.rates.data(), 6)) << round << " " << i;
+      EXPECT_TRUE(same_bits(&a.newton_size, &b.newton_size, 1)) << round << " " << i;
+      EXPECT_TRUE(same_bits(&a.inv_sq_norm, &b.inv_sq_norm, 1)) << round << " " << i;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace wearplace
