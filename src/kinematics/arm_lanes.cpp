@@ -25,6 +25,7 @@ void point_at(ArmEvaluation& e, double* scalars, int lane, LaneTargets& t) {
   t.residual[lane] = e.residual.data();
   t.newton[lane] = e.newton.data();
   t.rates[lane] = e.rates.data();
+  t.accelerations[lane] = e.accelerations.data();
   t.scalars[lane] = scalars;
 }
 
@@ -37,6 +38,7 @@ void finish_by_invert6(const ArmTarget& target, const lanes::Target& plain, ArmE
   if (!e.invertible) {
     e.newton.setZero();
     e.rates.setZero();
+    e.accelerations.setZero();
     e.newton_size = INFINITY;
     e.inv_sq_norm = INFINITY;
     return;
@@ -45,7 +47,11 @@ void finish_by_invert6(const ArmTarget& target, const lanes::Target& plain, ArmE
   for (int col = 0; col < 6; ++col)
     for (int r = 0; r < 6; ++r) inv[col][r] = e.S_inv(r, col);
   lanes::arm_products<double>(inv, e.residual.data(), plain.V_scaled, e.newton.data(), e.newton_size, e.inv_sq_norm,
-                       e.rates.data());
+                              e.rates.data());
+  // q'' from S^-1 as the kernel makes it (calc_tip_bias_acceleration: the same recursion, in Eigen)
+  Vector6 x = target.A - calc_tip_bias_acceleration(*e.data, e.rates, target.p_TipTcp);
+  x.head<3>() *= target.inv_reach;
+  e.accelerations = e.S_inv * x;
 }
 
 // the kernel over `lanes` states (1 or 4) from `first`; pad: the 4-lane kernel for fewer states, the
@@ -67,7 +73,7 @@ void run_kernel(const lanes::Layout& layout, const ArmTarget& target, const lane
     return;
   }
   struct Pad {
-    double body[7][16], S_inv[36], residual[6], newton[6], rates[6];
+    double body[7][16], S_inv[36], residual[6], newton[6], rates[6], accelerations[6];
   } pad;
   const double* cp[4];
   const double* sp[4];
@@ -83,6 +89,7 @@ void run_kernel(const lanes::Layout& layout, const ArmTarget& target, const lane
       t.residual[l] = pad.residual;
       t.newton[l] = pad.newton;
       t.rates[l] = pad.rates;
+      t.accelerations[l] = pad.accelerations;
       t.scalars[l] = scalars[l];
     }
   }
@@ -131,7 +138,10 @@ lanes::Target plain_target(const ArmTarget& target) {
     out.p_TipTcp[r] = target.p_TipTcp[r];
   }
   out.inv_reach = target.inv_reach;
-  for (int r = 0; r < 6; ++r) out.V_scaled[r] = target.V_scaled[r];
+  for (int r = 0; r < 6; ++r) {
+    out.V_scaled[r] = target.V_scaled[r];
+    out.A[r] = target.A[r];
+  }
   return out;
 }
 

@@ -3,7 +3,8 @@
 //
 // At every sample the path tracker evaluates each branch it follows at a predicted q: forward
 // kinematics, the tip Jacobian J, the inverse of the scaled Jacobian S = diag(I / reach, I) J, the
-// Newton step towards the sample's pose and the joint rates. The branches are independent, so they go
+// Newton step towards the sample's pose, the joint rates and accelerations (the bias acceleration
+// Jdot qdot by the forward recursion of calc_tip_bias_acceleration). The branches are independent, so they go
 // through the same arithmetic side by side in SIMD lanes (4 doubles, AVX2 where the CPU has it, two
 // SSE2 halves elsewhere). Each lane does exactly the operations a single state does alone, in the same
 // order, and no operation mixes lanes: a state's numbers are the same bit for bit whether it is
@@ -23,7 +24,8 @@ struct ArmTarget {
   Vector3 p_tcp = Vector3::Zero();      // the TCP's position, root frame
   Vector3 p_TipTcp = Vector3::Zero();   // the TCP in the tip frame
   double inv_reach = 1.0;               // 1 / reach (1/m): the scale of the linear rows
-  Vector6 V_scaled = Vector6::Zero();   // the TCP's twist (or any 6-vector) with the linear rows times inv_reach
+  Vector6 V_scaled = Vector6::Zero();   // the TCP's twist with the linear rows times inv_reach
+  Vector6 A = Vector6::Zero();          // the TCP's acceleration [linear; angular]
 };
 
 // One arm state's results. `data` (made for the arm) receives the poses of bodies 1 to 6 and the tip.
@@ -38,6 +40,8 @@ struct ArmEvaluation {
   double newton_size = INFINITY;       // max |newton_j| (infinite where not invertible)
   double inv_sq_norm = INFINITY;       // |S^-1|_F^2 (infinite where not invertible)
   Vector6 rates = Vector6::Zero();     // S^-1 V_scaled = J^-1 V (zero where not invertible)
+  // J^-1 (A - Jdot qdot) with qdot = rates: the joint accelerations (zero where not invertible)
+  Vector6 accelerations = Vector6::Zero();
 };
 
 // The evaluation's Jacobian, made from its poses where it is first asked for (calc_tip_jacobian: the

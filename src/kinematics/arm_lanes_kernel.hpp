@@ -42,6 +42,7 @@ struct Target {
   double p_tcp[3], p_TipTcp[3];
   double inv_reach;
   double V_scaled[6];
+  double A[6];  // the TCP's acceleration (unscaled)
 };
 
 // Where each lane's results go (Eigen's column-major storage)
@@ -51,6 +52,7 @@ struct LaneTargets {
   double* residual[4];
   double* newton[4];
   double* rates[4];
+  double* accelerations[4];
   double* scalars[4];  // newton_size, inv_sq_norm
 };
 
@@ -298,6 +300,47 @@ int arm_kernel(const Layout& layout, const Target& target, const double* const* 
   for (int r = 0; r < 6; ++r) V[r] = Ln::broadcast(target.V_scaled[r]);
   T newton[6], rates[6], size, sq_norm;
   arm_products(inv, e, V, newton, size, sq_norm, rates);
+  // the bias acceleration Jdot qdot at qdot = the rates (a forward recursion with qddot = 0, as
+  // calc_tip_bias_acceleration), then q'' = S^-1 D (A - bias)
+  T w[3], al[3], a[3], o[3], t1[3], t2[3], t3[3], u[3];
+  for (int r = 0; r < 3; ++r) {
+    w[r] = R[1].m[2][r] * rates[0];  // the root at rest: the first joint adds its angular velocity only
+    al[r] = Ln::broadcast(0.0);
+    a[r] = Ln::broadcast(0.0);
+    o[r] = p[1][r];
+  }
+  for (int i = 1; i < 6; ++i) {
+    const T* axis = R[i + 1].m[2];
+    T rr[3];
+    for (int r = 0; r < 3; ++r) rr[r] = p[i + 1][r] - o[r];
+    cross(al, rr, t1);
+    cross(w, rr, t2);
+    cross(w, t2, t3);
+    for (int r = 0; r < 3; ++r) {
+      a[r] = a[r] + (t1[r] + t3[r]);
+      u[r] = axis[r] * rates[i];
+    }
+    cross(w, u, t1);
+    for (int r = 0; r < 3; ++r) {
+      al[r] = al[r] + t1[r];
+      w[r] = w[r] + u[r];
+      o[r] = p[i + 1][r];
+    }
+  }
+  T rr[3], x[6];
+  for (int r = 0; r < 3; ++r) rr[r] = tcp[r] - o[r];
+  cross(al, rr, t1);
+  cross(w, rr, t2);
+  cross(w, t2, t3);
+  for (int r = 0; r < 3; ++r) {
+    x[r] = (target.A[r] - (a[r] + (t1[r] + t3[r]))) * target.inv_reach;
+    x[3 + r] = target.A[3 + r] - al[r];
+  }
+  for (int r = 0; r < 6; ++r) {
+    T v = inv[0][r] * x[0];
+    for (int k = 1; k < 6; ++k) v = v + inv[k][r] * x[k];
+    Ln::store(v, out.accelerations, r);
+  }
   for (int col = 0; col < 6; ++col)
     for (int r = 0; r < 6; ++r) Ln::store(inv[col][r], out.S_inv, 6 * col + r);
   for (int r = 0; r < 6; ++r) {

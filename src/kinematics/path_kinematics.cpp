@@ -415,6 +415,7 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
     target.R_tip = X_tip.linear();
     target.p_tcp = points[k].X_BaseTcp.translation();
     target.V_scaled = scale_rows(points[k].V_u);
+    target.A = points[k].A_u;
     // each branch's prediction, and its Newton start where it is clear of singular places: the Newton
     // starts of all branches evaluated at once where the lanes take the arm
     batch_q.clear();
@@ -616,6 +617,8 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
                                 !(*solved_ddq)[k - 1];
       if (extrapolated) {
         ddq = tr.ddq_prev + tr.dddq_prev * du_last;
+      } else if (lanes) {
+        if constexpr (six) ddq = ev.accelerations;  // (made with the rates by the lanes)
       } else {
         Vector6 bias;
         if constexpr (N == 6) {

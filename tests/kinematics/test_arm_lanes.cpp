@@ -51,6 +51,7 @@ ArmTarget some_target(RandomStates& random, double reach) {
   const VectorX v = random.uniform(6, 0.5);
   t.V_scaled = v;
   t.V_scaled.head<3>() *= t.inv_reach;
+  t.A = random.uniform(6, 2.0);
   return t;
 }
 
@@ -116,6 +117,11 @@ TEST(ArmLanes, AgreeWithTheForwardKinematicsTheJacobianAndEigensInverse) {
       EXPECT_LT((e.newton - newton).norm(), 1e-12 * scale * residual.norm() + 1e-300) << round << " " << i;
       EXPECT_DOUBLE_EQ(e.newton_size, e.newton.cwiseAbs().maxCoeff()) << round << " " << i;
       EXPECT_LT((e.rates - rates).norm(), 1e-12 * scale * target.V_scaled.norm()) << round << " " << i;
+      // q'' = J^-1 (A - Jdot qdot) with the bias acceleration of calc_tip_bias_acceleration
+      Vector6 x = target.A - calc_tip_bias_acceleration(reference, rates, target.p_TipTcp);
+      x.head<3>() *= target.inv_reach;
+      const Vector6 accelerations = eigen * x;
+      EXPECT_LT((e.accelerations - accelerations).norm(), 1e-11 * scale * (x.norm() + 1.0)) << round << " " << i;
       ++checked;
     }
   }
@@ -156,6 +162,7 @@ TEST(ArmLanes, GiveEachStateTheSameBitsAloneAndInLanesOfFour) {
       EXPECT_TRUE(same_bits(a.residual.data(), b.residual.data(), 6)) << round << " " << i;
       EXPECT_TRUE(same_bits(a.newton.data(), b.newton.data(), 6)) << round << " " << i;
       EXPECT_TRUE(same_bits(a.rates.data(), b.rates.data(), 6)) << round << " " << i;
+      EXPECT_TRUE(same_bits(a.accelerations.data(), b.accelerations.data(), 6)) << round << " " << i;
       EXPECT_TRUE(same_bits(&a.newton_size, &b.newton_size, 1)) << round << " " << i;
       EXPECT_TRUE(same_bits(&a.inv_sq_norm, &b.inv_sq_norm, 1)) << round << " " << i;
     }
