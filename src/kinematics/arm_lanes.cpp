@@ -8,8 +8,8 @@ namespace wearplace {
 
 namespace {
 
-using lanes::LaneTargets;
 using lanes::Lane4;
+using lanes::LaneTargets;
 
 std::atomic<bool> baseline_only{false};
 
@@ -27,81 +27,6 @@ void point_at(ArmEvaluation& e, double* scalars, int lane, LaneTargets& t) {
   t.rates[lane] = e.rates.data();
   t.accelerations[lane] = e.accelerations.data();
   t.scalars[lane] = scalars;
-}
-
-// a lane whose blocks failed: S^-1 from invert6 (Gauss-Jordan where the blocks fail), and the products
-// by the same lane arithmetic as the kernel's
-void finish_by_invert6(const ArmTarget& target, const lanes::Target& plain, ArmEvaluation& e) {
-  Matrix6 S = arm_jacobian(e, target.p_TipTcp);
-  S.topRows<3>() *= target.inv_reach;
-  e.invertible = invert6(S, e.S_inv);
-  if (!e.invertible) {
-    e.newton.setZero();
-    e.rates.setZero();
-    e.accelerations.setZero();
-    e.newton_size = INFINITY;
-    e.inv_sq_norm = INFINITY;
-    return;
-  }
-  double inv[6][6];
-  for (int col = 0; col < 6; ++col)
-    for (int r = 0; r < 6; ++r) inv[col][r] = e.S_inv(r, col);
-  lanes::arm_products<double>(inv, e.residual.data(), plain.V_scaled, e.newton.data(), e.newton_size, e.inv_sq_norm,
-                              e.rates.data());
-  // q'' from S^-1 as the kernel makes it (calc_tip_bias_acceleration: the same recursion, in Eigen)
-  Vector6 x = target.A - calc_tip_bias_acceleration(*e.data, e.rates, target.p_TipTcp);
-  x.head<3>() *= target.inv_reach;
-  e.accelerations = e.S_inv * x;
-}
-
-// the kernel over `lanes` states (1 or 4) from `first`; pad: the 4-lane kernel for fewer states, the
-// missing lanes repeating the last state into scratch
-void run_kernel(const lanes::Layout& layout, const ArmTarget& target, const lanes::Target& plain, const Vector6* const* c,
-                const Vector6* const* s, ArmEvaluation* const* out, int count) {
-  double scalars[4][2];
-  LaneTargets t;
-  if (count == 1) {
-    point_at(*out[0], scalars[0], 0, t);
-    const double* cp[1] = {c[0]->data()};
-    const double* sp[1] = {s[0]->data()};
-    const int failed = lanes::arm_kernel<double>(layout, plain, cp, sp, t);
-    out[0]->J_ready = false;
-    out[0]->newton_size = scalars[0][0];
-    out[0]->inv_sq_norm = scalars[0][1];
-    out[0]->invertible = failed == 0;
-    if (failed) finish_by_invert6(target, plain, *out[0]);
-    return;
-  }
-  struct Pad {
-    double body[7][16], S_inv[36], residual[6], newton[6], rates[6], accelerations[6];
-  } pad;
-  const double* cp[4];
-  const double* sp[4];
-  for (int l = 0; l < 4; ++l) {
-    const int from = l < count ? l : count - 1;
-    cp[l] = c[from]->data();
-    sp[l] = s[from]->data();
-    if (l < count) {
-      point_at(*out[l], scalars[l], l, t);
-    } else {
-      for (int b = 0; b < 7; ++b) t.body[b][l] = pad.body[b];
-      t.S_inv[l] = pad.S_inv;
-      t.residual[l] = pad.residual;
-      t.newton[l] = pad.newton;
-      t.rates[l] = pad.rates;
-      t.accelerations[l] = pad.accelerations;
-      t.scalars[l] = scalars[l];
-    }
-  }
-  const int failed = use_avx2() ? lanes::kernel4_avx2(layout, plain, cp, sp, t) : lanes::arm_kernel<Lane4>(layout, plain, cp, sp, t);
-  for (int l = 0; l < count; ++l) {
-    ArmEvaluation& e = *out[l];
-    e.J_ready = false;
-    e.newton_size = scalars[l][0];
-    e.inv_sq_norm = scalars[l][1];
-    e.invertible = !(failed & (1 << l));
-    if (!e.invertible) finish_by_invert6(target, plain, e);
-  }
 }
 
 lanes::Layout layout_of(const KinematicsData& data) {
@@ -147,6 +72,97 @@ lanes::Target plain_target(const ArmTarget& target) {
 
 }  // namespace
 
+bool ArmLanes::supports(const KinematicsData& data) {
+  if (data.links.size() != 6 || data.X_RB.size() < 7 || data.tip_body < 0 || data.tip_body > 6) return false;
+  for (const KinematicsData::Link& link : data.links)
+    if (!link.mapped) return false;
+  return true;
+}
+
+ArmLanes::ArmLanes(const KinematicsData& data) : layout_(layout_of(data)) {}
+
+void ArmLanes::set_target(const ArmTarget& target) {
+  target_ = target;
+  plain_ = plain_target(target);
+}
+
+void ArmLanes::evaluate(const Vector6* const* c, const Vector6* const* s, ArmEvaluation* const* out, int count) const {
+  int i = 0;
+  for (; count - i >= 4; i += 4) run(c + i, s + i, out + i, 4);
+  const int rest = count - i;
+  if (rest > 0) run(c + i, s + i, out + i, rest);
+}
+
+// a lane whose blocks failed: S^-1 from invert6 (Gauss-Jordan where the blocks fail), and the products
+// by the same lane arithmetic as the kernel's
+void ArmLanes::finish_by_invert6(ArmEvaluation& e) const {
+  Matrix6 S = arm_jacobian(e, target_.p_TipTcp);
+  S.topRows<3>() *= target_.inv_reach;
+  e.invertible = invert6(S, e.S_inv);
+  if (!e.invertible) {
+    e.newton.setZero();
+    e.rates.setZero();
+    e.accelerations.setZero();
+    e.newton_size = INFINITY;
+    e.inv_sq_norm = INFINITY;
+    return;
+  }
+  double inv[6][6];
+  for (int col = 0; col < 6; ++col)
+    for (int r = 0; r < 6; ++r) inv[col][r] = e.S_inv(r, col);
+  lanes::arm_products<double>(inv, e.residual.data(), plain_.V_scaled, e.newton.data(), e.newton_size, e.inv_sq_norm,
+                              e.rates.data());
+  // q'' from this S^-1 (calc_tip_bias_acceleration: the kernel's recursion, in Eigen)
+  Vector6 x = target_.A - calc_tip_bias_acceleration(*e.data, e.rates, target_.p_TipTcp);
+  x.head<3>() *= target_.inv_reach;
+  e.accelerations = e.S_inv * x;
+}
+
+// the kernel over `count` states (1 to 4): the 4-lane kernel for 2 or more, the missing lanes repeating
+// the last state into scratch
+void ArmLanes::run(const Vector6* const* c, const Vector6* const* s, ArmEvaluation* const* out, int count) const {
+  double scalars[4][2];
+  LaneTargets t;
+  int failed = 0;
+  if (count == 1) {
+    point_at(*out[0], scalars[0], 0, t);
+    const double* cp[1] = {c[0]->data()};
+    const double* sp[1] = {s[0]->data()};
+    failed = lanes::arm_kernel<double>(layout_, plain_, cp, sp, t);
+  } else {
+    struct Pad {
+      double body[7][16], S_inv[36], residual[6], newton[6], rates[6], accelerations[6];
+    } pad;
+    const double* cp[4];
+    const double* sp[4];
+    for (int l = 0; l < 4; ++l) {
+      const int from = l < count ? l : count - 1;
+      cp[l] = c[from]->data();
+      sp[l] = s[from]->data();
+      if (l < count) {
+        point_at(*out[l], scalars[l], l, t);
+        continue;
+      }
+      for (int b = 0; b < 7; ++b) t.body[b][l] = pad.body[b];
+      t.S_inv[l] = pad.S_inv;
+      t.residual[l] = pad.residual;
+      t.newton[l] = pad.newton;
+      t.rates[l] = pad.rates;
+      t.accelerations[l] = pad.accelerations;
+      t.scalars[l] = scalars[l];
+    }
+    failed = use_avx2() ? lanes::kernel4_avx2(layout_, plain_, cp, sp, t) : lanes::arm_kernel<Lane4>(layout_, plain_, cp, sp, t);
+  }
+  for (int l = 0; l < count; ++l) {
+    ArmEvaluation& e = *out[l];
+    e.J_ready = false;
+    e.newton_size = scalars[l][0];
+    e.inv_sq_norm = scalars[l][1];
+    e.invertible = !(failed & (1 << l));
+    if (!e.invertible) finish_by_invert6(e);
+  }
+}
+
 const Matrix6& arm_jacobian(ArmEvaluation& e, const Vector3& p_TipTcp) {
   if (!e.J_ready) calc_tip_jacobian(*e.data, p_TipTcp, e.J);
   e.J_ready = true;
@@ -154,24 +170,5 @@ const Matrix6& arm_jacobian(ArmEvaluation& e, const Vector3& p_TipTcp) {
 }
 
 void set_arm_lanes_isa(ArmLanesIsa isa) { baseline_only = isa == ArmLanesIsa::kBaseline; }
-
-bool arm_lanes_supported(const KinematicsData& data) {
-  if (data.links.size() != 6 || data.X_RB.size() < 7 || data.tip_body < 0 || data.tip_body > 6) return false;
-  for (const KinematicsData::Link& link : data.links)
-    if (!link.mapped) return false;
-  return true;
-}
-
-void evaluate_arms(const ArmTarget& target, const Vector6* const* q, const Vector6* const* c, const Vector6* const* s,
-                   ArmEvaluation* const* out, int count) {
-  (void)q;  // every joint is revolute: the cosines and sines are all the kernel reads
-  if (count <= 0) return;
-  const lanes::Layout layout = layout_of(*out[0]->data);
-  const lanes::Target plain = plain_target(target);
-  int i = 0;
-  for (; count - i >= 4; i += 4) run_kernel(layout, target, plain, c + i, s + i, out + i, 4);
-  const int rest = count - i;
-  if (rest > 0) run_kernel(layout, target, plain, c + i, s + i, out + i, rest);
-}
 
 }  // namespace wearplace

@@ -14,6 +14,7 @@
 // It takes arms whose 6 joints all turn about z of joint frames that their parents' frames carry over
 // unturned or turned by quarter turns (KinematicsData::Link::mapped): every UR, and most 6R URDFs.
 
+#include "kinematics/arm_lanes_types.hpp"
 #include "kinematics/joint_rates.hpp"
 
 namespace wearplace {
@@ -48,14 +49,25 @@ struct ArmEvaluation {
 // same bits as the kernel's own).
 const Matrix6& arm_jacobian(ArmEvaluation& e, const Vector3& p_TipTcp);
 
-// Whether evaluate_arms takes the arm of `data` (6 joints, every one mapped).
-bool arm_lanes_supported(const KinematicsData& data);
+// The evaluation of one arm's states (made once per arm, its target set at each sample).
+class ArmLanes {
+ public:
+  // whether it takes the arm of `data` (6 joints, every one mapped)
+  static bool supports(const KinematicsData& data);
+  explicit ArmLanes(const KinematicsData& data);  // supports(data)
+  void set_target(const ArmTarget& target);
+  // evaluates `count` states: the cosines c[i] and sines s[i] of q into out[i]. S^-1 by 3 x 3 blocks
+  // through the Schur complement of the wrist block (as invert6), with invert6 itself for a state
+  // whose blocks are not well conditioned.
+  void evaluate(const Vector6* const* c, const Vector6* const* s, ArmEvaluation* const* out, int count) const;
 
-// Evaluates `count` states: q[i] with its cosines c[i] and sines s[i] into out[i]. S^-1 by 3 x 3 blocks
-// through the Schur complement of the wrist block (as invert6), with invert6 itself for a state whose
-// blocks are not well conditioned.
-void evaluate_arms(const ArmTarget& target, const Vector6* const* q, const Vector6* const* c, const Vector6* const* s,
-                   ArmEvaluation* const* out, int count);
+ private:
+  void run(const Vector6* const* c, const Vector6* const* s, ArmEvaluation* const* out, int count) const;
+  void finish_by_invert6(ArmEvaluation& e) const;
+  lanes::Layout layout_{};
+  lanes::Target plain_{};
+  ArmTarget target_;
+};
 
 // The instruction set of the 4-lane kernel: the best the CPU has (the default), or SSE2 halves for
 // tests and benchmarks (the numbers are the same).

@@ -6,7 +6,6 @@
 //
 // Only +, -, *, / and comparisons of lanes, each lane on its own: the same IEEE operations in the same
 // order for every lane width. Both files are compiled with -ffp-contract=off (no fused multiply-add).
-
 //
 // No Eigen and no other header's inline functions here: a -mavx2 compilation of an inline function
 // shared with other files (Eigen's, the standard library's) could be the copy the linker keeps for all
@@ -14,50 +13,10 @@
 
 #include <cstdint>
 
+#include "kinematics/arm_lanes_types.hpp"
+
 namespace wearplace {
 namespace lanes {
-
-// the arm's joints as the kernel reads them (KinematicsData::Link, all mapped)
-struct Layout {
-  struct Link {
-    int index[3];  // the joint frame's turn: column j of R_RJ is sign[j] times column index[j] of R_RP
-    double sign[3];
-    int offset_count;  // the joint frame's offset, its nonzero components
-    int offset_axis[3];
-    double offset_value[3];
-  } links[6];
-  int tip_body;
-  bool tip_exact;  // the tip's turn an axis map (tip_index, tip_sign), else R_BTip[col][row]
-  int tip_index[3];
-  double tip_sign[3];
-  double R_BTip[3][3];
-  int tip_offset_count;
-  int tip_offset_axis[3];
-  double tip_offset_value[3];
-};
-
-// ArmTarget as plain numbers
-struct Target {
-  double R_tip[3][3];  // [row][col]
-  double p_tcp[3], p_TipTcp[3];
-  double inv_reach;
-  double V_scaled[6];
-  double A[6];  // the TCP's acceleration (unscaled)
-};
-
-// Where each lane's results go (Eigen's column-major storage)
-struct LaneTargets {
-  double* body[7][4];  // X_RB[1..6] and X_RTip: the 4 x 4 matrix of each
-  double* S_inv[4];
-  double* residual[4];
-  double* newton[4];
-  double* rates[4];
-  double* accelerations[4];
-  double* scalars[4];  // newton_size, inv_sq_norm
-};
-
-// the 4-lane kernel compiled for AVX2 (arm_lanes_avx2.cpp)
-int kernel4_avx2(const Layout& layout, const Target& target, const double* const* c, const double* const* s, const LaneTargets& out);
 
 namespace {
 
@@ -74,6 +33,13 @@ struct Lanes<double> {
   static double load(const double* const* p, int offset) { return p[0][offset]; }
   static double broadcast(double v) { return v; }
   static void store(double v, double* const* p, int offset) { p[0][offset] = v; }
+  static void store4(double v0, double v1, double v2, double v3, double* const* p, int offset) {
+    double* d = p[0] + offset;
+    d[0] = v0;
+    d[1] = v1;
+    d[2] = v2;
+    d[3] = v3;
+  }
   static double select(bool m, double a, double b) { return m ? a : b; }
   static double abs(double x) { return x < 0.0 ? -x : x; }
   static int failed(bool ok) { return ok ? 0 : 1; }
@@ -90,6 +56,18 @@ struct Lanes<Lane4> {
     p[1][offset] = v[1];
     p[2][offset] = v[2];
     p[3][offset] = v[3];
+  }
+  // p[l][offset + i] = v_i[l], i = 0..3: the 4 x 4 block transposed in registers, one store per lane
+  // (data movement only: the values are the lanes' own)
+  static void store4(Lane4 v0, Lane4 v1, Lane4 v2, Lane4 v3, double* const* p, int offset) {
+    const Lane4 t0 = __builtin_shuffle(v0, v1, Mask4{0, 4, 2, 6}), t1 = __builtin_shuffle(v0, v1, Mask4{1, 5, 3, 7});
+    const Lane4 t2 = __builtin_shuffle(v2, v3, Mask4{0, 4, 2, 6}), t3 = __builtin_shuffle(v2, v3, Mask4{1, 5, 3, 7});
+    const Lane4 l0 = __builtin_shuffle(t0, t2, Mask4{0, 1, 4, 5}), l1 = __builtin_shuffle(t1, t3, Mask4{0, 1, 4, 5});
+    const Lane4 l2 = __builtin_shuffle(t0, t2, Mask4{2, 3, 6, 7}), l3 = __builtin_shuffle(t1, t3, Mask4{2, 3, 6, 7});
+    __builtin_memcpy(p[0] + offset, &l0, sizeof(Lane4));
+    __builtin_memcpy(p[1] + offset, &l1, sizeof(Lane4));
+    __builtin_memcpy(p[2] + offset, &l2, sizeof(Lane4));
+    __builtin_memcpy(p[3] + offset, &l3, sizeof(Lane4));
   }
   static Lane4 select(Mask4 m, Lane4 a, Lane4 b) {
     return reinterpret_cast<Lane4>((reinterpret_cast<Mask4>(a) & m) | (reinterpret_cast<Mask4>(b) & ~m));
@@ -229,9 +207,10 @@ int arm_kernel(const Layout& layout, const Target& target, const double* const* 
   for (int b = 0; b < 7; ++b) {
     const M3<T>& Rb = b < 6 ? R[b + 1] : Rt;
     const T* pb = b < 6 ? p[b + 1] : pt;
-    for (int col = 0; col < 3; ++col)
-      for (int r = 0; r < 3; ++r) Ln::store(Rb.m[col][r], out.body[b], 4 * col + r);
-    for (int r = 0; r < 3; ++r) Ln::store(pb[r], out.body[b], 12 + r);
+    // the whole 4 x 4 matrix, its bottom row [0 0 0 1] with it (unchanged: an isometry's)
+    const T zero = Ln::broadcast(0.0), one = Ln::broadcast(1.0);
+    for (int col = 0; col < 3; ++col) Ln::store4(Rb.m[col][0], Rb.m[col][1], Rb.m[col][2], zero, out.body[b], 4 * col);
+    Ln::store4(pb[0], pb[1], pb[2], one, out.body[b], 12);
   }
   // the TCP: R_tip p_TipTcp + p_tip
   T tcp[3];
@@ -262,7 +241,9 @@ int arm_kernel(const Layout& layout, const Target& target, const double* const* 
   e[3] = 0.5 * (rot(2, 1) - rot(1, 2));
   e[4] = 0.5 * (rot(0, 2) - rot(2, 0));
   e[5] = 0.5 * (rot(1, 0) - rot(0, 1));
-  for (int r = 0; r < 6; ++r) Ln::store(e[r], out.residual, r);
+  Ln::store4(e[0], e[1], e[2], e[3], out.residual, 0);
+  Ln::store(e[4], out.residual, 4);
+  Ln::store(e[5], out.residual, 5);
   // S^-1 by blocks S = [P Q; Rw D]: Di = D^-1, X = Q Di, C = P - X Rw, lower = -(Di Rw) C^-1,
   // S^-1 = [C^-1, -C^-1 X; lower, Di - lower X]
   M3<T> P, Q, Rw, D;
@@ -336,17 +317,22 @@ int arm_kernel(const Layout& layout, const Target& target, const double* const* 
     x[r] = (target.A[r] - (a[r] + (t1[r] + t3[r]))) * target.inv_reach;
     x[3 + r] = target.A[3 + r] - al[r];
   }
+  T ddq[6];
   for (int r = 0; r < 6; ++r) {
-    T v = inv[0][r] * x[0];
-    for (int k = 1; k < 6; ++k) v = v + inv[k][r] * x[k];
-    Ln::store(v, out.accelerations, r);
+    ddq[r] = inv[0][r] * x[0];
+    for (int k = 1; k < 6; ++k) ddq[r] = ddq[r] + inv[k][r] * x[k];
   }
-  for (int col = 0; col < 6; ++col)
-    for (int r = 0; r < 6; ++r) Ln::store(inv[col][r], out.S_inv, 6 * col + r);
-  for (int r = 0; r < 6; ++r) {
-    Ln::store(newton[r], out.newton, r);
-    Ln::store(rates[r], out.rates, r);
-  }
+  auto store6 = [&](const T* v, double* const* to) {
+    Ln::store4(v[0], v[1], v[2], v[3], to, 0);
+    Ln::store(v[4], to, 4);
+    Ln::store(v[5], to, 5);
+  };
+  store6(ddq, out.accelerations);
+  // S^-1 column-major: 36 entries in 9 runs of 4
+  const T* flat = &inv[0][0];
+  for (int i = 0; i < 36; i += 4) Ln::store4(flat[i], flat[i + 1], flat[i + 2], flat[i + 3], out.S_inv, i);
+  store6(newton, out.newton);
+  store6(rates, out.rates);
   Ln::store(size, out.scalars, 0);
   Ln::store(sq_norm, out.scalars, 1);
   return Ln::failed(ok_D & ok_C);

@@ -306,7 +306,9 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
   // the arm's joints allow (arm_lanes.hpp), the branches' Newton starts are evaluated together in SIMD
   // lanes, each with the numbers it would have alone
   constexpr bool six = N == 6;
-  const bool lanes = six && arm_lanes_supported(layout);
+  const bool lanes = six && ArmLanes::supports(layout);
+  std::optional<ArmLanes> arms;
+  if (lanes) arms.emplace(layout);
   // fixed-size where the arm has 6 joints (the Jacobian and the bias acceleration unrolled)
   using Jac = std::conditional_t<six, Matrix6, Jacobian>;
   struct Evaluation {
@@ -353,11 +355,10 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
   auto evaluate_at = [&](Eval& ev, const Vec& x, const Vec& c, const Vec& s, bool newton) {
     if constexpr (six) {
       if (lanes) {
-        const Vec* xp = &x;
         const Vec* cp = &c;
         const Vec* sp = &s;
         Eval* ep = &ev;
-        evaluate_arms(target, &xp, &cp, &sp, &ep, 1);
+        arms->evaluate(&cp, &sp, &ep, 1);
         return;
       }
     }
@@ -389,7 +390,7 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
       ev.newton_size = ev.newton.cwiseAbs().maxCoeff();
     }
   };
-  std::vector<const Vec*> batch_q, batch_c, batch_s;
+  std::vector<const Vec*> batch_c, batch_s;
   std::vector<Eval*> batch_out;
   std::vector<IkSolution> common, common_all, mine;  // reused from sample to sample
   std::size_t ready = source ? 1 : points.size();  // points made so far
@@ -416,9 +417,9 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
     target.p_tcp = points[k].X_BaseTcp.translation();
     target.V_scaled = scale_rows(points[k].V_u);
     target.A = points[k].A_u;
+    if (arms) arms->set_target(target);
     // each branch's prediction, and its Newton start where it is clear of singular places: the Newton
     // starts of all branches evaluated at once where the lanes take the arm
-    batch_q.clear();
     batch_c.clear();
     batch_s.clear();
     batch_out.clear();
@@ -437,14 +438,13 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
         tr.q_newton = tr.q_pred;
         if (tr.has_dddq) tr.q_newton += tr.dddq_prev * (du * du * du / 6.0);
         advance_angles(tr.q_angles, tr.cos_prev, tr.sin_prev, tr.q_newton, tr.cos_pred, tr.sin_pred);
-        batch_q.push_back(&tr.q_newton);
         batch_c.push_back(&tr.cos_pred);
         batch_s.push_back(&tr.sin_pred);
         batch_out.push_back(&evals[static_cast<std::size_t>(&tr - trackers.data())]);
       }
     if constexpr (six) {
       if (lanes && !batch_out.empty())
-        evaluate_arms(target, batch_q.data(), batch_c.data(), batch_s.data(), batch_out.data(), static_cast<int>(batch_out.size()));
+        arms->evaluate(batch_c.data(), batch_s.data(), batch_out.data(), static_cast<int>(batch_out.size()));
     }
     auto solve_common = [&] {
       if (solved) return;

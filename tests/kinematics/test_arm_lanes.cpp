@@ -29,16 +29,17 @@ void set_angles(State& st, const VectorX& q) {
 }
 
 void evaluate(const ArmTarget& target, std::vector<State>& states, std::size_t first, std::size_t count) {
-  std::vector<const Vector6*> q, c, s;
+  std::vector<const Vector6*> c, s;
   std::vector<ArmEvaluation*> out;
   for (std::size_t i = first; i < first + count; ++i) {
     states[i].eval.data = &states[i].data;  // (the vector may have moved them)
-    q.push_back(&states[i].q);
     c.push_back(&states[i].c);
     s.push_back(&states[i].s);
     out.push_back(&states[i].eval);
   }
-  evaluate_arms(target, q.data(), c.data(), s.data(), out.data(), static_cast<int>(count));
+  ArmLanes arms(states[first].data);
+  arms.set_target(target);
+  arms.evaluate(c.data(), s.data(), out.data(), static_cast<int>(count));
 }
 
 ArmTarget some_target(RandomStates& random, double reach) {
@@ -58,13 +59,13 @@ ArmTarget some_target(RandomStates& random, double reach) {
 bool same_bits(const double* a, const double* b, std::size_t n) { return std::memcmp(a, b, n * sizeof(double)) == 0; }
 
 TEST(ArmLanes, TakeArmsWhoseJointFramesAreTurnedByQuarterTurnsOnly) {
-  EXPECT_TRUE(arm_lanes_supported(KinematicsData(testing::ur3_arm().model)));
+  EXPECT_TRUE(ArmLanes::supports(KinematicsData(testing::ur3_arm().model)));
   // these write pi/2 to 12 digits: a cosine of 5e-12 is not a quarter turn (KinematicsData::AxisMap)
   for (const char* urdf : {"tests/data/ur5_kinematics.urdf", "tests/data/ur10_kinematics.urdf"})
-    EXPECT_FALSE(arm_lanes_supported(KinematicsData(load_robot(testing::source_path(urdf))))) << urdf;
+    EXPECT_FALSE(ArmLanes::supports(KinematicsData(load_robot(testing::source_path(urdf))))) << urdf;
   // a calibrated UR: its joint frames are turned by small angles, not quarter turns
-  EXPECT_FALSE(arm_lanes_supported(KinematicsData(load_robot(testing::source_path("tests/data/ur3_calibrated_kinematics.urdf")))));
-  EXPECT_FALSE(arm_lanes_supported(KinematicsData(testing::tilted_arm().model)));
+  EXPECT_FALSE(ArmLanes::supports(KinematicsData(load_robot(testing::source_path("tests/data/ur3_calibrated_kinematics.urdf")))));
+  EXPECT_FALSE(ArmLanes::supports(KinematicsData(testing::tilted_arm().model)));
 }
 
 TEST(ArmLanes, AgreeWithTheForwardKinematicsTheJacobianAndEigensInverse) {
