@@ -255,6 +255,8 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
     Vec q_pred, q_newton, cos_pred, sin_pred;
     bool wrist_singular = false;
     bool newton_try = false;
+    bool one_step = false;     // the first Newton step was within kNewtonStep
+    bool second_step = false;  // a second Newton step was made
   };
   const std::vector<IkSolution> starts = solutions_at<Vec>(model, ur, tip_pose(0), nullptr);
   // results beyond this call's branches wait with the thread, buffers and all, for a call with more:
@@ -442,9 +444,50 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
         batch_s.push_back(&tr.sin_pred);
         batch_out.push_back(&evals[static_cast<std::size_t>(&tr - trackers.data())]);
       }
-    if constexpr (six) {
-      if (lanes && !batch_out.empty())
-        arms->evaluate(batch_c.data(), batch_s.data(), batch_out.data(), static_cast<int>(batch_out.size()));
+    // the Newton starts evaluated: together in the lanes, else one by one
+    auto evaluate_batch = [&] {
+      if constexpr (six) {
+        if (lanes) {
+          if (!batch_out.empty()) arms->evaluate(batch_c.data(), batch_s.data(), batch_out.data(), static_cast<int>(batch_out.size()));
+          return;
+        }
+      }
+      for (Tracker& tr : trackers)
+        if (tr.newton_try) evaluate_at(evals[static_cast<std::size_t>(&tr - trackers.data())], tr.q_newton, tr.cos_pred, tr.sin_pred, true);
+    };
+    evaluate_batch();
+    // a second step from the first's end where the first was short but not short enough (after a
+    // change of curvature the prediction is off by more than 1e-7, and one step leaves an error of the
+    // order of its square) and the branch is well clear of singular places: these evaluated together too
+    batch_c.clear();
+    batch_s.clear();
+    batch_out.clear();
+    bool second = false;
+    for (Tracker& tr : trackers) {
+      tr.second_step = false;
+      if (!tr.newton_try) continue;
+      Eval& ev = evals[static_cast<std::size_t>(&tr - trackers.data())];
+      const double size = ev.newton_size;
+      tr.one_step = size <= kNewtonStep;
+      if (!(size > kNewtonStep && size <= kSecondStep && tr.lower_prev >= kSecondMeasure)) continue;
+      q_second = tr.q_newton + ev.newton;
+      advance_angles(tr.q_newton, tr.cos_pred, tr.sin_pred, q_second, cos_second, sin_second);
+      tr.q_newton = q_second;
+      tr.cos_pred = cos_second;
+      tr.sin_pred = sin_second;
+      tr.second_step = true;
+      second = true;
+      batch_c.push_back(&tr.cos_pred);
+      batch_s.push_back(&tr.sin_pred);
+      batch_out.push_back(&ev);
+    }
+    if (second) {
+      if constexpr (six) {
+        if (lanes) arms->evaluate(batch_c.data(), batch_s.data(), batch_out.data(), static_cast<int>(batch_out.size()));
+      }
+      if (!lanes)
+        for (Tracker& tr : trackers)
+          if (tr.second_step) evaluate_at(evals[static_cast<std::size_t>(&tr - trackers.data())], tr.q_newton, tr.cos_pred, tr.sin_pred, true);
     }
     auto solve_common = [&] {
       if (solved) return;
@@ -494,25 +537,10 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
         // the clearance) are those at the prediction, within kNewtonStep of q. Anything else (a corner, a
         // change of the speed profile's phase, a singular place) is solved by the closed form as before.
         if (tr.newton_try) {
-          // (the lanes evaluated it with the other branches' above)
-          if (!lanes) evaluate_at(ev, q_newton, cos_pred, sin_pred, true);
-          Vector6 newton = ev.newton;
-          double size = ev.newton_size;
-          // a second step from the first's end where the first was short but not short enough (after a
-          // change of curvature the prediction is off by more than 1e-7, and one step leaves an error
-          // of the order of its square) and the branch is well clear of singular places
-          one_step = size <= kNewtonStep;
-          if (size > kNewtonStep && size <= kSecondStep && tr.lower_prev >= kSecondMeasure) {
-            q_second = q_newton + newton;
-            advance_angles(q_newton, cos_pred, sin_pred, q_second, cos_second, sin_second);
-            q_newton = q_second;
-            cos_pred = cos_second;
-            sin_pred = sin_second;
-            evaluate_at(ev, q_newton, cos_pred, sin_pred, true);
-            newton = ev.newton;
-            size = ev.newton_size;
-          }
-          if (size <= kNewtonStep) {
+          // (evaluated above, with the other branches': the first step, and the second where it was made)
+          const Vector6& newton = ev.newton;
+          one_step = tr.one_step;
+          if (ev.newton_size <= kNewtonStep) {
             q = q_newton + newton;
             evaluated = true;
             ++b.newton_steps;
