@@ -324,9 +324,13 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
     Vector6 rates;                  // S^-1 D V = J^-1 V
   };
   using Eval = std::conditional_t<six, ArmEvaluation, Evaluation>;
-  std::vector<KinematicsData> datas(trackers.size(), layout);
-  std::vector<Eval> evals(trackers.size());
+  // (kept by the thread: copied into, no allocation once they have grown)
+  thread_local std::vector<KinematicsData> datas;
+  thread_local std::vector<Eval> evals;
+  if (datas.size() < trackers.size()) datas.resize(trackers.size(), layout);
+  if (evals.size() < trackers.size()) evals.resize(trackers.size());
   for (std::size_t i = 0; i < trackers.size(); ++i) {
+    datas[i] = layout;
     evals[i].data = &datas[i];
     if constexpr (!six) evals[i].J.resize(6, n);
   }
@@ -392,8 +396,8 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
       ev.newton_size = ev.newton.cwiseAbs().maxCoeff();
     }
   };
-  std::vector<const Vec*> batch_c, batch_s;
-  std::vector<Eval*> batch_out;
+  thread_local std::vector<const Vec*> batch_c, batch_s;
+  thread_local std::vector<Eval*> batch_out;
   std::vector<IkSolution> common, common_all, mine;  // reused from sample to sample
   std::size_t ready = source ? 1 : points.size();  // points made so far
   for (std::size_t k = 0; k < points.size(); ++k) {
