@@ -8,7 +8,7 @@ namespace wearplace {
 
 namespace {
 
-using lanes::Lane4;
+using lanes::Lane2;
 using lanes::LaneTargets;
 
 std::atomic<bool> baseline_only{false};
@@ -151,7 +151,24 @@ void ArmLanes::run(const Vector6* const* c, const Vector6* const* s, ArmEvaluati
       t.accelerations[l] = pad.accelerations;
       t.scalars[l] = scalars[l];
     }
-    failed = use_avx2() ? lanes::kernel4_avx2(layout_, plain_, cp, sp, t) : lanes::arm_kernel<Lane4>(layout_, plain_, cp, sp, t);
+    if (use_avx2()) {
+      failed = lanes::kernel4_avx2(layout_, plain_, cp, sp, t);
+    } else {
+      // two SSE2 pairs: lanes 0, 1 and lanes 2, 3
+      LaneTargets upper = t;
+      auto shift = [](double** p) {
+        p[0] = p[2];
+        p[1] = p[3];
+      };
+      for (auto& b : upper.body) shift(b);
+      shift(upper.S_inv);
+      shift(upper.residual);
+      shift(upper.newton);
+      shift(upper.rates);
+      shift(upper.accelerations);
+      shift(upper.scalars);
+      failed = lanes::arm_kernel<Lane2>(layout_, plain_, cp, sp, t) | lanes::arm_kernel<Lane2>(layout_, plain_, cp + 2, sp + 2, upper) << 2;
+    }
   }
   for (int l = 0; l < count; ++l) {
     ArmEvaluation& e = *out[l];

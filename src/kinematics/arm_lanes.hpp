@@ -5,8 +5,8 @@
 // kinematics, the tip Jacobian J, the inverse of the scaled Jacobian S = diag(I / reach, I) J, the
 // Newton step towards the sample's pose, the joint rates and accelerations (the bias acceleration
 // Jdot qdot by the forward recursion of calc_tip_bias_acceleration). The branches are independent, so they go
-// through the same arithmetic side by side in SIMD lanes (4 doubles, AVX2 where the CPU has it, two
-// SSE2 halves elsewhere). Each lane does exactly the operations a single state does alone, in the same
+// through the same arithmetic side by side in SIMD lanes (4 doubles with AVX2 where the CPU has it,
+// else 2 with SSE2). Each lane does exactly the operations a single state does alone, in the same
 // order, and no operation mixes lanes: a state's numbers are the same bit for bit whether it is
 // evaluated alone or with others, and on any x86-64 CPU (the lane arithmetic is compiled without
 // fused multiply-adds).
@@ -69,8 +69,8 @@ class ArmLanes {
   ArmTarget target_;
 };
 
-// The instruction set of the 4-lane kernel: the best the CPU has (the default), or SSE2 halves for
-// tests and benchmarks (the numbers are the same).
+// The instruction set of the lanes: the best the CPU has (the default), or SSE2 pairs for tests and
+// benchmarks (the numbers are the same).
 enum class ArmLanesIsa { kBest, kBaseline };
 void set_arm_lanes_isa(ArmLanesIsa isa);
 

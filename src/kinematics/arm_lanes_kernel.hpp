@@ -20,8 +20,10 @@ namespace lanes {
 
 namespace {
 
-using Lane4 = double __attribute__((vector_size(32)));
+using Lane4 = double __attribute__((vector_size(32)));  // AVX2 registers
 using Mask4 = std::int64_t __attribute__((vector_size(32)));
+using Lane2 = double __attribute__((vector_size(16)));  // SSE2 registers (every x86-64)
+using Mask2 = std::int64_t __attribute__((vector_size(16)));
 
 template <class T>
 struct Lanes;
@@ -79,6 +81,32 @@ struct Lanes<Lane4> {
       if (!ok[l]) bits |= 1 << l;
     return bits;
   }
+};
+
+template <>
+struct Lanes<Lane2> {
+  static constexpr int L = 2;
+  using Mask = Mask2;
+  static Lane2 load(const double* const* p, int offset) { return Lane2{p[0][offset], p[1][offset]}; }
+  static Lane2 broadcast(double v) { return Lane2{v, v}; }
+  static void store(Lane2 v, double* const* p, int offset) {
+    p[0][offset] = v[0];
+    p[1][offset] = v[1];
+  }
+  // p[l][offset + i] = v_i[l], i = 0..3 (pairs transposed in registers)
+  static void store4(Lane2 v0, Lane2 v1, Lane2 v2, Lane2 v3, double* const* p, int offset) {
+    const Lane2 a0 = __builtin_shuffle(v0, v1, Mask2{0, 2}), b0 = __builtin_shuffle(v2, v3, Mask2{0, 2});
+    const Lane2 a1 = __builtin_shuffle(v0, v1, Mask2{1, 3}), b1 = __builtin_shuffle(v2, v3, Mask2{1, 3});
+    __builtin_memcpy(p[0] + offset, &a0, sizeof(Lane2));
+    __builtin_memcpy(p[0] + offset + 2, &b0, sizeof(Lane2));
+    __builtin_memcpy(p[1] + offset, &a1, sizeof(Lane2));
+    __builtin_memcpy(p[1] + offset + 2, &b1, sizeof(Lane2));
+  }
+  static Lane2 select(Mask2 m, Lane2 a, Lane2 b) {
+    return reinterpret_cast<Lane2>((reinterpret_cast<Mask2>(a) & m) | (reinterpret_cast<Mask2>(b) & ~m));
+  }
+  static Lane2 abs(Lane2 x) { return select(x < 0.0, -x, x); }
+  static int failed(Mask2 ok) { return (ok[0] ? 0 : 1) | (ok[1] ? 0 : 2); }
 };
 
 // 3 x 3 matrices as columns: M[col][row]

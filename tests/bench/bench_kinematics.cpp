@@ -3,6 +3,7 @@
 // the same tight tolerance. Poses come from forward kinematics of seeded random configurations.
 #include <benchmark/benchmark.h>
 
+#include "kinematics/arm_lanes.hpp"
 #include "kinematics/inverse_kinematics.hpp"
 #include "kinematics/path_kinematics.hpp"
 #include "path/path_file.hpp"
@@ -94,6 +95,82 @@ void BM_TrackBranches_PerSamplePerBranch(benchmark::State& state) {
       benchmark::Counter(branch_samples, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_TrackBranches_PerSamplePerBranch)->Unit(benchmark::kMillisecond);
+
+// The tracker's evaluation of one arm state (forward kinematics, S^-1, Newton step, rates and q''),
+// per state: in the lanes, `count` states a call (1: the scalar kernel; 4 and 8: the 4-lane kernel,
+// AVX2 where the CPU has it, or SSE2 pairs with baseline = 1), against the same work by the scalar
+// Eigen functions the tracker uses for other arms
+struct LaneStates {
+  testing::Arm arm = testing::ur3_arm();
+  KinematicsData layout{arm.model};
+  std::vector<KinematicsData> data;
+  std::vector<ArmEvaluation> eval;
+  std::vector<Vector6> q, c, s;
+  ArmTarget target;
+  explicit LaneStates(int n) : data(static_cast<std::size_t>(n), layout), eval(static_cast<std::size_t>(n)) {
+    testing::RandomStates random(17);
+    for (int i = 0; i < n; ++i) {
+      const Vector6 x = random.uniform(6, M_PI);
+      q.push_back(x);
+      c.push_back(x.array().cos().matrix());
+      s.push_back(x.array().sin().matrix());
+      eval[static_cast<std::size_t>(i)].data = &data[static_cast<std::size_t>(i)];
+    }
+    target.p_TipTcp = Vector3(0.0, 0.0, 0.1);
+    target.inv_reach = 1.0 / 0.5;
+    target.V_scaled << 0.2, -0.1, 0.05, 0.3, 0.1, -0.2;
+    target.A << 0.5, 0.2, -0.1, 0.4, -0.3, 0.1;
+  }
+};
+
+void BM_ArmLanes_PerState(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  if (state.range(1)) set_arm_lanes_isa(ArmLanesIsa::kBaseline);
+  LaneStates st(n);
+  ArmLanes arms(st.layout);
+  arms.set_target(st.target);
+  std::vector<const Vector6*> c, s;
+  std::vector<ArmEvaluation*> out;
+  for (int i = 0; i < n; ++i) {
+    c.push_back(&st.c[static_cast<std::size_t>(i)]);
+    s.push_back(&st.s[static_cast<std::size_t>(i)]);
+    out.push_back(&st.eval[static_cast<std::size_t>(i)]);
+  }
+  for (auto _ : state) {
+    arms.evaluate(c.data(), s.data(), out.data(), n);
+    benchmark::DoNotOptimize(st.eval.data());
+  }
+  set_arm_lanes_isa(ArmLanesIsa::kBest);
+  state.counters["per_state"] = benchmark::Counter(static_cast<double>(state.iterations()) * n,
+                                                   benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ArmLanes_PerState)->ArgNames({"states", "baseline"})->Args({1, 0})->Args({4, 0})->Args({8, 0})->Args({8, 1});
+
+void BM_ScalarArmEvaluation_PerState(benchmark::State& state) {
+  LaneStates st(8);
+  const Vector3 p = st.target.p_TipTcp;
+  Matrix6 J, S, S_inv;
+  Vector6 e = Vector6::Constant(1e-8);
+  for (auto _ : state) {
+    for (int i = 0; i < 8; ++i) {
+      KinematicsData& d = st.data[static_cast<std::size_t>(i)];
+      calc_forward_kinematics(st.q[static_cast<std::size_t>(i)], st.c[static_cast<std::size_t>(i)], st.s[static_cast<std::size_t>(i)], d);
+      calc_tip_jacobian(d, p, J);
+      S.topRows<3>() = J.topRows<3>() * st.target.inv_reach;
+      S.bottomRows<3>() = J.bottomRows<3>();
+      invert6(S, S_inv);
+      const Vector6 rates = S_inv * st.target.V_scaled;
+      Vector6 x = st.target.A - calc_tip_bias_acceleration(d, rates, p);
+      x.head<3>() *= st.target.inv_reach;
+      const Vector6 ddq = S_inv * x, newton = S_inv * e;
+      benchmark::DoNotOptimize(ddq.data());
+      benchmark::DoNotOptimize(newton.data());
+    }
+  }
+  state.counters["per_state"] = benchmark::Counter(static_cast<double>(state.iterations()) * 8,
+                                                   benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ScalarArmEvaluation_PerState);
 
 }  // namespace
 }  // namespace wearplace

@@ -133,7 +133,7 @@ TEST(ArmLanes, AgreeWithTheForwardKinematicsTheJacobianAndEigensInverse) {
 TEST(ArmLanes, GiveEachStateTheSameBitsAloneAndInLanesOfFour) {
   // 11 states: two batches of four and one of three (padded), against each alone; one in each batch
   // near the wrist singularity, whose blocks fail and which invert6 finishes. The four lanes with
-  // AVX2 (where this CPU has it) and in SSE2 halves.
+  // AVX2 (where this CPU has it) and in SSE2 pairs.
   const testing::Arm arm = testing::ur3_arm();
   RandomStates random(9);
   for (int round = 0; round < 40; ++round) {
