@@ -1,7 +1,5 @@
 #include "kinematics/path_kinematics.hpp"
 
-#include "kinematics/arm_lanes.hpp"
-
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
@@ -9,6 +7,8 @@
 #include <Eigen/LU>
 
 #include <fmt/format.h>
+
+#include "kinematics/arm_lanes.hpp"
 
 namespace wearplace {
 
