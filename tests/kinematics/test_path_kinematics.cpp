@@ -1,8 +1,11 @@
 #include "kinematics/path_kinematics.hpp"
 
+#include <cstring>
+
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "kinematics/arm_lanes.hpp"
 #include "path/path_file.hpp"
 #include "path/timed_path.hpp"
 #include "robot/urdf_loader.hpp"
@@ -116,6 +119,42 @@ TEST(PathKinematics, NewtonStepsGiveTheClosedFormsSolutionAndItsRates) {
   EXPECT_LT(qdd_err, 1e-6);
   fmt::print("samples {} newton {} ({:.1f} %), q error {:.2g} rad, rate errors {:.2g} {:.2g}\n", samples, newton,
              100.0 * static_cast<double>(newton) / static_cast<double>(samples), q_err, qd_err, qdd_err);
+}
+
+TEST(PathKinematics, TheBranchesAreTheSameBitsWithAvx2LanesAndWithSse2Pairs) {
+  // the tracker evaluates the UR3's branches in SIMD lanes (arm_lanes.hpp): a CPU without AVX2 (its
+  // SSE2 pairs) must give every branch the same outcome and the same q, q', q'' bit for bit
+  const RobotModel ur3 = load_robot("ur3");
+  ASSERT_TRUE(ArmLanes::supports(KinematicsData(ur3)));
+  auto same = [](const std::vector<JointVector>& a, const std::vector<JointVector>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t k = 0; k < a.size(); ++k)
+      if (a[k].size() != b[k].size() || std::memcmp(a[k].data(), b[k].data(), sizeof(double) * static_cast<std::size_t>(a[k].size())) != 0)
+        return false;
+    return true;
+  };
+  long compared = 0;
+  for (const char* letter : {"A", "B", "C", "D", "E"}) {
+    for (const Vector3& p : {Vector3(0.0, -0.25, -0.05), Vector3(0.1, -0.3, 0.0), Vector3(-0.2, 0.2, 0.1)}) {
+      const std::vector<TcpSample> samples = in_base_frame(example(letter, 0.2, 0.008), make_pose(p));
+      const std::vector<BranchResult> best = track(ur3, samples);
+      set_arm_lanes_isa(ArmLanesIsa::kBaseline);
+      const std::vector<BranchResult> pairs = track(ur3, samples);
+      set_arm_lanes_isa(ArmLanesIsa::kBest);
+      ASSERT_EQ(best.size(), pairs.size()) << letter;
+      for (std::size_t i = 0; i < best.size(); ++i) {
+        const BranchResult &a = best[i], &b = pairs[i];
+        EXPECT_EQ(a.name, b.name);
+        EXPECT_EQ(a.status, b.status) << letter << " " << a.name;
+        EXPECT_EQ(a.failed_sample, b.failed_sample) << letter << " " << a.name;
+        EXPECT_EQ(a.newton_steps, b.newton_steps) << letter << " " << a.name;
+        EXPECT_TRUE(same(a.q, b.q) && same(a.qd, b.qd) && same(a.qdd, b.qdd)) << letter << " " << a.name;
+        EXPECT_EQ(std::memcmp(&a.min_singularity_measure, &b.min_singularity_measure, sizeof(double)), 0) << letter << " " << a.name;
+        compared += static_cast<long>(a.q.size());
+      }
+    }
+  }
+  EXPECT_GT(compared, 20000);
 }
 
 TEST(PathKinematics, UnreachablePartOfAPathIsReportedAtItsFirstSample) {
