@@ -1,4 +1,4 @@
-// The 4-lane kernel of evaluate_arms compiled for AVX2 (this file alone has -mavx2, see
+// The 4-lane kernel of ArmLanes compiled for AVX2 (this file alone has -mavx2, see
 // src/CMakeLists.txt); called only where the CPU has it. No FMA: the lanes' numbers are those of the
 // SSE2 build. It includes nothing but the kernel, which uses no other header's inline functions.
 #include "kinematics/arm_lanes_kernel.hpp"

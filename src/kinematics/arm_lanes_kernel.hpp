@@ -1,6 +1,6 @@
 #pragma once
-// The lane arithmetic of evaluate_arms (arm_lanes.hpp), written once for a lane type T: double (one
-// state) or a GCC vector of 4 doubles (four states). Included by arm_lanes.cpp and arm_lanes_avx2.cpp
+// The lane arithmetic of ArmLanes (arm_lanes.hpp), written once for a lane type T: double (one state),
+// or a GCC vector of 2 (SSE2) or 4 (AVX2) doubles. Included by arm_lanes.cpp and arm_lanes_avx2.cpp
 // only, each of which compiles it for its own instruction set; everything here has internal linkage
 // (an unnamed namespace), so the two compilations never stand in for each other at link time.
 //
@@ -175,9 +175,9 @@ inline void arm_products(const T (&inv)[6][6], const T* e, const T* V, T* newton
     for (int r = c == 0 ? 1 : 0; r < 6; ++r) sq_norm = sq_norm + inv[c][r] * inv[c][r];
 }
 
-
 // The kernel for Lanes<T>::L states (pointers per lane); returns the lanes whose blocks failed, as
-// bits: their S^-1, newton, newton_size, inv_sq_norm and rates are to be made by the caller.
+// bits: their S^-1, newton, newton_size, inv_sq_norm, rates and accelerations are to be made by the
+// caller.
 template <class T>
 int arm_kernel(const Layout& layout, const Target& target, const double* const* q_c, const double* const* q_s,
                const LaneTargets& out) {

@@ -60,8 +60,10 @@ class SingularityMinimum {
   void add_exact(double measure);                          // a sample whose measure is known
   // a sample whose measure lies within `bounds` (J: its Jacobian, unscaled)
   void add(const Matrix6& J, const MeasureBounds& bounds) {
-    if (!(bounds.lower > bound())) add_candidate(J, bounds);
+    if (keeps(bounds)) add_candidate(J, bounds);
   }
+  // whether add keeps a sample with these bounds (its Jacobian is needed only then)
+  bool keeps(const MeasureBounds& bounds) const { return !(bounds.lower > bound()); }
   double value();                                          // the least so far (1e300 before any sample)
   // the least so far is at most this (without a solve): a sample surely above it cannot be the least
   double bound() const { return pending_ ? std::min(exact_, bounds_.upper) : exact_; }

@@ -255,8 +255,7 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
     Vec q_pred, q_newton, cos_pred, sin_pred;
     bool wrist_singular = false;
     bool newton_try = false;
-    bool one_step = false;     // the first Newton step was within kNewtonStep
-    bool second_step = false;  // a second Newton step was made
+    bool one_step = false;  // the first Newton step was within kNewtonStep
   };
   const std::vector<IkSolution> starts = solutions_at<Vec>(model, ur, tip_pose(0), nullptr);
   // results beyond this call's branches wait with the thread, buffers and all, for a call with more:
@@ -396,8 +395,33 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
       ev.newton_size = ev.newton.cwiseAbs().maxCoeff();
     }
   };
+  // the Newton starts of a sample, evaluated together (batch_c, batch_s, batch_out as ArmLanes takes
+  // them; batch_trackers for the one-by-one evaluation of arms the lanes do not take)
   thread_local std::vector<const Vec*> batch_c, batch_s;
   thread_local std::vector<Eval*> batch_out;
+  thread_local std::vector<Tracker*> batch_trackers;
+  auto batch_clear = [&] {
+    batch_c.clear();
+    batch_s.clear();
+    batch_out.clear();
+    batch_trackers.clear();
+  };
+  auto batch_add = [&](Tracker& tr, Eval& ev) {
+    batch_c.push_back(&tr.cos_pred);
+    batch_s.push_back(&tr.sin_pred);
+    batch_out.push_back(&ev);
+    batch_trackers.push_back(&tr);
+  };
+  auto batch_evaluate = [&] {
+    if constexpr (six) {
+      if (lanes) {
+        if (!batch_out.empty()) arms->evaluate(batch_c.data(), batch_s.data(), batch_out.data(), static_cast<int>(batch_out.size()));
+        return;
+      }
+    }
+    for (std::size_t i = 0; i < batch_out.size(); ++i)
+      evaluate_at(*batch_out[i], batch_trackers[i]->q_newton, *batch_c[i], *batch_s[i], true);
+  };
   std::vector<IkSolution> common, common_all, mine;  // reused from sample to sample
   std::size_t ready = source ? 1 : points.size();  // points made so far
   for (std::size_t k = 0; k < points.size(); ++k) {
@@ -426,9 +450,7 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
     if (arms) arms->set_target(target);
     // each branch's prediction, and its Newton start where it is clear of singular places: the Newton
     // starts of all branches evaluated at once where the lanes take the arm
-    batch_c.clear();
-    batch_s.clear();
-    batch_out.clear();
+    batch_clear();
     if (k > 0)
       for (Tracker& tr : trackers) {
         tr.newton_try = false;
@@ -444,31 +466,14 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
         tr.q_newton = tr.q_pred;
         if (tr.has_dddq) tr.q_newton += tr.dddq_prev * (du * du * du / 6.0);
         advance_angles(tr.q_angles, tr.cos_prev, tr.sin_prev, tr.q_newton, tr.cos_pred, tr.sin_pred);
-        batch_c.push_back(&tr.cos_pred);
-        batch_s.push_back(&tr.sin_pred);
-        batch_out.push_back(&evals[static_cast<std::size_t>(&tr - trackers.data())]);
+        batch_add(tr, evals[static_cast<std::size_t>(&tr - trackers.data())]);
       }
-    // the Newton starts evaluated: together in the lanes, else one by one
-    auto evaluate_batch = [&] {
-      if constexpr (six) {
-        if (lanes) {
-          if (!batch_out.empty()) arms->evaluate(batch_c.data(), batch_s.data(), batch_out.data(), static_cast<int>(batch_out.size()));
-          return;
-        }
-      }
-      for (Tracker& tr : trackers)
-        if (tr.newton_try) evaluate_at(evals[static_cast<std::size_t>(&tr - trackers.data())], tr.q_newton, tr.cos_pred, tr.sin_pred, true);
-    };
-    evaluate_batch();
+    batch_evaluate();
     // a second step from the first's end where the first was short but not short enough (after a
     // change of curvature the prediction is off by more than 1e-7, and one step leaves an error of the
     // order of its square) and the branch is well clear of singular places: these evaluated together too
-    batch_c.clear();
-    batch_s.clear();
-    batch_out.clear();
-    bool second = false;
+    batch_clear();
     for (Tracker& tr : trackers) {
-      tr.second_step = false;
       if (!tr.newton_try) continue;
       Eval& ev = evals[static_cast<std::size_t>(&tr - trackers.data())];
       const double size = ev.newton_size;
@@ -479,20 +484,9 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
       tr.q_newton = q_second;
       tr.cos_pred = cos_second;
       tr.sin_pred = sin_second;
-      tr.second_step = true;
-      second = true;
-      batch_c.push_back(&tr.cos_pred);
-      batch_s.push_back(&tr.sin_pred);
-      batch_out.push_back(&ev);
+      batch_add(tr, ev);
     }
-    if (second) {
-      if constexpr (six) {
-        if (lanes) arms->evaluate(batch_c.data(), batch_s.data(), batch_out.data(), static_cast<int>(batch_out.size()));
-      }
-      if (!lanes)
-        for (Tracker& tr : trackers)
-          if (tr.second_step) evaluate_at(evals[static_cast<std::size_t>(&tr - trackers.data())], tr.q_newton, tr.cos_pred, tr.sin_pred, true);
-    }
+    batch_evaluate();
     auto solve_common = [&] {
       if (solved) return;
       solved = true;
@@ -625,8 +619,8 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
       const double measure = exact ? calc_singularity_measure(jacobian(), reach) : bounds.upper;
       if (exact) {
         tr.minimum.add_exact(measure);
-      } else if (!(bounds.lower > tr.minimum.bound())) {
-        // (the test of SingularityMinimum::add, here so that the Jacobian is made only where it is kept)
+      } else if (tr.minimum.keeps(bounds)) {
+        // (asked first, so that the lanes' Jacobian is made only where it is kept)
         if constexpr (six) {
           tr.minimum.add(jacobian(), bounds);
         } else {

@@ -121,6 +121,37 @@ TEST(PathKinematics, NewtonStepsGiveTheClosedFormsSolutionAndItsRates) {
              100.0 * static_cast<double>(newton) / static_cast<double>(samples), q_err, qd_err, qdd_err);
 }
 
+TEST(PathKinematics, ArmsTheLanesDoNotTakeAreTrackedByTheScalarFunctions) {
+  // a UR5 URDF that rounds pi/2 to 11 digits: not for the lanes (ArmLanes::supports), so the tracker
+  // evaluates its Newton starts one by one with the scalar functions. Each q must reach its sample's
+  // pose and q' must be the exact rates at q, as for the lanes
+  const RobotModel ur5 = load_robot(testing::source_path("tests/data/ur5_kinematics.urdf"));
+  ASSERT_FALSE(ArmLanes::supports(KinematicsData(ur5)));
+  KinematicsData data(ur5);
+  long samples = 0, newton = 0;
+  double p_err = 0.0, qd_err = 0.0, qdd_err = 0.0;
+  for (const char* letter : {"A", "D"}) {
+    const std::vector<TcpSample> path = in_base_frame(example(letter, 0.1, 0.008), make_pose(Vector3(0.0, -0.35, -0.1)));
+    for (const BranchResult& b : track(ur5, path)) {
+      samples += static_cast<long>(b.q.size());
+      newton += b.newton_steps;
+      for (std::size_t k = 0; k < b.q.size(); ++k) {
+        calc_forward_kinematics(ur5, b.q[k], data);
+        p_err = std::max(p_err, (data.X_RTip.translation() - path[k].X_BaseTcp.translation()).norm());
+        VectorX qd(6), qdd(6);
+        ASSERT_TRUE(calc_joint_rates(ur5, data, Vector3::Zero(), path[k].V, path[k].A, qd, qdd));
+        qd_err = std::max(qd_err, (qd - b.qd[k]).norm() / std::max(1.0, qd.norm()));
+        qdd_err = std::max(qdd_err, (qdd - b.qdd[k]).norm() / std::max(1.0, qdd.norm()));
+      }
+    }
+  }
+  ASSERT_GT(samples, 2000);
+  EXPECT_GT(newton, samples * 8 / 10) << "the Newton step solves most samples";
+  EXPECT_LT(p_err, 1e-10);
+  EXPECT_LT(qd_err, 1e-6);
+  EXPECT_LT(qdd_err, 1e-6);
+}
+
 TEST(PathKinematics, TheBranchesAreTheSameBitsWithAvx2LanesAndWithSse2Pairs) {
   // the tracker evaluates the UR3's branches in SIMD lanes (arm_lanes.hpp): a CPU without AVX2 (its
   // SSE2 pairs) must give every branch the same outcome and the same q, q', q'' bit for bit
