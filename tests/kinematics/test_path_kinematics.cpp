@@ -77,6 +77,17 @@ TEST(PathKinematics, TrackedBranchesFollowThePoseAndSpeedsMatchFiniteDifferences
   EXPECT_LT(err_qdd[1], err_qdd[0] / 3 + 1e-9) << "errors fall like dt^2";
 }
 
+// Sample k of branch b against the exact rates at its q (calc_joint_rates, forward kinematics into
+// `data`): the largest relative errors of q' and q'' so far, in qd_err and qdd_err
+void add_rate_errors(const RobotModel& model, KinematicsData& data, const std::vector<TcpSample>& path, const BranchResult& b,
+                     std::size_t k, double& qd_err, double& qdd_err) {
+  calc_forward_kinematics(model, b.q[k], data);
+  VectorX qd(6), qdd(6);
+  ASSERT_TRUE(calc_joint_rates(model, data, Vector3::Zero(), path[k].V, path[k].A, qd, qdd));
+  qd_err = std::max(qd_err, (qd - b.qd[k]).norm() / std::max(1.0, qd.norm()));
+  qdd_err = std::max(qdd_err, (qdd - b.qdd[k]).norm() / std::max(1.0, qdd.norm()));
+}
+
 TEST(PathKinematics, NewtonStepsGiveTheClosedFormsSolutionAndItsRates) {
   // most samples are solved by one or two Newton steps from the prediction; each q must be a closed-form
   // solution to 1e-12 (the nearest of all 8), and q', q'' (evaluated at the prediction or at the first
@@ -102,11 +113,7 @@ TEST(PathKinematics, NewtonStepsGiveTheClosedFormsSolutionAndItsRates) {
             nearest = std::min(nearest, d);
           }
           q_err = std::max(q_err, nearest);
-          calc_forward_kinematics(ur3, b.q[k], data);
-          VectorX qd(6), qdd(6);
-          ASSERT_TRUE(calc_joint_rates(ur3, data, Vector3::Zero(), samples_k[k].V, samples_k[k].A, qd, qdd));
-          qd_err = std::max(qd_err, (qd - b.qd[k]).norm() / std::max(1.0, qd.norm()));
-          qdd_err = std::max(qdd_err, (qdd - b.qdd[k]).norm() / std::max(1.0, qdd.norm()));
+          ASSERT_NO_FATAL_FAILURE(add_rate_errors(ur3, data, samples_k, b, k, qd_err, qdd_err));
         }
       }
     }
@@ -136,12 +143,8 @@ TEST(PathKinematics, ArmsTheLanesDoNotTakeAreTrackedByTheScalarFunctions) {
       samples += static_cast<long>(b.q.size());
       newton += b.newton_steps;
       for (std::size_t k = 0; k < b.q.size(); ++k) {
-        calc_forward_kinematics(ur5, b.q[k], data);
+        ASSERT_NO_FATAL_FAILURE(add_rate_errors(ur5, data, path, b, k, qd_err, qdd_err));
         p_err = std::max(p_err, (data.X_RTip.translation() - path[k].X_BaseTcp.translation()).norm());
-        VectorX qd(6), qdd(6);
-        ASSERT_TRUE(calc_joint_rates(ur5, data, Vector3::Zero(), path[k].V, path[k].A, qd, qdd));
-        qd_err = std::max(qd_err, (qd - b.qd[k]).norm() / std::max(1.0, qd.norm()));
-        qdd_err = std::max(qdd_err, (qdd - b.qdd[k]).norm() / std::max(1.0, qdd.norm()));
       }
     }
   }
