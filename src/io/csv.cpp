@@ -123,34 +123,50 @@ namespace wearplace::io {
 int TextCsvTable::column(const std::string& name) const { return find_column(header, name); }
 std::size_t TextCsvTable::require_column(const std::string& name) const { return column_or_throw(file, header, name); }
 
+std::vector<std::string> TextCsvTable::Row::strings() const {
+  std::vector<std::string> out;
+  for (std::size_t c = 0; c < size(); ++c) out.emplace_back((*this)[c]);
+  return out;
+}
+
 TextCsvTable parse_text_csv(const std::string& text, const std::string& name) {
   TextCsvTable t;
   t.file = name;
   // a row per line at most: room for all of them at once (candidates.csv has a quarter of a million)
   const std::size_t line_count = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
-  std::vector<std::string> row;
-  std::string cell;
+  t.cells_.reserve(text.size());
+  // the current row's cells go to the buffer as they come; a row is kept or dropped when it ends
+  std::size_t row_start_cells = 0, row_start_ends = 0;
   int line = 1, row_line = 1;
   bool quoted = false, any = false;
+  auto end_cell = [&] { t.ends_.push_back(t.cells_.size()); };
   auto end_row = [&] {
-    row.push_back(std::move(cell));
-    cell.clear();
-    if (!(row.size() == 1 && row[0].empty())) {  // blank lines are skipped
+    end_cell();
+    const std::size_t cells = t.ends_.size() - row_start_ends;
+    const bool blank = cells == 1 && t.ends_.back() == row_start_cells;  // blank lines are skipped
+    if (!blank) {
       if (t.header.empty()) {
-        t.header = row;
-        t.rows.reserve(line_count);
+        for (std::size_t k = row_start_ends; k < t.ends_.size(); ++k) {
+          const std::size_t from = k == 0 ? 0 : t.ends_[k - 1];
+          t.header.emplace_back(t.cells_, from, t.ends_[k] - from);
+        }
+        t.cells_.clear();
+        t.ends_.clear();
+        t.ends_.reserve(line_count * t.header.size());
         t.lines.reserve(line_count);
       } else {
-        if (row.size() != t.header.size())
+        if (cells != t.header.size())
           throw InputError(Problem{{name, row_line, 0, {}},
-                                   fmt::format("{} cells where the header has {}", row.size(), t.header.size()),
+                                   fmt::format("{} cells where the header has {}", cells, t.header.size()),
                                    "a text cell with a comma must be in double quotes"});
-        t.rows.push_back(std::move(row));
         t.lines.push_back(row_line);
       }
+    } else {
+      t.cells_.resize(row_start_cells);
+      t.ends_.resize(row_start_ends);
     }
-    row.clear();
-    row.reserve(t.header.size());
+    row_start_cells = t.cells_.size();
+    row_start_ends = t.ends_.size();
     any = false;
   };
   const char* const data = text.data();
@@ -160,14 +176,14 @@ TextCsvTable parse_text_csv(const std::string& text, const std::string& name) {
     if (quoted) {
       if (c == '"') {
         if (i + 1 < size && data[i + 1] == '"') {
-          cell += '"';
+          t.cells_ += '"';
           ++i;
         } else {
           quoted = false;
         }
       } else {
         if (c == '\n') ++line;
-        cell += c;
+        t.cells_ += c;
       }
       continue;
     }
@@ -176,8 +192,7 @@ TextCsvTable parse_text_csv(const std::string& text, const std::string& name) {
     if (c == '"') {
       quoted = true;
     } else if (c == ',') {
-      row.push_back(std::move(cell));
-      cell.clear();
+      end_cell();
     } else if (c == '\n') {
       end_row();
       ++line;
@@ -185,7 +200,7 @@ TextCsvTable parse_text_csv(const std::string& text, const std::string& name) {
       // the run of plain characters up to the next delimiter, at once
       std::size_t end = i + 1;
       while (end < size && data[end] != ',' && data[end] != '\n' && data[end] != '\r' && data[end] != '"') ++end;
-      cell.append(data + i, end - i);
+      t.cells_.append(data + i, end - i);
       i = end - 1;
     }
   }

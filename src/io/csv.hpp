@@ -6,6 +6,7 @@
 // Every cell must be a finite decimal number: text, NaN or infinity is an error naming row and column.
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/error.hpp"
@@ -30,13 +31,37 @@ CsvTable parse_numeric_csv(const std::string& text, const std::string& name);
 
 // A CSV table of text cells (RFC 4180 quoting: "a,b" and "say ""hi"""), for files with names in them,
 // such as candidates.csv.
+// The cells are kept unquoted in one buffer and read as views into it: candidates.csv has a quarter
+// of a million rows of 26 cells, and a string per cell made reading it mostly allocation and page
+// faults.
 struct TextCsvTable {
   std::string file;
   std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;  // rows[i].size() == header.size()
-  std::vector<int> lines;
+  std::vector<int> lines;  // per row: its line in the file
+  // row i's cells (as many as the header's), valid while the table lives
+  class Row {
+   public:
+    Row(const TextCsvTable& table, std::size_t row) : table_(&table), first_(row * table.header.size()) {}
+    std::string_view operator[](std::size_t column) const {
+      const std::size_t k = first_ + column;
+      return std::string_view(table_->cells_.data() + (k == 0 ? 0 : table_->ends_[k - 1]), table_->ends_[k] - (k == 0 ? 0 : table_->ends_[k - 1]));
+    }
+    std::size_t size() const { return table_->header.size(); }
+    std::vector<std::string> strings() const;
+
+   private:
+    const TextCsvTable* table_;
+    std::size_t first_;
+  };
+  std::size_t row_count() const { return lines.size(); }
+  Row row(std::size_t i) const { return Row(*this, i); }
   int column(const std::string& name) const;
   std::size_t require_column(const std::string& name) const;  // InputError listing the columns
+
+ private:
+  friend TextCsvTable parse_text_csv(const std::string& text, const std::string& name);
+  std::string cells_;              // every row's cells, unquoted, one after the other
+  std::vector<std::size_t> ends_;  // where each cell ends in cells_ (row-major)
 };
 TextCsvTable parse_text_csv(const std::string& text, const std::string& name);
 TextCsvTable read_text_csv(const std::string& path);

@@ -84,7 +84,7 @@ Folder load_folder(const std::string& dir) {
   return f;
 }
 
-double to_double(const std::string& s, const io::TextCsvTable& t, std::size_t row) {
+double to_double(std::string_view s, const io::TextCsvTable& t, std::size_t row) {
   double v = 0.0;
   if (parse_decimal(s, v) != DecimalParse::kOk) {
     Problem problem;
@@ -144,11 +144,11 @@ std::vector<Location> valid_locations(const Folder& f, const std::string& trajec
   const std::size_t ct = c.require_column("trajectory"), cc = c.require_column("candidate"), cx = c.require_column("x"),
                     cy = c.require_column("y"), cz = c.require_column("z"), cm = c.require_column("mounting"),
                     cs = c.require_column("status"), cf = c.require_column("ff");
-  for (std::size_t i = 0; i < c.rows.size(); ++i) {
-    const auto& r = c.rows[i];
+  for (std::size_t i = 0; i < c.row_count(); ++i) {
+    const io::TextCsvTable::Row r = c.row(i);
     if (r[ct] != trajectory || r[cs] != "valid") continue;
-    out.push_back({static_cast<long>(to_double(r[cc], c, i)), {to_double(r[cx], c, i), to_double(r[cy], c, i), to_double(r[cz], c, i)}, r[cm],
-                   to_double(r[cf], c, i)});
+    out.push_back({static_cast<long>(to_double(r[cc], c, i)), {to_double(r[cx], c, i), to_double(r[cy], c, i), to_double(r[cz], c, i)},
+                   std::string(r[cm]), to_double(r[cf], c, i)});
   }
   return out;
 }
@@ -159,10 +159,10 @@ std::vector<Location> task_locations(const Folder& f) {
   const io::TextCsvTable& t = *f.task;
   const std::size_t cc = t.require_column("candidate"), cx = t.require_column("x"), cy = t.require_column("y"), cz = t.require_column("z"),
                     cm = t.require_column("mounting"), cf = t.require_column("ff");
-  for (std::size_t i = 0; i < t.rows.size(); ++i) {
-    const auto& r = t.rows[i];
-    out.push_back({static_cast<long>(to_double(r[cc], t, i)), {to_double(r[cx], t, i), to_double(r[cy], t, i), to_double(r[cz], t, i)}, r[cm],
-                   to_double(r[cf], t, i)});
+  for (std::size_t i = 0; i < t.row_count(); ++i) {
+    const io::TextCsvTable::Row r = t.row(i);
+    out.push_back({static_cast<long>(to_double(r[cc], t, i)), {to_double(r[cx], t, i), to_double(r[cy], t, i), to_double(r[cz], t, i)},
+                   std::string(r[cm]), to_double(r[cf], t, i)});
   }
   return out;
 }
@@ -180,16 +180,16 @@ std::vector<RejectedPoint> task_rejections(const Folder& f, const std::vector<st
   const std::size_t ct = c.require_column("trajectory"), cc = c.require_column("candidate"), cx = c.require_column("x"),
                     cy = c.require_column("y"), cz = c.require_column("z"), cs = c.require_column("status");
   std::map<long, std::pair<Vector3, std::vector<std::string>>> by_candidate;
-  std::map<std::string, std::size_t> index;
+  std::map<std::string, std::size_t, std::less<>> index;  // (looked up by the cells' views)
   for (std::size_t t = 0; t < trajectories.size(); ++t) index[trajectories[t]] = t;
-  for (std::size_t i = 0; i < c.rows.size(); ++i) {
-    const auto& r = c.rows[i];
+  for (std::size_t i = 0; i < c.row_count(); ++i) {
+    const io::TextCsvTable::Row r = c.row(i);
     const auto it = index.find(r[ct]);
     if (it == index.end()) continue;
     auto& entry = by_candidate[static_cast<long>(to_double(r[cc], c, i))];
     entry.first = Vector3(to_double(r[cx], c, i), to_double(r[cy], c, i), to_double(r[cz], c, i));
     entry.second.resize(trajectories.size(), "unreachable");
-    entry.second[it->second] = r[cs];
+    entry.second[it->second] = std::string(r[cs]);
   }
   std::vector<RejectedPoint> out;
   for (const auto& [candidate, entry] : by_candidate) {
@@ -478,8 +478,11 @@ std::string render_html(const Folder& f, const ReportOptions& o, const Level& le
     std::string branches;
     const io::TextCsvTable& t = f.candidates;
     const std::size_t ct = t.require_column("trajectory"), cc = t.require_column("candidate"), cb = t.require_column("branch");
-    for (std::size_t i = 0; i < t.rows.size(); ++i)
-      if (static_cast<long>(to_double(t.rows[i][cc], t, i)) == c) branches += (branches.empty() ? "" : ", ") + t.rows[i][ct] + " " + t.rows[i][cb];
+    for (std::size_t i = 0; i < t.row_count(); ++i) {
+      const io::TextCsvTable::Row r = t.row(i);
+      if (static_cast<long>(to_double(r[cc], t, i)) == c)
+        branches += fmt::format("{}{} {}", branches.empty() ? "" : ", ", r[ct], r[cb]);
+    }
     tb.set("branches", branches.empty() ? std::string("n/a") : branches);
     tb.set("robustness", robustness_text(task));
     d.set("task_best", tb);

@@ -55,8 +55,8 @@ TEST(TextCsv, QuotedCellsRoundTripThroughCsvField) {
   std::string line;
   for (std::size_t i = 0; i < cells.size(); ++i) line += (i ? "," : "") + csv_field(cells[i]);
   const TextCsvTable t = parse_text_csv("c1,c2,c3,c4,c5\r\n" + line + "\n\n", "t.csv");
-  ASSERT_EQ(t.rows.size(), 1u);
-  EXPECT_EQ(t.rows[0], cells);
+  ASSERT_EQ(t.row_count(), 1u);
+  EXPECT_EQ(t.row(0).strings(), cells);
   EXPECT_EQ(t.lines[0], 2);
   EXPECT_EQ(t.require_column("c3"), 2u);
   EXPECT_EQ(csv_field("plain"), "plain");
