@@ -129,6 +129,40 @@ std::vector<int> dynamics_samples(std::size_t N, const std::vector<const std::ve
   return D;
 }
 
+// Whether a branch's dynamics may take the smooth layout (PreparedGroup): its q'' at the check samples
+// against the cubic in s through its q'' at the smooth samples, the largest miss times the largest
+// s_dot^2 of the group there (a joint acceleration, rad/s^2 or m/s^2), within kSmoothTolerance of its
+// largest joint acceleration at the smooth samples (any trajectory of the group). Interpolated terms
+// are good where q'' is (a, b and g are smooth functions of q, q' and q''), and the check samples are
+// where the profiles' breakpoints would have put exact samples.
+constexpr double kSmoothTolerance = 0.1;
+
+bool smooth_layout_fits(const SearchProblem& problem, const PreparedGroup& group, const SharedBranchResult& b) {
+  auto ddq_at = [&](int d) -> const JointVector& { return b.ddq[static_cast<std::size_t>(group.kept_ddq[static_cast<std::size_t>(d)])]; };
+  const std::vector<int>& G = group.smooth_samples;
+  const int n = problem.model.dof();
+  double scale = 0.0;  // the largest joint acceleration at the smooth samples
+  for (const int d : G)
+    for (const std::size_t i : group.trajectories) {
+      const PathTiming& t = problem.trajectories[i].timing;
+      const std::size_t k = static_cast<std::size_t>(d);
+      const double ud2 = t.ud[k] * t.ud[k];
+      for (int j = 0; j < n; ++j) scale = std::max(scale, std::abs(b.dq[k][j] * t.udd[k] + ddq_at(d)[j] * ud2));
+    }
+  for (std::size_t e = 0; e < group.check_samples.size(); ++e) {
+    const int k = group.check_samples[e];
+    const auto [first, end] = group.smooth_terms.stencil[static_cast<std::size_t>(group.check_interval[e])];
+    const std::array<double, 4>& wk = group.smooth_terms.weights[static_cast<std::size_t>(k)];
+    const JointVector& exact = ddq_at(k);
+    for (int j = 0; j < n; ++j) {
+      double cubic = 0.0;
+      for (int i = first; i < end; ++i) cubic += wk[static_cast<std::size_t>(i - first)] * ddq_at(G[static_cast<std::size_t>(i)])[j];
+      if (!(std::abs(cubic - exact[j]) * group.check_ud2[e] <= kSmoothTolerance * scale)) return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 std::unique_ptr<SearchProblem> SearchProblem::build(const StudySpec& study) {
@@ -249,11 +283,52 @@ std::unique_ptr<SearchProblem> SearchProblem::build(const StudySpec& study) {
       times.push_back(&p.trajectories[i].timing.t);
       breaks.push_back(paths[i].breakpoints());
     }
-    group.dynamics_samples = dynamics_samples(group.s.size(), times, breaks, study.simulation.dynamics_every);
-    group.at_dynamics_sample.assign(group.s.size(), 0);
-    for (const int d : group.dynamics_samples) group.at_dynamics_sample[static_cast<std::size_t>(d)] = 1;
+    const std::size_t N = group.s.size();
+    group.dynamics_samples = dynamics_samples(N, times, breaks, study.simulation.dynamics_every);
     for (std::size_t m = 0; m < group.trajectories.size(); ++m)
       interpolation_weights(*times[m], group.dynamics_samples, breaks[m], p.trajectories[group.trajectories[m]].torques);
+    // the smooth layout: the geometry's breakpoints only (the same for every trajectory of the path),
+    // each in every trajectory's time for the layout's rules, the cubic in s
+    const std::vector<double> geometric = paths[group.trajectories[0]].geometric_breakpoints();
+    std::vector<std::vector<double>> geometric_times;
+    for (const std::size_t i : group.trajectories) {
+      std::vector<double> at;
+      for (const double s_b : geometric) at.push_back(paths[i].profile().time_at(s_b));
+      geometric_times.push_back(std::move(at));
+    }
+    group.smooth_samples = dynamics_samples(N, times, geometric_times, study.simulation.dynamics_every);
+    interpolation_weights(group.s, group.smooth_samples, geometric, group.smooth_terms);
+    const std::vector<int>& G = group.smooth_samples;
+    // a = M q' where a trajectory's s_ddot is not 0 in an interval that reads the sample
+    group.smooth_needs_a.assign(G.size(), 0);
+    for (std::size_t m = 0; m + 1 < G.size(); ++m) {
+      bool accelerating = false;
+      for (int k = G[m]; k <= G[m + 1] && !accelerating; ++k)
+        for (const std::size_t i : group.trajectories) accelerating = accelerating || p.trajectories[i].timing.udd[static_cast<std::size_t>(k)] != 0.0;
+      if (!accelerating) continue;
+      const auto [first, end] = group.smooth_terms.stencil[m];
+      for (int c = first; c < end; ++c) group.smooth_needs_a[static_cast<std::size_t>(c)] = 1;
+    }
+    for (const int d : group.dynamics_samples) {
+      const auto at = std::lower_bound(G.begin(), G.end(), d);
+      if (at != G.end() && *at == d) continue;
+      group.check_samples.push_back(d);
+      group.check_interval.push_back(static_cast<int>(at - G.begin()) - 1);
+      double ud2 = 0.0;
+      for (const std::size_t i : group.trajectories) {
+        const double ud = p.trajectories[i].timing.ud[static_cast<std::size_t>(d)];
+        ud2 = std::max(ud2, ud * ud);
+      }
+      group.check_ud2.push_back(ud2);
+    }
+    // q'' is solved and kept at the samples of both layouts
+    group.at_dynamics_sample.assign(N, 0);
+    for (const int d : group.dynamics_samples) group.at_dynamics_sample[static_cast<std::size_t>(d)] = 1;
+    for (const int d : G) group.at_dynamics_sample[static_cast<std::size_t>(d)] = 1;
+    group.kept_ddq.assign(N, -1);
+    group.kept_ddq_count = 0;
+    for (std::size_t k = 0; k < N; ++k)
+      if (group.at_dynamics_sample[k]) group.kept_ddq[k] = static_cast<int>(group.kept_ddq_count++);
   }
   // the payload in the tip frame
   DynamicsOptions options;
@@ -365,14 +440,24 @@ void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajec
   }
 
   const PreparedGroup& group = problem.groups[traj.group];
-  const std::vector<int>& D = group.dynamics_samples;
-  const std::size_t M = D.size();
-  // a valid branch tracked with the dynamics samples marked holds q'' at each of them, and only there
-  if (b.ddq.size() != M)
-    throw Error(ExitCode::kUnexpected, fmt::format("branch {} holds q'' at {} samples, not at its {} dynamics samples", b.name,
-                                                   b.ddq.size(), M));
+  // a valid branch tracked with the group's samples marked holds q'' at each of them, and only there
+  if (b.ddq.size() != group.kept_ddq_count)
+    throw Error(ExitCode::kUnexpected, fmt::format("branch {} holds q'' at {} samples, not at its group's {}", b.name, b.ddq.size(),
+                                                   group.kept_ddq_count));
+  auto ddq_at = [&](std::size_t d) -> const JointVector& { return b.ddq[static_cast<std::size_t>(group.kept_ddq[d])]; };
   BranchDynamicsTerms& terms = shared ? *shared : scratch.own_terms;
-  if (!shared) terms.computed = 0;
+  if (!shared) {
+    terms.computed = 0;
+    terms.layout = -1;
+  }
+  // the layout, once per branch for every trajectory of the group
+  if (terms.layout < 0) {
+    terms.layout = smooth_layout_fits(problem, group, b) ? 1 : 0;
+    ++(terms.layout == 1 ? scratch.layouts.smooth : scratch.layouts.breakpoints);
+  }
+  const bool smooth = terms.layout == 1;
+  const std::vector<int>& D = smooth ? group.smooth_samples : group.dynamics_samples;
+  const std::size_t M = D.size();
   if (terms.a.size() < M) {
     terms.a.resize(M, JointVector::Zero(n));
     terms.b.resize(M, JointVector::Zero(n));
@@ -388,11 +473,11 @@ void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajec
   auto compute_through = [&](std::size_t m) {
     for (; terms.computed <= m && terms.computed < M; ++terms.computed) {
       const std::size_t c = terms.computed, d = static_cast<std::size_t>(D[c]);
-      // a = M q' only where some trajectory of the group speeds up or slows down (s_ddot != 0)
-      bool accelerating = false;
+      // a = M q' only where some trajectory of the group speeds up or slows down (s_ddot != 0): at the
+      // sample itself, or (smooth layout, whose terms are interpolated) in an interval that reads it
+      bool accelerating = smooth && group.smooth_needs_a[c];
       for (const std::size_t i : group.trajectories) accelerating = accelerating || problem.trajectories[i].timing.udd[d] != 0.0;
-      // (b was tracked with the dynamics samples marked: its q'' holds those only, ddq[c] at D[c])
-      calc_path_dynamics_terms(model, data, b.q[d], b.dq[d], b.ddq[c], terms.a[c], terms.b[c], terms.g[c], accelerating);
+      calc_path_dynamics_terms(model, data, b.q[d], b.dq[d], ddq_at(d), terms.a[c], terms.b[c], terms.g[c], accelerating);
       for (std::size_t member = 0; member < group.trajectories.size(); ++member) {
         const PreparedTrajectory& other = problem.trajectories[group.trajectories[member]];
         if (!other.has_wrench) continue;
@@ -419,15 +504,34 @@ void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajec
   JointVector tau_k(n);
   for (std::size_t m = 0; m + 1 < M; ++m) {
     const std::size_t d0 = static_cast<std::size_t>(D[m]), d1 = static_cast<std::size_t>(D[m + 1]);
-    // the torques inside [d_m, d_m+1]: the cubic in time (PreparedTrajectory::torques)
-    const auto [first, end] = traj.torques.stencil[m];
+    const auto [first, end] = smooth ? group.smooth_terms.stencil[m] : traj.torques.stencil[m];
     if (!compute_through(static_cast<std::size_t>(end) - 1)) return;
     for (std::size_t k = d0 + 1; k < d1; ++k) {
-      const std::array<double, 4>& wk = traj.torques.weights[k];
-      for (int j = 0; j < n; ++j) {
-        double sum = 0.0;
-        for (int i = first; i < end; ++i) sum += wk[static_cast<std::size_t>(i - first)] * taus[static_cast<std::size_t>(i)][j];
-        tau_k[j] = sum;
+      if (smooth) {
+        // the terms' cubic in s, then this trajectory's torques from its own s_dot and s_ddot
+        // (a only where this trajectory accelerates: elsewhere its terms may not have been made)
+        const std::array<double, 4>& wk = group.smooth_terms.weights[k];
+        const double sdd = timing.udd[k], sd2 = timing.ud[k] * timing.ud[k];
+        for (int j = 0; j < n; ++j) {
+          double a = 0.0, bb = 0.0, gg = 0.0;
+          for (int i = first; i < end; ++i) {
+            const double wi = wk[static_cast<std::size_t>(i - first)];
+            const std::size_t c = static_cast<std::size_t>(i);
+            bb += wi * terms.b[c][j];
+            gg += wi * g[c][j];
+          }
+          if (sdd != 0.0)
+            for (int i = first; i < end; ++i) a += wk[static_cast<std::size_t>(i - first)] * terms.a[static_cast<std::size_t>(i)][j];
+          tau_k[j] = a * sdd + bb * sd2 + gg;
+        }
+      } else {
+        // the torques' cubic in time (PreparedTrajectory::torques)
+        const std::array<double, 4>& wk = traj.torques.weights[k];
+        for (int j = 0; j < n; ++j) {
+          double sum = 0.0;
+          for (int i = first; i < end; ++i) sum += wk[static_cast<std::size_t>(i - first)] * taus[static_cast<std::size_t>(i)][j];
+          tau_k[j] = sum;
+        }
       }
       integ.add(timing.t[k], tau_k, b.qd(k, timing));
     }
@@ -629,7 +733,10 @@ void evaluate_members(const SearchProblem& problem, const Candidate& candidate, 
   scratch.seconds.kinematics -= scratch.seconds.clearance - clearance_before;  // the clearance inside it, counted apart
   // the dynamics terms of each branch, shared by the trajectories of the group
   if (scratch.terms.size() < scratch.tracked.size()) scratch.terms.resize(scratch.tracked.size());
-  for (BranchDynamicsTerms& terms : scratch.terms) terms.computed = 0;
+  for (BranchDynamicsTerms& terms : scratch.terms) {
+    terms.computed = 0;
+    terms.layout = -1;
+  }
   for (std::size_t i = 0; i < members.size(); ++i)
     finish_outcome(problem, candidate, group.trajectories[members[i]], i, scratch, series, branch_name, out[i]);
 }

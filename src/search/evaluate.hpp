@@ -21,7 +21,7 @@
 
 namespace wearplace {
 
-// Cubic interpolation in time between a group's dynamics samples (4 points of one smooth stretch).
+// Cubic interpolation between a group's dynamics samples (4 points of one smooth stretch), in time or in s.
 struct DynamicsInterpolation {
   std::vector<std::pair<int, int>> stencil;    // per dynamics sample m: the dynamics samples [first, end)
                                                // whose cubic gives the values inside [m, m + 1]
@@ -55,25 +55,43 @@ struct PreparedGroup {
   std::vector<Vector3> p_CTip;                        // the tip frame's origin, cell frame (the reach screen's point)
   Vector3 centre = Vector3::Zero();                   // of the TCP positions' bounding sphere
   double radius = 0.0;
-  // the samples with exact inverse dynamics (Simbody), ascending, shared by every timing of the path
-  // (calc_path_dynamics_terms: tau = a s_ddot + b s_dot^2 + g, the terms functions of s alone, so one
-  // call serves every speed): the two either side of every breakpoint of each trajectory (where its
-  // accelerations, their rates or the process wrench may jump), the first and the last; between them
-  // evenly spread samples at most dynamics_every apart (of the slowest trajectory's, every dt), and more
-  // where one of a trajectory's smooth stretches would hold fewer than 5 with a gap of 10 or more.
-  // Between them each trajectory interpolates its own torques in its own time. (Interpolating the
-  // terms in s instead, which would need no samples at the profiles' breakpoints, fails near singular
-  // poses: there q' and q'' grow without bound while the path slows to a stop and keeps the torques
-  // finite.)
+  // Two layouts of the samples with exact inverse dynamics (Simbody), ascending, shared by every timing
+  // of the path (calc_path_dynamics_terms: tau = a s_ddot + b s_dot^2 + g, the terms functions of s
+  // alone, so one call serves every speed). Both hold the first and the last sample, the two either
+  // side of each breakpoint they keep (where accelerations, their rates or the process wrench may
+  // jump), evenly spread samples at most dynamics_every apart between them (of the slowest
+  // trajectory's, every dt), and more where one of a trajectory's smooth stretches would hold fewer
+  // than 5 with a gap of 10 or more.
+  // - `dynamics_samples` keeps the breakpoints of each trajectory's speed profile as well; between them
+  //   each trajectory interpolates its own torques in its own time (PreparedTrajectory::torques).
+  // - `smooth_samples` keeps only the geometry's breakpoints (piece joins, orientation windows, turn-
+  //   rate ramps), where a, b and g may jump; between them the terms are interpolated in s
+  //   (`smooth_terms`), and each trajectory's torques follow from them and its own s_dot and s_ddot.
+  //   That needs 43 % fewer Simbody calls on the example paths. But near a pose close to singular, q'
+  //   and q'' grow fast where the path slows to a stop and the terms are then poorly interpolated in s
+  //   while the torques stay smooth in time. So a branch takes the smooth layout only where its own q''
+  //   at the other layout's extra samples (`check_samples`, which the tracker solves too) is matched by
+  //   the cubic in s through the smooth samples: the largest miss times s_dot^2 (a joint acceleration)
+  //   under kSmoothTolerance of the branch's largest joint acceleration at the smooth samples
+  //   (smooth_layout_fits). 90 % of the valid branches at 0.1 m take it.
   std::vector<int> dynamics_samples;
-  std::vector<char> at_dynamics_sample;  // per shared sample: one of dynamics_samples (q'' used there)
+  std::vector<int> smooth_samples;
+  DynamicsInterpolation smooth_terms;   // the cubic in s between smooth_samples
+  std::vector<char> smooth_needs_a;     // per smooth sample: a = M q' is read (a trajectory accelerates near it)
+  std::vector<int> check_samples;       // dynamics_samples that are not smooth_samples
+  std::vector<int> check_interval;      // per check sample: the interval of smooth_samples that holds it
+  std::vector<double> check_ud2;        // per check sample: the largest s_dot^2 of the group's trajectories
+  std::vector<char> at_dynamics_sample;  // per shared sample: q'' solved and kept there (either layout's)
+  std::vector<int> kept_ddq;             // per shared sample: its place in SharedBranchResult::ddq, or -1
+  std::size_t kept_ddq_count = 0;
 };
 
 // The dynamics terms of one branch at its group's dynamics samples, computed as far as some trajectory
 // of the group needs them and shared by all of them.
 struct BranchDynamicsTerms {
-  std::size_t computed = 0;                  // dynamics samples done
-  std::vector<JointVector> a, b, g;          // per dynamics sample
+  int layout = -1;                           // -1 not chosen yet, 0 dynamics_samples, 1 smooth_samples
+  std::size_t computed = 0;                  // samples of the layout done
+  std::vector<JointVector> a, b, g;          // per sample of the layout
   std::vector<std::vector<JointVector>> gw;  // per member with a process wrench: g plus its wrench's term
 };
 
@@ -109,6 +127,17 @@ struct StageSeconds {
   }
 };
 
+// Valid branches whose dynamics took each layout of the dynamics samples (PreparedGroup), per
+// trajectory group: a branch counts once however many of the group's speeds read it.
+struct LayoutCounts {
+  long smooth = 0, breakpoints = 0;
+  LayoutCounts& operator+=(const LayoutCounts& o) {
+    smooth += o.smooth;
+    breakpoints += o.breakpoints;
+    return *this;
+  }
+};
+
 struct EvaluationScratch {
   std::vector<std::unique_ptr<DynamicsData>> dynamics;  // per mounting
   std::unique_ptr<ClearanceData> clearance;
@@ -123,6 +152,7 @@ struct EvaluationScratch {
   std::vector<std::string> lead;       // per trajectory: the policy branch of this thread's last valid evaluation,
                                        // whose dynamics go first (its ff bounds the others'; any order gives the same result)
   StageSeconds seconds;
+  LayoutCounts layouts;
   explicit EvaluationScratch(const SearchProblem& problem);
 };
 

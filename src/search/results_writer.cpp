@@ -271,6 +271,9 @@ std::string run_json(const SearchResults& r, const RunInfo& info) {
   j.field("reach_screen", r.times.cpu.screen).field("kinematics", r.times.cpu.kinematics);
   j.field("clearance", r.times.cpu.clearance).field("dynamics", r.times.cpu.dynamics);
   j.end_object();
+  j.key("dynamics_layouts").begin_object();
+  j.field("smooth", r.times.layouts.smooth).field("breakpoints", r.times.layouts.breakpoints);
+  j.end_object();
   j.key("diagnostics").begin_array();
   for (const Diagnostic& d : info.diagnostics)
     j.begin_object().field("severity", d.severity == Severity::kWarning ? "warning" : "note").field("text", d.to_string()).end_object();

@@ -170,7 +170,10 @@ SearchResults run_search(const StudySpec& study, const SearchOptions& options, b
       tbb::simple_partitioner(), context);
   if (options.stop && options.stop->load()) throw InterruptedError();
   r.times.search = seconds_since(t0);
-  for (const auto& s : scratch) r.times.cpu += s->seconds;
+  for (const auto& s : scratch) {
+    r.times.cpu += s->seconds;
+    r.times.layouts += s->layouts;
+  }
 
   t0 = std::chrono::steady_clock::now();
   // the designer's reference: its mounting and yaw matched to the study's lists when they are in them

@@ -39,6 +39,7 @@ struct SearchOptions {
 struct StageTimes {
   double setup = 0.0, search = 0.0, statistics = 0.0;  // s, wall clock
   StageSeconds cpu;  // CPU seconds of the search's stages, summed over threads
+  LayoutCounts layouts;  // the valid branches' dynamics layouts, summed over threads
 };
 
 struct LocationSummary {

@@ -4,8 +4,8 @@
 //
 //   dynamics_convergence [STUDY.yaml] [--spacing M] [--per-trajectory K]
 //
-// Prints, per n, the dynamics samples of all the paths, and per trajectory and n, the largest and the
-// mean |relative error| of ff over the locations.
+// Prints, per n, the dynamics samples of all the paths (both layouts, PreparedGroup), and per trajectory
+// and n, the largest and the mean |relative error| of ff over the locations.
 
 #include <cmath>
 #include <cstdio>
@@ -52,6 +52,12 @@ int main(int argc, char** argv) {
   for (const auto& c : coarse) {
     std::size_t total = 0;
     for (const PreparedGroup& g : c->groups) total += g.dynamics_samples.size();
+    std::printf("   %-17zu", total);
+  }
+  std::printf("\n%-6s %9s", "smooth", "");
+  for (const auto& c : coarse) {
+    std::size_t total = 0;
+    for (const PreparedGroup& g : c->groups) total += g.smooth_samples.size();
     std::printf("   %-17zu", total);
   }
   std::printf("\n");

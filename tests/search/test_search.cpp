@@ -1,5 +1,7 @@
 #include "search/search.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -100,6 +102,42 @@ TEST(Search, EveryCandidateAgreesWithADirectEvaluationAtAFineStepWithKdlTorques)
   }
   EXPECT_GE(valid, 5);
   EXPECT_LT(valid, 27);
+}
+
+TEST(Search, BranchesTakeTheSmoothDynamicsLayoutWhereTheirAccelerationsFitItAndBothGiveTheExactWear) {
+  // A at 0.1 and 0.2 m/s around (0.4, 0, -0.1), where the arm is nearly stretched at the path's far
+  // corners and stops there: q'' grows fast near them. Every valid location's ff against the exact
+  // dynamics at every sample (the series), whichever layout its branch took; both layouts are taken
+  const std::string a2 = fmt::format("  - {{name: A2, path: {}, speed: 0.2}}\n", source_path("examples/paths/A.yaml"));
+  const std::string grid = "  spacing: 0.05\n  region: {min: [0.3, -0.1, -0.2], max: [0.45, 0.1, -0.05]}";
+  const SearchResults r = run_search(study(grid, "dt: 0.008", a2), {});
+  const SearchProblem& p = *r.problem;
+  ASSERT_EQ(p.groups.size(), 1u);
+  const PreparedGroup& g = p.groups[0];
+  EXPECT_LT(g.smooth_samples.size(), g.dynamics_samples.size());
+  EXPECT_EQ(g.check_samples.size() + std::count_if(g.dynamics_samples.begin(), g.dynamics_samples.end(), [&](int d) {
+              return std::binary_search(g.smooth_samples.begin(), g.smooth_samples.end(), d);
+            }),
+            g.dynamics_samples.size());
+  EXPECT_GT(r.times.layouts.smooth, 0);
+  EXPECT_GT(r.times.layouts.breakpoints, 0) << "no branch here took the breakpoint layout";
+  EvaluationScratch scratch(p);
+  int valid = 0;
+  double worst = 0.0;
+  for (std::size_t t = 0; t < 2; ++t)
+    for (long c = 0; c < static_cast<long>(p.candidate_count()); ++c) {
+      const Record& rec = r.record(c, t);
+      if (rec.status != Rejection::kValid) continue;
+      ++valid;
+      Series series;
+      const Outcome exact = evaluate_candidate(p, r.candidate(c), t, scratch, &series, rec.branch);
+      ASSERT_EQ(exact.status, Rejection::kValid) << c;
+      const double ff = exact.chosen()->wear.ff;
+      worst = std::max(worst, std::abs(rec.wear.ff - ff) / ff);
+      EXPECT_NEAR(rec.wear.ff, ff, 0.002 * ff) << p.trajectories[t].name << " candidate " << c << " branch " << rec.branch;
+    }
+  EXPECT_GE(valid, 20);
+  RecordProperty("worst_relative_ff_error", std::to_string(worst));
 }
 
 TEST(Search, StoppingTheDynamicsOfOutrankedBranchesChangesNoResult) {
