@@ -41,7 +41,8 @@ struct PreparedTrajectory {
   std::size_t group = 0, member = 0;  // its group, and its place in the group's trajectories
   std::vector<Wrench> wrench;       // per sample, in the TCP frame
   bool has_wrench = false;          // some sample has a process wrench
-  // its torques between its group's dynamics samples: the cubic in time up to its breakpoints
+  // its torques between its group's dynamics_samples (the breakpoint layout): the cubic in time up to
+  // its breakpoints
   DynamicsInterpolation torques;
 };
 
