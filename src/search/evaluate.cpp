@@ -450,9 +450,11 @@ void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajec
     terms.computed = 0;
     terms.layout = -1;
   }
-  // the layout, once per branch for every trajectory of the group
+  // the layout, once per branch for every trajectory of the group; with torque limits checked (at the
+  // exact samples), the breakpoint layout, whose exact samples include the speed profiles' phase
+  // changes, where the torques jump and peak
   if (terms.layout < 0) {
-    terms.layout = smooth_layout_fits(problem, group, b) ? 1 : 0;
+    terms.layout = !check_torque && smooth_layout_fits(problem, group, b) ? 1 : 0;
     ++(terms.layout == 1 ? scratch.layouts.smooth : scratch.layouts.breakpoints);
   }
   const bool smooth = terms.layout == 1;

@@ -413,9 +413,13 @@ TEST(Search, TorqueLimitsRejectWhenTheStudyAsks) {
       EXPECT_NE(rec.detail.find("joint 2 torque"), std::string::npos) << rec.detail;
     }
   }
+  // checked at the exact samples: those of the breakpoint layout, with the profiles' phase changes
+  EXPECT_EQ(r.times.layouts.smooth, 0);
+  EXPECT_GT(r.times.layouts.breakpoints, 0);
   // off (the default), the same study has valid locations
   const SearchResults off = run_search(study(kSmallGrid), {});
   EXPECT_GT(off.trajectories[0].valid, 0);
+  EXPECT_GT(off.times.layouts.smooth, 0);
 }
 
 TEST(Search, AnOversizedGridIsRefusedWithItsSize) {
