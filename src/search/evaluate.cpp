@@ -512,28 +512,36 @@ void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajec
       if (smooth) {
         // the terms' cubic in s, then this trajectory's torques from its own s_dot and s_ddot
         // (a only where this trajectory accelerates: elsewhere its terms may not have been made)
+        // (node by node over the joints, each joint's sums in the stencil's order)
         const std::array<double, 4>& wk = group.smooth_terms.weights[k];
         const double sdd = timing.udd[k], sd2 = timing.ud[k] * timing.ud[k];
-        for (int j = 0; j < n; ++j) {
-          double a = 0.0, bb = 0.0, gg = 0.0;
+        double a[kMaxJointVector] = {}, bb[kMaxJointVector] = {}, gg[kMaxJointVector] = {};
+        for (int i = first; i < end; ++i) {
+          const double wi = wk[static_cast<std::size_t>(i - first)];
+          const double* b_i = terms.b[static_cast<std::size_t>(i)].data();
+          const double* g_i = g[static_cast<std::size_t>(i)].data();
+          for (int j = 0; j < n; ++j) {
+            bb[j] += wi * b_i[j];
+            gg[j] += wi * g_i[j];
+          }
+        }
+        if (sdd != 0.0)
           for (int i = first; i < end; ++i) {
             const double wi = wk[static_cast<std::size_t>(i - first)];
-            const std::size_t c = static_cast<std::size_t>(i);
-            bb += wi * terms.b[c][j];
-            gg += wi * g[c][j];
+            const double* a_i = terms.a[static_cast<std::size_t>(i)].data();
+            for (int j = 0; j < n; ++j) a[j] += wi * a_i[j];
           }
-          if (sdd != 0.0)
-            for (int i = first; i < end; ++i) a += wk[static_cast<std::size_t>(i - first)] * terms.a[static_cast<std::size_t>(i)][j];
-          tau_k[j] = a * sdd + bb * sd2 + gg;
-        }
+        for (int j = 0; j < n; ++j) tau_k[j] = a[j] * sdd + bb[j] * sd2 + gg[j];
       } else {
         // the torques' cubic in time (PreparedTrajectory::torques)
         const std::array<double, 4>& wk = traj.torques.weights[k];
-        for (int j = 0; j < n; ++j) {
-          double sum = 0.0;
-          for (int i = first; i < end; ++i) sum += wk[static_cast<std::size_t>(i - first)] * taus[static_cast<std::size_t>(i)][j];
-          tau_k[j] = sum;
+        double sum[kMaxJointVector] = {};
+        for (int i = first; i < end; ++i) {
+          const double wi = wk[static_cast<std::size_t>(i - first)];
+          const double* tau_i = taus[static_cast<std::size_t>(i)].data();
+          for (int j = 0; j < n; ++j) sum[j] += wi * tau_i[j];
         }
+        for (int j = 0; j < n; ++j) tau_k[j] = sum[j];
       }
       integ.add(timing.t[k], tau_k, b.qd(k, timing));
     }
