@@ -146,10 +146,7 @@ TextCsvTable parse_text_csv(const std::string& text, const std::string& name) {
     const bool blank = cells == 1 && t.ends_.back() == row_start_cells;  // blank lines are skipped
     if (!blank) {
       if (t.header.empty()) {
-        for (std::size_t k = row_start_ends; k < t.ends_.size(); ++k) {
-          const std::size_t from = k == 0 ? 0 : t.ends_[k - 1];
-          t.header.emplace_back(t.cells_, from, t.ends_[k] - from);
-        }
+        for (std::size_t k = row_start_ends; k < t.ends_.size(); ++k) t.header.emplace_back(t.cell(k));
         t.cells_.clear();
         t.ends_.clear();
         t.ends_.reserve(line_count * t.header.size());

@@ -42,10 +42,7 @@ struct TextCsvTable {
   class Row {
    public:
     Row(const TextCsvTable& table, std::size_t row) : table_(&table), first_(row * table.header.size()) {}
-    std::string_view operator[](std::size_t column) const {
-      const std::size_t k = first_ + column;
-      return std::string_view(table_->cells_.data() + (k == 0 ? 0 : table_->ends_[k - 1]), table_->ends_[k] - (k == 0 ? 0 : table_->ends_[k - 1]));
-    }
+    std::string_view operator[](std::size_t column) const { return table_->cell(first_ + column); }
     std::size_t size() const { return table_->header.size(); }
     std::vector<std::string> strings() const;
 
@@ -60,6 +57,11 @@ struct TextCsvTable {
 
  private:
   friend TextCsvTable parse_text_csv(const std::string& text, const std::string& name);
+  // the k-th cell of the buffer (row-major)
+  std::string_view cell(std::size_t k) const {
+    const std::size_t from = k == 0 ? 0 : ends_[k - 1];
+    return std::string_view(cells_.data() + from, ends_[k] - from);
+  }
   std::string cells_;              // every row's cells, unquoted, one after the other
   std::vector<std::size_t> ends_;  // where each cell ends in cells_ (row-major)
 };

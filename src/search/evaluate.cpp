@@ -138,7 +138,7 @@ std::vector<int> dynamics_samples(std::size_t N, const std::vector<const std::ve
 constexpr double kSmoothTolerance = 0.1;
 
 bool smooth_layout_fits(const SearchProblem& problem, const PreparedGroup& group, const SharedBranchResult& b) {
-  auto ddq_at = [&](int d) -> const JointVector& { return b.ddq[static_cast<std::size_t>(group.kept_ddq[static_cast<std::size_t>(d)])]; };
+  auto ddq_at = [&](int d) -> const JointVector& { return group.ddq_at(b, static_cast<std::size_t>(d)); };
   const std::vector<int>& G = group.smooth_samples;
   const int n = problem.model.dof();
   double scale = 0.0;  // the largest joint acceleration at the smooth samples
@@ -444,12 +444,8 @@ void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajec
   if (b.ddq.size() != group.kept_ddq_count)
     throw Error(ExitCode::kUnexpected, fmt::format("branch {} holds q'' at {} samples, not at its group's {}", b.name, b.ddq.size(),
                                                    group.kept_ddq_count));
-  auto ddq_at = [&](std::size_t d) -> const JointVector& { return b.ddq[static_cast<std::size_t>(group.kept_ddq[d])]; };
   BranchDynamicsTerms& terms = shared ? *shared : scratch.own_terms;
-  if (!shared) {
-    terms.computed = 0;
-    terms.layout = -1;
-  }
+  if (!shared) terms.reset();
   // the layout, once per branch for every trajectory of the group; with torque limits checked (at the
   // exact samples), the breakpoint layout, whose exact samples include the speed profiles' phase
   // changes, where the torques jump and peak
@@ -479,7 +475,7 @@ void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajec
       // sample itself, or (smooth layout, whose terms are interpolated) in an interval that reads it
       bool accelerating = smooth && group.smooth_needs_a[c];
       for (const std::size_t i : group.trajectories) accelerating = accelerating || problem.trajectories[i].timing.udd[d] != 0.0;
-      calc_path_dynamics_terms(model, data, b.q[d], b.dq[d], ddq_at(d), terms.a[c], terms.b[c], terms.g[c], accelerating);
+      calc_path_dynamics_terms(model, data, b.q[d], b.dq[d], group.ddq_at(b, d), terms.a[c], terms.b[c], terms.g[c], accelerating);
       for (std::size_t member = 0; member < group.trajectories.size(); ++member) {
         const PreparedTrajectory& other = problem.trajectories[group.trajectories[member]];
         if (!other.has_wrench) continue;
@@ -512,9 +508,10 @@ void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajec
       if (smooth) {
         // the terms' cubic in s, then this trajectory's torques from its own s_dot and s_ddot
         // (a only where this trajectory accelerates: elsewhere its terms may not have been made)
-        // (node by node over the joints, each joint's sums in the stencil's order)
         const std::array<double, 4>& wk = group.smooth_terms.weights[k];
         const double sdd = timing.udd[k], sd2 = timing.ud[k] * timing.ud[k];
+        // (node by node over the joints, each joint's sums in the stencil's order; b and g in one
+        // pass: two passes through a shared helper cost 2 % more instructions in the search)
         double a[kMaxJointVector] = {}, bb[kMaxJointVector] = {}, gg[kMaxJointVector] = {};
         for (int i = first; i < end; ++i) {
           const double wi = wk[static_cast<std::size_t>(i - first)];
@@ -743,10 +740,7 @@ void evaluate_members(const SearchProblem& problem, const Candidate& candidate, 
   scratch.seconds.kinematics -= scratch.seconds.clearance - clearance_before;  // the clearance inside it, counted apart
   // the dynamics terms of each branch, shared by the trajectories of the group
   if (scratch.terms.size() < scratch.tracked.size()) scratch.terms.resize(scratch.tracked.size());
-  for (BranchDynamicsTerms& terms : scratch.terms) {
-    terms.computed = 0;
-    terms.layout = -1;
-  }
+  for (BranchDynamicsTerms& terms : scratch.terms) terms.reset();
   for (std::size_t i = 0; i < members.size(); ++i)
     finish_outcome(problem, candidate, group.trajectories[members[i]], i, scratch, series, branch_name, out[i]);
 }

@@ -85,6 +85,8 @@ struct PreparedGroup {
   std::vector<char> at_dynamics_sample;  // per shared sample: q'' solved and kept there (either layout's)
   std::vector<int> kept_ddq;             // per shared sample: its place in SharedBranchResult::ddq, or -1
   std::size_t kept_ddq_count = 0;
+  // q'' of branch `b` (tracked with at_dynamics_sample marked) at shared sample d, one of those
+  const JointVector& ddq_at(const SharedBranchResult& b, std::size_t d) const { return b.ddq[static_cast<std::size_t>(kept_ddq[d])]; }
 };
 
 // The dynamics terms of one branch at its group's dynamics samples, computed as far as some trajectory
@@ -92,6 +94,10 @@ struct PreparedGroup {
 struct BranchDynamicsTerms {
   int layout = -1;                           // -1 not chosen yet, 0 dynamics_samples, 1 smooth_samples
   std::size_t computed = 0;                  // samples of the layout done
+  void reset() {  // for another branch
+    layout = -1;
+    computed = 0;
+  }
   std::vector<JointVector> a, b, g;          // per sample of the layout
   std::vector<std::vector<JointVector>> gw;  // per member with a process wrench: g plus its wrench's term
 };

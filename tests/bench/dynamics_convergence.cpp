@@ -48,19 +48,18 @@ int main(int argc, char** argv) {
   const long count = static_cast<long>(p.candidate_count());
   std::printf("%s, spacing %.3g m, dt %.4g s against dt 0.0005 s with dynamics at every sample\n", file.c_str(), spacing,
               study.simulation.dt);
-  std::printf("%-6s %9s", "samples", "");
-  for (const auto& c : coarse) {
-    std::size_t total = 0;
-    for (const PreparedGroup& g : c->groups) total += g.dynamics_samples.size();
-    std::printf("   %-17zu", total);
-  }
-  std::printf("\n%-6s %9s", "smooth", "");
-  for (const auto& c : coarse) {
-    std::size_t total = 0;
-    for (const PreparedGroup& g : c->groups) total += g.smooth_samples.size();
-    std::printf("   %-17zu", total);
-  }
-  std::printf("\n");
+  // a row of the paths' sample counts of one layout, per n
+  auto sample_row = [&](const char* label, std::vector<int> PreparedGroup::*layout) {
+    std::printf("%-6s %9s", label, "");
+    for (const auto& c : coarse) {
+      std::size_t total = 0;
+      for (const PreparedGroup& g : c->groups) total += (g.*layout).size();
+      std::printf("   %-17zu", total);
+    }
+    std::printf("\n");
+  };
+  sample_row("samples", &PreparedGroup::dynamics_samples);
+  sample_row("smooth", &PreparedGroup::smooth_samples);
   std::printf("%-6s %9s", "traj", "locations");
   for (const int n : every) std::printf("   n=%-2d max/mean %%", n);
   std::printf("\n");
