@@ -62,6 +62,17 @@ TEST(TextCsv, QuotedCellsRoundTripThroughCsvField) {
   EXPECT_EQ(csv_field("plain"), "plain");
 }
 
+TEST(TextCsv, RowsAfterBlankLinesAndQuotedCellsReadTheirOwnCells) {
+  // the cells of every row are views into one buffer: each row's, after blank lines and quoted cells
+  const TextCsvTable t = parse_text_csv("h1,h2\n\na,\"b,c\"\n\n\"\",d\nlast,\"say \"\"hi\"\"\"", "t.csv");
+  ASSERT_EQ(t.row_count(), 3u);
+  EXPECT_EQ(t.header, (std::vector<std::string>{"h1", "h2"}));
+  EXPECT_EQ(t.row(0).strings(), (std::vector<std::string>{"a", "b,c"}));
+  EXPECT_EQ(t.row(1).strings(), (std::vector<std::string>{"", "d"}));
+  EXPECT_EQ(t.row(2)[1], "say \"hi\"");
+  EXPECT_EQ(t.lines, (std::vector<int>{3, 5, 6}));
+}
+
 TEST(TextCsv, ARowWithTheWrongCellCountNamesItsLine) {
   const std::string m = message_of([] { parse_text_csv("a,b,c\n1,2,3\n4,5\n", "candidates.csv"); });
   EXPECT_NE(m.find("candidates.csv:3"), std::string::npos) << m;
