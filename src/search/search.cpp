@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <numeric>
 #include <thread>
 
 #include <fmt/format.h>
@@ -116,6 +117,20 @@ Record make_record(const Outcome& o) {
   return r;
 }
 
+ChunkOrder make_chunk_order(long n, long size) {
+  ChunkOrder o;
+  o.size = std::max(1L, size);
+  o.chunks = (n + o.size - 1) / o.size;
+  o.stride = std::max(1L, static_cast<long>(static_cast<double>(o.chunks) * 0.6180339887498949));
+  while (o.chunks > 0 && std::gcd(o.stride, o.chunks) != 1) ++o.stride;
+  return o;
+}
+
+long ChunkOrder::first(long i) const {
+  const auto c = static_cast<unsigned long long>(chunks);
+  return static_cast<long>(static_cast<unsigned long long>(i) * static_cast<unsigned long long>(stride) % c) * size;
+}
+
 SearchResults run_search(const StudySpec& study, const SearchOptions& options, bool force) {
   SearchResults r;
   auto t0 = std::chrono::steady_clock::now();
@@ -141,14 +156,16 @@ SearchResults run_search(const StudySpec& study, const SearchOptions& options, b
   tbb::enumerable_thread_specific<std::shared_ptr<EvaluationScratch>> scratch(
       [&] { return std::make_shared<EvaluationScratch>(p); });
   std::atomic<long> done{0};
+  const ChunkOrder order = make_chunk_order(n, kSearchChunk);
   std::mutex progress_mutex;
   tbb::task_group_context context;
   tbb::parallel_for(
-      tbb::blocked_range<long>(0, n, 8),
-      [&](const tbb::blocked_range<long>& range) {
+      tbb::blocked_range<long>(0, order.chunks, 1),
+      [&](const tbb::blocked_range<long>& taken) {
         EvaluationScratch& s = *scratch.local();
         std::vector<Outcome> outcomes;
-        for (long c = range.begin(); c != range.end(); ++c) {
+        const long first = order.first(taken.begin()), end = std::min(n, first + order.size);
+        for (long c = first; c != end; ++c) {
           if (options.stop && options.stop->load()) {
             context.cancel_group_execution();
             return;
@@ -161,7 +178,7 @@ SearchResults run_search(const StudySpec& study, const SearchOptions& options, b
               r.records[static_cast<std::size_t>(c) * T + p.groups[g].trajectories[m]] = make_record(outcomes[m]);
           }
         }
-        const long now = done.fetch_add(static_cast<long>(range.size())) + static_cast<long>(range.size());
+        const long now = done.fetch_add(end - first) + (end - first);
         if (options.progress) {
           std::lock_guard<std::mutex> lock(progress_mutex);
           options.progress(now, n);

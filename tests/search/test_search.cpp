@@ -1,6 +1,7 @@
 #include "search/search.hpp"
 
 #include <algorithm>
+#include <array>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -49,6 +50,33 @@ void add_post(StudySpec& s) {
 }
 
 const std::string kSmallGrid = "  spacing: 0.1\n  region: {min: [-0.1, 0.2, -0.4], max: [0.1, 0.4, -0.2]}";
+
+// The search takes its candidates in chunks spread over the grid, so that the candidates done measure
+// the work done (the progress's time left): every candidate once, and every first tenth, fifth, ...
+// of the chunks taken holds about as many of each tenth of the grid as any other.
+TEST(Search, CandidatesAreTakenInChunksSpreadEvenlyOverTheGrid) {
+  for (const long n : {0L, 1L, 31L, 32L, 33L, 6840L, 226005L}) {
+    const ChunkOrder order = make_chunk_order(n, kSearchChunk);
+    ASSERT_EQ(order.chunks, (n + kSearchChunk - 1) / kSearchChunk) << n;
+    std::vector<int> seen(static_cast<std::size_t>(n), 0);
+    for (long i = 0; i < order.chunks; ++i) {
+      const long first = order.first(i);
+      ASSERT_EQ(first % kSearchChunk, 0) << n;
+      for (long c = first; c < std::min(n, first + kSearchChunk); ++c) ++seen[static_cast<std::size_t>(c)];
+    }
+    EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int k) { return k == 1; })) << "n = " << n;
+  }
+  const long n = 226005;  // the example study's 3 cm grid
+  const ChunkOrder order = make_chunk_order(n, kSearchChunk);
+  for (int taken_tenths = 1; taken_tenths < 10; ++taken_tenths) {
+    const long taken = order.chunks * taken_tenths / 10;
+    std::array<long, 10> in_tenth{};
+    for (long i = 0; i < taken; ++i) ++in_tenth[static_cast<std::size_t>(order.first(i) * 10 / n)];
+    for (int t = 0; t < 10; ++t)
+      EXPECT_NEAR(static_cast<double>(in_tenth[static_cast<std::size_t>(t)]), taken / 10.0, 0.02 * static_cast<double>(taken) / 10.0 + 2)
+          << "after " << taken_tenths << " tenths of the chunks, tenth " << t << " of the grid";
+  }
+}
 
 TEST(Search, ThreadCountDoesNotChangeAByte) {
   const StudySpec s = study("  spacing: 0.05\n  region: {min: [-0.2, 0.1, -0.4], max: [0.2, 0.4, -0.2]}", "dt: 0.008",
