@@ -164,24 +164,26 @@ SearchResults run_search(const StudySpec& study, const SearchOptions& options, b
       [&](const tbb::blocked_range<long>& taken) {
         EvaluationScratch& s = *scratch.local();
         std::vector<Outcome> outcomes;
-        const long first = order.first(taken.begin()), end = std::min(n, first + order.size);
-        for (long c = first; c != end; ++c) {
-          if (options.stop && options.stop->load()) {
-            context.cancel_group_execution();
-            return;
+        for (long i = taken.begin(); i != taken.end(); ++i) {  // (one chunk each: the grain is 1)
+          const long first = order.first(i), end = std::min(n, first + order.size);
+          for (long c = first; c != end; ++c) {
+            if (options.stop && options.stop->load()) {
+              context.cancel_group_execution();
+              return;
+            }
+            const Candidate cand = r.candidate(c);
+            // the trajectories of one path together (q(s) shared by its speeds)
+            for (std::size_t g = 0; g < p.groups.size(); ++g) {
+              evaluate_group(p, cand, g, s, outcomes);
+              for (std::size_t m = 0; m < outcomes.size(); ++m)
+                r.records[static_cast<std::size_t>(c) * T + p.groups[g].trajectories[m]] = make_record(outcomes[m]);
+            }
           }
-          const Candidate cand = r.candidate(c);
-          // the trajectories of one path together (q(s) shared by its speeds)
-          for (std::size_t g = 0; g < p.groups.size(); ++g) {
-            evaluate_group(p, cand, g, s, outcomes);
-            for (std::size_t m = 0; m < outcomes.size(); ++m)
-              r.records[static_cast<std::size_t>(c) * T + p.groups[g].trajectories[m]] = make_record(outcomes[m]);
+          const long now = done.fetch_add(end - first) + (end - first);
+          if (options.progress) {
+            std::lock_guard<std::mutex> lock(progress_mutex);
+            options.progress(now, n);
           }
-        }
-        const long now = done.fetch_add(end - first) + (end - first);
-        if (options.progress) {
-          std::lock_guard<std::mutex> lock(progress_mutex);
-          options.progress(now, n);
         }
       },
       tbb::simple_partitioner(), context);
