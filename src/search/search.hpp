@@ -49,7 +49,9 @@ struct ChunkOrder {
   long first(long i) const;  // the first candidate of the i-th chunk taken
 };
 ChunkOrder make_chunk_order(long candidates, long size);
-constexpr long kSearchChunk = 32;  // 8 cost the dynamics 5 % more work (the last policy branch further away)
+// (chunks of 8 cost the search 1.6 % more instructions than index order, the dynamics 5 %: the last
+// policy branch came from further away; chunks of 32 cost 0.6 %)
+constexpr long kSearchChunk = 32;
 
 struct StageTimes {
   double setup = 0.0, search = 0.0, statistics = 0.0;  // s, wall clock
