@@ -137,6 +137,7 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
     ~FinishLine() { p.finish(); }
   } finish_line{progress};
   SearchResults results = run_search(study, options, request.force);
+  progress.finish();  // the bar's line ends before anything else is printed (the guard: on an error)
   diagnostics.append(results.problem->diagnostics);
   const SearchProblem& p = *results.problem;
 

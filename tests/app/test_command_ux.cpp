@@ -1,5 +1,5 @@
 // The command a user meets, through the real binary: validate, init, the embedded default study,
-// Ctrl-C, the one-writer lock and nightly --timestamped --keep.
+// Ctrl-C, the progress on a terminal, the one-writer lock and nightly --timestamped --keep.
 
 #include <sys/wait.h>
 
@@ -85,6 +85,21 @@ TEST(DefaultStudy, NoArgumentsRunsThePaperStudyAndCtrlCStopsIt) {
   EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir.file("reports/ur3-paper-study/results.json")));
   for (const auto& e : fs::directory_iterator("/tmp")) EXPECT_EQ(e.path().filename().string().rfind("wearplace-default-", 0) == 0 && fs::is_empty(e.path()), false);
+}
+
+// On a terminal the progress is a bar redrawn in place on stderr; it ends its line before the summary
+// (stdout, the same terminal) starts. `script` (util-linux, in every Debian) gives the run a terminal.
+TEST(Progress, OnATerminalTheBarEndsItsLineBeforeTheSummary) {
+  if (std::system("command -v script >/dev/null 2>&1") != 0) GTEST_SKIP() << "SKIPPED: no `script` to give the run a terminal";
+  TempDir dir("tty");
+  const testing::CommandResult r = run_script(
+      dir.path().string(), fmt::format("script -qec \"$W run {} --out out --no-report --threads 2\" /dev/null | tr '\\r' '\\n'",
+                                       source_path("tests/data/small_study.yaml")));
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  ASSERT_NE(r.out.find("search ["), std::string::npos) << "no progress bar: " << r.out;  // the terminal's bar
+  const std::size_t summary = r.out.find("study '");
+  ASSERT_NE(summary, std::string::npos) << r.out;
+  EXPECT_TRUE(summary == 0 || r.out[summary - 1] == '\n') << "the summary shares the bar's line:\n" << r.out;
 }
 
 TEST(Interrupt, CtrlCDuringARunLeavesThePreviousOutput) {
