@@ -37,7 +37,7 @@ wearplace_module(cell
   PRIVATE assimp::assimp embree)
 
 wearplace_module(dynamics
-  SOURCES dynamics/inverse_dynamics.cpp
+  SOURCES dynamics/inverse_dynamics.cpp dynamics/newton_euler.cpp
   PUBLIC wearplace_robot
   PRIVATE SimTKsimbody)
 # Debian's Simbody is built without NDEBUG and its State layout depends on it (DESIGN.md, traps):

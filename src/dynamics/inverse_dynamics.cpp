@@ -4,6 +4,11 @@
 
 #include "dynamics/simbody_model.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
 #include <fmt/format.h>
 
 #include "core/error.hpp"
@@ -58,6 +63,24 @@ void check_payload(const Payload& p) {
                              "the inertia about the centre of mass must satisfy the triangle inequality"});
 }
 
+// the per-thread buffers of a model (also used by the model's own check, before it is complete)
+void init_data(const DynamicsModel::Impl& m, DynamicsData::Impl& d) {
+  d.state = m.default_state;
+  m.system.realize(d.state, SimTK::Stage::Instance);
+  d.udot.resize(m.dof);
+  d.tau.resize(m.dof);
+  d.body_forces.resize(m.matter.getNumBodies());
+  d.wrench_forces.resize(m.matter.getNumBodies());
+  d.body_accelerations.resize(m.matter.getNumBodies());
+  for (const SimTK::MobilizedBody& body : m.mobods) {
+    d.mass.push_back(body.getBodyMass(d.state));
+    d.mass_center.push_back(body.getBodyMassCenterStation(d.state));
+  }
+  d.newton_euler.emplace(*m.newton_euler);
+}
+
+void check_newton_euler(const DynamicsModel::Impl& m, const std::string& robot_name);
+
 }  // namespace
 
 // ---- model ----------------------------------------------------------------------------------------
@@ -88,6 +111,7 @@ DynamicsModel::DynamicsModel(const RobotModel& robot, const DynamicsOptions& opt
     Pose X_BM = Pose::Identity();
     X_BM.linear() = R_JM;
     const SimTK::Body::Rigid body(to_simtk(mp));
+    m.revolute.push_back(joint.is_revolute());
     if (joint.is_revolute()) {
       m.mobods.push_back(SimTK::MobilizedBody::Pin(parent, to_simtk(X_PF), body, to_simtk(X_BM)));
     } else {
@@ -100,6 +124,8 @@ DynamicsModel::DynamicsModel(const RobotModel& robot, const DynamicsOptions& opt
   m.system.realizeTopology();
   m.default_state = m.system.getDefaultState();
   m.system.realizeModel(m.default_state);
+  m.newton_euler.emplace(robot, options);
+  check_newton_euler(m, robot.name);
 }
 
 DynamicsModel::~DynamicsModel() = default;
@@ -111,20 +137,7 @@ const DynamicsOptions& DynamicsModel::options() const { return impl_->options; }
 // ---- per-thread data ------------------------------------------------------------------------------
 
 
-DynamicsData::DynamicsData(const DynamicsModel& model) : impl_(std::make_unique<Impl>()) {
-  const DynamicsModel::Impl& m = model.impl();
-  impl_->state = m.default_state;
-  m.system.realize(impl_->state, SimTK::Stage::Instance);
-  impl_->udot.resize(m.dof);
-  impl_->tau.resize(m.dof);
-  impl_->body_forces.resize(m.matter.getNumBodies());
-  impl_->wrench_forces.resize(m.matter.getNumBodies());
-  impl_->body_accelerations.resize(m.matter.getNumBodies());
-  for (const SimTK::MobilizedBody& body : m.mobods) {
-    impl_->mass.push_back(body.getBodyMass(impl_->state));
-    impl_->mass_center.push_back(body.getBodyMassCenterStation(impl_->state));
-  }
-}
+DynamicsData::DynamicsData(const DynamicsModel& model) : impl_(std::make_unique<Impl>()) { init_data(model.impl(), *impl_); }
 
 DynamicsData::~DynamicsData() = default;
 DynamicsData::DynamicsData(DynamicsData&&) noexcept = default;
@@ -180,6 +193,75 @@ void prepare_kinematics(const DynamicsModel::Impl& m, DynamicsData::Impl& d, con
   }
 }
 
+// Simbody's path terms, the reference of the Newton-Euler ones: one Simbody state for all three
+void simbody_path_terms(const DynamicsModel::Impl& m, DynamicsData::Impl& d, const VectorX& q, const VectorX& q_s,
+                        const VectorX& q_ss, VectorX& a, VectorX& b, VectorX& g) {
+  prepare_kinematics(m, d, q, q_s);  // the speeds q_s: c(q, q_s)
+  // b: the residual with udot = q_ss and no applied force, M q_ss + c(q, q_s)
+  for (int i = 0; i < m.dof; ++i) d.udot[i] = q_ss[i];
+  m.matter.calcResidualForceIgnoringConstraints(d.state, d.no_mobility_forces, d.no_body_forces, d.udot, d.tau);
+  for (int i = 0; i < m.dof; ++i) b[i] = d.tau[i];
+  // a = M q_s
+  for (int i = 0; i < m.dof; ++i) d.udot[i] = q_s[i];
+  m.matter.multiplyByM(d.state, d.udot, d.tau);
+  for (int i = 0; i < m.dof; ++i) a[i] = d.tau[i];
+  // g = -J^T F_gravity: the applied forces enter the residual with a minus sign
+  m.matter.multiplyBySystemJacobianTranspose(d.state, d.body_forces, d.tau);
+  for (int i = 0; i < m.dof; ++i) g[i] = -d.tau[i];
+}
+
+// after simbody_path_terms: Simbody's -J^T W for the wrench W_Tcp on the tool
+void simbody_wrench_term(const DynamicsModel::Impl& m, DynamicsData::Impl& d, const Wrench& W_Tcp, VectorX& w) {
+  for (int b = 0; b < d.wrench_forces.size(); ++b) d.wrench_forces[b] = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
+  d.wrench_forces[m.tool_index] = tool_force(m, d, W_Tcp);
+  m.matter.multiplyBySystemJacobianTranspose(d.state, d.wrench_forces, d.tau);
+  for (int i = 0; i < m.dof; ++i) w[i] = -d.tau[i];
+}
+
+// The Newton-Euler terms against Simbody's on a few fixed states spread over the joint ranges: a
+// disagreement is a bug of ours (some model feature the recursion misreads), so no search runs on it.
+void check_newton_euler(const DynamicsModel::Impl& m, const std::string& robot_name) {
+  DynamicsData::Impl d;
+  init_data(m, d);
+  const int n = m.dof;
+  VectorX q(n), q_s(n), q_ss(n);
+  VectorX terms[4] = {VectorX(n), VectorX(n), VectorX(n), VectorX(n)}, ref[4] = {VectorX(n), VectorX(n), VectorX(n), VectorX(n)};
+  const char* names[4] = {"a (M q')", "b (M q'' + c)", "g (gravity)", "the process wrench's"};
+  const Wrench W{Vector3(20.0, -10.0, 40.0), Vector3(1.0, -2.0, 0.5)};
+  constexpr int kStates = 8;
+  std::vector<VectorX> ours, theirs;  // per state: a, b, g, w
+  double scale[4] = {0.0, 0.0, 0.0, 0.0};
+  for (int s = 0; s < kStates; ++s) {
+    for (int j = 0; j < n; ++j) {
+      const double u = std::sin(1.7 * s + 0.9 * j + 0.3), v = std::cos(2.3 * s + 0.7 * j), t = std::sin(0.8 * s - 1.1 * j);
+      q[j] = m.revolute[static_cast<std::size_t>(j)] ? 3.0 * u : 0.3 * u;  // rad, m
+      q_s[j] = 2.0 * v;
+      q_ss[j] = 10.0 * t;
+    }
+    simbody_path_terms(m, d, q, q_s, q_ss, ref[0], ref[1], ref[2]);
+    simbody_wrench_term(m, d, W, ref[3]);
+    m.newton_euler->path_terms(*d.newton_euler, q, q_s, q_ss, terms[0], terms[1], terms[2], true);
+    m.newton_euler->wrench_term(*d.newton_euler, W, terms[3]);
+    for (int k = 0; k < 4; ++k) {
+      scale[k] = std::max(scale[k], ref[k].cwiseAbs().maxCoeff());
+      ours.push_back(terms[k]);
+      theirs.push_back(ref[k]);
+    }
+  }
+  for (std::size_t i = 0; i < ours.size(); ++i) {
+    const int k = static_cast<int>(i % 4);
+    for (int j = 0; j < n; ++j) {
+      const double diff = std::abs(ours[i][j] - theirs[i][j]);
+      if (!(diff <= 1e-9 * scale[k] + 1e-12))
+        throw Error(ExitCode::kUnexpected,
+                    fmt::format("internal check failed: the dynamics term {} of joint {} of robot '{}' is {:.10g} by our "
+                                "Newton-Euler and {:.10g} by Simbody (check state {}). This is a bug of wearplace: "
+                                "please report it with the URDF and the study file",
+                                names[k], j + 1, robot_name, ours[i][j], theirs[i][j], i / 4));
+    }
+  }
+}
+
 }  // namespace
 
 void calc_inverse_dynamics(const DynamicsModel& model, DynamicsData& data, const Eigen::Ref<const VectorX>& q,
@@ -197,33 +279,11 @@ void calc_inverse_dynamics(const DynamicsModel& model, DynamicsData& data, const
 void calc_path_dynamics_terms(const DynamicsModel& model, DynamicsData& data, const Eigen::Ref<const VectorX>& q,
                               const Eigen::Ref<const VectorX>& q_s, const Eigen::Ref<const VectorX>& q_ss,
                               Eigen::Ref<VectorX> a, Eigen::Ref<VectorX> b, Eigen::Ref<VectorX> g, bool with_a) {
-  const DynamicsModel::Impl& m = model.impl();
-  DynamicsData::Impl& d = data.impl();
-  prepare_kinematics(m, d, q, q_s);  // the speeds q_s: c(q, q_s)
-  // b: the residual with udot = q_ss and no applied force, M q_ss + c(q, q_s)
-  for (int i = 0; i < m.dof; ++i) d.udot[i] = q_ss[i];
-  m.matter.calcResidualForceIgnoringConstraints(d.state, d.no_mobility_forces, d.no_body_forces, d.udot, d.tau);
-  for (int i = 0; i < m.dof; ++i) b[i] = d.tau[i];
-  // a = M q_s
-  if (with_a) {
-    for (int i = 0; i < m.dof; ++i) d.udot[i] = q_s[i];
-    m.matter.multiplyByM(d.state, d.udot, d.tau);
-    for (int i = 0; i < m.dof; ++i) a[i] = d.tau[i];
-  } else {
-    a.setZero();
-  }
-  // g = -J^T F_gravity: the applied forces enter the residual with a minus sign
-  m.matter.multiplyBySystemJacobianTranspose(d.state, d.body_forces, d.tau);
-  for (int i = 0; i < m.dof; ++i) g[i] = -d.tau[i];
+  model.impl().newton_euler->path_terms(*data.impl().newton_euler, q, q_s, q_ss, a, b, g, with_a);
 }
 
 void calc_wrench_term(const DynamicsModel& model, DynamicsData& data, const Wrench& W_Tcp, Eigen::Ref<VectorX> w) {
-  const DynamicsModel::Impl& m = model.impl();
-  DynamicsData::Impl& d = data.impl();
-  for (int b = 0; b < d.wrench_forces.size(); ++b) d.wrench_forces[b] = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
-  d.wrench_forces[m.tool_index] = tool_force(m, d, W_Tcp);
-  m.matter.multiplyBySystemJacobianTranspose(d.state, d.wrench_forces, d.tau);
-  for (int i = 0; i < m.dof; ++i) w[i] = -d.tau[i];
+  model.impl().newton_euler->wrench_term(*data.impl().newton_euler, W_Tcp, w);
 }
 
 void calc_forward_dynamics(const DynamicsModel& model, DynamicsData& data, const Eigen::Ref<const VectorX>& q,

@@ -1,5 +1,7 @@
 #pragma once
-// Inverse and forward dynamics of a RobotModel, computed by Simbody (which stays inside this module).
+// Inverse and forward dynamics of a RobotModel, computed by Simbody (which stays inside this module),
+// and the search's path terms by a recursive Newton-Euler of our own, checked against Simbody's on
+// fixed states whenever a model is built (newton_euler.hpp).
 //
 // Model/data split: a DynamicsModel (the Simbody system, built once) is immutable and shared between
 // threads; each thread owns a DynamicsData (a Simbody State and buffers) reused across samples without
@@ -28,7 +30,8 @@ struct DynamicsOptions {
 
 class DynamicsModel {
  public:
-  // Throws InputError for an invalid payload (negative mass, impossible inertia).
+  // Throws InputError for an invalid payload (negative mass, impossible inertia), and an Error with
+  // exit code 1 (a bug) if the Newton-Euler path terms disagree with Simbody's on this model.
   explicit DynamicsModel(const RobotModel& robot, const DynamicsOptions& options = {});
   ~DynamicsModel();
   DynamicsModel(DynamicsModel&&) noexcept;
@@ -74,8 +77,8 @@ void calc_inverse_dynamics(const DynamicsModel& model, DynamicsData& data, const
 // qdd = q_s s_ddot + q_ss s_dot^2 (q_s = dq/ds, q_ss = d2q/ds2), the joint forces are
 //   tau = a s_ddot + b s_dot^2 + g,
 // a = M(q) q_s, b = M(q) q_ss + c(q, q_s) (c: the Coriolis and centrifugal forces, quadratic in the speeds),
-// g = the joint forces that hold gravity (with the payload). One Simbody state serves all three: about
-// the cost of one calc_inverse_dynamics plus two O(n) products. Vectors have dof() entries.
+// g = the joint forces that hold gravity (with the payload). By the recursive Newton-Euler (one pose,
+// a pass per term), about a tenth of one Simbody calc_inverse_dynamics. Vectors have dof() entries.
 // `with_a` false: a is set to zero and its product (M q_s) is not made, for a sample where every
 // timing has s_ddot = 0 (a s_ddot is then zero anyway).
 void calc_path_dynamics_terms(const DynamicsModel& model, DynamicsData& data, const Eigen::Ref<const VectorX>& q,

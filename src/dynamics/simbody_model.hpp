@@ -5,11 +5,13 @@
 #error "Simbody headers need NDEBUG undefined (Debian's Simbody is built without it): compile with -UNDEBUG"
 #endif
 
+#include <optional>
 #include <vector>
 
 #include <Simbody.h>
 
 #include "dynamics/inverse_dynamics.hpp"
+#include "dynamics/newton_euler.hpp"
 
 namespace wearplace {
 
@@ -21,9 +23,12 @@ struct DynamicsModel::Impl {
   SimTK::GeneralForceSubsystem forces{system};
   SimTK::Force::Gravity gravity;
   std::vector<SimTK::MobilizedBody> mobods;  // chain bodies 1..dof (index 0 of the chain is Ground)
+  std::vector<bool> revolute;                 // per joint: Pin (true) or Slider
   SimTK::MobilizedBodyIndex tool_index;
   SimTK::Transform X_ToolTcp;  // TCP in the last body's frame
   SimTK::State default_state;
+  // the path terms of the search, checked against this Simbody system when the model is built
+  std::optional<NewtonEuler> newton_euler;
 };
 
 struct DynamicsData::Impl {
@@ -39,6 +44,7 @@ struct DynamicsData::Impl {
   // from the Instance stage (they never change after it) instead of at every sample
   std::vector<double> mass;
   std::vector<SimTK::Vec3> mass_center;
+  std::optional<NewtonEuler::Data> newton_euler;
 };
 
 }  // namespace wearplace

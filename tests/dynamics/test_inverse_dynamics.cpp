@@ -152,6 +152,34 @@ TEST(InverseDynamics, PathTermsGiveTheTorquesOfEveryTiming) {
   }
 }
 
+// the path terms by our Newton-Euler against KDL's RNE directly, not only through Simbody: for random
+// poses, path derivatives and timings, a s_ddot + b s_dot^2 + g is KDL's inverse dynamics
+TEST(InverseDynamics, PathTermsAgreeWithKdl) {
+  for (const Arm& arm : {ur3_arm(), tilted_arm()}) {
+    const int n = arm.model.dof();
+    const KdlOracle kdl(arm.urdf_text, joint_names(arm.model), "tool0");
+    const Vector3 gravity(0.4, -1.3, -9.7);
+    DynamicsOptions options;
+    options.gravity_R = gravity;
+    const DynamicsModel model(arm.model, options);
+    DynamicsData data(model);
+    RandomStates random(77);
+    VectorX a(n), b(n), g(n);
+    double worst = 0.0;
+    for (int s = 0; s < 200; ++s) {
+      const VectorX q = random.uniform(n, M_PI), q_s = random.uniform(n, 20.0), q_ss = random.uniform(n, 200.0);
+      const double s_dot = 0.01 + 0.1 * (s % 7), s_ddot = -1.0 + 0.3 * (s % 5);
+      calc_path_dynamics_terms(model, data, q, q_s, q_ss, a, b, g);
+      const VectorX tau = a * s_ddot + b * s_dot * s_dot + g;
+      const VectorX qd = q_s * s_dot, qdd = q_s * s_ddot + q_ss * s_dot * s_dot;
+      worst = std::max(worst, relative_error(tau, kdl.inverse_dynamics(q, qd, qdd, gravity), 1e-3));
+    }
+    std::printf("[ figures  ] %s: path terms against KDL, worst relative difference over 200 states: %.3g\n",
+                arm.model.name.c_str(), worst);
+    EXPECT_LT(worst, 1e-9) << arm.model.name;
+  }
+}
+
 TEST(InverseDynamics, PayloadAgreesWithKdlOnALinkFixedToTheTip) {
   // the same payload once as our option, once as a URDF link fixed to tool0 for KDL
   const Arm arm = ur3_arm();
@@ -290,6 +318,17 @@ TEST(InverseDynamics, NoAllocationOfOursPerCall) {
   EXPECT_EQ(count(100, false), 100 * plain);
   EXPECT_LE(plain, 11) << "allocations per call grew beyond Simbody's own temporaries";
   std::printf("[ figures  ] allocations per inverse-dynamics call (all Simbody's): %ld\n", plain);
+
+  // the search's path terms and wrench term (our Newton-Euler): none at all
+  VectorX a(6), b(6), g(6), w(6);
+  calc_path_dynamics_terms(model, data, q, qd, qdd, a, b, g);
+  testing::start_counting_allocations();
+  for (int s = 0; s < 100; ++s) {
+    q[0] = 0.01 * s;
+    calc_path_dynamics_terms(model, data, q, qd, qdd, a, b, g, s % 2 == 0);
+    calc_wrench_term(model, data, W, w);
+  }
+  EXPECT_EQ(testing::stop_counting_allocations(), 0);
 }
 
 }  // namespace
