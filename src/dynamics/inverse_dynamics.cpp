@@ -193,23 +193,6 @@ void prepare_kinematics(const DynamicsModel::Impl& m, DynamicsData::Impl& d, con
   }
 }
 
-// Simbody's path terms, the reference of the Newton-Euler ones: one Simbody state for all three
-void simbody_path_terms(const DynamicsModel::Impl& m, DynamicsData::Impl& d, const VectorX& q, const VectorX& q_s,
-                        const VectorX& q_ss, VectorX& a, VectorX& b, VectorX& g) {
-  prepare_kinematics(m, d, q, q_s);  // the speeds q_s: c(q, q_s)
-  // b: the residual with udot = q_ss and no applied force, M q_ss + c(q, q_s)
-  for (int i = 0; i < m.dof; ++i) d.udot[i] = q_ss[i];
-  m.matter.calcResidualForceIgnoringConstraints(d.state, d.no_mobility_forces, d.no_body_forces, d.udot, d.tau);
-  for (int i = 0; i < m.dof; ++i) b[i] = d.tau[i];
-  // a = M q_s
-  for (int i = 0; i < m.dof; ++i) d.udot[i] = q_s[i];
-  m.matter.multiplyByM(d.state, d.udot, d.tau);
-  for (int i = 0; i < m.dof; ++i) a[i] = d.tau[i];
-  // g = -J^T F_gravity: the applied forces enter the residual with a minus sign
-  m.matter.multiplyBySystemJacobianTranspose(d.state, d.body_forces, d.tau);
-  for (int i = 0; i < m.dof; ++i) g[i] = -d.tau[i];
-}
-
 // after simbody_path_terms: Simbody's -J^T W for the wrench W_Tcp on the tool
 void simbody_wrench_term(const DynamicsModel::Impl& m, DynamicsData::Impl& d, const Wrench& W_Tcp, VectorX& w) {
   for (int b = 0; b < d.wrench_forces.size(); ++b) d.wrench_forces[b] = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
@@ -263,6 +246,22 @@ void check_newton_euler(const DynamicsModel::Impl& m, const std::string& robot_n
 }
 
 }  // namespace
+
+void simbody_path_terms(const DynamicsModel::Impl& m, DynamicsData::Impl& d, const VectorX& q, const VectorX& q_s,
+                        const VectorX& q_ss, VectorX& a, VectorX& b, VectorX& g) {
+  prepare_kinematics(m, d, q, q_s);  // the speeds q_s: c(q, q_s)
+  // b: the residual with udot = q_ss and no applied force, M q_ss + c(q, q_s)
+  for (int i = 0; i < m.dof; ++i) d.udot[i] = q_ss[i];
+  m.matter.calcResidualForceIgnoringConstraints(d.state, d.no_mobility_forces, d.no_body_forces, d.udot, d.tau);
+  for (int i = 0; i < m.dof; ++i) b[i] = d.tau[i];
+  // a = M q_s
+  for (int i = 0; i < m.dof; ++i) d.udot[i] = q_s[i];
+  m.matter.multiplyByM(d.state, d.udot, d.tau);
+  for (int i = 0; i < m.dof; ++i) a[i] = d.tau[i];
+  // g = -J^T F_gravity: the applied forces enter the residual with a minus sign
+  m.matter.multiplyBySystemJacobianTranspose(d.state, d.body_forces, d.tau);
+  for (int i = 0; i < m.dof; ++i) g[i] = -d.tau[i];
+}
 
 void calc_inverse_dynamics(const DynamicsModel& model, DynamicsData& data, const Eigen::Ref<const VectorX>& q,
                            const Eigen::Ref<const VectorX>& qd, const Eigen::Ref<const VectorX>& qdd,

@@ -47,4 +47,9 @@ struct DynamicsData::Impl {
   std::optional<NewtonEuler::Data> newton_euler;
 };
 
+// Simbody's own path terms (the reference of calc_path_dynamics_terms, which uses NewtonEuler): one
+// state realized to velocity kinematics, the residual for b, M q_s for a, -J^T of gravity for g.
+void simbody_path_terms(const DynamicsModel::Impl& m, DynamicsData::Impl& d, const VectorX& q, const VectorX& q_s,
+                        const VectorX& q_ss, VectorX& a, VectorX& b, VectorX& g);
+
 }  // namespace wearplace

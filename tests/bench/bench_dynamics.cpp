@@ -1,5 +1,6 @@
 // Inverse dynamics per sample: wearplace's call against the bare Simbody sequence it wraps (same
-// Simbody system and state) and against KDL's chain RNE on the same UR3. Also forward kinematics and
+// Simbody system and state) and against KDL's chain RNE on the same UR3; the search's path terms by
+// our Newton-Euler against the same terms by Simbody. Also forward kinematics and
 // the Jacobian. States are seeded random and cycled so the caches see realistic changes.
 #include <benchmark/benchmark.h>
 
@@ -75,6 +76,23 @@ void BM_Wearplace_PathDynamicsTerms(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Wearplace_PathDynamicsTerms);
+
+// the same three terms by Simbody (the reference the Newton-Euler ones are checked against)
+void BM_SimbodyBare_PathDynamicsTerms(benchmark::State& state) {
+  const DynamicsModel model(ur3());
+  DynamicsData data(model);
+  const States s(6);
+  VectorX a(6), b(6), g(6);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    simbody_path_terms(model.impl(), data.impl(), s.q[i], s.qd[i], s.qdd[i], a, b, g);
+    benchmark::DoNotOptimize(a.data());
+    benchmark::DoNotOptimize(b.data());
+    benchmark::DoNotOptimize(g.data());
+    i = (i + 1) % s.size();
+  }
+}
+BENCHMARK(BM_SimbodyBare_PathDynamicsTerms);
 
 // the bare Simbody recipe (DESIGN.md): Q, U into one state, realize Velocity, residual with gravity
 void BM_SimbodyBare_InverseDynamics(benchmark::State& state) {
