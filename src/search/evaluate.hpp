@@ -56,7 +56,7 @@ struct PreparedGroup {
   std::vector<Vector3> p_CTip;                        // the tip frame's origin, cell frame (the reach screen's point)
   Vector3 centre = Vector3::Zero();                   // of the TCP positions' bounding sphere
   double radius = 0.0;
-  // Two layouts of the samples with exact inverse dynamics (Simbody), ascending, shared by every timing
+  // Two layouts of the samples with exact inverse dynamics, ascending, shared by every timing
   // of the path (calc_path_dynamics_terms: tau = a s_ddot + b s_dot^2 + g, the terms functions of s
   // alone, so one call serves every speed). Both hold the first and the last sample, the two either
   // side of each breakpoint they keep (where accelerations, their rates or the process wrench may
@@ -68,7 +68,7 @@ struct PreparedGroup {
   // - `smooth_samples` keeps only the geometry's breakpoints (piece joins, orientation windows, turn-
   //   rate ramps), where a, b and g may jump; between them the terms are interpolated in s
   //   (`smooth_terms`), and each trajectory's torques follow from them and its own s_dot and s_ddot.
-  //   That needs 43 % fewer Simbody calls on the example paths. But near a pose close to singular, q'
+  //   That needs 43 % fewer calls of the terms on the example paths. But near a pose close to singular, q'
   //   and q'' grow fast where the path slows to a stop and the terms are then poorly interpolated in s
   //   while the torques stay smooth in time. So a branch takes the smooth layout only where its own q''
   //   at the other layout's extra samples (`check_samples`, which the tracker solves too) is matched by
@@ -211,8 +211,8 @@ void evaluate_group(const SearchProblem& problem, const Candidate& candidate, st
                     std::vector<Outcome>& out);
 
 // The dynamics of one valid branch along `traj` as the search does them: the path's dynamics terms
-// (Simbody) at its group's dynamics_samples, this trajectory's torques there from the terms and its own
-// s_dot and s_ddot, interpolated between them (cubic in time), the wear integral over every kinematic
+// (calc_path_dynamics_terms) at its group's dynamics_samples, this trajectory's torques there from the
+// terms and its own s_dot and s_ddot, interpolated between them (cubic in time), the wear integral over every kinematic
 // sample with the exact joint speeds; into o.wear. `terms` holds what the group's other
 // trajectories computed of this branch already (null: computed here alone). `b` was tracked with the
 // group's dynamics samples marked (its q'' at those only, SharedBranchResult::ddq). With `series` (b

@@ -60,37 +60,38 @@ void BM_Wearplace_InverseDynamicsWithWrench(benchmark::State& state) {
 }
 BENCHMARK(BM_Wearplace_InverseDynamicsWithWrench);
 
-// the three terms of a path's dynamics (a, b, g: every timing of the path from one call)
-void BM_Wearplace_PathDynamicsTerms(benchmark::State& state) {
+// the three terms of a path's dynamics (a, b, g: every timing of the path from one call), by `terms`
+template <typename Terms>
+void run_path_terms(benchmark::State& state, Terms terms) {
   const DynamicsModel model(ur3());
   DynamicsData data(model);
   const States s(6);
   VectorX a(6), b(6), g(6);
   std::size_t i = 0;
   for (auto _ : state) {
-    calc_path_dynamics_terms(model, data, s.q[i], s.qd[i], s.qdd[i], a, b, g);
+    terms(model, data, s.q[i], s.qd[i], s.qdd[i], a, b, g);
     benchmark::DoNotOptimize(a.data());
     benchmark::DoNotOptimize(b.data());
     benchmark::DoNotOptimize(g.data());
     i = (i + 1) % s.size();
   }
 }
+
+// ours: the recursive Newton-Euler
+void BM_Wearplace_PathDynamicsTerms(benchmark::State& state) {
+  run_path_terms(state, [](const DynamicsModel& model, DynamicsData& data, const VectorX& q, const VectorX& q_s,
+                           const VectorX& q_ss, VectorX& a, VectorX& b, VectorX& g) {
+    calc_path_dynamics_terms(model, data, q, q_s, q_ss, a, b, g);
+  });
+}
 BENCHMARK(BM_Wearplace_PathDynamicsTerms);
 
 // the same three terms by Simbody (the reference the Newton-Euler ones are checked against)
 void BM_SimbodyBare_PathDynamicsTerms(benchmark::State& state) {
-  const DynamicsModel model(ur3());
-  DynamicsData data(model);
-  const States s(6);
-  VectorX a(6), b(6), g(6);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    simbody_path_terms(model.impl(), data.impl(), s.q[i], s.qd[i], s.qdd[i], a, b, g);
-    benchmark::DoNotOptimize(a.data());
-    benchmark::DoNotOptimize(b.data());
-    benchmark::DoNotOptimize(g.data());
-    i = (i + 1) % s.size();
-  }
+  run_path_terms(state, [](const DynamicsModel& model, DynamicsData& data, const VectorX& q, const VectorX& q_s,
+                           const VectorX& q_ss, VectorX& a, VectorX& b, VectorX& g) {
+    simbody_path_terms(model.impl(), data.impl(), q, q_s, q_ss, a, b, g);
+  });
 }
 BENCHMARK(BM_SimbodyBare_PathDynamicsTerms);
 
