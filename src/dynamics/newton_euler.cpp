@@ -30,7 +30,7 @@ NewtonEuler::NewtonEuler(const RobotModel& robot, const DynamicsOptions& options
 
 NewtonEuler::Data::Data(const NewtonEuler& model) {
   const std::size_t n = static_cast<std::size_t>(model.dof());
-  for (std::vector<Vector3>* v : {&z, &o, &c, &w, &dw, &F, &N}) v->assign(n, Vector3::Zero());
+  for (std::vector<Vector3>* v : {&z, &o, &c, &F, &N}) v->assign(n, Vector3::Zero());
   I.assign(n, Matrix3::Zero());
 }
 

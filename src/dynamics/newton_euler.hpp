@@ -31,8 +31,8 @@ class NewtonEuler {
     std::vector<Vector3> c;  // child body centre of mass, from its origin
     std::vector<Matrix3> I;  // child body inertia about its centre of mass
     Matrix3 R_tool = Matrix3::Identity();  // the tool body's orientation (for the wrench term)
-    // one pass's body accelerations and forces
-    std::vector<Vector3> w, dw, F, N;
+    // one pass's force and moment (about the centre of mass) on each body
+    std::vector<Vector3> F, N;
   };
 
   // The terms at q (tau = a s_ddot + b s_dot^2 + g for qd = q_s s_dot, qdd = q_s s_ddot + q_ss s_dot^2).
