@@ -714,12 +714,12 @@ void evaluate_members(const SearchProblem& problem, const Candidate& candidate, 
       for (std::size_t i = 0; i < branches; ++i) world.reset(scratch.tracks[i]);
     }
     bool accept(std::size_t i, std::size_t, const JointVector& q, const KinematicsData& fk, Rejection& reason, std::string& detail) override {
-      // its CPU time from every 16th call, times 16: two clock reads per call would cost a third of
-      // the check itself
-      const bool timed = (scratch.clearance_calls++ & 15u) == 0;
+      // its CPU time from every 64th call, times 64: two clock reads per call would cost a third of
+      // the check itself, and every 16th call still 1 % of the search's CPU (perf, 3 cm)
+      const bool timed = (scratch.clearance_calls++ & 63u) == 0;
       const double t0 = timed ? seconds_now() : 0.0;
       const bool clear = world.step(scratch.tracks[i], q, fk, X_CB, *scratch.clearance);
-      if (timed) scratch.seconds.clearance += 16.0 * (seconds_now() - t0);
+      if (timed) scratch.seconds.clearance += 64.0 * (seconds_now() - t0);
       if (!clear) {
         reason = Rejection::kCollision;
         detail = scratch.tracks[i].result.what;
