@@ -79,7 +79,7 @@ void init_data(const DynamicsModel::Impl& m, DynamicsData::Impl& d) {
   d.newton_euler.emplace(*m.newton_euler);
 }
 
-void check_newton_euler(const DynamicsModel::Impl& m, const std::string& robot_name);
+void check_newton_euler(const DynamicsModel::Impl& m, const RobotModel& robot);
 
 }  // namespace
 
@@ -95,23 +95,18 @@ DynamicsModel::DynamicsModel(const RobotModel& robot, const DynamicsOptions& opt
 
   // the payload merges into the body that carries the tip frame
   const Frame& tip = robot.tip();
-  const Pose X_ToolTip = tip.X_BF;
-  const MassProperties payload = MassProperties{options.payload.mass, options.payload.p_TipCom, options.payload.I_com}
-                                     .expressed_in(X_ToolTip);
+  const std::vector<MassProperties> bodies = chain_mass_properties(robot, options.payload);
 
   // one mobilizer per joint; Pin turns about z of its frames, Slider moves along x
   SimTK::MobilizedBody parent = m.matter.Ground();
   for (int i = 0; i < robot.dof(); ++i) {
     const Joint& joint = robot.joints[static_cast<std::size_t>(i)];
-    MassProperties mp = robot.bodies[static_cast<std::size_t>(i) + 1].mass_properties;
-    if (i + 1 == tip.body) mp = mp.combined_with(payload);
     const Matrix3 R_JM = frame_with_axis(joint.axis_J, joint.is_revolute() ? 2 : 0);
     Pose X_PF = joint.X_PJ;
     X_PF.linear() = joint.X_PJ.linear() * R_JM;
     Pose X_BM = Pose::Identity();
     X_BM.linear() = R_JM;
-    const SimTK::Body::Rigid body(to_simtk(mp));
-    m.revolute.push_back(joint.is_revolute());
+    const SimTK::Body::Rigid body(to_simtk(bodies[static_cast<std::size_t>(i)]));
     if (joint.is_revolute()) {
       m.mobods.push_back(SimTK::MobilizedBody::Pin(parent, to_simtk(X_PF), body, to_simtk(X_BM)));
     } else {
@@ -120,12 +115,12 @@ DynamicsModel::DynamicsModel(const RobotModel& robot, const DynamicsOptions& opt
     parent = m.mobods.back();
   }
   m.tool_index = m.mobods[static_cast<std::size_t>(tip.body) - 1].getMobilizedBodyIndex();
-  m.X_ToolTcp = to_simtk(X_ToolTip * options.X_TipTcp);
+  m.X_ToolTcp = to_simtk(tip.X_BF * options.X_TipTcp);
   m.system.realizeTopology();
   m.default_state = m.system.getDefaultState();
   m.system.realizeModel(m.default_state);
   m.newton_euler.emplace(robot, options);
-  check_newton_euler(m, robot.name);
+  check_newton_euler(m, robot);
 }
 
 DynamicsModel::~DynamicsModel() = default;
@@ -203,7 +198,7 @@ void simbody_wrench_term(const DynamicsModel::Impl& m, DynamicsData::Impl& d, co
 
 // The Newton-Euler terms against Simbody's on a few fixed states spread over the joint ranges: a
 // disagreement is a bug of ours (some model feature the recursion misreads), so no search runs on it.
-void check_newton_euler(const DynamicsModel::Impl& m, const std::string& robot_name) {
+void check_newton_euler(const DynamicsModel::Impl& m, const RobotModel& robot) {
   DynamicsData::Impl d;
   init_data(m, d);
   const int n = m.dof;
@@ -217,7 +212,7 @@ void check_newton_euler(const DynamicsModel::Impl& m, const std::string& robot_n
   for (int s = 0; s < kStates; ++s) {
     for (int j = 0; j < n; ++j) {
       const double u = std::sin(1.7 * s + 0.9 * j + 0.3), v = std::cos(2.3 * s + 0.7 * j), t = std::sin(0.8 * s - 1.1 * j);
-      q[j] = m.revolute[static_cast<std::size_t>(j)] ? 3.0 * u : 0.3 * u;  // rad, m
+      q[j] = robot.joints[static_cast<std::size_t>(j)].is_revolute() ? 3.0 * u : 0.3 * u;  // rad, m
       q_s[j] = 2.0 * v;
       q_ss[j] = 10.0 * t;
     }
@@ -240,7 +235,7 @@ void check_newton_euler(const DynamicsModel::Impl& m, const std::string& robot_n
                     fmt::format("internal check failed: the dynamics term {} of joint {} of robot '{}' is {:.10g} by our "
                                 "Newton-Euler and {:.10g} by Simbody (check state {}). This is a bug of wearplace: "
                                 "please report it with the URDF and the study file",
-                                names[k], j + 1, robot_name, ours[i][j], theirs[i][j], i / 4));
+                                names[k], j + 1, robot.name, ours[i][j], theirs[i][j], i / 4));
     }
   }
 }

@@ -6,16 +6,24 @@
 
 namespace wearplace {
 
+std::vector<MassProperties> chain_mass_properties(const RobotModel& robot, const Payload& payload) {
+  const Frame& tip = robot.tip();
+  const MassProperties merged = MassProperties{payload.mass, payload.p_TipCom, payload.I_com}.expressed_in(tip.X_BF);
+  std::vector<MassProperties> out;
+  for (int i = 0; i < robot.dof(); ++i) {
+    out.push_back(robot.bodies[static_cast<std::size_t>(i) + 1].mass_properties);
+    if (i + 1 == tip.body) out.back() = out.back().combined_with(merged);
+  }
+  return out;
+}
+
 NewtonEuler::NewtonEuler(const RobotModel& robot, const DynamicsOptions& options)
     : gravity_R_(options.gravity_R), tool_body_(robot.tip().body) {
-  const Frame& tip = robot.tip();
-  X_ToolTcp_ = tip.X_BF * options.X_TipTcp;
-  const MassProperties payload =
-      MassProperties{options.payload.mass, options.payload.p_TipCom, options.payload.I_com}.expressed_in(tip.X_BF);
+  X_ToolTcp_ = robot.tip().X_BF * options.X_TipTcp;
+  const std::vector<MassProperties> bodies = chain_mass_properties(robot, options.payload);
   for (int i = 0; i < robot.dof(); ++i) {
     const Joint& joint = robot.joints[static_cast<std::size_t>(i)];
-    MassProperties mp = robot.bodies[static_cast<std::size_t>(i) + 1].mass_properties;
-    if (i + 1 == tool_body_) mp = mp.combined_with(payload);
+    const MassProperties& mp = bodies[static_cast<std::size_t>(i)];
     Link link;
     link.R_PJ = joint.X_PJ.linear();
     link.p_PJ = joint.X_PJ.translation();
@@ -83,7 +91,12 @@ void NewtonEuler::motion_pass(Data& d, const double* qd, const double* qdd, Eige
     a_p = a;
     o_p = d.o[i];
   }
-  // inward: the force f and the moment m (about the body's origin) that joint i passes to its body
+  inward_pass(d, tau);
+}
+
+void NewtonEuler::inward_pass(const Data& d, Eigen::Ref<VectorX> tau) const {
+  const std::size_t n = joints_.size();
+  // the force f and the moment m (about the body's origin) that joint k passes to its body
   Vector3 f = Vector3::Zero(), m = Vector3::Zero();
   for (std::size_t k = n; k-- > 0;) {
     if (k + 1 < n) m += (d.o[k + 1] - d.o[k]).cross(f);  // the child's, moved from its origin
@@ -105,16 +118,12 @@ void NewtonEuler::path_terms(Data& d, const Eigen::Ref<const VectorX>& q, const 
   } else {
     a.setZero();
   }
-  // g: at rest every body needs the force -m gravity at its centre of mass
-  const std::size_t n = joints_.size();
-  Vector3 f = Vector3::Zero(), m = Vector3::Zero();
-  for (std::size_t k = n; k-- > 0;) {
-    const Vector3 F = -joints_[k].mass * gravity_R_;
-    if (k + 1 < n) m += (d.o[k + 1] - d.o[k]).cross(f);
-    m += d.c[k].cross(F);
-    f += F;
-    g[static_cast<Eigen::Index>(k)] = joints_[k].revolute ? d.z[k].dot(m) : d.z[k].dot(f);
+  // g: at rest every body needs the force -m gravity at its centre of mass, and no moment
+  for (std::size_t k = 0; k < joints_.size(); ++k) {
+    d.F[k] = -joints_[k].mass * gravity_R_;
+    d.N[k].setZero();
   }
+  inward_pass(d, g);
 }
 
 void NewtonEuler::wrench_term(const Data& d, const Wrench& W_Tcp, Eigen::Ref<VectorX> w) const {

@@ -16,6 +16,10 @@
 
 namespace wearplace {
 
+// The mass properties of the chain's bodies 1..dof (index i for body i + 1), each in its own frame, with
+// the payload merged into the body that carries the tip frame: what both engines are built from.
+std::vector<MassProperties> chain_mass_properties(const RobotModel& robot, const Payload& payload);
+
 class NewtonEuler {
  public:
   // The payload merges into the body that carries the tip frame, as in the Simbody model.
@@ -58,6 +62,8 @@ class NewtonEuler {
   void set_positions(Data& d, const Eigen::Ref<const VectorX>& q) const;
   // the joint forces of speeds qd and accelerations qdd (nullptr: zero) without gravity
   void motion_pass(Data& d, const double* qd, const double* qdd, Eigen::Ref<VectorX> tau) const;
+  // the joint forces that give each body the force d.F and moment d.N (about its centre of mass)
+  void inward_pass(const Data& d, Eigen::Ref<VectorX> tau) const;
 
   std::vector<Link> joints_;
   Vector3 gravity_R_;

@@ -23,7 +23,6 @@ struct DynamicsModel::Impl {
   SimTK::GeneralForceSubsystem forces{system};
   SimTK::Force::Gravity gravity;
   std::vector<SimTK::MobilizedBody> mobods;  // chain bodies 1..dof (index 0 of the chain is Ground)
-  std::vector<bool> revolute;                 // per joint: Pin (true) or Slider
   SimTK::MobilizedBodyIndex tool_index;
   SimTK::Transform X_ToolTcp;  // TCP in the last body's frame
   SimTK::State default_state;
