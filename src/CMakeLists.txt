@@ -32,9 +32,13 @@ wearplace_module(path
 
 # assimp (mesh.cpp) and Embree (clearance.cpp) stay inside this module
 wearplace_module(cell
-  SOURCES cell/distance.cpp cell/mesh.cpp cell/cell.cpp cell/collision_shapes.cpp cell/clearance.cpp
+  SOURCES cell/distance.cpp cell/mesh.cpp cell/cell.cpp cell/collision_shapes.cpp cell/clearance.cpp cell/displacement_due_avx2.cpp
   PUBLIC wearplace_core wearplace_io wearplace_robot wearplace_kinematics
   PRIVATE assimp::assimp embree)
+# the clearance's due test (cell/displacement_due.hpp) in 4 AVX2 lanes where the CPU has them, chosen
+# at run time; without fused multiply-adds, so that every CPU skips the same tests
+set_source_files_properties(cell/clearance.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi")
+set_source_files_properties(cell/displacement_due_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off")
 
 wearplace_module(dynamics
   SOURCES dynamics/inverse_dynamics.cpp dynamics/newton_euler.cpp

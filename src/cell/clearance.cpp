@@ -8,6 +8,7 @@
 #include <embree3/rtcore.h>
 #include <fmt/format.h>
 
+#include "cell/displacement_due.hpp"
 #include "cell/distance.hpp"
 
 namespace wearplace {
@@ -19,6 +20,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kFloatSlack = 1e-4;  // m
 // a fixed, irrational-looking direction for the inside test (hits on edges have measure zero)
 const Vector3 kRayDirection = Vector3(0.5773502, 0.6172134, 0.5345225).normalized();
+// the displacement bounds of a trajectory's step are summed this many capsules and pairs at a time
+constexpr std::size_t kDueLanes = 4;
 
 struct EmbreeScene {
   RTCScene scene = nullptr;
@@ -47,11 +50,13 @@ struct CollisionWorld::Impl {
   // move the one against the other, so the pair's displacement bound is the later capsule's bound summed
   // from joint `first` on
   std::vector<std::pair<int, int>> pair_later_first;
-  std::vector<double> capsule_lever, pair_lever;     // the largest displacement per unit of any joint's travel
-  // the joints [first, end) that move each capsule (those before its body), or one capsule of a pair
-  // against the other (the pair's `first` to the later body): distinct ranges, and each one's index
-  std::vector<std::pair<int, int>> ranges;
-  std::vector<int> capsule_range, pair_range;
+  // the displacement bounds of the capsules, then of the pairs ("items"), as a table by joint: item i's
+  // bound is sum over j of lever[j * padded + i] * (joint j's travel), its lever arms from reach (a
+  // pair's 0 before its `first` joint); padded to whole lanes with items that are never due
+  std::size_t items = 0, padded = 0;
+  std::vector<double> lever;
+  std::vector<double> item_margin;  // margin for a capsule, self_margin for a pair; 0 for the padding
+  due::Items due_items;             // the three above, for the due test
   std::vector<int> analytic;                         // spheres and planes
 
   Impl(const RobotModel& m, const Cell& cell_in, RobotShapes s) : model(m), cell(cell_in), shapes(std::move(s)) {
@@ -134,21 +139,21 @@ struct CollisionWorld::Impl {
       const bool k_later = ck.body >= ci.body;
       pair_later_first.push_back({k_later ? k : i, std::min({ci.body, ck.body, n})});
     }
-    for (const std::vector<double>& r : reach) capsule_lever.push_back(*std::max_element(r.begin(), r.end()));
-    for (const auto& [later, first] : pair_later_first) {
-      const std::vector<double>& r = reach[static_cast<std::size_t>(later)];
-      pair_lever.push_back(first < n ? *std::max_element(r.begin() + first, r.end()) : 0.0);
+    items = shapes.capsules.size() + shapes.checked.size();
+    padded = (items + kDueLanes - 1) / kDueLanes * kDueLanes;
+    lever.assign(static_cast<std::size_t>(n) * padded, 0.0);
+    item_margin.assign(padded, 0.0);
+    for (std::size_t i = 0; i < items; ++i) {
+      const bool capsule = i < shapes.capsules.size();
+      const std::size_t c = capsule ? i : static_cast<std::size_t>(pair_later_first[i - shapes.capsules.size()].first);
+      const int first = capsule ? 0 : pair_later_first[i - shapes.capsules.size()].second;
+      for (int j = first; j < n; ++j) lever[static_cast<std::size_t>(j) * padded + i] = reach[c][static_cast<std::size_t>(j)];
+      item_margin[i] = capsule ? cell.collision.margin : cell.collision.self_margin;
     }
-    auto range_of = [&](int first, int end) {
-      const std::pair<int, int> range{first, std::max(first, end)};
-      const auto at = std::find(ranges.begin(), ranges.end(), range);
-      if (at != ranges.end()) return static_cast<int>(at - ranges.begin());
-      ranges.push_back(range);
-      return static_cast<int>(ranges.size()) - 1;
-    };
-    for (const Capsule& c : shapes.capsules) capsule_range.push_back(range_of(0, std::min(c.body, n)));
-    for (const auto& [later, first] : pair_later_first)
-      pair_range.push_back(range_of(std::min(first, n), std::min(shapes.capsules[static_cast<std::size_t>(later)].body, n)));
+    due_items.padded = padded;
+    due_items.n = n;
+    due_items.lever = lever.data();
+    due_items.margin = item_margin.data();
   }
 
   ~Impl() {
@@ -386,16 +391,12 @@ PoseClearance CollisionWorld::check_pose(const KinematicsData& fk, const Pose& X
 
 void CollisionWorld::reset(ClearanceTrack& t) const {
   const Impl& w = *impl_;
-  const std::size_t nc = w.shapes.capsules.size(), np = w.shapes.checked.size();
-  t.moved_at_check.assign(nc, 0.0);
-  t.known.assign(nc, 0.0);
-  t.pair_relative_at_check.assign(np, 0.0);
-  t.pair_known.assign(np, 0.0);
-  t.capsule_due.assign(nc, 0.0);
-  t.pair_due.assign(np, 0.0);
-  t.range_travel.assign(w.ranges.size(), 0.0);
+  // the padding is clear by +infinity and never moves: never due
+  t.known.assign(w.padded, kInf);
+  t.moved_at_check.assign(w.padded, 0.0);
+  t.moved.assign(w.padded, 0.0);
   t.swept.assign(static_cast<std::size_t>(w.model.dof()), 0.0);
-  t.placed.assign(nc, 0);
+  t.placed.assign(w.shapes.capsules.size(), 0);
   t.samples = 0;
   t.result = TrajectoryClearance{};
   t.result.min_clearance = kInf;
@@ -403,64 +404,24 @@ void CollisionWorld::reset(ClearanceTrack& t) const {
 
 namespace {
 
-// Calls `visit(i)` for each i in [0, count) where `due(i)`, in increasing order, until `visit` returns
-// false (then false). The tests are made 64 at a time into a bit mask, without a branch each: at most
-// samples only a few items of many are due, and a branch per item would be mispredicted often.
-template <class Due, class Visit>
-bool for_each_due(std::size_t count, const Due& due, const Visit& visit) {
-  for (std::size_t base = 0; base < count; base += 64) {
-    const std::size_t end = std::min(count, base + 64);
-    std::uint64_t mask = 0;
-    for (std::size_t i = base; i < end; ++i) mask |= static_cast<std::uint64_t>(due(i)) << (i - base);
-    while (mask) {
-      const std::size_t i = base + static_cast<std::size_t>(__builtin_ctzll(mask));
-      mask &= mask - 1;
-      if (!visit(i)) return false;
-    }
-  }
-  return true;
+bool use_avx2() {
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
 }
 
 }  // namespace
 
 bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const KinematicsData& fk, const Pose& X_CB, ClearanceData& data) const {
   const Impl& w = *impl_;
-  const std::size_t nc = w.shapes.capsules.size(), np = w.shapes.checked.size();
+  const std::size_t nc = w.shapes.capsules.size();
   const bool skip = w.cell.collision.skip_by_displacement;
   const double margin = w.cell.collision.margin, self_margin = w.cell.collision.self_margin;
   const int n = w.model.dof();
   const std::size_t k = t.samples++;
   double* swept = t.swept.data();
-  double* range_travel = t.range_travel.data();
-  if (k > 0) {
-    // this sample's |dq| summed over the first j joints, then over each range
-    double moved[kMaxJointVector + 1];
-    moved[0] = 0.0;
-    for (int j = 0; j < n; ++j) {
-      const double dq = std::abs(q[j] - t.q_prev[j]);
-      swept[j] += dq;
-      moved[j + 1] = moved[j] + dq;
-    }
-    for (std::size_t r = 0; r < w.ranges.size(); ++r)
-      range_travel[r] += moved[w.ranges[r].second] - moved[w.ranges[r].first];
-  }
+  if (k > 0)
+    for (int j = 0; j < n; ++j) swept[j] += std::abs(q[j] - t.q_prev[j]);
   t.q_prev = q;
-  // capsule c's displacement bound from joint `first` on: the sum over joints j >= first of its lever
-  // arm times the joint's travel so far; from 0 the capsule's own bound, from a pair's earlier body the
-  // pair's (summed from the last joint down, always in the same order)
-  auto bound = [&](std::size_t c, int first) {
-    const double* r = w.reach[c].data();
-    double d = 0.0;
-    for (int j = n - 1; j >= first; --j) d += r[j] * swept[j];
-    return d;
-  };
-  // A capsule (or pair) whose bound can grow by at most R times the travel of the joints that move it
-  // (R: its largest lever arm over them) cannot use up a slack s before that travel has grown by s / R:
-  // until then its exact test would skip it as well, and it is not made (the deadline comes a hair
-  // early, for rounding). So the decisions are those of the exact test at every sample.
-  auto deadline = [&](double slack, double lever, int range) {
-    return lever > 0 ? range_travel[range] + slack / lever * (1.0 - 1e-9) : INFINITY;
-  };
   // capsules are placed when a test first needs them in this sample (most samples test none or a few)
   if (data.a.size() != nc) {
     data.a.resize(nc);
@@ -475,68 +436,49 @@ bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const Kinemat
   TrajectoryClearance& out = t.result;
   double* known = t.known.data();
   double* moved_at_check = t.moved_at_check.data();
-  double* capsule_due = t.capsule_due.data();
+  double* moved = t.moved.data();
   const bool skipping = skip && k > 0;
   out.capsule_checks_possible += static_cast<long>(nc);
-  const int* capsule_range = w.capsule_range.data();
-  const bool capsules_clear = for_each_due(
-      nc, [&](std::size_t c) { return !skipping || !(range_travel[capsule_range[c]] < capsule_due[c]); },
-      [&](std::size_t c) {
-        const double moved = bound(c, 0);
-        if (skipping) {
-          // clear of every surface by `known` at the last check and moved at most this much since
-          const double slack = known[c] - (moved - moved_at_check[c]);
-          if (slack >= margin) {
-            capsule_due[c] = deadline(slack - margin, w.capsule_lever[c], capsule_range[c]);
-            return true;
-          }
-        }
+  // Each item (capsule, then pair) whose bound leaves less than its margin of the clearance known at
+  // its last check is tested (all of them at the first sample or without skipping): a capsule against
+  // the cell, a pair against each other, in that order, up to the first collision.
+  for (std::size_t base = 0; base < w.padded; base += 64) {
+    std::uint64_t due = use_avx2() ? due::due_bits_avx2(w.due_items, base, swept, known, moved_at_check, moved)
+                                   : due::due_bits<2>(w.due_items, base, swept, known, moved_at_check, moved);
+    if (!skipping) due = w.padded - base >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << (w.padded - base)) - 1;
+    while (due) {
+      const std::size_t i = base + static_cast<std::size_t>(__builtin_ctzll(due));
+      due &= due - 1;
+      if (i >= w.items) break;
+      double d;
+      if (i < nc) {
         ++out.capsule_checks;
-        place(c);
+        place(i);
         int object = -1;
-        const double d = w.capsule_clearance(static_cast<int>(c), data.a[c], data.b[c], X_CB, object);
+        d = w.capsule_clearance(static_cast<int>(i), data.a[i], data.b[i], X_CB, object);
         out.min_clearance = std::min(out.min_clearance, d);
         if (d < margin) {
           out.first_collision = static_cast<int>(k);
-          out.what = w.describe(static_cast<int>(c), object, d);
+          out.what = w.describe(static_cast<int>(i), object, d);
           return false;
         }
-        known[c] = std::min(d, w.cell.collision.horizon);
-        moved_at_check[c] = moved;
-        capsule_due[c] = deadline(known[c] - margin, w.capsule_lever[c], capsule_range[c]);
-        return true;
-      });
-  if (!capsules_clear) return false;
-  double* pair_known = t.pair_known.data();
-  double* pair_relative_at_check = t.pair_relative_at_check.data();
-  double* pair_due = t.pair_due.data();
-  const int* pair_range = w.pair_range.data();
-  return for_each_due(
-      np, [&](std::size_t p) { return !skipping || !(range_travel[pair_range[p]] < pair_due[p]); },
-      [&](std::size_t p) {
-        // only the joints between the two bodies move one link of the pair against the other
-        const auto [later, first] = w.pair_later_first[p];
-        const double relative = bound(static_cast<std::size_t>(later), first);
-        if (skipping) {
-          const double slack = pair_known[p] - (relative - pair_relative_at_check[p]);
-          if (slack >= self_margin) {
-            pair_due[p] = deadline(slack - self_margin, w.pair_lever[p], pair_range[p]);
-            return true;
-          }
-        }
+        d = std::min(d, w.cell.collision.horizon);
+      } else {
+        const std::size_t p = i - nc;
         place(static_cast<std::size_t>(w.shapes.checked[p].first));
         place(static_cast<std::size_t>(w.shapes.checked[p].second));
-        const double d = w.pair_clearance(p, data);
+        d = w.pair_clearance(p, data);
         if (d < self_margin) {
           out.first_collision = static_cast<int>(k);
           out.what = w.describe_pair(p, d);
           return false;
         }
-        pair_known[p] = d;
-        pair_relative_at_check[p] = relative;
-        pair_due[p] = deadline(d - self_margin, w.pair_lever[p], pair_range[p]);
-        return true;
-      });
+      }
+      known[i] = d;
+      moved_at_check[i] = moved[i];
+    }
+  }
+  return true;
 }
 
 TrajectoryClearance CollisionWorld::check_trajectory(const std::vector<JointVector>& q, const Pose& X_CB, ClearanceData& data) const {

@@ -43,16 +43,11 @@ struct TrajectoryClearance {
 };
 
 // The state of one joint trajectory's clearance checks, sample after sample (for checking a branch
-// while it is being tracked): each capsule's displacement bound since its last check and the clearance
-// known then.
+// while it is being tracked). Per item (each capsule, then each self-collision pair, padded to whole
+// SIMD lanes): the clearance known at its last check, its displacement bound then, and now.
 struct ClearanceTrack {
-  std::vector<double> moved_at_check, known, pair_known;
-  std::vector<double> pair_relative_at_check;  // the pairs' relative displacement bounds at their last check
-  std::vector<double> swept;                   // per joint: the sum of |dq| over the samples so far
-  // per range of joints that can move a capsule (or one capsule of a pair against the other): their
-  // travel so far, the sum of |dq| over the samples and the joints of the range
-  std::vector<double> range_travel;
-  std::vector<double> capsule_due, pair_due;   // its range's travel before which each needs no test (see step)
+  std::vector<double> known, moved_at_check, moved;
+  std::vector<double> swept;  // per joint: the sum of |dq| over the samples so far
   JointVector q_prev;
   std::vector<std::size_t> placed;  // per capsule: the sample whose ends ClearanceData::a, b hold, + 1 (0: none)
   std::size_t samples = 0;  // samples stepped so far

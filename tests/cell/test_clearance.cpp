@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "cell/displacement_due.hpp"
 #include "cell_oracle.hpp"
 #include "test_arms.hpp"
 
@@ -416,9 +417,9 @@ TEST(Trajectory, SkippingSelfCollisionPairsFindsTheSameFirstSelfCollision) {
 }
 
 TEST(Trajectory, SkippingByDisplacementCountsEveryJointThatMovesALink) {
-  // one joint at a time swept by 2.5 rad from random poses, the others still: a deadline that left out
-  // the travel of a joint moving a link (each capsule's and pair's deadline is in the travel of its own
-  // joints only) would skip that link into the post or into another link unseen
+  // one joint at a time swept by 2.5 rad from random poses, the others still: a displacement bound that
+  // left out the travel of a joint moving a link (a pair's bound counts only the joints between its two
+  // bodies) would skip that link into the post or into another link unseen
   CellSpec spec;
   spec.objects.push_back(box_object("post", ObjectRole::kObstacle, Vector3(0.08, 0.08, 1.0), Vector3(0.3, 0.1, 0.3)));
   CellSpec no_skip = spec;
@@ -445,6 +446,60 @@ TEST(Trajectory, SkippingByDisplacementCountsEveryJointThatMovesALink) {
     collided_late += ra.first_collision > 50;
   }
   EXPECT_GT(collided_late, 10);  // collisions after some motion, where skipping could have missed them
+}
+
+TEST(Trajectory, TheDueTestGivesEachItemItsOwnNumbersInEveryLaneWidth) {
+  // the step's due test (displacement_due.hpp) against the item-by-item formula, in SSE2's 2 lanes and
+  // AVX2's 4: random lever tables with zero runs (as a capsule's after its body, a pair's before its
+  // first joint), slacks on both sides of the margin, exact ties, NaN; 6 joints (unrolled) and 7
+  std::mt19937_64 rng(23);
+  auto u = [&](double from, double to) { return std::uniform_real_distribution<double>(from, to)(rng); };
+  const bool avx2 = __builtin_cpu_supports("avx2");
+  if (!avx2) std::fprintf(stderr, "NOTE: this CPU has no AVX2; only the 2-lane due test is checked\n");
+  int due_seen = 0, clear_seen = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = trial % 2 == 0 ? 6 : 7;
+    const std::size_t padded = 4 * (1 + static_cast<std::size_t>(trial % 23));  // up to 92 items: two 64-bit words
+    std::vector<double> lever(static_cast<std::size_t>(n) * padded), margin(padded), swept(static_cast<std::size_t>(n));
+    std::vector<double> known(padded), at(padded);
+    for (std::size_t i = 0; i < padded; ++i) {
+      const int first = static_cast<int>(u(0, n)), end = static_cast<int>(u(first, n + 1));
+      for (int j = 0; j < n; ++j) lever[static_cast<std::size_t>(j) * padded + i] = j >= first && j < end ? u(0, 0.7) : 0.0;
+      margin[i] = u(0, 1) < 0.5 ? 0.01 : 0.0;
+      at[i] = u(0, 0.3);
+      known[i] = u(0, 0.2);
+    }
+    for (double& s : swept) s = u(0, 1) < 0.2 ? 0.0 : u(0, 0.5);
+    std::vector<double> reference(padded);
+    std::vector<char> due(padded);
+    for (std::size_t i = 0; i < padded; ++i) {
+      double d = 0.0;
+      for (int j = n - 1; j >= 0; --j) d += lever[static_cast<std::size_t>(j) * padded + i] * swept[static_cast<std::size_t>(j)];
+      reference[i] = d;
+      if (i % 7 == 3) known[i] = margin[i] + (d - at[i]);  // a tie (or within an ulp): what the formula says
+      if (i % 29 == 5) known[i] = std::nan("");
+      due[i] = !(known[i] - (d - at[i]) >= margin[i]);
+      due_seen += due[i];
+      clear_seen += !due[i];
+    }
+    const due::Items items{padded, n, lever.data(), margin.data()};
+    for (const int width : {2, 4}) {
+      if (width == 4 && !avx2) continue;
+      std::vector<double> moved(padded, -1.0);
+      for (std::size_t base = 0; base < padded; base += 64) {
+        const std::uint64_t bits = width == 2 ? due::due_bits<2>(items, base, swept.data(), known.data(), at.data(), moved.data())
+                                              : due::due_bits_avx2(items, base, swept.data(), known.data(), at.data(), moved.data());
+        for (std::size_t i = base; i < std::min(padded, base + 64); ++i)
+          ASSERT_EQ((bits >> (i - base)) & 1, static_cast<std::uint64_t>(due[i])) << "width " << width << ", trial " << trial << ", item " << i;
+        if (padded - base < 64) {
+          EXPECT_EQ(bits >> (padded - base), 0u) << "bits beyond the items";
+        }
+      }
+      for (std::size_t i = 0; i < padded; ++i) ASSERT_EQ(moved[i], reference[i]) << "width " << width << ", item " << i;  // bit for bit
+    }
+  }
+  EXPECT_GT(due_seen, 1000);
+  EXPECT_GT(clear_seen, 1000);
 }
 
 }  // namespace
