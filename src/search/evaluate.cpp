@@ -498,7 +498,9 @@ void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajec
     return true;
   };
   if (!compute_through(0)) return;
-  integ.add(timing.t[static_cast<std::size_t>(D[0])], taus[0], b.qd(static_cast<std::size_t>(D[0]), timing));
+  // (omega = q' s_dot, as SharedBranchResult::qd makes it)
+  auto add = [&](std::size_t k, const JointVector& tau) { integ.add_path(timing.t[k], tau.data(), b.dq[k].data(), timing.ud[k]); };
+  add(static_cast<std::size_t>(D[0]), taus[0]);
   JointVector tau_k(n);
   for (std::size_t m = 0; m + 1 < M; ++m) {
     const std::size_t d0 = static_cast<std::size_t>(D[m]), d1 = static_cast<std::size_t>(D[m + 1]);
@@ -540,9 +542,9 @@ void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajec
         }
         for (int j = 0; j < n; ++j) tau_k[j] = sum[j];
       }
-      integ.add(timing.t[k], tau_k, b.qd(k, timing));
+      add(k, tau_k);
     }
-    integ.add(timing.t[d1], taus[m + 1], b.qd(d1, timing));
+    add(d1, taus[m + 1]);
     // the margin keeps rounding (partial_ff and the final ff are computed differently) from stopping
     // the branch that ends lowest
     if (integ.partial_ff() > bound * (1.0 + 1e-9)) {

@@ -23,23 +23,44 @@ WearIntegrator::WearIntegrator(const VectorX& tau_max, const VectorX& omega_max)
       last_tau_(VectorX::Zero(tau_max.size())) {}
 
 void WearIntegrator::add(double t, const Eigen::Ref<const VectorX>& tau, const Eigen::Ref<const VectorX>& omega) {
-  // plain loops over the joints: this runs at every kinematic sample of every valid branch, where
-  // Eigen's expressions on 6-vectors of run-time size cost several times more
-  const Eigen::Index n = W_.size();
+  add_path(t, tau.data(), omega.data(), 1.0);  // (omega_j * 1 is omega_j)
+}
+
+void WearIntegrator::add_path(double t, const double* tau, const double* dq, double s_dot) {
+  if (W_.size() == 6) {
+    add_n<6>(t, tau, dq, s_dot);
+  } else {
+    add_n<0>(t, tau, dq, s_dot);
+  }
+}
+
+// N: the joint count where it is known when compiling (the loops unrolled), else 0. Plain loops over
+// raw arrays: this runs at every kinematic sample of every valid branch, where Eigen's expressions on
+// 6-vectors of run-time size cost several times more
+template <int N>
+void WearIntegrator::add_n(double t, const double* tau, const double* dq, double s_dot) {
+  const int n = N > 0 ? N : static_cast<int>(W_.size());
   const double dt = samples_ == 0 ? 0.0 : t - last_t_;
   if (samples_ == 0) t0_ = t;
+  double* W = W_.data();
+  double* tau2 = tau2_.data();
+  double* peak_tau = peak_tau_.data();
+  double* peak_omega = peak_omega_.data();
+  double* last_power = last_power_.data();
+  double* last_tau = last_tau_.data();
   double positive = 0.0;
-  for (Eigen::Index j = 0; j < n; ++j) {
-    const double power = tau[j] * omega[j];
+  for (int j = 0; j < n; ++j) {
+    const double omega = dq[j] * s_dot;
+    const double power = tau[j] * omega;
     positive += power > 0.0 ? power : 0.0;
     if (samples_ > 0) {
-      W_[j] += 0.5 * dt * (std::abs(power) + std::abs(last_power_[j]));
-      tau2_[j] += 0.5 * dt * (tau[j] * tau[j] + last_tau_[j] * last_tau_[j]);
+      W[j] += 0.5 * dt * (std::abs(power) + std::abs(last_power[j]));
+      tau2[j] += 0.5 * dt * (tau[j] * tau[j] + last_tau[j] * last_tau[j]);
     }
-    peak_tau_[j] = std::max(peak_tau_[j], std::abs(tau[j]));
-    peak_omega_[j] = std::max(peak_omega_[j], std::abs(omega[j]));
-    last_power_[j] = power;
-    last_tau_[j] = tau[j];
+    peak_tau[j] = std::max(peak_tau[j], std::abs(tau[j]));
+    peak_omega[j] = std::max(peak_omega[j], std::abs(omega));
+    last_power[j] = power;
+    last_tau[j] = tau[j];
   }
   if (samples_ > 0) energy_ += 0.5 * dt * (positive + last_positive_);
   last_positive_ = positive;

@@ -37,6 +37,9 @@ class WearIntegrator {
   // tau_max, omega_max: the normalisation of each joint (Kot et al., Table 1); both positive.
   WearIntegrator(const VectorX& tau_max, const VectorX& omega_max);
   void add(double t, const Eigen::Ref<const VectorX>& tau, const Eigen::Ref<const VectorX>& omega);
+  // the same with omega_j = dq_j * s_dot (q' along the path times the path speed), made here with the
+  // same product: the search's way, with no joint vector made per sample
+  void add_path(double t, const double* tau, const double* dq, double s_dot);
   int samples() const { return samples_; }
   // ff of the work integrated so far: it only grows as samples are added (W_j never decreases), so it
   // is a lower bound of the final ff
@@ -44,6 +47,8 @@ class WearIntegrator {
   WearMetrics finish() const;
 
  private:
+  template <int N>
+  void add_n(double t, const double* tau, const double* dq, double s_dot);
   JointVector tau_max_, omega_max_;
   JointVector W_, tau2_, peak_tau_, peak_omega_, last_power_, last_tau_;
   double energy_ = 0.0, t0_ = 0.0, last_t_ = 0.0, last_positive_ = 0.0;
