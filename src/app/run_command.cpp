@@ -8,6 +8,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <optional>
 #include <ostream>
 
@@ -141,13 +142,16 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
   diagnostics.append(results.problem->diagnostics);
   const SearchProblem& p = *results.problem;
 
+  // candidates.csv (the largest file, made on one thread) is made beside the scene and the time series
+  // of B and W, which do not depend on it: the same bytes, the other core busy
+  std::future<std::string> candidates = std::async(std::launch::async, [&results] { return candidates_csv(results); });
   folder.write("results.json", results_json(results));
-  folder.write("candidates.csv", candidates_csv(results));
   folder.write("task.csv", task_csv(results));
   for (const auto& [name, content] : scene_files(results)) folder.write(name, content);
   // time series of B and W per trajectory (the report's Figure 8)
   for (const LocationSeries& s : best_and_worst_series(results))
     folder.write(timeseries_file(p.trajectories[s.trajectory].name, s.which), series_csv(s.series, p.model.dof()));
+  folder.write("candidates.csv", candidates.get());
   RunInfo info;
   info.version = WEARPLACE_VERSION;
   info.git_revision = WEARPLACE_GIT_REVISION;
