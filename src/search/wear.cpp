@@ -19,8 +19,8 @@ WearIntegrator::WearIntegrator(const VectorX& tau_max, const VectorX& omega_max)
       tau2_(VectorX::Zero(tau_max.size())),
       peak_tau_(VectorX::Zero(tau_max.size())),
       peak_omega_(VectorX::Zero(tau_max.size())),
-      last_power_(VectorX::Zero(tau_max.size())),
-      last_tau_(VectorX::Zero(tau_max.size())) {}
+      last_abs_power_(VectorX::Zero(tau_max.size())),
+      last_tau_sq_(VectorX::Zero(tau_max.size())) {}
 
 void WearIntegrator::add(double t, const Eigen::Ref<const VectorX>& tau, const Eigen::Ref<const VectorX>& omega) {
   add_path(t, tau.data(), omega.data(), 1.0);  // (omega_j * 1 is omega_j)
@@ -35,34 +35,47 @@ void WearIntegrator::add_path(double t, const double* tau, const double* dq, dou
 }
 
 // N: the joint count where it is known when compiling (the loops unrolled), else 0. Plain loops over
-// raw arrays: this runs at every kinematic sample of every valid branch, where Eigen's expressions on
-// 6-vectors of run-time size cost several times more
+// raw arrays, the inputs copied first (they cannot alias the sums then) and the first sample apart:
+// this runs at every kinematic sample of every valid branch, where Eigen's expressions on 6-vectors of
+// run-time size cost several times more. The last sample is kept as |tau_j omega_j| and tau_j^2, the
+// terms its next trapezoid reads.
 template <int N>
-void WearIntegrator::add_n(double t, const double* tau, const double* dq, double s_dot) {
+void WearIntegrator::add_n(double t, const double* tau_in, const double* dq, double s_dot) {
+  constexpr int kMax = N > 0 ? N : kMaxJointVector;
   const int n = N > 0 ? N : static_cast<int>(W_.size());
-  const double dt = samples_ == 0 ? 0.0 : t - last_t_;
-  if (samples_ == 0) t0_ = t;
-  double* W = W_.data();
-  double* tau2 = tau2_.data();
-  double* peak_tau = peak_tau_.data();
-  double* peak_omega = peak_omega_.data();
-  double* last_power = last_power_.data();
-  double* last_tau = last_tau_.data();
+  double tau[kMax], power[kMax], abs_power[kMax], tau_sq[kMax], abs_omega[kMax];
   double positive = 0.0;
   for (int j = 0; j < n; ++j) {
+    tau[j] = tau_in[j];
     const double omega = dq[j] * s_dot;
-    const double power = tau[j] * omega;
-    positive += power > 0.0 ? power : 0.0;
-    if (samples_ > 0) {
-      W[j] += 0.5 * dt * (std::abs(power) + std::abs(last_power[j]));
-      tau2[j] += 0.5 * dt * (tau[j] * tau[j] + last_tau[j] * last_tau[j]);
-    }
-    peak_tau[j] = std::max(peak_tau[j], std::abs(tau[j]));
-    peak_omega[j] = std::max(peak_omega[j], std::abs(omega));
-    last_power[j] = power;
-    last_tau[j] = tau[j];
+    power[j] = tau[j] * omega;
+    abs_power[j] = std::abs(power[j]);
+    tau_sq[j] = tau[j] * tau[j];
+    abs_omega[j] = std::abs(omega);
   }
-  if (samples_ > 0) energy_ += 0.5 * dt * (positive + last_positive_);
+  for (int j = 0; j < n; ++j) positive += power[j] > 0.0 ? power[j] : 0.0;  // in joint order
+  double* W = W_.data();
+  double* tau2 = tau2_.data();
+  double* last_abs_power = last_abs_power_.data();
+  double* last_tau_sq = last_tau_sq_.data();
+  if (samples_ == 0) {
+    t0_ = t;
+  } else {
+    const double h = 0.5 * (t - last_t_);  // (0.5 dt x is (0.5 dt) x)
+    for (int j = 0; j < n; ++j) {
+      W[j] += h * (abs_power[j] + last_abs_power[j]);
+      tau2[j] += h * (tau_sq[j] + last_tau_sq[j]);
+    }
+    energy_ += h * (positive + last_positive_);
+  }
+  double* peak_tau = peak_tau_.data();
+  double* peak_omega = peak_omega_.data();
+  for (int j = 0; j < n; ++j) {
+    peak_tau[j] = std::max(peak_tau[j], std::abs(tau[j]));
+    peak_omega[j] = std::max(peak_omega[j], abs_omega[j]);
+    last_abs_power[j] = abs_power[j];
+    last_tau_sq[j] = tau_sq[j];
+  }
   last_positive_ = positive;
   last_t_ = t;
   ++samples_;

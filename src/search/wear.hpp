@@ -50,7 +50,7 @@ class WearIntegrator {
   template <int N>
   void add_n(double t, const double* tau, const double* dq, double s_dot);
   JointVector tau_max_, omega_max_;
-  JointVector W_, tau2_, peak_tau_, peak_omega_, last_power_, last_tau_;
+  JointVector W_, tau2_, peak_tau_, peak_omega_, last_abs_power_, last_tau_sq_;
   double energy_ = 0.0, t0_ = 0.0, last_t_ = 0.0, last_positive_ = 0.0;
   int samples_ = 0;
 };
