@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -506,43 +507,54 @@ void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajec
     const std::size_t d0 = static_cast<std::size_t>(D[m]), d1 = static_cast<std::size_t>(D[m + 1]);
     const auto [first, end] = smooth ? group.smooth_terms.stencil[m] : traj.torques.stencil[m];
     if (!compute_through(static_cast<std::size_t>(end) - 1)) return;
-    for (std::size_t k = d0 + 1; k < d1; ++k) {
-      if (smooth) {
-        // the terms' cubic in s, then this trajectory's torques from its own s_dot and s_ddot
-        // (a only where this trajectory accelerates: elsewhere its terms may not have been made)
-        const std::array<double, 4>& wk = group.smooth_terms.weights[k];
-        const double sdd = timing.udd[k], sd2 = timing.ud[k] * timing.ud[k];
-        // (node by node over the joints, each joint's sums in the stencil's order; b and g in one
-        // pass: two passes through a shared helper cost 2 % more instructions in the search)
-        double a[kMaxJointVector] = {}, bb[kMaxJointVector] = {}, gg[kMaxJointVector] = {};
-        for (int i = first; i < end; ++i) {
-          const double wi = wk[static_cast<std::size_t>(i - first)];
-          const double* b_i = terms.b[static_cast<std::size_t>(i)].data();
-          const double* g_i = g[static_cast<std::size_t>(i)].data();
-          for (int j = 0; j < n; ++j) {
-            bb[j] += wi * b_i[j];
-            gg[j] += wi * g_i[j];
-          }
-        }
-        if (sdd != 0.0)
+    // the samples between: N, the joint count where it is known when compiling (6: the joint loops
+    // unrolled), else 0; the stencil's nodes are the same for the whole interval
+    auto between = [&](auto joints) {
+      constexpr int N = decltype(joints)::value;
+      const int nj = N > 0 ? N : n;
+      for (std::size_t k = d0 + 1; k < d1; ++k) {
+        if (smooth) {
+          // the terms' cubic in s, then this trajectory's torques from its own s_dot and s_ddot
+          // (a only where this trajectory accelerates: elsewhere its terms may not have been made)
+          const std::array<double, 4>& wk = group.smooth_terms.weights[k];
+          const double sdd = timing.udd[k], sd2 = timing.ud[k] * timing.ud[k];
+          // (node by node over the joints, each joint's sums in the stencil's order; b and g in one
+          // pass: two passes through a shared helper cost 2 % more instructions in the search)
+          double a[kMaxJointVector] = {}, bb[kMaxJointVector] = {}, gg[kMaxJointVector] = {};
           for (int i = first; i < end; ++i) {
             const double wi = wk[static_cast<std::size_t>(i - first)];
-            const double* a_i = terms.a[static_cast<std::size_t>(i)].data();
-            for (int j = 0; j < n; ++j) a[j] += wi * a_i[j];
+            const double* b_i = terms.b[static_cast<std::size_t>(i)].data();
+            const double* g_i = g[static_cast<std::size_t>(i)].data();
+            for (int j = 0; j < nj; ++j) {
+              bb[j] += wi * b_i[j];
+              gg[j] += wi * g_i[j];
+            }
           }
-        for (int j = 0; j < n; ++j) tau_k[j] = a[j] * sdd + bb[j] * sd2 + gg[j];
-      } else {
-        // the torques' cubic in time (PreparedTrajectory::torques)
-        const std::array<double, 4>& wk = traj.torques.weights[k];
-        double sum[kMaxJointVector] = {};
-        for (int i = first; i < end; ++i) {
-          const double wi = wk[static_cast<std::size_t>(i - first)];
-          const double* tau_i = taus[static_cast<std::size_t>(i)].data();
-          for (int j = 0; j < n; ++j) sum[j] += wi * tau_i[j];
+          if (sdd != 0.0)
+            for (int i = first; i < end; ++i) {
+              const double wi = wk[static_cast<std::size_t>(i - first)];
+              const double* a_i = terms.a[static_cast<std::size_t>(i)].data();
+              for (int j = 0; j < nj; ++j) a[j] += wi * a_i[j];
+            }
+          for (int j = 0; j < nj; ++j) tau_k[j] = a[j] * sdd + bb[j] * sd2 + gg[j];
+        } else {
+          // the torques' cubic in time (PreparedTrajectory::torques)
+          const std::array<double, 4>& wk = traj.torques.weights[k];
+          double sum[kMaxJointVector] = {};
+          for (int i = first; i < end; ++i) {
+            const double wi = wk[static_cast<std::size_t>(i - first)];
+            const double* tau_i = taus[static_cast<std::size_t>(i)].data();
+            for (int j = 0; j < nj; ++j) sum[j] += wi * tau_i[j];
+          }
+          for (int j = 0; j < nj; ++j) tau_k[j] = sum[j];
         }
-        for (int j = 0; j < n; ++j) tau_k[j] = sum[j];
+        add(k, tau_k);
       }
-      add(k, tau_k);
+    };
+    if (n == 6) {
+      between(std::integral_constant<int, 6>{});
+    } else {
+      between(std::integral_constant<int, 0>{});
     }
     add(d1, taus[m + 1]);
     // the margin keeps rounding (partial_ff and the final ff are computed differently) from stopping
