@@ -86,11 +86,11 @@ void ArmLanes::set_target(const ArmTarget& target) {
   plain_ = plain_target(target);
 }
 
-void ArmLanes::evaluate(const Vector6* const* c, const Vector6* const* s, ArmEvaluation* const* out, int count) const {
+void ArmLanes::evaluate(const Vector6* const* c, const Vector6* const* s, ArmEvaluation* const* out, int count, bool accelerations) const {
   int i = 0;
-  for (; count - i >= 4; i += 4) run(c + i, s + i, out + i, 4);
+  for (; count - i >= 4; i += 4) run(c + i, s + i, out + i, 4, accelerations);
   const int rest = count - i;
-  if (rest > 0) run(c + i, s + i, out + i, rest);
+  if (rest > 0) run(c + i, s + i, out + i, rest, accelerations);
 }
 
 // a lane whose blocks failed: S^-1 from invert6 (Gauss-Jordan where the blocks fail), and the products
@@ -120,9 +120,10 @@ void ArmLanes::finish_by_invert6(ArmEvaluation& e) const {
 
 // the kernel over `count` states (1 to 4): the 4-lane kernel for 2 or more, the missing lanes repeating
 // the last state into scratch
-void ArmLanes::run(const Vector6* const* c, const Vector6* const* s, ArmEvaluation* const* out, int count) const {
+void ArmLanes::run(const Vector6* const* c, const Vector6* const* s, ArmEvaluation* const* out, int count, bool accelerations) const {
   double scalars[4][2];
   LaneTargets t;
+  t.want_accelerations = accelerations;
   int failed = 0;
   if (count == 1) {
     point_at(*out[0], scalars[0], 0, t);

@@ -42,7 +42,8 @@ struct ArmEvaluation {
   double newton_size = INFINITY;       // max |newton_j| (infinite where not invertible)
   double inv_sq_norm = INFINITY;       // |S^-1|_F^2 (infinite where not invertible)
   Vector6 rates = Vector6::Zero();     // S^-1 V_scaled = J^-1 V (zero where not invertible)
-  // J^-1 (A - Jdot qdot) with qdot = rates: the joint accelerations (zero where not invertible)
+  // J^-1 (A - Jdot qdot) with qdot = rates: the joint accelerations (zero where not invertible; left as
+  // they were where evaluate was asked for none)
   Vector6 accelerations = Vector6::Zero();
 };
 
@@ -59,11 +60,12 @@ class ArmLanes {
   void set_target(const ArmTarget& target);
   // evaluates `count` states: the cosines c[i] and sines s[i] of q into out[i]. S^-1 by 3 x 3 blocks
   // through the Schur complement of the wrist block (as invert6), with invert6 itself for a state
-  // whose blocks are not well conditioned.
-  void evaluate(const Vector6* const* c, const Vector6* const* s, ArmEvaluation* const* out, int count) const;
+  // whose blocks are not well conditioned. `accelerations` false: ArmEvaluation::accelerations is left
+  // as it was (the bias recursion skipped), where the caller will not read it.
+  void evaluate(const Vector6* const* c, const Vector6* const* s, ArmEvaluation* const* out, int count, bool accelerations = true) const;
 
  private:
-  void run(const Vector6* const* c, const Vector6* const* s, ArmEvaluation* const* out, int count) const;
+  void run(const Vector6* const* c, const Vector6* const* s, ArmEvaluation* const* out, int count, bool accelerations) const;
   void finish_by_invert6(ArmEvaluation& e) const;
   lanes::Layout layout_{};
   lanes::Target plain_{};

@@ -175,6 +175,57 @@ inline void arm_products(const T (&inv)[6][6], const T* e, const T* V, T* newton
     for (int r = c == 0 ? 1 : 0; r < 6; ++r) sq_norm = sq_norm + inv[c][r] * inv[c][r];
 }
 
+// The joint accelerations q'' = S^-1 D (A - bias) of the kernel's lanes, with the bias acceleration
+// Jdot qdot at qdot = the rates (a forward recursion with qddot = 0, as calc_tip_bias_acceleration),
+// from the kernel's poses (R, p of bodies 0 to 6, the TCP) and S^-1
+template <class T>
+inline void arm_accelerations(const M3<T> (&R)[7], const T (&p)[7][3], const T (&tcp)[3], const Target& target, const T (&inv)[6][6],
+                              const T (&rates)[6], const LaneTargets& out) {
+  using Ln = Lanes<T>;
+  T w[3], al[3], a[3], o[3], t1[3], t2[3], t3[3], u[3];
+  for (int r = 0; r < 3; ++r) {
+    w[r] = R[1].m[2][r] * rates[0];  // the root at rest: the first joint adds its angular velocity only
+    al[r] = Ln::broadcast(0.0);
+    a[r] = Ln::broadcast(0.0);
+    o[r] = p[1][r];
+  }
+  for (int i = 1; i < 6; ++i) {
+    const T* axis = R[i + 1].m[2];
+    T rr[3];
+    for (int r = 0; r < 3; ++r) rr[r] = p[i + 1][r] - o[r];
+    cross(al, rr, t1);
+    cross(w, rr, t2);
+    cross(w, t2, t3);
+    for (int r = 0; r < 3; ++r) {
+      a[r] = a[r] + (t1[r] + t3[r]);
+      u[r] = axis[r] * rates[i];
+    }
+    cross(w, u, t1);
+    for (int r = 0; r < 3; ++r) {
+      al[r] = al[r] + t1[r];
+      w[r] = w[r] + u[r];
+      o[r] = p[i + 1][r];
+    }
+  }
+  T rr[3], x[6];
+  for (int r = 0; r < 3; ++r) rr[r] = tcp[r] - o[r];
+  cross(al, rr, t1);
+  cross(w, rr, t2);
+  cross(w, t2, t3);
+  for (int r = 0; r < 3; ++r) {
+    x[r] = (target.A[r] - (a[r] + (t1[r] + t3[r]))) * target.inv_reach;
+    x[3 + r] = target.A[3 + r] - al[r];
+  }
+  T ddq[6];
+  for (int r = 0; r < 6; ++r) {
+    ddq[r] = inv[0][r] * x[0];
+    for (int k = 1; k < 6; ++k) ddq[r] = ddq[r] + inv[k][r] * x[k];
+  }
+  Ln::store4(ddq[0], ddq[1], ddq[2], ddq[3], out.accelerations, 0);
+  Ln::store(ddq[4], out.accelerations, 4);
+  Ln::store(ddq[5], out.accelerations, 5);
+}
+
 // The kernel for Lanes<T>::L states (pointers per lane); returns the lanes whose blocks failed, as
 // bits: their S^-1, newton, newton_size, inv_sq_norm, rates and accelerations are to be made by the
 // caller.
@@ -309,53 +360,12 @@ int arm_kernel(const Layout& layout, const Target& target, const double* const* 
   for (int r = 0; r < 6; ++r) V[r] = Ln::broadcast(target.V_scaled[r]);
   T newton[6], rates[6], size, sq_norm;
   arm_products(inv, e, V, newton, size, sq_norm, rates);
-  // the bias acceleration Jdot qdot at qdot = the rates (a forward recursion with qddot = 0, as
-  // calc_tip_bias_acceleration), then q'' = S^-1 D (A - bias)
-  T w[3], al[3], a[3], o[3], t1[3], t2[3], t3[3], u[3];
-  for (int r = 0; r < 3; ++r) {
-    w[r] = R[1].m[2][r] * rates[0];  // the root at rest: the first joint adds its angular velocity only
-    al[r] = Ln::broadcast(0.0);
-    a[r] = Ln::broadcast(0.0);
-    o[r] = p[1][r];
-  }
-  for (int i = 1; i < 6; ++i) {
-    const T* axis = R[i + 1].m[2];
-    T rr[3];
-    for (int r = 0; r < 3; ++r) rr[r] = p[i + 1][r] - o[r];
-    cross(al, rr, t1);
-    cross(w, rr, t2);
-    cross(w, t2, t3);
-    for (int r = 0; r < 3; ++r) {
-      a[r] = a[r] + (t1[r] + t3[r]);
-      u[r] = axis[r] * rates[i];
-    }
-    cross(w, u, t1);
-    for (int r = 0; r < 3; ++r) {
-      al[r] = al[r] + t1[r];
-      w[r] = w[r] + u[r];
-      o[r] = p[i + 1][r];
-    }
-  }
-  T rr[3], x[6];
-  for (int r = 0; r < 3; ++r) rr[r] = tcp[r] - o[r];
-  cross(al, rr, t1);
-  cross(w, rr, t2);
-  cross(w, t2, t3);
-  for (int r = 0; r < 3; ++r) {
-    x[r] = (target.A[r] - (a[r] + (t1[r] + t3[r]))) * target.inv_reach;
-    x[3 + r] = target.A[3 + r] - al[r];
-  }
-  T ddq[6];
-  for (int r = 0; r < 6; ++r) {
-    ddq[r] = inv[0][r] * x[0];
-    for (int k = 1; k < 6; ++k) ddq[r] = ddq[r] + inv[k][r] * x[k];
-  }
   auto store6 = [&](const T* v, double* const* to) {
     Ln::store4(v[0], v[1], v[2], v[3], to, 0);
     Ln::store(v[4], to, 4);
     Ln::store(v[5], to, 5);
   };
-  store6(ddq, out.accelerations);
+  if (out.want_accelerations) arm_accelerations<T>(R, p, tcp, target, inv, rates, out);
   // S^-1 column-major: 36 entries in 9 runs of 4
   const T* flat = &inv[0][0];
   for (int i = 0; i < 36; i += 4) Ln::store4(flat[i], flat[i + 1], flat[i + 2], flat[i + 3], out.S_inv, i);

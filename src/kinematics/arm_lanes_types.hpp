@@ -42,6 +42,7 @@ struct LaneTargets {
   double* rates[4];
   double* accelerations[4];
   double* scalars[4];  // newton_size, inv_sq_norm
+  bool want_accelerations = true;  // false: the accelerations are neither made nor stored (none is needed)
 };
 
 // the 4-lane kernel compiled for AVX2 (arm_lanes_avx2.cpp)

@@ -412,10 +412,11 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
     batch_out.push_back(&ev);
     batch_trackers.push_back(&tr);
   };
-  auto batch_evaluate = [&] {
+  auto batch_evaluate = [&](bool accelerations) {
     if constexpr (six) {
       if (lanes) {
-        if (!batch_out.empty()) arms->evaluate(batch_c.data(), batch_s.data(), batch_out.data(), static_cast<int>(batch_out.size()));
+        if (!batch_out.empty())
+          arms->evaluate(batch_c.data(), batch_s.data(), batch_out.data(), static_cast<int>(batch_out.size()), accelerations);
         return;
       }
     }
@@ -451,6 +452,10 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
     // each branch's prediction, and its Newton start where it is clear of singular places: the Newton
     // starts of all branches evaluated at once where the lanes take the arm
     batch_clear();
+    // whether some branch may read the first step's accelerations: one whose sample, if that step
+    // takes it, does not extrapolate q'' (see `extrapolated` below; where the step is not taken, the
+    // branch is evaluated again)
+    bool first_accelerations = false;
     if (k > 0)
       for (Tracker& tr : trackers) {
         tr.newton_try = false;
@@ -467,8 +472,10 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
         if (tr.has_dddq) tr.q_newton += tr.dddq_prev * (du * du * du / 6.0);
         advance_angles(tr.q_angles, tr.cos_prev, tr.sin_prev, tr.q_newton, tr.cos_pred, tr.sin_pred);
         batch_add(tr, evals[static_cast<std::size_t>(&tr - trackers.data())]);
+        first_accelerations = first_accelerations || !(solved_ddq && tr.newton_prev && tr.has_dddq && tr.ddq_solved &&
+                                                      !(*solved_ddq)[k] && !(*solved_ddq)[k - 1]);
       }
-    batch_evaluate();
+    batch_evaluate(first_accelerations);
     // a second step from the first's end where the first was short but not short enough (after a
     // change of curvature the prediction is off by more than 1e-7, and one step leaves an error of the
     // order of its square) and the branch is well clear of singular places: these evaluated together too
@@ -486,7 +493,7 @@ void track_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, 
       tr.sin_pred = sin_second;
       batch_add(tr, ev);
     }
-    batch_evaluate();
+    batch_evaluate(true);
     auto solve_common = [&] {
       if (solved) return;
       solved = true;

@@ -28,7 +28,7 @@ void set_angles(State& st, const VectorX& q) {
   }
 }
 
-void evaluate(const ArmTarget& target, std::vector<State>& states, std::size_t first, std::size_t count) {
+void evaluate(const ArmTarget& target, std::vector<State>& states, std::size_t first, std::size_t count, bool accelerations = true) {
   std::vector<const Vector6*> c, s;
   std::vector<ArmEvaluation*> out;
   for (std::size_t i = first; i < first + count; ++i) {
@@ -39,7 +39,7 @@ void evaluate(const ArmTarget& target, std::vector<State>& states, std::size_t f
   }
   ArmLanes arms(states[first].data);
   arms.set_target(target);
-  arms.evaluate(c.data(), s.data(), out.data(), static_cast<int>(count));
+  arms.evaluate(c.data(), s.data(), out.data(), static_cast<int>(count), accelerations);
 }
 
 ArmTarget some_target(RandomStates& random, double reach) {
@@ -168,6 +168,46 @@ TEST(ArmLanes, GiveEachStateTheSameBitsAloneAndInLanesOfFour) {
       EXPECT_TRUE(same_bits(&a.inv_sq_norm, &b.inv_sq_norm, 1)) << round << " " << i;
     }
   }
+}
+
+TEST(ArmLanes, WithoutAccelerationsEveryOtherResultHasTheSameBits) {
+  // the tracker asks for no accelerations where it will extrapolate q'': the rest must not change, and
+  // the accelerations are left as they were (a lane that invert6 finishes makes them anyway)
+  const testing::Arm arm = testing::ur3_arm();
+  RandomStates random(31);
+  int kept = 0;
+  for (int round = 0; round < 20; ++round) {
+    if (round % 2 == 1) set_arm_lanes_isa(ArmLanesIsa::kBaseline);
+    const ArmTarget target = some_target(random, 0.6);
+    std::vector<State> with, without;
+    for (int i = 0; i < 11; ++i) {
+      with.emplace_back(arm.model);
+      without.emplace_back(arm.model);
+      VectorX q = random.uniform(6, M_PI);
+      if (i % 4 == 1) q[4] = M_PI - 0.02;  // blocks that fail: invert6 finishes the lane
+      set_angles(with.back(), q);
+      set_angles(without.back(), q);
+      without.back().eval.accelerations.setConstant(12345.0);
+    }
+    evaluate(target, with, 0, with.size());
+    evaluate(target, without, 0, without.size(), false);
+    set_arm_lanes_isa(ArmLanesIsa::kBest);
+    for (std::size_t i = 0; i < with.size(); ++i) {
+      const ArmEvaluation &a = with[i].eval, &b = without[i].eval;
+      for (int body = 1; body <= 6; ++body)
+        EXPECT_TRUE(same_bits(with[i].data.X_RB[body].data(), without[i].data.X_RB[body].data(), 16)) << round << " " << i;
+      EXPECT_EQ(a.invertible, b.invertible) << round << " " << i;
+      EXPECT_TRUE(same_bits(a.S_inv.data(), b.S_inv.data(), 36)) << round << " " << i;
+      EXPECT_TRUE(same_bits(a.newton.data(), b.newton.data(), 6)) << round << " " << i;
+      EXPECT_TRUE(same_bits(a.rates.data(), b.rates.data(), 6)) << round << " " << i;
+      EXPECT_TRUE(same_bits(&a.newton_size, &b.newton_size, 1)) << round << " " << i;
+      EXPECT_TRUE(same_bits(&a.inv_sq_norm, &b.inv_sq_norm, 1)) << round << " " << i;
+      const bool untouched = (b.accelerations.array() == 12345.0).all();
+      EXPECT_TRUE(untouched || same_bits(a.accelerations.data(), b.accelerations.data(), 6)) << round << " " << i;
+      kept += untouched;
+    }
+  }
+  EXPECT_GT(kept, 100);  // most lanes skipped the accelerations
 }
 
 }  // namespace
