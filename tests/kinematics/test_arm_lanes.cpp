@@ -1,7 +1,11 @@
 #include "kinematics/arm_lanes.hpp"
 
 #include <cstring>
+#include <string>
+#include <utility>
+#include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "test_arms.hpp"
@@ -42,6 +46,35 @@ void evaluate(const ArmTarget& target, std::vector<State>& states, std::size_t f
   arms.evaluate(c.data(), s.data(), out.data(), static_cast<int>(count), accelerations);
 }
 
+// 11 random states, twice over (every fourth with q5 near pi: its blocks fail and invert6 finishes it)
+std::pair<std::vector<State>, std::vector<State>> twin_states(const RobotModel& model, RandomStates& random) {
+  std::pair<std::vector<State>, std::vector<State>> out;
+  for (int i = 0; i < 11; ++i) {
+    out.first.emplace_back(model);
+    out.second.emplace_back(model);
+    VectorX q = random.uniform(6, M_PI);
+    if (i % 4 == 1) q[4] = M_PI - 0.02;
+    set_angles(out.first.back(), q);
+    set_angles(out.second.back(), q);
+  }
+  return out;
+}
+
+bool same_bits(const double* a, const double* b, std::size_t n) { return std::memcmp(a, b, n * sizeof(double)) == 0; }
+
+// the poses, S^-1, the Newton step, the rates and the scalars of a and b have the same bits
+void expect_same_bits(const State& a, const State& b, const std::string& where) {
+  for (int body = 1; body <= 6; ++body) EXPECT_TRUE(same_bits(a.data.X_RB[body].data(), b.data.X_RB[body].data(), 16)) << where;
+  EXPECT_TRUE(same_bits(a.data.X_RTip.data(), b.data.X_RTip.data(), 16)) << where;
+  EXPECT_EQ(a.eval.invertible, b.eval.invertible) << where;
+  EXPECT_TRUE(same_bits(a.eval.S_inv.data(), b.eval.S_inv.data(), 36)) << where;
+  EXPECT_TRUE(same_bits(a.eval.residual.data(), b.eval.residual.data(), 6)) << where;
+  EXPECT_TRUE(same_bits(a.eval.newton.data(), b.eval.newton.data(), 6)) << where;
+  EXPECT_TRUE(same_bits(a.eval.rates.data(), b.eval.rates.data(), 6)) << where;
+  EXPECT_TRUE(same_bits(&a.eval.newton_size, &b.eval.newton_size, 1)) << where;
+  EXPECT_TRUE(same_bits(&a.eval.inv_sq_norm, &b.eval.inv_sq_norm, 1)) << where;
+}
+
 ArmTarget some_target(RandomStates& random, double reach) {
   ArmTarget t;
   const VectorX r = random.uniform(9, 1.0);
@@ -55,8 +88,6 @@ ArmTarget some_target(RandomStates& random, double reach) {
   t.A = random.uniform(6, 2.0);
   return t;
 }
-
-bool same_bits(const double* a, const double* b, std::size_t n) { return std::memcmp(a, b, n * sizeof(double)) == 0; }
 
 TEST(ArmLanes, TakeArmsWhoseJointFramesAreTurnedByQuarterTurnsOnly) {
   EXPECT_TRUE(ArmLanes::supports(KinematicsData(testing::ur3_arm().model)));
@@ -140,32 +171,15 @@ TEST(ArmLanes, GiveEachStateTheSameBitsAloneAndInLanesOfFour) {
     const bool baseline = round % 2 == 1;
     if (baseline) set_arm_lanes_isa(ArmLanesIsa::kBaseline);
     const ArmTarget target = some_target(random, 0.6);
-    std::vector<State> together, alone;
-    for (int i = 0; i < 11; ++i) {
-      together.emplace_back(arm.model);
-      alone.emplace_back(arm.model);
-      VectorX q = random.uniform(6, M_PI);
-      if (i % 4 == 1) q[4] = M_PI - 0.02;
-      set_angles(together.back(), q);
-      set_angles(alone.back(), q);
-    }
+    auto [together, alone] = twin_states(arm.model, random);
     evaluate(target, together, 0, together.size());
     set_arm_lanes_isa(ArmLanesIsa::kBest);
     for (std::size_t i = 0; i < alone.size(); ++i) evaluate(target, alone, i, 1);
     for (std::size_t i = 0; i < alone.size(); ++i) {
-      const ArmEvaluation &a = alone[i].eval, &b = together[i].eval;
+      const std::string where = fmt::format("round {}, state {}", round, i);
       EXPECT_TRUE(same_bits(arm_jacobian(alone[i].eval, target.p_TipTcp).data(), arm_jacobian(together[i].eval, target.p_TipTcp).data(), 36));
-      for (int body = 1; body <= 6; ++body)
-        EXPECT_TRUE(same_bits(alone[i].data.X_RB[body].data(), together[i].data.X_RB[body].data(), 16)) << round << " " << i;
-      EXPECT_TRUE(same_bits(alone[i].data.X_RTip.data(), together[i].data.X_RTip.data(), 16)) << round << " " << i;
-      EXPECT_EQ(a.invertible, b.invertible) << round << " " << i;
-      EXPECT_TRUE(same_bits(a.S_inv.data(), b.S_inv.data(), 36)) << round << " " << i;
-      EXPECT_TRUE(same_bits(a.residual.data(), b.residual.data(), 6)) << round << " " << i;
-      EXPECT_TRUE(same_bits(a.newton.data(), b.newton.data(), 6)) << round << " " << i;
-      EXPECT_TRUE(same_bits(a.rates.data(), b.rates.data(), 6)) << round << " " << i;
-      EXPECT_TRUE(same_bits(a.accelerations.data(), b.accelerations.data(), 6)) << round << " " << i;
-      EXPECT_TRUE(same_bits(&a.newton_size, &b.newton_size, 1)) << round << " " << i;
-      EXPECT_TRUE(same_bits(&a.inv_sq_norm, &b.inv_sq_norm, 1)) << round << " " << i;
+      expect_same_bits(alone[i], together[i], where);
+      EXPECT_TRUE(same_bits(alone[i].eval.accelerations.data(), together[i].eval.accelerations.data(), 6)) << where;
     }
   }
 }
@@ -179,31 +193,17 @@ TEST(ArmLanes, WithoutAccelerationsEveryOtherResultHasTheSameBits) {
   for (int round = 0; round < 20; ++round) {
     if (round % 2 == 1) set_arm_lanes_isa(ArmLanesIsa::kBaseline);
     const ArmTarget target = some_target(random, 0.6);
-    std::vector<State> with, without;
-    for (int i = 0; i < 11; ++i) {
-      with.emplace_back(arm.model);
-      without.emplace_back(arm.model);
-      VectorX q = random.uniform(6, M_PI);
-      if (i % 4 == 1) q[4] = M_PI - 0.02;  // blocks that fail: invert6 finishes the lane
-      set_angles(with.back(), q);
-      set_angles(without.back(), q);
-      without.back().eval.accelerations.setConstant(12345.0);
-    }
+    auto [with, without] = twin_states(arm.model, random);
+    for (State& st : without) st.eval.accelerations.setConstant(12345.0);
     evaluate(target, with, 0, with.size());
     evaluate(target, without, 0, without.size(), false);
     set_arm_lanes_isa(ArmLanesIsa::kBest);
     for (std::size_t i = 0; i < with.size(); ++i) {
+      const std::string where = fmt::format("round {}, state {}", round, i);
+      expect_same_bits(with[i], without[i], where);
       const ArmEvaluation &a = with[i].eval, &b = without[i].eval;
-      for (int body = 1; body <= 6; ++body)
-        EXPECT_TRUE(same_bits(with[i].data.X_RB[body].data(), without[i].data.X_RB[body].data(), 16)) << round << " " << i;
-      EXPECT_EQ(a.invertible, b.invertible) << round << " " << i;
-      EXPECT_TRUE(same_bits(a.S_inv.data(), b.S_inv.data(), 36)) << round << " " << i;
-      EXPECT_TRUE(same_bits(a.newton.data(), b.newton.data(), 6)) << round << " " << i;
-      EXPECT_TRUE(same_bits(a.rates.data(), b.rates.data(), 6)) << round << " " << i;
-      EXPECT_TRUE(same_bits(&a.newton_size, &b.newton_size, 1)) << round << " " << i;
-      EXPECT_TRUE(same_bits(&a.inv_sq_norm, &b.inv_sq_norm, 1)) << round << " " << i;
       const bool untouched = (b.accelerations.array() == 12345.0).all();
-      EXPECT_TRUE(untouched || same_bits(a.accelerations.data(), b.accelerations.data(), 6)) << round << " " << i;
+      EXPECT_TRUE(untouched || same_bits(a.accelerations.data(), b.accelerations.data(), 6)) << where;
       kept += untouched;
     }
   }
