@@ -358,10 +358,15 @@ TEST(SelfCollision, AGivenAllowedListReplacesTheSampledOneAndUnknownLinksAreErro
 // amplitudes up to `amplitude`) checked with and without skipping by displacement: the same first
 // collision and verdict; the results with skipping.
 std::vector<TrajectoryClearance> compare_skipping(const CellSpec& spec, unsigned seed, int motions, int bent, double lo,
-                                                  double hi, double amplitude, long* checks_all = nullptr) {
+                                                  double hi, double amplitude, long* checks_all = nullptr,
+                                                  const std::vector<Capsule>& tool = {}) {
   CellSpec no_skip = spec;
   no_skip.collision.skip_by_displacement = false;
-  World a(spec), b(no_skip);
+  World a(spec, tool), b(no_skip, tool);
+  // (more than 64 capsules and pairs: the due test takes them 64 at a time)
+  if (!tool.empty()) {
+    EXPECT_GT(a.world->shapes().capsules.size() + a.world->shapes().checked.size(), 64u);
+  }
   std::mt19937_64 rng(seed);
   auto u = [&](double from, double to) { return std::uniform_real_distribution<double>(from, to)(rng); };
   std::vector<TrajectoryClearance> out;
@@ -397,6 +402,33 @@ TEST(Trajectory, SkippingByDisplacementFindsTheSameFirstCollisionWithFewerChecks
   EXPECT_GT(collided, 3);
   EXPECT_LT(collided, 37);
   EXPECT_LT(checks_skip * 3, checks_all);  // at least 3 times fewer capsule checks
+}
+
+TEST(Trajectory, SkippingFindsTheSameFirstCollisionWithMoreThan64CapsulesAndPairs) {
+  // a brush of 12 tool capsules: with the arm's own, more capsules and pairs than one 64-bit word of
+  // the due test holds
+  std::vector<Capsule> brush;
+  for (int i = 0; i < 12; ++i) {
+    Capsule c;
+    c.tool = true;
+    c.link = "tool";
+    const double angle = 2.0 * M_PI * i / 12.0, r = 0.03;
+    c.a = Vector3(r * std::cos(angle), r * std::sin(angle), 0.01);
+    c.b = Vector3(r * std::cos(angle), r * std::sin(angle), 0.08 + 0.01 * (i % 3));
+    c.radius = 0.008;
+    brush.push_back(c);
+  }
+  CellSpec spec;
+  spec.objects.push_back(box_object("table", ObjectRole::kMount, Vector3(2, 2, 0.1), Vector3(0, 0, -0.05)));
+  spec.objects.push_back(box_object("post", ObjectRole::kObstacle, Vector3(0.08, 0.08, 1.0), Vector3(0.35, 0.1, 0.5)));
+  int collided = 0, late = 0;
+  for (const TrajectoryClearance& r : compare_skipping(spec, 7, 40, 1, -2.0, -1.0, 0.8, nullptr, brush)) {
+    collided += r.first_collision >= 0;
+    late += r.first_collision > 10;
+  }
+  EXPECT_GT(collided, 3);
+  EXPECT_LT(collided, 37);
+  EXPECT_GT(late, 2);  // after some motion, where skipping could have missed them
 }
 
 TEST(Trajectory, SkippingSelfCollisionPairsFindsTheSameFirstSelfCollision) {
