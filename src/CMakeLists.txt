@@ -37,7 +37,7 @@ wearplace_module(cell
   PRIVATE assimp::assimp embree)
 # the clearance's due test (cell/displacement_due.hpp) in 4 AVX2 lanes where the CPU has them, chosen
 # at run time; without fused multiply-adds, so that every CPU skips the same tests
-set_source_files_properties(cell/clearance.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi")
+set_source_files_properties(cell/clearance.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 set_source_files_properties(cell/displacement_due_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off")
 
 wearplace_module(dynamics

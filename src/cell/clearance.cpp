@@ -53,10 +53,10 @@ struct CollisionWorld::Impl {
   // the displacement bounds of the capsules, then of the pairs ("items"), as a table by joint: item i's
   // bound is sum over j of lever[j * padded + i] * (joint j's travel), its lever arms from reach (a
   // pair's 0 before its `first` joint); padded to whole lanes with items that are never due
-  std::size_t items = 0, padded = 0;
+  std::size_t items = 0;
   std::vector<double> lever;
   std::vector<double> item_margin;  // margin for a capsule, self_margin for a pair; 0 for the padding
-  due::Items due_items;             // the three above, for the due test
+  due::Items due_items;             // the two above, the padded count and the joints, for the due test
   std::vector<int> analytic;                         // spheres and planes
 
   Impl(const RobotModel& m, const Cell& cell_in, RobotShapes s) : model(m), cell(cell_in), shapes(std::move(s)) {
@@ -140,7 +140,7 @@ struct CollisionWorld::Impl {
       pair_later_first.push_back({k_later ? k : i, std::min({ci.body, ck.body, n})});
     }
     items = shapes.capsules.size() + shapes.checked.size();
-    padded = (items + kDueLanes - 1) / kDueLanes * kDueLanes;
+    const std::size_t padded = (items + kDueLanes - 1) / kDueLanes * kDueLanes;
     lever.assign(static_cast<std::size_t>(n) * padded, 0.0);
     item_margin.assign(padded, 0.0);
     for (std::size_t i = 0; i < items; ++i) {
@@ -392,9 +392,10 @@ PoseClearance CollisionWorld::check_pose(const KinematicsData& fk, const Pose& X
 void CollisionWorld::reset(ClearanceTrack& t) const {
   const Impl& w = *impl_;
   // the padding is clear by +infinity and never moves: never due
-  t.known.assign(w.padded, kInf);
-  t.moved_at_check.assign(w.padded, 0.0);
-  t.moved.assign(w.padded, 0.0);
+  const std::size_t padded = w.due_items.padded;
+  t.known.assign(padded, kInf);
+  t.moved_at_check.assign(padded, 0.0);
+  t.moved.assign(padded, 0.0);
   t.swept.assign(static_cast<std::size_t>(w.model.dof()), 0.0);
   t.placed.assign(w.shapes.capsules.size(), 0);
   t.samples = 0;
@@ -442,10 +443,11 @@ bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const Kinemat
   // Each item (capsule, then pair) whose bound leaves less than its margin of the clearance known at
   // its last check is tested (all of them at the first sample or without skipping): a capsule against
   // the cell, a pair against each other, in that order, up to the first collision.
-  for (std::size_t base = 0; base < w.padded; base += 64) {
+  const std::size_t padded = w.due_items.padded;
+  for (std::size_t base = 0; base < padded; base += 64) {
     std::uint64_t due = use_avx2() ? due::due_bits_avx2(w.due_items, base, swept, known, moved_at_check, moved)
                                    : due::due_bits<2>(w.due_items, base, swept, known, moved_at_check, moved);
-    if (!skipping) due = w.padded - base >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << (w.padded - base)) - 1;
+    if (!skipping) due = padded - base >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << (padded - base)) - 1;
     while (due) {
       const std::size_t i = base + static_cast<std::size_t>(__builtin_ctzll(due));
       due &= due - 1;

@@ -175,6 +175,14 @@ inline void arm_products(const T (&inv)[6][6], const T* e, const T* V, T* newton
     for (int r = c == 0 ? 1 : 0; r < 6; ++r) sq_norm = sq_norm + inv[c][r] * inv[c][r];
 }
 
+// a 6-vector of lanes into each lane's 6 doubles
+template <class T>
+inline void store6(const T* v, double* const* to) {
+  Lanes<T>::store4(v[0], v[1], v[2], v[3], to, 0);
+  Lanes<T>::store(v[4], to, 4);
+  Lanes<T>::store(v[5], to, 5);
+}
+
 // The joint accelerations q'' = S^-1 D (A - bias) of the kernel's lanes, with the bias acceleration
 // Jdot qdot at qdot = the rates (a forward recursion with qddot = 0, as calc_tip_bias_acceleration),
 // from the kernel's poses (R, p of bodies 0 to 6, the TCP) and S^-1
@@ -221,9 +229,7 @@ inline void arm_accelerations(const M3<T> (&R)[7], const T (&p)[7][3], const T (
     ddq[r] = inv[0][r] * x[0];
     for (int k = 1; k < 6; ++k) ddq[r] = ddq[r] + inv[k][r] * x[k];
   }
-  Ln::store4(ddq[0], ddq[1], ddq[2], ddq[3], out.accelerations, 0);
-  Ln::store(ddq[4], out.accelerations, 4);
-  Ln::store(ddq[5], out.accelerations, 5);
+  store6(ddq, out.accelerations);
 }
 
 // The kernel for Lanes<T>::L states (pointers per lane); returns the lanes whose blocks failed, as
@@ -320,9 +326,7 @@ int arm_kernel(const Layout& layout, const Target& target, const double* const* 
   e[3] = 0.5 * (rot(2, 1) - rot(1, 2));
   e[4] = 0.5 * (rot(0, 2) - rot(2, 0));
   e[5] = 0.5 * (rot(1, 0) - rot(0, 1));
-  Ln::store4(e[0], e[1], e[2], e[3], out.residual, 0);
-  Ln::store(e[4], out.residual, 4);
-  Ln::store(e[5], out.residual, 5);
+  store6(e, out.residual);
   // S^-1 by blocks S = [P Q; Rw D]: Di = D^-1, X = Q Di, C = P - X Rw, lower = -(Di Rw) C^-1,
   // S^-1 = [C^-1, -C^-1 X; lower, Di - lower X]
   M3<T> P, Q, Rw, D;
@@ -360,11 +364,6 @@ int arm_kernel(const Layout& layout, const Target& target, const double* const* 
   for (int r = 0; r < 6; ++r) V[r] = Ln::broadcast(target.V_scaled[r]);
   T newton[6], rates[6], size, sq_norm;
   arm_products(inv, e, V, newton, size, sq_norm, rates);
-  auto store6 = [&](const T* v, double* const* to) {
-    Ln::store4(v[0], v[1], v[2], v[3], to, 0);
-    Ln::store(v[4], to, 4);
-    Ln::store(v[5], to, 5);
-  };
   if (out.want_accelerations) arm_accelerations<T>(R, p, tcp, target, inv, rates, out);
   // S^-1 column-major: 36 entries in 9 runs of 4
   const T* flat = &inv[0][0];
