@@ -53,10 +53,15 @@ wearplace_module(study
   SOURCES study/study_file.cpp
   PUBLIC wearplace_core wearplace_io wearplace_robot wearplace_path wearplace_cell)
 
-# the placement search: grid, candidate evaluation, wear criterion, ranking
+# the prepared problem: robot, tool, sampled trajectories and their dynamics layouts, cell, limits, grid
+wearplace_module(problem
+  SOURCES problem/grid.cpp problem/dynamics_layout.cpp problem/trajectories.cpp problem/problem.cpp
+  PUBLIC wearplace_core wearplace_study wearplace_kinematics wearplace_cell wearplace_dynamics wearplace_path)
+
+# the placement search: candidate evaluation, wear criterion, ranking
 wearplace_module(search
-  SOURCES search/wear.cpp search/grid.cpp search/evaluate.cpp search/search.cpp search/results_writer.cpp
-  PUBLIC wearplace_core wearplace_study wearplace_kinematics wearplace_cell wearplace_dynamics wearplace_path
+  SOURCES search/wear.cpp search/evaluate.cpp search/search.cpp search/results_writer.cpp
+  PUBLIC wearplace_problem
   PRIVATE TBB::tbb)
 
 # the report: charts (SVG), renders (OSMesa, libpng) and the HTML (kainjow mustache); templates embedded
@@ -83,7 +88,7 @@ endforeach()
 wearplace_module(app
   SOURCES app/cli.cpp app/default_study.cpp app/init_command.cpp ${_default_sources} app/torques_command.cpp app/path_command.cpp app/cell_command.cpp app/run_command.cpp app/inspect_command.cpp app/report_command.cpp app/progress.cpp app/validate_command.cpp
   PUBLIC wearplace_core
-  PRIVATE wearplace_io wearplace_path wearplace_robot wearplace_kinematics wearplace_cell wearplace_dynamics wearplace_study wearplace_search wearplace_report CLI11::CLI11 spdlog::spdlog)
+  PRIVATE wearplace_io wearplace_path wearplace_robot wearplace_kinematics wearplace_cell wearplace_dynamics wearplace_study wearplace_problem wearplace_search wearplace_report CLI11::CLI11 spdlog::spdlog)
 
 add_dependencies(wearplace_app wearplace_version)  # cli.cpp and run_command.cpp include the version header
 

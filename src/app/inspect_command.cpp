@@ -43,7 +43,7 @@ int run_inspect(const InspectRequest& request, std::ostream& out, std::ostream& 
       throw InputError(Problem{{"", 0, 0, "--yaw"}, fmt::format("yaw {} deg is not searched by the study", *request.yaw_deg),
                                "give one of search.yaw_deg"});
   }
-  const std::unique_ptr<SearchProblem> problem = SearchProblem::build(study);
+  const std::unique_ptr<PreparedProblem> problem = prepare_problem(study);
   diagnostics.append(problem->diagnostics);
   EvaluationScratch scratch(*problem);
   Series series;

@@ -140,7 +140,7 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
   SearchResults results = run_search(study, options, request.force);
   progress.finish();  // the bar's line ends before anything else is printed (the guard: on an error)
   diagnostics.append(results.problem->diagnostics);
-  const SearchProblem& p = *results.problem;
+  const PreparedProblem& p = *results.problem;
 
   // candidates.csv (the largest file, made on one thread) is made beside the scene and the time series
   // of B and W, which do not depend on it: the same bytes, the other core busy

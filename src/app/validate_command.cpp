@@ -8,8 +8,8 @@
 #include <fmt/format.h>
 
 #include "app/progress.hpp"
+#include "problem/problem.hpp"
 #include "search/evaluate.hpp"
-#include "search/search.hpp"
 
 namespace wearplace::app {
 
@@ -22,8 +22,8 @@ std::string fvec(const Vector3& v) { return fmt::format("({:.4g}, {:.4g}, {:.4g}
 
 int run_validate(const ValidateRequest& request, std::ostream& out, Diagnostics& diagnostics) {
   const StudySpec study = load_study_file(request.study);
-  const std::unique_ptr<SearchProblem> problem = SearchProblem::build(study);
-  const SearchProblem& p = *problem;
+  const std::unique_ptr<PreparedProblem> problem = prepare_problem(study);
+  const PreparedProblem& p = *problem;
   diagnostics.append(p.diagnostics);
 
   out << fmt::format("study '{}' ({}): understood as follows\n", study.name, request.study);
@@ -67,10 +67,7 @@ int run_validate(const ValidateRequest& request, std::ostream& out, Diagnostics&
   out << fmt::format("grid: spacing {:.4g} m, region {} to {} m{}, {} points ({} excluded), mountings [{}], {} yaws: {} candidates\n",
                      p.grid.spacing, fvec(p.grid.region.min), fvec(p.grid.region.max), p.grid.region_is_default ? " (default)" : "",
                      p.grid.points.size(), p.grid.excluded_keep_out, mountings, study.search.yaw.size(), n);
-  if (n > study.search.max_candidates)
-    throw InputError(Problem{study.search.where,
-                             fmt::format("{} candidates is more than the limit of {}: `run` refuses it without --force", n, study.search.max_candidates),
-                             "raise search.spacing, shrink search.region, or pass --force to run"});
+  check_search_size(p, false);  // what `run` would refuse
 
   if (request.estimate && n > 0) {
     // every trajectory at an evenly spread sample of candidates, measured on this machine

@@ -26,110 +26,6 @@ class StageTimer {
   std::chrono::steady_clock::time_point t0_;
 };
 
-// Gravity in the base frame for a mounting and yaw: g_B = R_CB^T g_C.
-Vector3 base_gravity(const Vector3& g_C, const Mounting& m, double yaw) {
-  return base_pose(Vector3::Zero(), m, yaw).linear().transpose() * g_C;
-}
-
-std::size_t dynamics_slot(const SearchProblem& problem, int mounting, int yaw) {
-  return static_cast<std::size_t>(mounting) * problem.study.search.yaw.size() + static_cast<std::size_t>(yaw);
-}
-
-// The cubic (Lagrange) weights of the samples between the dynamics samples D, in the coordinate x (arc
-// length or time) of the samples: through the 4 dynamics samples of the same smooth stretch (between two
-// of `breaks`, in x) nearest the interval, two either side where the stretch allows, else shifted inward
-// (one-sided next to a breakpoint); all of the stretch's where it has fewer.
-void interpolation_weights(const std::vector<double>& x, const std::vector<int>& D, const std::vector<double>& breaks,
-                           DynamicsInterpolation& out) {
-  const std::size_t M = D.size();
-  auto at = [&](std::size_t m) { return x[static_cast<std::size_t>(D[m])]; };
-  std::vector<char> broken(M, 0);  // a breakpoint inside [m, m + 1]
-  for (const double b : breaks)
-    for (std::size_t m = 0; m + 1 < M; ++m)
-      if (b > at(m) - 1e-9 && b < at(m + 1) + 1e-9) broken[m] = 1;
-  constexpr std::size_t P = 4;  // the cubic's points
-  out.stencil.assign(M, {0, 0});
-  out.weights.assign(x.size(), {0.0, 0.0, 0.0, 0.0});
-  std::size_t lo = 0;  // the first dynamics sample of the smooth stretch that holds [m, m + 1]
-  for (std::size_t m = 0; m + 1 < M; ++m) {
-    if (m > 0 && broken[m - 1]) lo = m;
-    std::size_t first = m, end = m + 2;
-    if (!broken[m]) {
-      std::size_t hi = m + 1;  // the stretch's last
-      while (hi + 1 < M && !broken[hi]) ++hi;
-      const std::size_t count = std::min(P, hi - lo + 1);
-      // P points centred on the interval, shifted to stay inside the stretch
-      const std::size_t want = m + 1 >= P / 2 ? m + 1 - P / 2 : 0;
-      first = std::max(lo, std::min(want, hi + 1 - count));
-      end = first + count;
-    }
-    out.stencil[m] = {static_cast<int>(first), static_cast<int>(end)};
-    for (std::size_t k = static_cast<std::size_t>(D[m]) + 1; k < static_cast<std::size_t>(D[m + 1]); ++k)
-      for (std::size_t a = first; a < end; ++a) {
-        double w = 1.0;
-        for (std::size_t c = first; c < end; ++c)
-          if (c != a) w *= (x[k] - at(c)) / (at(a) - at(c));
-        out.weights[k][a - first] = w;
-      }
-  }
-}
-
-// The group's dynamics samples: either side of every breakpoint of each of its trajectories
-// (`breaks[m]`: the m-th trajectory's, times in `t[m]`), the first and the last; between them evenly
-// spread samples at most `every` apart; and more where a trajectory's smooth stretch (between two of
-// its breakpoints) would hold fewer than 5 with a gap of 10 samples or more: its longest gap halved
-std::vector<int> dynamics_samples(std::size_t N, const std::vector<const std::vector<double>*>& t,
-                                  const std::vector<std::vector<double>>& breaks, int every) {
-  constexpr std::size_t min_points = 5, min_gap = 10;
-  std::vector<char> exact(N, 0);
-  exact[0] = 1;
-  exact[N - 1] = 1;
-  // per trajectory, its stretches as [first, last] sample
-  std::vector<std::pair<std::size_t, std::size_t>> stretches;
-  for (std::size_t m = 0; m < t.size(); ++m) {
-    const std::vector<double>& times = *t[m];
-    std::size_t from = 0;
-    for (const double tb : breaks[m]) {
-      const std::size_t k = static_cast<std::size_t>(std::lower_bound(times.begin(), times.end(), tb - 1e-12) - times.begin());
-      if (k < N) exact[k] = 1;
-      if (k > 0) exact[k - 1] = 1;
-      // a sample on the breakpoint itself may carry either side's accelerations: both neighbours exact
-      const bool on = k + 1 < N && times[k] - tb < 1e-9;
-      if (on) exact[k + 1] = 1;
-      if (k > from) stretches.push_back({from, k - 1});
-      from = on ? k + 1 : k;
-    }
-    if (from < N) stretches.push_back({from, N - 1});
-  }
-  // evenly spread in every gap between those
-  std::vector<std::size_t> edges;
-  for (std::size_t k = 0; k < N; ++k)
-    if (exact[k]) edges.push_back(k);
-  const std::size_t E = static_cast<std::size_t>(every);
-  for (std::size_t i = 0; i + 1 < edges.size(); ++i) {
-    const std::size_t a = edges[i], L = edges[i + 1] - a;
-    const std::size_t intervals = (L + E - 1) / E;
-    for (std::size_t j = 1; j < intervals; ++j) exact[a + (j * L + intervals / 2) / intervals] = 1;
-  }
-  for (const auto& [first, last] : stretches) {
-    for (;;) {
-      std::size_t count = 0, gap = 0, gap_at = 0, prev = first;
-      for (std::size_t k = first; k <= last; ++k) {
-        if (!exact[k]) continue;
-        ++count;
-        if (k - prev > gap) gap = k - prev, gap_at = prev;
-        prev = k;
-      }
-      if (count >= min_points || gap < min_gap) break;
-      exact[gap_at + gap / 2] = 1;
-    }
-  }
-  std::vector<int> D;
-  for (std::size_t k = 0; k < N; ++k)
-    if (exact[k]) D.push_back(static_cast<int>(k));
-  return D;
-}
-
 // Whether a branch's dynamics may take the smooth layout (PreparedGroup): its q'' at the check samples
 // against the cubic in s through its q'' at the smooth samples, the largest miss times the largest
 // s_dot^2 of the group there (a joint acceleration, rad/s^2 or m/s^2), within kSmoothTolerance of its
@@ -138,7 +34,7 @@ std::vector<int> dynamics_samples(std::size_t N, const std::vector<const std::ve
 // where the profiles' breakpoints would have put exact samples.
 constexpr double kSmoothTolerance = 0.1;
 
-bool smooth_layout_fits(const SearchProblem& problem, const PreparedGroup& group, const SharedBranchResult& b) {
+bool smooth_layout_fits(const PreparedProblem& problem, const PreparedGroup& group, const SharedBranchResult& b) {
   auto ddq_at = [&](int d) -> const JointVector& { return group.ddq_at(b, static_cast<std::size_t>(d)); };
   const std::vector<int>& G = group.smooth_samples;
   const int n = problem.model.dof();
@@ -166,213 +62,7 @@ bool smooth_layout_fits(const SearchProblem& problem, const PreparedGroup& group
 
 }  // namespace
 
-std::unique_ptr<SearchProblem> SearchProblem::build(const StudySpec& study) {
-  auto problem = std::make_unique<SearchProblem>();
-  SearchProblem& p = *problem;
-  p.study = study;
-  p.model = load_robot(study.robot_urdf, study.robot_options);
-  if (p.model.dof() < 1) throw InputError("the robot has no movable joint");
-  p.ur = detect_ur_geometry(p.model);
-  p.screen = make_reach_screen(p.model);
-
-  // the tool is given in tool0; the chain may end at another tip frame
-  const std::optional<int> tool0 = p.model.find_frame("tool0");
-  const int tool_frame = tool0 ? *tool0 : p.model.tip_index;
-  KinematicsData fk(p.model);
-  calc_forward_kinematics(p.model, VectorX::Zero(p.model.dof()), fk);
-  const Pose X_TipTool0 = fk.X_RTip.inverse() * get_frame_pose(p.model, fk, tool_frame);
-  p.X_TipTcp = X_TipTool0 * study.tool.X_Tool0Tcp;
-
-  Eigen::AlignedBox3d paths_box;  // every TCP sample of every trajectory
-  std::vector<TimedPath> paths;
-  for (const TrajectorySpec& t : study.trajectories) paths.push_back(TimedPath::build(t.path, &p.diagnostics));
-  p.trajectories.resize(study.trajectories.size());
-  // trajectories of one path geometry form a group, followed together at shared arc lengths
-  for (std::size_t i = 0; i < study.trajectories.size(); ++i) {
-    std::size_t g = 0;
-    while (g < p.groups.size() && !same_geometry(study.trajectories[p.groups[g].trajectories[0]].path, study.trajectories[i].path)) ++g;
-    if (g == p.groups.size()) p.groups.emplace_back();
-    p.trajectories[i].group = g;
-    p.trajectories[i].member = p.groups[g].trajectories.size();
-    p.groups[g].trajectories.push_back(i);
-  }
-  const double dt = study.simulation.dt;
-  for (PreparedGroup& group : p.groups) {
-    // the shared samples: the arc lengths of the slowest trajectory's samples (every dt), plus, where
-    // another trajectory of the group would step more than dt between them, that one's own samples
-    std::vector<std::vector<PathSample>> own;
-    std::size_t slowest = 0;
-    for (std::size_t m = 0; m < group.trajectories.size(); ++m) {
-      own.push_back(paths[group.trajectories[m]].sample(dt));
-      if (paths[group.trajectories[m]].duration() > paths[group.trajectories[slowest]].duration()) slowest = m;
-    }
-    std::vector<std::pair<double, std::pair<std::size_t, std::size_t>>> at;  // s, (member, own index)
-    for (std::size_t k = 0; k < own[slowest].size(); ++k) at.push_back({own[slowest][k].s, {slowest, k}});
-    for (std::size_t m = 0; m < group.trajectories.size(); ++m) {
-      if (m == slowest) continue;
-      const TimedPath& path = paths[group.trajectories[m]];
-      std::vector<std::pair<double, std::pair<std::size_t, std::size_t>>> extra;
-      for (std::size_t k = 1; k < at.size(); ++k) {
-        const double t0 = path.profile().time_at(at[k - 1].first), t1 = path.profile().time_at(at[k].first);
-        if (t1 - t0 <= dt * (1.0 + 1e-9)) continue;
-        for (std::size_t j = 0; j < own[m].size(); ++j)
-          if (own[m][j].s > at[k - 1].first && own[m][j].s < at[k].first) extra.push_back({own[m][j].s, {m, j}});
-      }
-      at.insert(at.end(), extra.begin(), extra.end());
-      std::sort(at.begin(), at.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-    }
-    const TimedPath& base = paths[group.trajectories[slowest]];
-    for (const auto& [s_k, origin] : at) {
-      group.s.push_back(s_k);
-      const GeometricPoint g = base.at_s(s_k);
-      Pose X = Pose::Identity();
-      X.linear() = g.R;
-      X.translation() = g.p;
-      group.X_CT.push_back(X);
-      Vector6 V, A;
-      V << g.dp, g.w_s;
-      A << g.ddp, g.dw_s;
-      group.V_s.push_back(V);
-      group.A_s.push_back(A);
-    }
-    for (std::size_t m = 0; m < group.trajectories.size(); ++m) {
-      const std::size_t i = group.trajectories[m];
-      const TrajectorySpec& t = study.trajectories[i];
-      const TimedPath& path = paths[i];
-      PreparedTrajectory& pt = p.trajectories[i];
-      pt.name = t.name;
-      pt.weight = t.weight;
-      pt.speed = t.speed;
-      pt.length = path.length();
-      pt.duration = path.duration();
-      for (const auto& [s_k, origin] : at) pt.samples.push_back(origin.first == m ? own[m][origin.second] : path.at_arc_length(s_k));
-      for (const PathSample& smp : pt.samples) {
-        pt.timing.t.push_back(smp.t);
-        pt.timing.ud.push_back(smp.sd);
-        pt.timing.udd.push_back(smp.sdd);
-      }
-    }
-    const Vector3 p_TcpTip = p.X_TipTcp.inverse().translation();
-    for (const Pose& X : group.X_CT) group.p_CTip.push_back(X * p_TcpTip);
-    Eigen::AlignedBox3d box;
-    for (const Pose& X : group.X_CT) box.extend(X.translation());
-    paths_box.extend(box);
-    group.centre = box.center();
-    for (const Pose& X : group.X_CT) group.radius = std::max(group.radius, (X.translation() - group.centre).norm());
-  }
-  for (std::size_t i = 0; i < study.trajectories.size(); ++i) {
-    const TrajectorySpec& t = study.trajectories[i];
-    const TimedPath& path = paths[i];
-    PreparedTrajectory& pt = p.trajectories[i];
-    for (const PathSample& smp : pt.samples) {
-      Wrench w;
-      const int segment = path.geometry().pieces[path.geometry().piece_at(smp.s)].segment;
-      for (const ProcessWrench& pw : t.wrenches)
-        if (pw.segments.empty() || std::find(pw.segments.begin(), pw.segments.end(), segment) != pw.segments.end()) {
-          w.force += pw.W_Tcp.force;
-          w.torque += pw.W_Tcp.torque;
-        }
-      pt.wrench.push_back(w);
-    }
-    pt.has_wrench = std::any_of(pt.wrench.begin(), pt.wrench.end(), [](const Wrench& w) { return !w.is_zero(); });
-  }
-  // the dynamics samples of each group, and each trajectory's torques' weights in its time
-  for (PreparedGroup& group : p.groups) {
-    std::vector<const std::vector<double>*> times;
-    std::vector<std::vector<double>> breaks;
-    for (const std::size_t i : group.trajectories) {
-      times.push_back(&p.trajectories[i].timing.t);
-      breaks.push_back(paths[i].breakpoints());
-    }
-    const std::size_t N = group.s.size();
-    group.dynamics_samples = dynamics_samples(N, times, breaks, study.simulation.dynamics_every);
-    for (std::size_t m = 0; m < group.trajectories.size(); ++m)
-      interpolation_weights(*times[m], group.dynamics_samples, breaks[m], p.trajectories[group.trajectories[m]].torques);
-    // the smooth layout: the geometry's breakpoints only (the same for every trajectory of the path),
-    // each in every trajectory's time for the layout's rules, the cubic in s
-    const std::vector<double> geometric = paths[group.trajectories[0]].geometric_breakpoints();
-    std::vector<std::vector<double>> geometric_times;
-    for (const std::size_t i : group.trajectories) {
-      std::vector<double> at;
-      for (const double s_b : geometric) at.push_back(paths[i].profile().time_at(s_b));
-      geometric_times.push_back(std::move(at));
-    }
-    group.smooth_samples = dynamics_samples(N, times, geometric_times, study.simulation.dynamics_every);
-    interpolation_weights(group.s, group.smooth_samples, geometric, group.smooth_terms);
-    const std::vector<int>& G = group.smooth_samples;
-    // a = M q' where a trajectory's s_ddot is not 0 in an interval that reads the sample
-    group.smooth_needs_a.assign(G.size(), 0);
-    for (std::size_t m = 0; m + 1 < G.size(); ++m) {
-      bool accelerating = false;
-      for (int k = G[m]; k <= G[m + 1] && !accelerating; ++k)
-        for (const std::size_t i : group.trajectories) accelerating = accelerating || p.trajectories[i].timing.udd[static_cast<std::size_t>(k)] != 0.0;
-      if (!accelerating) continue;
-      const auto [first, end] = group.smooth_terms.stencil[m];
-      for (int c = first; c < end; ++c) group.smooth_needs_a[static_cast<std::size_t>(c)] = 1;
-    }
-    for (const int d : group.dynamics_samples) {
-      const auto at = std::lower_bound(G.begin(), G.end(), d);
-      if (at != G.end() && *at == d) continue;
-      group.check_samples.push_back(d);
-      group.check_interval.push_back(static_cast<int>(at - G.begin()) - 1);
-      double ud2 = 0.0;
-      for (const std::size_t i : group.trajectories) {
-        const double ud = p.trajectories[i].timing.ud[static_cast<std::size_t>(d)];
-        ud2 = std::max(ud2, ud * ud);
-      }
-      group.check_ud2.push_back(ud2);
-    }
-    // q'' is solved and kept at the samples of both layouts
-    group.at_dynamics_sample.assign(N, 0);
-    for (const int d : group.dynamics_samples) group.at_dynamics_sample[static_cast<std::size_t>(d)] = 1;
-    for (const int d : G) group.at_dynamics_sample[static_cast<std::size_t>(d)] = 1;
-    group.kept_ddq.assign(N, -1);
-    group.kept_ddq_count = 0;
-    for (std::size_t k = 0; k < N; ++k)
-      if (group.at_dynamics_sample[k]) group.kept_ddq[k] = static_cast<int>(group.kept_ddq_count++);
-  }
-  // the payload in the tip frame
-  DynamicsOptions options;
-  options.X_TipTcp = p.X_TipTcp;
-  options.payload.mass = study.tool.mass;
-  options.payload.p_TipCom = X_TipTool0 * study.tool.com;
-  options.payload.I_com = X_TipTool0.linear() * study.tool.inertia * X_TipTool0.linear().transpose();
-  for (const Mounting& m : study.search.mountings)
-    for (double yaw : study.search.yaw) {
-      options.gravity_R = base_gravity(study.gravity, m, yaw);
-      p.dynamics.push_back(std::make_unique<DynamicsModel>(p.model, options));
-    }
-
-  if (study.simulation.collisions) {
-    Cell cell = build_cell(study.cell, p.diagnostics);
-    RobotShapes shapes = make_robot_shapes(p.model, study.tool.capsules, tool_frame, study.cell.collision, p.diagnostics);
-    p.world = std::make_unique<CollisionWorld>(p.model, cell, std::move(shapes));
-  }
-
-  p.checks.position_limits = study.simulation.position_limits;
-  p.checks.speed_limits = study.simulation.speed_limits;
-  p.checks.singularity = study.simulation.singularity;
-  p.checks.singularity_threshold = study.simulation.singularity_threshold;
-  const int n = p.model.dof();
-  p.tau_max.resize(n);
-  p.omega_max.resize(n);
-  for (int j = 0; j < n; ++j) {
-    const Joint& joint = p.model.joints[static_cast<std::size_t>(j)];
-    if (!(joint.tau_max > 0) || !(joint.omega_max > 0))
-      throw InputError(Problem{{study.file, 0, 0, "robot.limits"},
-                               fmt::format("joint '{}' has no positive tau_max and omega_max (URDF effort and velocity limits)", joint.name),
-                               "give robot.limits.tau_max and omega_max for it"});
-    p.tau_max[j] = joint.tau_max;
-    p.omega_max[j] = joint.omega_max;
-  }
-
-  // the default region: every base origin from which the TCP could reach the paths
-  const double reach = p.screen.reach + p.X_TipTcp.translation().norm() + p.screen.p_BaseO1.norm();
-  p.grid = make_grid(study.search, paths_box, reach);
-  return problem;
-}
-
-EvaluationScratch::EvaluationScratch(const SearchProblem& problem) {
+EvaluationScratch::EvaluationScratch(const PreparedProblem& problem) {
   for (const auto& d : problem.dynamics) dynamics.push_back(std::make_unique<DynamicsData>(*d));
   if (problem.world) clearance = problem.world->make_data();
   lead.resize(problem.trajectories.size());
@@ -380,27 +70,11 @@ EvaluationScratch::EvaluationScratch(const SearchProblem& problem) {
   for (std::size_t g = 0; g < problem.groups.size(); ++g) points[g].resize(problem.groups[g].s.size());
 }
 
-Pose candidate_pose(const SearchProblem& problem, const Candidate& c) {
-  return base_pose(c.p, problem.study.search.mountings[static_cast<std::size_t>(c.mounting)],
-                   problem.study.search.yaw[static_cast<std::size_t>(c.yaw)]);
-}
-
-Candidate candidate_at(const SearchProblem& p, long index) {
-  const long yaws = static_cast<long>(p.study.search.yaw.size());
-  const long mounts = static_cast<long>(p.study.search.mountings.size());
-  Candidate c;
-  c.yaw = static_cast<int>(index % yaws);
-  c.mounting = static_cast<int>((index / yaws) % mounts);
-  c.point = index / (yaws * mounts);
-  c.p = p.grid.points[static_cast<std::size_t>(c.point)].p;
-  return c;
-}
-
-void evaluate_branch_dynamics(const SearchProblem& problem, const PreparedTrajectory& traj, const Candidate& candidate,
+void evaluate_branch_dynamics(const PreparedProblem& problem, const PreparedTrajectory& traj, const Candidate& candidate,
                               const SharedBranchResult& b, BranchOutcome& o, EvaluationScratch& scratch, Series* series, double bound,
                               BranchDynamicsTerms* shared) {
   StageTimer timer(scratch.seconds.dynamics);
-  const std::size_t slot = dynamics_slot(problem, candidate.mounting, candidate.yaw);
+  const std::size_t slot = problem.dynamics_slot(candidate.mounting, candidate.yaw);
   const DynamicsModel& model = *problem.dynamics[slot];
   DynamicsData& data = *scratch.dynamics[slot];
   const int n = problem.model.dof();
@@ -571,7 +245,7 @@ namespace {
 
 // The outcome of one trajectory from the shared tracking: its branches' results, their dynamics, and
 // the policy branch.
-void finish_outcome(const SearchProblem& problem, const Candidate& candidate, std::size_t trajectory, std::size_t member,
+void finish_outcome(const PreparedProblem& problem, const Candidate& candidate, std::size_t trajectory, std::size_t member,
                     EvaluationScratch& scratch, Series* series, const std::string& branch_name, Outcome& out) {
   const PreparedTrajectory& traj = problem.trajectories[trajectory];
   const SearchSpec& search = problem.study.search;
@@ -650,7 +324,7 @@ void finish_outcome(const SearchProblem& problem, const Candidate& candidate, st
 }
 
 // Evaluates the trajectories `members` (places in the group) of group `g` together; out[i] for members[i].
-void evaluate_members(const SearchProblem& problem, const Candidate& candidate, std::size_t g,
+void evaluate_members(const PreparedProblem& problem, const Candidate& candidate, std::size_t g,
                       const std::vector<std::size_t>& members, EvaluationScratch& scratch, Series* series,
                       const std::string& branch_name, std::vector<Outcome>& out) {
   const PreparedGroup& group = problem.groups[g];
@@ -761,7 +435,7 @@ void evaluate_members(const SearchProblem& problem, const Candidate& candidate, 
 
 }  // namespace
 
-Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candidate, std::size_t trajectory,
+Outcome evaluate_candidate(const PreparedProblem& problem, const Candidate& candidate, std::size_t trajectory,
                            EvaluationScratch& scratch, Series* series, const std::string& branch_name) {
   if (series && branch_name.empty()) {
     // the series of the policy branch: find it first, then follow only that branch with the series
@@ -777,7 +451,7 @@ Outcome evaluate_candidate(const SearchProblem& problem, const Candidate& candid
   return std::move(out[0]);
 }
 
-void evaluate_group(const SearchProblem& problem, const Candidate& candidate, std::size_t group, EvaluationScratch& scratch,
+void evaluate_group(const PreparedProblem& problem, const Candidate& candidate, std::size_t group, EvaluationScratch& scratch,
                     std::vector<Outcome>& out) {
   std::vector<std::size_t> members(problem.groups[group].trajectories.size());
   for (std::size_t m = 0; m < members.size(); ++m) members[m] = m;

@@ -81,7 +81,7 @@ std::string display_path(const std::string& path, const std::string& base_dir) {
 }
 
 std::string results_json(const SearchResults& r) {
-  const SearchProblem& p = *r.problem;
+  const PreparedProblem& p = *r.problem;
   const StudySpec& study = p.study;
   io::JsonWriter j;
   j.begin_object();
@@ -206,7 +206,7 @@ std::string results_json(const SearchResults& r) {
 }
 
 std::string candidates_csv(const SearchResults& r) {
-  const SearchProblem& p = *r.problem;
+  const PreparedProblem& p = *r.problem;
   const int n = p.model.dof();
   std::string out = "trajectory,candidate,x,y,z,mounting,yaw_rad,branch,status,first_failing_time_s,ff,A,sigma";
   for (int j = 1; j <= n; ++j) out += fmt::format(",w{}", j);
@@ -291,7 +291,7 @@ std::string timeseries_file(const std::string& trajectory, const std::string& wh
 }
 
 std::string task_csv(const SearchResults& r) {
-  const SearchProblem& p = *r.problem;
+  const PreparedProblem& p = *r.problem;
   const int n = p.model.dof();
   std::string out = "candidate,x,y,z,mounting,yaw_rad,ff,A,sigma";
   for (int j = 1; j <= n; ++j) out += fmt::format(",w{}", j);
@@ -325,7 +325,7 @@ void write_pose(io::JsonWriter& j, const Pose& X) {
 // the robot's capsules (cell frame) at the start of `trajectory` from a candidate, on its policy branch
 void write_robot(io::JsonWriter& j, const SearchResults& r, const std::string& label, long candidate, std::size_t trajectory,
                  EvaluationScratch& scratch) {
-  const SearchProblem& p = *r.problem;
+  const PreparedProblem& p = *r.problem;
   const Candidate c = r.candidate(candidate);
   Series series;
   const Outcome o = evaluate_candidate(p, c, trajectory, scratch, &series, r.record(candidate, trajectory).branch);
@@ -355,7 +355,7 @@ void write_robot(io::JsonWriter& j, const SearchResults& r, const std::string& l
 }  // namespace
 
 std::vector<std::pair<std::string, std::string>> scene_files(const SearchResults& r) {
-  const SearchProblem& p = *r.problem;
+  const PreparedProblem& p = *r.problem;
   std::vector<std::pair<std::string, std::string>> files;
   io::JsonWriter j;
   j.begin_object().field("schema_version", 1);

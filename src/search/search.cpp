@@ -25,7 +25,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 // Statistics over the candidates, given which are valid, their ff and (for invalid ones) their reason.
 template <class Valid, class Ff, class Reason>
 Statistics statistics(const SearchResults& r, const std::string& name, Valid valid, Ff ff, Reason reason) {
-  const SearchProblem& p = *r.problem;
+  const PreparedProblem& p = *r.problem;
   Statistics s;
   s.name = name;
   const long n = static_cast<long>(p.candidate_count());
@@ -134,18 +134,10 @@ long ChunkOrder::first(long i) const {
 SearchResults run_search(const StudySpec& study, const SearchOptions& options, bool force) {
   SearchResults r;
   auto t0 = std::chrono::steady_clock::now();
-  r.problem = SearchProblem::build(study);
-  const SearchProblem& p = *r.problem;
+  r.problem = prepare_problem(study);
+  check_search_size(*r.problem, force);
+  const PreparedProblem& p = *r.problem;
   const long n = static_cast<long>(p.candidate_count());
-  if (n == 0)
-    throw InputError(Problem{study.search.where, "the search region holds no grid point",
-                             "widen search.region, or check search.height and keep_out"});
-  if (n > study.search.max_candidates && !force)
-    throw InputError(Problem{study.search.where,
-                             fmt::format("{} candidates ({} grid points x {} mountings x {} yaws) is more than the limit of {}",
-                                         n, p.grid.points.size(), study.search.mountings.size(), study.search.yaw.size(),
-                                         study.search.max_candidates),
-                             "raise search.spacing, shrink search.region, or pass --force"});
   r.times.setup = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();
@@ -257,7 +249,7 @@ SearchResults run_search(const StudySpec& study, const SearchOptions& options, b
 }
 
 std::vector<LocationSeries> best_and_worst_series(const SearchResults& results) {
-  const SearchProblem& p = *results.problem;
+  const PreparedProblem& p = *results.problem;
   std::vector<LocationSeries> out;
   std::vector<const LocationSummary*> at;
   for (std::size_t t = 0; t < results.trajectories.size(); ++t) {

@@ -92,7 +92,7 @@ struct Statistics {
 };
 
 struct SearchResults {
-  std::unique_ptr<SearchProblem> problem;
+  std::unique_ptr<PreparedProblem> problem;
   std::vector<Record> records;  // [candidate * trajectories + trajectory]
   std::vector<Statistics> trajectories;
   Statistics task;

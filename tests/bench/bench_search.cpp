@@ -12,10 +12,10 @@ namespace wearplace {
 namespace {
 
 struct ValidCandidate {
-  std::unique_ptr<SearchProblem> problem;
+  std::unique_ptr<PreparedProblem> problem;
   Series series;  // the best branch's joint trajectory at every 8 ms sample
   ValidCandidate() {
-    problem = SearchProblem::build(load_study_file(testing::source_path("tests/data/small_study.yaml")));
+    problem = prepare_problem(load_study_file(testing::source_path("tests/data/small_study.yaml")));
     EvaluationScratch scratch(*problem);
     Candidate c;
     c.p = Vector3(0.0, 0.3, -0.3);

@@ -32,19 +32,19 @@ int main(int argc, char** argv) {
   StudySpec study = load_study_file(file);
   study.search.spacing = spacing;
   const std::vector<int> every = {1, 15, 30, 40, 60, 80};  // n
-  std::vector<std::unique_ptr<SearchProblem>> coarse;
+  std::vector<std::unique_ptr<PreparedProblem>> coarse;
   for (const int n : every) {
     StudySpec s = study;
     s.simulation.dynamics_every = n;
-    coarse.push_back(SearchProblem::build(s));
+    coarse.push_back(prepare_problem(s));
   }
   StudySpec fine_study = study;
   fine_study.simulation.dt = 0.0005;
   fine_study.simulation.dynamics_every = 1;
-  const auto fine = SearchProblem::build(fine_study);
+  const auto fine = prepare_problem(fine_study);
   EvaluationScratch scratch(*coarse[0]), fine_scratch(*fine);
 
-  const SearchProblem& p = *coarse[0];
+  const PreparedProblem& p = *coarse[0];
   const long count = static_cast<long>(p.candidate_count());
   std::printf("%s, spacing %.3g m, dt %.4g s against dt 0.0005 s with dynamics at every sample\n", file.c_str(), spacing,
               study.simulation.dt);

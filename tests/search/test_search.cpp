@@ -99,7 +99,7 @@ TEST(Search, EveryCandidateAgreesWithADirectEvaluationAtAFineStepWithKdlTorques)
   const StudySpec coarse = study(kSmallGrid, "dt: 0.008");
   const SearchResults r = run_search(coarse, {});
   StudySpec fine_study = study(kSmallGrid, "dt: 0.001");
-  const std::unique_ptr<SearchProblem> fine = SearchProblem::build(fine_study);
+  const std::unique_ptr<PreparedProblem> fine = prepare_problem(fine_study);
   const testing::Arm arm = testing::ur3_arm();
   const testing::KdlOracle kdl(arm.urdf_text, testing::joint_names(arm.model), "tool0");
   EvaluationScratch scratch(*fine);
@@ -139,7 +139,7 @@ TEST(Search, BranchesTakeTheSmoothDynamicsLayoutWhereTheirAccelerationsFitItAndB
   const std::string a2 = fmt::format("  - {{name: A2, path: {}, speed: 0.2}}\n", source_path("examples/paths/A.yaml"));
   const std::string grid = "  spacing: 0.05\n  region: {min: [0.3, -0.1, -0.2], max: [0.45, 0.1, -0.05]}";
   const SearchResults r = run_search(study(grid, "dt: 0.008", a2), {});
-  const SearchProblem& p = *r.problem;
+  const PreparedProblem& p = *r.problem;
   ASSERT_EQ(p.groups.size(), 1u);
   const PreparedGroup& g = p.groups[0];
   EXPECT_LT(g.smooth_samples.size(), g.dynamics_samples.size());
@@ -195,7 +195,7 @@ TEST(Search, TheSpeedsOfOnePathShareArcLengthsAndEachGetsWhatItWouldAlone) {
   const std::string more = fmt::format("  - {{name: A2, path: {}, speed: 0.2}}\n  - {{name: B2, path: {}, speed: 0.2}}\n",
                                        source_path("examples/paths/A.yaml"), source_path("examples/paths/B.yaml"));
   const StudySpec s = study("  spacing: 0.1\n  region: {min: [-0.2, 0.1, -0.4], max: [0.2, 0.4, -0.2]}", "dt: 0.008", more);
-  const std::unique_ptr<SearchProblem> p = SearchProblem::build(s);
+  const std::unique_ptr<PreparedProblem> p = prepare_problem(s);
   ASSERT_EQ(p->groups.size(), 2u);
   EXPECT_EQ(p->groups[0].trajectories, (std::vector<std::size_t>{0, 1}));
   EXPECT_EQ(p->groups[1].trajectories, (std::vector<std::size_t>{2}));
@@ -257,8 +257,8 @@ TEST(Search, AProcessWrenchOnOneSpeedOfAPathActsOnThatOneOnly) {
       "  - name: A2\n    path: {}\n    speed: 0.2\n    process_wrench:\n      - {{segments: [2, 3], force: [5, 0, -20], torque: [0, 0.5, 0]}}\n",
       source_path("examples/paths/A.yaml"));
   const std::string bare = fmt::format("  - {{name: A2, path: {}, speed: 0.2}}\n", source_path("examples/paths/A.yaml"));
-  const std::unique_ptr<SearchProblem> with = SearchProblem::build(study(kSmallGrid, "dt: 0.008", pressed));
-  const std::unique_ptr<SearchProblem> without = SearchProblem::build(study(kSmallGrid, "dt: 0.008", bare));
+  const std::unique_ptr<PreparedProblem> with = prepare_problem(study(kSmallGrid, "dt: 0.008", pressed));
+  const std::unique_ptr<PreparedProblem> without = prepare_problem(study(kSmallGrid, "dt: 0.008", bare));
   ASSERT_EQ(with->groups.size(), 1u);
   EvaluationScratch scratch(*with), scratch_without(*without);
   int valid = 0;
@@ -383,7 +383,7 @@ TEST(Search, ClearanceWhileTrackingEqualsTheWholeTrajectoryCheck) {
   // up to the branch's kinematic failure): the first failure of each branch must be the earlier of the two
   StudySpec s = study("  spacing: 0.1\n  region: {min: [-0.6, -0.4, -0.4], max: [0.6, 0.4, -0.2]}");
   add_post(s);
-  const std::unique_ptr<SearchProblem> p = SearchProblem::build(s);
+  const std::unique_ptr<PreparedProblem> p = prepare_problem(s);
   ASSERT_TRUE(p->world);
   EvaluationScratch scratch(*p);
   int compared = 0, collided = 0, collided_before_kinematics_failed = 0;

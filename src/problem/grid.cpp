@@ -1,4 +1,4 @@
-#include "search/grid.hpp"
+#include "problem/grid.hpp"
 
 #include <algorithm>
 #include <cmath>

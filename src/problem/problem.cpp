@@ -1,0 +1,121 @@
+#include "problem/problem.hpp"
+
+#include <fmt/format.h>
+
+namespace wearplace {
+
+namespace {
+
+// Gravity in the base frame for a mounting and yaw: g_B = R_CB^T g_C.
+Vector3 base_gravity(const Vector3& g_C, const Mounting& m, double yaw) {
+  return base_pose(Vector3::Zero(), m, yaw).linear().transpose() * g_C;
+}
+
+// the tool is given in tool0; the chain may end at another tip frame
+struct ToolFrames {
+  int tool_frame = 0;
+  Pose X_TipTool0 = Pose::Identity();
+};
+ToolFrames tool_frames(const RobotModel& model) {
+  ToolFrames f;
+  const std::optional<int> tool0 = model.find_frame("tool0");
+  f.tool_frame = tool0 ? *tool0 : model.tip_index;
+  KinematicsData fk(model);
+  calc_forward_kinematics(model, VectorX::Zero(model.dof()), fk);
+  f.X_TipTool0 = fk.X_RTip.inverse() * get_frame_pose(model, fk, f.tool_frame);
+  return f;
+}
+
+// one dynamics model per (mounting, yaw), with the tool's payload in the tip frame
+void make_dynamics_models(const StudySpec& study, const Pose& X_TipTool0, PreparedProblem& p) {
+  DynamicsOptions options;
+  options.X_TipTcp = p.X_TipTcp;
+  options.payload.mass = study.tool.mass;
+  options.payload.p_TipCom = X_TipTool0 * study.tool.com;
+  options.payload.I_com = X_TipTool0.linear() * study.tool.inertia * X_TipTool0.linear().transpose();
+  for (const Mounting& m : study.search.mountings)
+    for (double yaw : study.search.yaw) {
+      options.gravity_R = base_gravity(study.gravity, m, yaw);
+      p.dynamics.push_back(std::make_unique<DynamicsModel>(p.model, options));
+    }
+}
+
+// the checks along the path, and the wear normalisation of every joint (refused without it)
+void set_limits(const StudySpec& study, PreparedProblem& p) {
+  p.checks.position_limits = study.simulation.position_limits;
+  p.checks.speed_limits = study.simulation.speed_limits;
+  p.checks.singularity = study.simulation.singularity;
+  p.checks.singularity_threshold = study.simulation.singularity_threshold;
+  const int n = p.model.dof();
+  p.tau_max.resize(n);
+  p.omega_max.resize(n);
+  for (int j = 0; j < n; ++j) {
+    const Joint& joint = p.model.joints[static_cast<std::size_t>(j)];
+    if (!(joint.tau_max > 0) || !(joint.omega_max > 0))
+      throw InputError(Problem{{study.file, 0, 0, "robot.limits"},
+                               fmt::format("joint '{}' has no positive tau_max and omega_max (URDF effort and velocity limits)", joint.name),
+                               "give robot.limits.tau_max and omega_max for it"});
+    p.tau_max[j] = joint.tau_max;
+    p.omega_max[j] = joint.omega_max;
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<PreparedProblem> prepare_problem(const StudySpec& study) {
+  auto problem = std::make_unique<PreparedProblem>();
+  PreparedProblem& p = *problem;
+  p.study = study;
+  p.model = load_robot(study.robot_urdf, study.robot_options);
+  if (p.model.dof() < 1) throw InputError("the robot has no movable joint");
+  p.ur = detect_ur_geometry(p.model);
+  p.screen = make_reach_screen(p.model);
+  const ToolFrames tool = tool_frames(p.model);
+  p.X_TipTcp = tool.X_TipTool0 * study.tool.X_Tool0Tcp;
+
+  PreparedTrajectories prepared = prepare_trajectories(study, p.X_TipTcp, p.diagnostics);
+  p.trajectories = std::move(prepared.trajectories);
+  p.groups = std::move(prepared.groups);
+  make_dynamics_models(study, tool.X_TipTool0, p);
+  if (study.simulation.collisions) {
+    Cell cell = build_cell(study.cell, p.diagnostics);
+    RobotShapes shapes = make_robot_shapes(p.model, study.tool.capsules, tool.tool_frame, study.cell.collision, p.diagnostics);
+    p.world = std::make_unique<CollisionWorld>(p.model, cell, std::move(shapes));
+  }
+  set_limits(study, p);
+
+  // the default region: every base origin from which the TCP could reach the paths
+  const double reach = p.screen.reach + p.X_TipTcp.translation().norm() + p.screen.p_BaseO1.norm();
+  p.grid = make_grid(study.search, prepared.tcp_bounds, reach);
+  return problem;
+}
+
+void check_search_size(const PreparedProblem& p, bool force) {
+  const SearchSpec& search = p.study.search;
+  const long n = static_cast<long>(p.candidate_count());
+  if (n == 0)
+    throw InputError(Problem{search.where, "the search region holds no grid point", "widen search.region, or check search.height and keep_out"});
+  if (n > search.max_candidates && !force)
+    throw InputError(Problem{search.where,
+                             fmt::format("{} candidates ({} grid points x {} mountings x {} yaws) is more than the limit of {}", n,
+                                         p.grid.points.size(), search.mountings.size(), search.yaw.size(), search.max_candidates),
+                             "raise search.spacing, shrink search.region, or pass --force to run"});
+}
+
+Pose candidate_pose(const PreparedProblem& problem, const Candidate& c) {
+  return base_pose(c.p, problem.study.search.mountings[static_cast<std::size_t>(c.mounting)],
+                   problem.study.search.yaw[static_cast<std::size_t>(c.yaw)]);
+}
+
+Candidate candidate_at(const PreparedProblem& p, long index) {
+  const long yaws = static_cast<long>(p.study.search.yaw.size());
+  const long mounts = static_cast<long>(p.study.search.mountings.size());
+  Candidate c;
+  c.yaw = static_cast<int>(index % yaws);
+  c.mounting = static_cast<int>((index / yaws) % mounts);
+  c.point = index / (yaws * mounts);
+  c.p = p.grid.points[static_cast<std::size_t>(c.point)].p;
+  return c;
+}
+
+}  // namespace wearplace

@@ -1,0 +1,60 @@
+#pragma once
+// The prepared problem: what a study asks for, loaded and made ready for the search. The robot and its
+// tool, the sampled trajectories, the dynamics model per mounting, the cell's collision world, the
+// limits and the grid of candidates. Built once, then read by every thread (the model of the model/data
+// split; each thread's data is the search's EvaluationScratch).
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "cell/clearance.hpp"
+#include "dynamics/inverse_dynamics.hpp"
+#include "kinematics/path_kinematics.hpp"
+#include "problem/grid.hpp"
+#include "problem/trajectories.hpp"
+#include "study/study.hpp"
+
+namespace wearplace {
+
+struct PreparedProblem {
+  StudySpec study;
+  RobotModel model;
+  std::optional<UrGeometry> ur;
+  ReachScreen screen;
+  Pose X_TipTcp = Pose::Identity();
+  std::vector<PreparedTrajectory> trajectories;
+  std::vector<PreparedGroup> groups;
+  std::vector<std::unique_ptr<DynamicsModel>> dynamics;  // per (mounting, yaw): gravity in the base frame
+  std::unique_ptr<CollisionWorld> world;                 // null when collisions are off
+  KinematicChecks checks;
+  VectorX tau_max, omega_max;
+  Grid grid;
+  Diagnostics diagnostics;  // from loading: units assumed, meshes, paths
+
+  std::size_t candidate_count() const { return grid.points.size() * study.search.mountings.size() * study.search.yaw.size(); }
+  std::size_t dynamics_slot(int mounting, int yaw) const {
+    return static_cast<std::size_t>(mounting) * study.search.yaw.size() + static_cast<std::size_t>(yaw);
+  }
+};
+
+// Loads the robot, tool, cell and paths of `study` and makes its grid (InputError on bad input).
+std::unique_ptr<PreparedProblem> prepare_problem(const StudySpec& study);
+
+// Refuses (InputError) a grid without candidates, and more than study.search.max_candidates unless `force`.
+void check_search_size(const PreparedProblem& problem, bool force);
+
+// A candidate: a grid point (or any point, for the reference), a mounting and a yaw.
+struct Candidate {
+  long point = -1;  // grid index, -1 for an off-grid location
+  Vector3 p = Vector3::Zero();
+  int mounting = 0;
+  int yaw = 0;      // index into study.search.yaw
+};
+
+// The base pose of a candidate.
+Pose candidate_pose(const PreparedProblem& problem, const Candidate& candidate);
+// Candidate number `index` of the problem's grid: (point x mountings + mounting) x yaws + yaw.
+Candidate candidate_at(const PreparedProblem& problem, long index);
+
+}  // namespace wearplace

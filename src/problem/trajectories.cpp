@@ -1,0 +1,119 @@
+#include "problem/trajectories.hpp"
+
+#include <algorithm>
+
+#include "problem/dynamics_layout.hpp"
+
+namespace wearplace {
+
+namespace {
+
+// trajectories of one path geometry form a group, followed together at shared arc lengths
+void group_by_geometry(const StudySpec& study, PreparedTrajectories& p) {
+  p.trajectories.resize(study.trajectories.size());
+  for (std::size_t i = 0; i < study.trajectories.size(); ++i) {
+    std::size_t g = 0;
+    while (g < p.groups.size() && !same_geometry(study.trajectories[p.groups[g].trajectories[0]].path, study.trajectories[i].path)) ++g;
+    if (g == p.groups.size()) p.groups.emplace_back();
+    p.trajectories[i].group = g;
+    p.trajectories[i].member = p.groups[g].trajectories.size();
+    p.groups[g].trajectories.push_back(i);
+  }
+}
+
+// The shared samples of a group: the arc lengths of its slowest trajectory's samples (every dt), plus,
+// where another trajectory would step more than dt between them, that one's own samples. Each member's
+// samples and timing at those arc lengths, and the group's geometry there.
+void sample_group(const StudySpec& study, const std::vector<TimedPath>& paths, const Pose& X_TipTcp, PreparedGroup& group,
+                  PreparedTrajectories& p) {
+  const double dt = study.simulation.dt;
+  std::vector<std::vector<PathSample>> own;
+  std::size_t slowest = 0;
+  for (std::size_t m = 0; m < group.trajectories.size(); ++m) {
+    own.push_back(paths[group.trajectories[m]].sample(dt));
+    if (paths[group.trajectories[m]].duration() > paths[group.trajectories[slowest]].duration()) slowest = m;
+  }
+  std::vector<std::pair<double, std::pair<std::size_t, std::size_t>>> at;  // s, (member, own index)
+  for (std::size_t k = 0; k < own[slowest].size(); ++k) at.push_back({own[slowest][k].s, {slowest, k}});
+  for (std::size_t m = 0; m < group.trajectories.size(); ++m) {
+    if (m == slowest) continue;
+    const TimedPath& path = paths[group.trajectories[m]];
+    std::vector<std::pair<double, std::pair<std::size_t, std::size_t>>> extra;
+    for (std::size_t k = 1; k < at.size(); ++k) {
+      const double t0 = path.profile().time_at(at[k - 1].first), t1 = path.profile().time_at(at[k].first);
+      if (t1 - t0 <= dt * (1.0 + 1e-9)) continue;
+      for (std::size_t j = 0; j < own[m].size(); ++j)
+        if (own[m][j].s > at[k - 1].first && own[m][j].s < at[k].first) extra.push_back({own[m][j].s, {m, j}});
+    }
+    at.insert(at.end(), extra.begin(), extra.end());
+    std::sort(at.begin(), at.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  }
+  const TimedPath& base = paths[group.trajectories[slowest]];
+  for (const auto& [s_k, origin] : at) {
+    group.s.push_back(s_k);
+    const GeometricPoint g = base.at_s(s_k);
+    Pose X = Pose::Identity();
+    X.linear() = g.R;
+    X.translation() = g.p;
+    group.X_CT.push_back(X);
+    Vector6 V, A;
+    V << g.dp, g.w_s;
+    A << g.ddp, g.dw_s;
+    group.V_s.push_back(V);
+    group.A_s.push_back(A);
+  }
+  for (std::size_t m = 0; m < group.trajectories.size(); ++m) {
+    const std::size_t i = group.trajectories[m];
+    const TrajectorySpec& t = study.trajectories[i];
+    const TimedPath& path = paths[i];
+    PreparedTrajectory& pt = p.trajectories[i];
+    pt.name = t.name;
+    pt.weight = t.weight;
+    pt.speed = t.speed;
+    pt.length = path.length();
+    pt.duration = path.duration();
+    for (const auto& [s_k, origin] : at) pt.samples.push_back(origin.first == m ? own[m][origin.second] : path.at_arc_length(s_k));
+    for (const PathSample& smp : pt.samples) {
+      pt.timing.t.push_back(smp.t);
+      pt.timing.ud.push_back(smp.sd);
+      pt.timing.udd.push_back(smp.sdd);
+    }
+  }
+  const Vector3 p_TcpTip = X_TipTcp.inverse().translation();
+  for (const Pose& X : group.X_CT) group.p_CTip.push_back(X * p_TcpTip);
+  Eigen::AlignedBox3d box;
+  for (const Pose& X : group.X_CT) box.extend(X.translation());
+  p.tcp_bounds.extend(box);
+  group.centre = box.center();
+  for (const Pose& X : group.X_CT) group.radius = std::max(group.radius, (X.translation() - group.centre).norm());
+}
+
+// the process wrench at each sample: the sum of those given for its segment
+void sum_wrenches(const TrajectorySpec& t, const TimedPath& path, PreparedTrajectory& pt) {
+  for (const PathSample& smp : pt.samples) {
+    Wrench w;
+    const int segment = path.geometry().pieces[path.geometry().piece_at(smp.s)].segment;
+    for (const ProcessWrench& pw : t.wrenches)
+      if (pw.segments.empty() || std::find(pw.segments.begin(), pw.segments.end(), segment) != pw.segments.end()) {
+        w.force += pw.W_Tcp.force;
+        w.torque += pw.W_Tcp.torque;
+      }
+    pt.wrench.push_back(w);
+  }
+  pt.has_wrench = std::any_of(pt.wrench.begin(), pt.wrench.end(), [](const Wrench& w) { return !w.is_zero(); });
+}
+
+}  // namespace
+
+PreparedTrajectories prepare_trajectories(const StudySpec& study, const Pose& X_TipTcp, Diagnostics& diagnostics) {
+  PreparedTrajectories p;
+  std::vector<TimedPath> paths;
+  for (const TrajectorySpec& t : study.trajectories) paths.push_back(TimedPath::build(t.path, &diagnostics));
+  group_by_geometry(study, p);
+  for (PreparedGroup& group : p.groups) sample_group(study, paths, X_TipTcp, group, p);
+  for (std::size_t i = 0; i < study.trajectories.size(); ++i) sum_wrenches(study.trajectories[i], paths[i], p.trajectories[i]);
+  for (PreparedGroup& group : p.groups) lay_out_dynamics_samples(group, p.trajectories, paths, study.simulation.dynamics_every);
+  return p;
+}
+
+}  // namespace wearplace
