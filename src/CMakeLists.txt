@@ -4,7 +4,7 @@ wearplace_module(core
   PUBLIC Eigen3::Eigen fmt::fmt)
 
 wearplace_module(io
-  SOURCES io/yaml.cpp io/csv.cpp io/pose_keys.cpp io/json_writer.cpp io/json_reader.cpp io/stl.cpp io/read_file.cpp io/output_folder.cpp
+  SOURCES io/yaml.cpp io/csv.cpp io/pose_keys.cpp io/json_writer.cpp io/json_reader.cpp io/stl.cpp io/read_file.cpp io/output_folder.cpp io/atomic_file.cpp io/base64.cpp
   PUBLIC wearplace_core
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 
@@ -68,10 +68,15 @@ wearplace_module(search
 embed_text_file(${PROJECT_BINARY_DIR}/generated/report_template.cpp report_template ${PROJECT_SOURCE_DIR}/templates/report.html.mustache)
 embed_text_file(${PROJECT_BINARY_DIR}/generated/report_css.cpp report_css ${PROJECT_SOURCE_DIR}/templates/report.css)
 wearplace_module(report
-  SOURCES report/svg.cpp report/charts.cpp report/render.cpp report/report.cpp report/changes.cpp
+  SOURCES report/svg.cpp report/charts.cpp report/render.cpp report/folder.cpp report/views.cpp report/sections.cpp report/report.cpp report/changes.cpp
           ${PROJECT_BINARY_DIR}/generated/report_template.cpp ${PROJECT_BINARY_DIR}/generated/report_css.cpp
   PUBLIC wearplace_core
   PRIVATE wearplace_io PkgConfig::OSMESA PNG::PNG)
+
+# printing a page to PDF through headless Chromium (a child process; no library)
+wearplace_module(pdf
+  SOURCES pdf/print_pdf.cpp
+  PUBLIC wearplace_core)
 
 # the default study of `wearplace` with no arguments: the paper's study and its paths, embedded
 set(_default_sources ${PROJECT_BINARY_DIR}/generated/default_study.cpp)
@@ -88,7 +93,7 @@ endforeach()
 wearplace_module(app
   SOURCES app/cli.cpp app/default_study.cpp app/init_command.cpp ${_default_sources} app/torques_command.cpp app/path_command.cpp app/cell_command.cpp app/run_command.cpp app/inspect_command.cpp app/report_command.cpp app/progress.cpp app/validate_command.cpp
   PUBLIC wearplace_core
-  PRIVATE wearplace_io wearplace_path wearplace_robot wearplace_kinematics wearplace_cell wearplace_dynamics wearplace_study wearplace_problem wearplace_search wearplace_report CLI11::CLI11 spdlog::spdlog)
+  PRIVATE wearplace_io wearplace_path wearplace_robot wearplace_kinematics wearplace_cell wearplace_dynamics wearplace_study wearplace_problem wearplace_search wearplace_report wearplace_pdf CLI11::CLI11 spdlog::spdlog)
 
 add_dependencies(wearplace_app wearplace_version)  # cli.cpp and run_command.cpp include the version header
 

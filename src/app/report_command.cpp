@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "pdf/print_pdf.hpp"
 #include "report/changes.hpp"
 #include "report/report.hpp"
 
@@ -19,7 +21,7 @@ double write_report(const std::string& folder, const std::string& out_dir, const
   options.all_joints = flags.all_joints;
   const report::Report r = report::build_report(folder, options);
   const std::string html = (std::filesystem::path(out_dir) / "index.html").string();
-  report::write_file_atomically(html, r.html);
+  io::write_file_atomically(html, r.html);
   if (log) {
     *log << fmt::format("report: {} ({:.1f} MB, {} rendered views)\n", html, static_cast<double>(r.html.size()) / (1 << 20), r.images);
     for (const std::string& s : r.left_out) *log << "report: left out to stay within the size budget: " << s << '\n';
@@ -27,7 +29,7 @@ double write_report(const std::string& folder, const std::string& out_dir, const
   if (flags.pdf) {
     if (log) log->flush();
     const std::string pdf = (std::filesystem::path(out_dir) / "report.pdf").string();
-    report::print_pdf(html, pdf);
+    pdf::print_pdf(html, pdf);
     if (log) *log << "report: " << pdf << '\n';
   }
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

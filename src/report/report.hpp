@@ -27,17 +27,7 @@ struct Report {
 // Throws InputError naming the file and key when the folder is not a complete wearplace output.
 Report build_report(const std::string& folder, const ReportOptions& options);
 
-// Writes `html` to `path` through a temporary file in the same folder and a rename: a reader never
-// sees half a report and an interrupted write leaves the previous one. OutputError on failure.
-void write_file_atomically(const std::string& path, const std::string& content);
-
-// Prints `html_file` to `pdf_file` with headless Chromium; InputError when no Chromium is installed,
-// OutputError when printing fails.
-void print_pdf(const std::string& html_file, const std::string& pdf_file);
-
 // "Report generated 2026-12-13 14:05 UTC" (the time from SOURCE_DATE_EPOCH when set)
 std::string default_date_line();
-
-std::string base64(const std::string& bytes);
 
 }  // namespace wearplace::report

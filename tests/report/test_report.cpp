@@ -1,6 +1,6 @@
 // The report's building blocks: chart SVG (well-formed, element counts, coordinates from a known data
 // set, escaping, golden files), offscreen renders (a golden PNG of a tiny scene, the sample cell not
-// blank and in its colours, determinism) and the base64 of the data URIs.
+// blank and in its colours, determinism) .
 
 #include <cmath>
 #include <cstdlib>
@@ -197,15 +197,6 @@ TEST(Charts, UserStringsAreEscapedInEverySvg) {
     const XmlDocument doc = parse_xml(svg);
     EXPECT_EQ(doc.error, "") << svg;
   }
-}
-
-TEST(Base64, KnownVectors) {
-  EXPECT_EQ(base64(""), "");
-  EXPECT_EQ(base64("f"), "Zg==");
-  EXPECT_EQ(base64("fo"), "Zm8=");
-  EXPECT_EQ(base64("foo"), "Zm9v");
-  EXPECT_EQ(base64("foobar"), "Zm9vYmFy");
-  EXPECT_EQ(base64(std::string("\xff\x00\x10", 3)), "/wAQ");
 }
 
 Scene3d tiny_scene() {
