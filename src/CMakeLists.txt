@@ -1,6 +1,6 @@
 # One static library per stage (DESIGN.md, Layout); the command is a thin main on top.
 wearplace_module(core
-  SOURCES core/error.cpp core/diagnostics.cpp core/text.cpp core/spatial.cpp
+  SOURCES core/error.cpp core/diagnostics.cpp core/text.cpp core/spatial.cpp core/simd.cpp
   PUBLIC Eigen3::Eigen fmt::fmt)
 
 wearplace_module(io
@@ -17,12 +17,12 @@ wearplace_module(robot
   PRIVATE wearplace_urdfdom)
 
 wearplace_module(kinematics
-  SOURCES kinematics/forward_kinematics.cpp kinematics/inverse_kinematics.cpp kinematics/joint_rates.cpp kinematics/path_kinematics.cpp
+  SOURCES kinematics/forward_kinematics.cpp kinematics/inverse_kinematics.cpp kinematics/joint_rates.cpp kinematics/path_kinematics.cpp kinematics/branch_tracker.cpp
           kinematics/arm_lanes.cpp kinematics/arm_lanes_avx2.cpp
   PUBLIC wearplace_robot)
 # the tracker's SIMD lanes (kinematics/arm_lanes.hpp): the AVX2 kernel in a file of its own, chosen at
 # run time; both kernels without fused multiply-adds, so that every CPU gets the same numbers
-set_source_files_properties(kinematics/arm_lanes.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi")
+set_source_files_properties(kinematics/arm_lanes.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 set_source_files_properties(kinematics/arm_lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off")
 
 # path_file.hpp takes an io::YamlNode (our own type, not yaml-cpp's) for studies that inline a path

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "cell/displacement_due.hpp"
+#include "core/simd.hpp"
 #include "cell/distance.hpp"
 
 namespace wearplace {
@@ -403,15 +404,6 @@ void CollisionWorld::reset(ClearanceTrack& t) const {
   t.result.min_clearance = kInf;
 }
 
-namespace {
-
-bool use_avx2() {
-  static const bool has = __builtin_cpu_supports("avx2");
-  return has;
-}
-
-}  // namespace
-
 bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const KinematicsData& fk, const Pose& X_CB, ClearanceData& data) const {
   const Impl& w = *impl_;
   const std::size_t nc = w.shapes.capsules.size();
@@ -445,7 +437,7 @@ bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const Kinemat
   // the cell, a pair against each other, in that order, up to the first collision.
   const std::size_t padded = w.due_items.padded;
   for (std::size_t base = 0; base < padded; base += 64) {
-    std::uint64_t due = use_avx2() ? due::due_bits_avx2(w.due_items, base, swept, known, moved_at_check, moved)
+    std::uint64_t due = simd::use_avx2() ? due::due_bits_avx2(w.due_items, base, swept, known, moved_at_check, moved)
                                    : due::due_bits<2>(w.due_items, base, swept, known, moved_at_check, moved);
     if (!skipping) due = padded - base >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << (padded - base)) - 1;
     while (due) {

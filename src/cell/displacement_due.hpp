@@ -3,11 +3,14 @@
 // displacement bound of each item (a capsule, or a self-collision pair) and whether its slack is spent.
 // Included by clearance.cpp (SSE2, W = 2) and displacement_due_avx2.cpp (AVX2, W = 4) only; internal
 // linkage (an unnamed namespace), and no other header's inline functions, so that the -mavx2
-// compilation never stands in for the other at link time. Only +, -, * and >= of lanes, each lane on
-// its own: every lane width gives each item the numbers it would have alone.
+// compilation never stands in for the other at link time. Only +, -, * and >= of lanes
+// (core/simd_lanes.hpp), each lane on its own: every lane width gives each item the numbers it would
+// have alone.
 
 #include <cstddef>
 #include <cstdint>
+
+#include "core/simd_lanes.hpp"
 
 namespace wearplace {
 namespace due {
@@ -21,26 +24,6 @@ struct Items {
 
 namespace {
 
-// GCC takes a vector size only where it is not a template's parameter: one pair of types per width
-template <int W>
-struct LaneTypes;
-template <>
-struct LaneTypes<2> {
-  using Lanes = double __attribute__((vector_size(16)));
-  using Mask = std::int64_t __attribute__((vector_size(16)));
-};
-template <>
-struct LaneTypes<4> {
-  using Lanes = double __attribute__((vector_size(32)));
-  using Mask = std::int64_t __attribute__((vector_size(32)));
-};
-
-// the lanes whose mask is set (-1), as bits
-inline unsigned lane_bits(LaneTypes<2>::Mask m) { return static_cast<unsigned>(__builtin_ia32_movmskpd(reinterpret_cast<LaneTypes<2>::Lanes>(m))); }
-#ifdef __AVX__
-inline unsigned lane_bits(LaneTypes<4>::Mask m) { return static_cast<unsigned>(__builtin_ia32_movmskpd256(reinterpret_cast<LaneTypes<4>::Lanes>(m))); }
-#endif
-
 // Items [base, base + 64) (up to items.padded): moved[i] = the sum over joints j, from the last down,
 // of lever[j][i] * swept[j]; bit i - base set where the slack known[i] - (moved[i] - moved_at_check[i])
 // is not at least margin[i] (NaN: set). N: the joint count where it is known when compiling (the loop
@@ -48,8 +31,7 @@ inline unsigned lane_bits(LaneTypes<4>::Mask m) { return static_cast<unsigned>(_
 template <int W, int N>
 std::uint64_t due_bits_for(const Items& items, std::size_t base, const double* swept, const double* known, const double* moved_at_check,
                            double* moved) {
-  using Lanes = typename LaneTypes<W>::Lanes;
-  using Mask = typename LaneTypes<W>::Mask;
+  using Lanes = typename simd::Width<W>::Lane;
   constexpr int kMax = N > 0 ? N : 16;
   const int n = N > 0 ? N : items.n;
   const std::size_t padded = items.padded;
@@ -69,8 +51,8 @@ std::uint64_t due_bits_for(const Items& items, std::size_t base, const double* s
     __builtin_memcpy(&k, known + i, sizeof(Lanes));
     __builtin_memcpy(&at, moved_at_check + i, sizeof(Lanes));
     __builtin_memcpy(&m, items.margin + i, sizeof(Lanes));
-    const Mask clear = (k - (d - at)) >= m;  // -1 where the item is surely clear, else 0
-    bits |= static_cast<std::uint64_t>(lane_bits(clear) ^ ((1u << W) - 1)) << (i - base);
+    // the lanes not surely clear (their mask is 0)
+    bits |= static_cast<std::uint64_t>(simd::Lanes<Lanes>::failed((k - (d - at)) >= m)) << (i - base);
   }
   return bits;
 }

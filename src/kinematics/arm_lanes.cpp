@@ -1,7 +1,6 @@
 #include "kinematics/arm_lanes.hpp"
 
-#include <atomic>
-
+#include "core/simd.hpp"
 #include "kinematics/arm_lanes_kernel.hpp"
 
 namespace wearplace {
@@ -10,13 +9,6 @@ namespace {
 
 using lanes::Lane2;
 using lanes::LaneTargets;
-
-std::atomic<bool> baseline_only{false};
-
-bool use_avx2() {
-  static const bool has = __builtin_cpu_supports("avx2");
-  return has && !baseline_only.load(std::memory_order_relaxed);
-}
 
 void point_at(ArmEvaluation& e, double* scalars, int lane, LaneTargets& t) {
   for (int b = 0; b < 6; ++b) t.body[b][lane] = e.data->X_RB[static_cast<std::size_t>(b) + 1].matrix().data();
@@ -152,7 +144,7 @@ void ArmLanes::run(const Vector6* const* c, const Vector6* const* s, ArmEvaluati
       t.accelerations[l] = pad.accelerations;
       t.scalars[l] = scalars[l];
     }
-    if (use_avx2()) {
+    if (simd::use_avx2()) {
       failed = lanes::kernel4_avx2(layout_, plain_, cp, sp, t);
     } else {
       // two SSE2 pairs: lanes 0, 1 and lanes 2, 3
@@ -186,7 +178,5 @@ const Matrix6& arm_jacobian(ArmEvaluation& e, const Vector3& p_TipTcp) {
   e.J_ready = true;
   return e.J;
 }
-
-void set_arm_lanes_isa(ArmLanesIsa isa) { baseline_only = isa == ArmLanesIsa::kBaseline; }
 
 }  // namespace wearplace

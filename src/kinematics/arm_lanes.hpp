@@ -72,9 +72,4 @@ class ArmLanes {
   ArmTarget target_;
 };
 
-// The instruction set of the lanes: the best the CPU has (the default), or SSE2 pairs for tests and
-// benchmarks (the numbers are the same).
-enum class ArmLanesIsa { kBest, kBaseline };
-void set_arm_lanes_isa(ArmLanesIsa isa);
-
 }  // namespace wearplace

@@ -4,15 +4,13 @@
 // only, each of which compiles it for its own instruction set; everything here has internal linkage
 // (an unnamed namespace), so the two compilations never stand in for each other at link time.
 //
-// Only +, -, *, / and comparisons of lanes, each lane on its own: the same IEEE operations in the same
-// order for every lane width. Both files are compiled with -ffp-contract=off (no fused multiply-add).
-//
-// No Eigen and no other header's inline functions here: a -mavx2 compilation of an inline function
-// shared with other files (Eigen's, the standard library's) could be the copy the linker keeps for all
-// of them, and fault on a CPU without AVX2. The arm and the target come as plain structs.
+// Only +, -, *, / and comparisons of lanes (core/simd_lanes.hpp), each lane on its own; both files are
+// compiled with -ffp-contract=off (no fused multiply-add). No Eigen and no other header's inline
+// functions here (see simd_lanes.hpp): the arm and the target come as plain structs.
 
 #include <cstdint>
 
+#include "core/simd_lanes.hpp"
 #include "kinematics/arm_lanes_types.hpp"
 
 namespace wearplace {
@@ -20,94 +18,11 @@ namespace lanes {
 
 namespace {
 
-using Lane4 = double __attribute__((vector_size(32)));  // AVX2 registers
-using Mask4 = std::int64_t __attribute__((vector_size(32)));
-using Lane2 = double __attribute__((vector_size(16)));  // SSE2 registers (every x86-64)
-using Mask2 = std::int64_t __attribute__((vector_size(16)));
-
-template <class T>
-struct Lanes;
-
-template <>
-struct Lanes<double> {
-  static constexpr int L = 1;
-  using Mask = bool;
-  static double load(const double* const* p, int offset) { return p[0][offset]; }
-  static double broadcast(double v) { return v; }
-  static void store(double v, double* const* p, int offset) { p[0][offset] = v; }
-  static void store4(double v0, double v1, double v2, double v3, double* const* p, int offset) {
-    double* d = p[0] + offset;
-    d[0] = v0;
-    d[1] = v1;
-    d[2] = v2;
-    d[3] = v3;
-  }
-  static double select(bool m, double a, double b) { return m ? a : b; }
-  static double abs(double x) { return x < 0.0 ? -x : x; }
-  static int failed(bool ok) { return ok ? 0 : 1; }
-};
-
-template <>
-struct Lanes<Lane4> {
-  static constexpr int L = 4;
-  using Mask = Mask4;
-  static Lane4 load(const double* const* p, int offset) { return Lane4{p[0][offset], p[1][offset], p[2][offset], p[3][offset]}; }
-  static Lane4 broadcast(double v) { return Lane4{v, v, v, v}; }
-  static void store(Lane4 v, double* const* p, int offset) {
-    p[0][offset] = v[0];
-    p[1][offset] = v[1];
-    p[2][offset] = v[2];
-    p[3][offset] = v[3];
-  }
-  // p[l][offset + i] = v_i[l], i = 0..3: the 4 x 4 block transposed in registers, one store per lane
-  // (data movement only: the values are the lanes' own)
-  static void store4(Lane4 v0, Lane4 v1, Lane4 v2, Lane4 v3, double* const* p, int offset) {
-    const Lane4 t0 = __builtin_shuffle(v0, v1, Mask4{0, 4, 2, 6}), t1 = __builtin_shuffle(v0, v1, Mask4{1, 5, 3, 7});
-    const Lane4 t2 = __builtin_shuffle(v2, v3, Mask4{0, 4, 2, 6}), t3 = __builtin_shuffle(v2, v3, Mask4{1, 5, 3, 7});
-    const Lane4 l0 = __builtin_shuffle(t0, t2, Mask4{0, 1, 4, 5}), l1 = __builtin_shuffle(t1, t3, Mask4{0, 1, 4, 5});
-    const Lane4 l2 = __builtin_shuffle(t0, t2, Mask4{2, 3, 6, 7}), l3 = __builtin_shuffle(t1, t3, Mask4{2, 3, 6, 7});
-    __builtin_memcpy(p[0] + offset, &l0, sizeof(Lane4));
-    __builtin_memcpy(p[1] + offset, &l1, sizeof(Lane4));
-    __builtin_memcpy(p[2] + offset, &l2, sizeof(Lane4));
-    __builtin_memcpy(p[3] + offset, &l3, sizeof(Lane4));
-  }
-  static Lane4 select(Mask4 m, Lane4 a, Lane4 b) {
-    return reinterpret_cast<Lane4>((reinterpret_cast<Mask4>(a) & m) | (reinterpret_cast<Mask4>(b) & ~m));
-  }
-  static Lane4 abs(Lane4 x) { return select(x < 0.0, -x, x); }
-  static int failed(Mask4 ok) {
-    int bits = 0;
-    for (int l = 0; l < 4; ++l)
-      if (!ok[l]) bits |= 1 << l;
-    return bits;
-  }
-};
-
-template <>
-struct Lanes<Lane2> {
-  static constexpr int L = 2;
-  using Mask = Mask2;
-  static Lane2 load(const double* const* p, int offset) { return Lane2{p[0][offset], p[1][offset]}; }
-  static Lane2 broadcast(double v) { return Lane2{v, v}; }
-  static void store(Lane2 v, double* const* p, int offset) {
-    p[0][offset] = v[0];
-    p[1][offset] = v[1];
-  }
-  // p[l][offset + i] = v_i[l], i = 0..3 (pairs transposed in registers)
-  static void store4(Lane2 v0, Lane2 v1, Lane2 v2, Lane2 v3, double* const* p, int offset) {
-    const Lane2 a0 = __builtin_shuffle(v0, v1, Mask2{0, 2}), b0 = __builtin_shuffle(v2, v3, Mask2{0, 2});
-    const Lane2 a1 = __builtin_shuffle(v0, v1, Mask2{1, 3}), b1 = __builtin_shuffle(v2, v3, Mask2{1, 3});
-    __builtin_memcpy(p[0] + offset, &a0, sizeof(Lane2));
-    __builtin_memcpy(p[0] + offset + 2, &b0, sizeof(Lane2));
-    __builtin_memcpy(p[1] + offset, &a1, sizeof(Lane2));
-    __builtin_memcpy(p[1] + offset + 2, &b1, sizeof(Lane2));
-  }
-  static Lane2 select(Mask2 m, Lane2 a, Lane2 b) {
-    return reinterpret_cast<Lane2>((reinterpret_cast<Mask2>(a) & m) | (reinterpret_cast<Mask2>(b) & ~m));
-  }
-  static Lane2 abs(Lane2 x) { return select(x < 0.0, -x, x); }
-  static int failed(Mask2 ok) { return (ok[0] ? 0 : 1) | (ok[1] ? 0 : 2); }
-};
+using simd::Lane2;
+using simd::Lane4;
+using simd::Lanes;
+using simd::Mask2;
+using simd::Mask4;
 
 // 3 x 3 matrices as columns: M[col][row]
 template <class T>

@@ -3,6 +3,7 @@
 // and accelerations, and why a branch fails when it does (DESIGN.md, Conventions: branch names and the
 // order of rejection reasons).
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,12 +48,6 @@ struct ReachScreen {
 };
 ReachScreen make_reach_screen(const RobotModel& model);
 
-// Whether the tracker would start any branch at the TCP pose X_BaseTcp (its first sample): the UR's
-// closed form has a solution there. True without the closed form (the numeric solver's seeds are costly
-// and the tracker tries them anyway).
-bool has_first_solution(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp,
-                        const Pose& X_BaseTcp);
-
 // The shared form: the TCP path against a parameter u (the arc length, shared by every speed of one
 // path; or the time itself), followed once for several trajectories (timings) along it. q(u) is the same
 // for all of them; joint speeds and accelerations of trajectory i are q' u_dot_i and q' u_ddot_i +
@@ -93,51 +88,6 @@ struct SharedBranchResult {
   JointVector qdd(std::size_t k, const PathTiming& t) const { return dq[k] * t.udd[k] + ddq[k] * (t.ud[k] * t.ud[k]); }
 };
 
-class SampleCheck;
-// Points made on demand (for loops over many base poses, where most candidates' branches all stop
-// early): before point k is first read, `prepare(k)` makes points from k on, at least point k, and
-// returns the end of those now made. Called in increasing k.
-class PointSource {
- public:
-  virtual ~PointSource() = default;
-  virtual std::size_t prepare(std::size_t k) = 0;
-};
-// How a branch's next sample is solved: from its prediction (the Taylor series of q in u to third order,
-// the third derivative by the difference of the last two second ones), one Newton step with the Jacobian
-// at the prediction. It is taken when it moves no joint more than 1e-7 rad (or m) and the last sample's
-// singularity bound was at least 1e-3: q is then the solution to about 1e-13 (the error of a Newton step
-// is of the order of the step squared), and q', q'' and the forward kinematics the clearance checks come
-// from the prediction, within 1e-7 of q (rates within 1e-6 relative of those at q: measured 7e-7 on the
-// example paths, PathKinematics.NewtonStepsGiveTheClosedFormsSolutionAndItsRates). Where that step moves
-// a joint more than 1e-7 but no more than 1e-4 (after a change of curvature the prediction is off by
-// that much) and the last sample's bound was at least 1e-2, a second step from the first's end, taken on
-// the same terms, with the rates and the forward kinematics at the first's end. Every other sample (the
-// first, a corner where the path stops, near a singular place, the wrist singularity of the UR) is
-// solved by the closed form (or the numeric solver), nearest the second-order prediction. On the
-// example paths the Newton steps solve 99.8 % of the samples.
-// `points` holds every point, or (with `source`) has their count and is filled by it as the tracker goes
-// (point 0 made before the call). Follows every branch of the first point for every timing: a check that does not depend on speed
-// (reach, singularity, the extra check) stops a branch for all; a jump or a speed limit (judged in each
-// timing's own time) only the timings that fail it; a branch is followed while one timing still follows it. Each timing's result
-// is what following it alone would give. `out` reuses its elements' buffers.
-// `solved_ddq` (per point; null: every point): where q'' must come from the bias acceleration (mark
-// both samples either side of every place where q''' may jump). At the other points, a sample solved
-// by one Newton step right after an unmarked one, also solved by one step and whose q'' was solved,
-// takes q'' = q''_k-1 + q'''_k-1 du instead: about 1e-3 of |q''| off on the example paths at 0.8 mm, which
-// moves the next prediction by some 1e-9 rad, far inside the Newton step's 1e-7. That saves half the
-// bias accelerations where only some samples' q'' is used (the search's dynamics samples). q and q' are
-// as without it; so is q'' at the marked points (all to the rates' 1e-6, through the predictions), which
-// are then the only ones kept in SharedBranchResult::ddq.
-void track_branches_shared(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp,
-                           const std::vector<PathPoint>& points, const std::vector<const PathTiming*>& timings,
-                           const KinematicChecks& checks, std::vector<SharedBranchResult>& out, SampleCheck* extra = nullptr,
-                           PointSource* source = nullptr, const std::vector<char>* solved_ddq = nullptr);
-
-// Follows every branch of the first sample along the samples. `ur`: the closed form when the robot is
-// of the UR family, else the numeric solver. X_TipTcp: the tool's TCP in the tip frame.
-std::vector<BranchResult> track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur,
-                                         const Pose& X_TipTcp, const std::vector<TcpSample>& samples,
-                                         const KinematicChecks& checks = {});
 // A further check of every sample a branch passes, in order, while the branch is tracked (the search's
 // clearance): a branch that fails it stops there, so that no later sample is computed for it and its
 // first failure is the earliest of all the checks.
@@ -150,10 +100,67 @@ class SampleCheck {
   virtual bool accept(std::size_t i, std::size_t k, const JointVector& q, const KinematicsData& fk, Rejection& reason, std::string& detail) = 0;
 };
 
-// The same into `out`, reusing its elements' buffers (for loops over many base poses); `extra` (may be
-// null) checks every sample a branch passes.
-void track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp,
-                    const std::vector<TcpSample>& samples, const KinematicChecks& checks, std::vector<BranchResult>& out,
-                    SampleCheck* extra = nullptr);
+// Points made on demand (for loops over many base poses, where most candidates' branches all stop
+// early): before point k is first read, `prepare(k)` makes points from k on, at least point k, and
+// returns the end of those now made. Called in increasing k.
+class PointSource {
+ public:
+  virtual ~PointSource() = default;
+  virtual std::size_t prepare(std::size_t k) = 0;
+};
+
+// The tracker's working buffers, one per thread (the data of the model/data split): reused from call
+// to call, so that a loop over many base poses allocates nothing once they have grown.
+class TrackerData {
+ public:
+  TrackerData();
+  ~TrackerData();
+  TrackerData(TrackerData&&) noexcept;
+  TrackerData& operator=(TrackerData&&) noexcept;
+  struct Impl;
+  Impl& impl();
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+// What to follow: the TCP path `points` for a robot (its tool's TCP X_TipTcp in the tip frame; `ur`:
+// the closed form when the robot is of the UR family, else the numeric solver) and its timings.
+struct TrackRequest {
+  const RobotModel& model;
+  const std::optional<UrGeometry>& ur;
+  const Pose& X_TipTcp;
+  const std::vector<PathPoint>& points;  // every point, or (with `source`) their count, filled as the tracker goes
+  const std::vector<const PathTiming*>& timings;
+  const KinematicChecks& checks;
+  SampleCheck* extra = nullptr;          // checks every sample a branch passes (may be null)
+  PointSource* source = nullptr;         // makes the points on demand (point 0 made before the call)
+  // per point (null: every point): where q'' must come from the bias acceleration (mark both samples
+  // either side of every place where the third derivative may jump); elsewhere q'' may be extrapolated
+  const std::vector<char>* solved_ddq = nullptr;
+};
+
+// Follows every branch of the first point for every timing (docs/kinematics.md, "Following a path").
+// A check that does not depend on speed (reach, singularity, the extra check) stops a branch for all
+// timings; a jump or a speed limit (judged in each timing's own time) only the timings that fail it; a
+// branch is followed while one timing still follows it. Each timing's result is what following it alone
+// would give. Each sample is solved by one or two Newton steps from the branch's prediction where they
+// move no joint more than 1e-7 rad, else by the closed form (or numeric solver) nearest the prediction.
+// `out` reuses its elements' buffers. With solved_ddq, q'' is kept at the marked points only.
+void track_branches_shared(const TrackRequest& request, TrackerData& data, std::vector<SharedBranchResult>& out);
+
+// Whether the tracker would start any branch at the TCP pose X_BaseTcp (its first sample): the UR's
+// closed form has a solution there. True without the closed form (the numeric solver's seeds are costly
+// and the tracker tries them anyway).
+bool has_first_solution(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp, const Pose& X_BaseTcp,
+                        TrackerData& data);
+
+// The time form: follows every branch of the first sample along the samples (the time as the
+// parameter), into `out` (reusing its elements' buffers).
+void track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp, const std::vector<TcpSample>& samples,
+                    const KinematicChecks& checks, std::vector<BranchResult>& out, TrackerData& data, SampleCheck* extra = nullptr);
+// The same, returning the branches (with a TrackerData of its own).
+std::vector<BranchResult> track_branches(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp,
+                                         const std::vector<TcpSample>& samples, const KinematicChecks& checks = {});
 
 }  // namespace wearplace

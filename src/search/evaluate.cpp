@@ -370,7 +370,7 @@ void evaluate_members(const PreparedProblem& problem, const Candidate& candidate
   timer.emplace(scratch.seconds.kinematics);
   // most candidates that pass the screen have no solution at the first sample: the rest of the path is
   // not needed for them (the tracker would find no branch to follow)
-  if (!has_first_solution(problem.model, problem.ur, problem.X_TipTcp, points[0].X_BaseTcp)) {
+  if (!has_first_solution(problem.model, problem.ur, problem.X_TipTcp, points[0].X_BaseTcp, scratch.tracker)) {
     for (std::size_t i = 0; i < members.size(); ++i) {
       out[i].status = Rejection::kUnreachable;  // no IK solution at the first sample
       out[i].failed_sample = 0;
@@ -422,8 +422,11 @@ void evaluate_members(const PreparedProblem& problem, const Candidate& candidate
   std::vector<const PathTiming*> timings;
   for (const std::size_t m : members) timings.push_back(&problem.trajectories[group.trajectories[m]].timing);
   // q'' is used only at the dynamics samples, but everywhere for a series (its dynamics at every sample)
-  track_branches_shared(problem.model, problem.ur, problem.X_TipTcp, points, timings, problem.checks, scratch.tracked,
-                        clearance ? &*clearance : nullptr, &source, series ? nullptr : &group.at_dynamics_sample);
+  TrackRequest request{problem.model, problem.ur, problem.X_TipTcp, points, timings, problem.checks};
+  request.extra = clearance ? &*clearance : nullptr;
+  request.source = &source;
+  request.solved_ddq = series ? nullptr : &group.at_dynamics_sample;
+  track_branches_shared(request, scratch.tracker, scratch.tracked);
   timer.reset();
   scratch.seconds.kinematics -= scratch.seconds.clearance - clearance_before;  // the clearance inside it, counted apart
   // the dynamics terms of each branch, shared by the trajectories of the group

@@ -55,6 +55,7 @@ struct LayoutCounts {
 struct EvaluationScratch {
   std::vector<std::unique_ptr<DynamicsData>> dynamics;  // per mounting
   std::unique_ptr<ClearanceData> clearance;
+  TrackerData tracker;
   std::vector<std::vector<PathPoint>> points;  // per group: its samples in the candidate's base frame
   std::vector<SharedBranchResult> tracked;
   std::vector<ClearanceTrack> tracks;  // per tracked branch

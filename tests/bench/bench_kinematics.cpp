@@ -3,6 +3,7 @@
 // the same tight tolerance. Poses come from forward kinematics of seeded random configurations.
 #include <benchmark/benchmark.h>
 
+#include "core/simd.hpp"
 #include "kinematics/arm_lanes.hpp"
 #include "kinematics/inverse_kinematics.hpp"
 #include "kinematics/path_kinematics.hpp"
@@ -86,8 +87,9 @@ void BM_TrackBranches_PerSamplePerBranch(benchmark::State& state) {
   const std::vector<TcpSample> samples = testing::in_base_frame(path, make_pose(Vector3(0.0, -0.25, -0.05)));
   double branch_samples = 0;
   std::vector<BranchResult> r;  // reused, as the search reuses its buffers
+  TrackerData data;
   for (auto _ : state) {
-    track_branches(arm.model, g, Pose::Identity(), samples, {}, r);
+    track_branches(arm.model, g, Pose::Identity(), samples, {}, r, data);
     for (const BranchResult& b : r) branch_samples += b.samples_done;
     benchmark::DoNotOptimize(r.data());
   }
@@ -125,7 +127,7 @@ struct LaneStates {
 
 void BM_ArmLanes_PerState(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  if (state.range(1)) set_arm_lanes_isa(ArmLanesIsa::kBaseline);
+  if (state.range(1)) simd::set_isa(simd::Isa::kBaseline);
   LaneStates st(n);
   ArmLanes arms(st.layout);
   arms.set_target(st.target);
@@ -140,7 +142,7 @@ void BM_ArmLanes_PerState(benchmark::State& state) {
     arms.evaluate(c.data(), s.data(), out.data(), n);
     benchmark::DoNotOptimize(st.eval.data());
   }
-  set_arm_lanes_isa(ArmLanesIsa::kBest);
+  simd::set_isa(simd::Isa::kBest);
   state.counters["per_state"] = benchmark::Counter(static_cast<double>(state.iterations()) * n,
                                                    benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "core/simd.hpp"
 #include "test_arms.hpp"
 #include "test_support.hpp"
 
@@ -169,11 +170,11 @@ TEST(ArmLanes, GiveEachStateTheSameBitsAloneAndInLanesOfFour) {
   RandomStates random(9);
   for (int round = 0; round < 40; ++round) {
     const bool baseline = round % 2 == 1;
-    if (baseline) set_arm_lanes_isa(ArmLanesIsa::kBaseline);
+    if (baseline) simd::set_isa(simd::Isa::kBaseline);
     const ArmTarget target = some_target(random, 0.6);
     auto [together, alone] = twin_states(arm.model, random);
     evaluate(target, together, 0, together.size());
-    set_arm_lanes_isa(ArmLanesIsa::kBest);
+    simd::set_isa(simd::Isa::kBest);
     for (std::size_t i = 0; i < alone.size(); ++i) evaluate(target, alone, i, 1);
     for (std::size_t i = 0; i < alone.size(); ++i) {
       const std::string where = fmt::format("round {}, state {}", round, i);
@@ -191,13 +192,13 @@ TEST(ArmLanes, WithoutAccelerationsEveryOtherResultHasTheSameBits) {
   RandomStates random(31);
   int kept = 0;
   for (int round = 0; round < 20; ++round) {
-    if (round % 2 == 1) set_arm_lanes_isa(ArmLanesIsa::kBaseline);
+    if (round % 2 == 1) simd::set_isa(simd::Isa::kBaseline);
     const ArmTarget target = some_target(random, 0.6);
     auto [with, without] = twin_states(arm.model, random);
     for (State& st : without) st.eval.accelerations.setConstant(12345.0);
     evaluate(target, with, 0, with.size());
     evaluate(target, without, 0, without.size(), false);
-    set_arm_lanes_isa(ArmLanesIsa::kBest);
+    simd::set_isa(simd::Isa::kBest);
     for (std::size_t i = 0; i < with.size(); ++i) {
       const std::string where = fmt::format("round {}, state {}", round, i);
       expect_same_bits(with[i], without[i], where);

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "core/simd.hpp"
 #include "kinematics/arm_lanes.hpp"
 #include "path/path_file.hpp"
 #include "path/timed_path.hpp"
@@ -172,9 +173,9 @@ TEST(PathKinematics, TheBranchesAreTheSameBitsWithAvx2LanesAndWithSse2Pairs) {
     for (const Vector3& p : {Vector3(0.0, -0.25, -0.05), Vector3(0.1, -0.3, 0.0), Vector3(-0.2, 0.2, 0.1)}) {
       const std::vector<TcpSample> samples = in_base_frame(example(letter, 0.2, 0.008), make_pose(p));
       const std::vector<BranchResult> best = track(ur3, samples);
-      set_arm_lanes_isa(ArmLanesIsa::kBaseline);
+      simd::set_isa(simd::Isa::kBaseline);
       const std::vector<BranchResult> pairs = track(ur3, samples);
-      set_arm_lanes_isa(ArmLanesIsa::kBest);
+      simd::set_isa(simd::Isa::kBest);
       ASSERT_EQ(best.size(), pairs.size()) << letter;
       for (std::size_t i = 0; i < best.size(); ++i) {
         const BranchResult &a = best[i], &b = pairs[i];
@@ -350,8 +351,15 @@ TEST(PathKinematics, SecondDerivativesAreSolvedWhereMarkedAndExtrapolatedBetween
       for (std::size_t j = k > 0 ? k - 1 : 0; j <= k + 1 && j < samples.size(); ++j) marked[j] = 1;
     }
     std::vector<SharedBranchResult> all, some;
-    track_branches_shared(ur3, ur, Pose::Identity(), points, {&timing}, {}, all);
-    track_branches_shared(ur3, ur, Pose::Identity(), points, {&timing}, {}, some, nullptr, nullptr, &marked);
+    const Pose X_TipTcp = Pose::Identity();
+    const std::vector<const PathTiming*> timings{&timing};
+    const KinematicChecks checks;
+    TrackerData data;
+    const TrackRequest every{ur3, ur, X_TipTcp, points, timings, checks};
+    track_branches_shared(every, data, all);
+    TrackRequest marked_only{ur3, ur, X_TipTcp, points, timings, checks};
+    marked_only.solved_ddq = &marked;
+    track_branches_shared(marked_only, data, some);
     ASSERT_EQ(all.size(), some.size());
     double dq_err = 0.0, marked_err = 0.0;
     int valid = 0;
@@ -419,6 +427,7 @@ TEST(PathKinematics, FirstSolutionCheckAgreesWithTheBranchesTheTrackerStarts) {
   const Pose X_TipTcp = make_pose(Vector3(0.0, 0.0, 0.1));
   KinematicsData data(arm.model);
   testing::RandomStates random(47);
+  TrackerData tracker;
   int reachable = 0, unreachable = 0;
   for (int s = 0; s < 600; ++s) {
     calc_forward_kinematics(arm.model, random.uniform(6, M_PI), data);
@@ -428,13 +437,13 @@ TEST(PathKinematics, FirstSolutionCheckAgreesWithTheBranchesTheTrackerStarts) {
     const double stretch = 1.0 + 0.3 * (s % 7) / 6.0;
     sample.X_BaseTcp.translation() *= stretch;
     const bool expected = !track_branches(arm.model, ur, X_TipTcp, {sample}, {}).empty();
-    EXPECT_EQ(has_first_solution(arm.model, ur, X_TipTcp, sample.X_BaseTcp), expected) << "sample " << s;
+    EXPECT_EQ(has_first_solution(arm.model, ur, X_TipTcp, sample.X_BaseTcp, tracker), expected) << "sample " << s;
     (expected ? reachable : unreachable)++;
   }
   EXPECT_GT(reachable, 100);
   EXPECT_GT(unreachable, 100);
   // no closed form: the tracker decides
-  EXPECT_TRUE(has_first_solution(arm.model, std::nullopt, X_TipTcp, make_pose(Vector3(10.0, 0.0, 0.0))));
+  EXPECT_TRUE(has_first_solution(arm.model, std::nullopt, X_TipTcp, make_pose(Vector3(10.0, 0.0, 0.0)), tracker));
 }
 
 }  // namespace
