@@ -1,10 +1,10 @@
 # One static library per stage (DESIGN.md, Layout); the command is a thin main on top.
 wearplace_module(core
-  SOURCES core/error.cpp core/diagnostics.cpp core/text.cpp core/spatial.cpp core/simd.cpp
+  SOURCES core/error.cpp core/diagnostics.cpp core/text.cpp core/spatial.cpp core/simd.cpp core/host.cpp
   PUBLIC Eigen3::Eigen fmt::fmt)
 
 wearplace_module(io
-  SOURCES io/yaml.cpp io/csv.cpp io/pose_keys.cpp io/json_writer.cpp io/json_reader.cpp io/stl.cpp io/read_file.cpp io/output_folder.cpp io/atomic_file.cpp io/base64.cpp
+  SOURCES io/yaml.cpp io/csv.cpp io/pose_keys.cpp io/json_writer.cpp io/json_reader.cpp io/stl.cpp io/read_file.cpp io/output_folder.cpp io/atomic_file.cpp io/base64.cpp io/output_series.cpp
   PUBLIC wearplace_core
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 

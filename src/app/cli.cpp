@@ -1,6 +1,7 @@
 #include "app/cli.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <optional>
 #include <ostream>
@@ -35,11 +36,74 @@ void print_diagnostics(const Diagnostics& diagnostics, std::ostream& err) {
     if ((d.severity == Severity::kWarning && g_level >= LogLevel::kWarn) || g_level >= LogLevel::kInfo) err << d.to_string() << '\n';
 }
 
+// non-negative numbers, the placeholder alone in the help (no ":NONNEGATIVE" after it)
+const CLI::Validator kNonNegative(
+    [](std::string& text) {
+      double v = 0.0;
+      if (parse_decimal(text, v) != DecimalParse::kOk || !(v >= 0) || !std::isfinite(v)) return "'" + text + "' is not a number of 0 or more";
+      return std::string();
+    },
+    "");
+
 // the report's options, for `run` and `report` alike
 void add_report_flags(CLI::App* cmd, ReportFlags& flags, const std::string& prefix) {
   cmd->add_flag("--views-per-trajectory", flags.views_per_trajectory, prefix + "a 3-D view per trajectory too");
   cmd->add_flag("--all-joints", flags.all_joints, prefix + "time series of every joint, not only the most worn");
   cmd->add_flag("--pdf", flags.pdf, prefix + "also report.pdf, through headless Chromium");
+}
+
+
+// `wearplace` alone: what it does, its commands in one line each, and where to go next
+std::string short_usage(const CLI::App& cli) {
+  std::string s = "usage: wearplace COMMAND [OPTIONS]\n\n" + cli.get_description() + "\n\ncommands:\n";
+  for (const CLI::App* sub : cli.get_subcommands({})) s += fmt::format("  {:<10} {}\n", sub->get_name(), sub->get_description());
+  s += "\n`wearplace run` runs the paper's UR3 study (embedded) and writes its report; `wearplace help COMMAND` shows a command's options.\n";
+  return s;
+}
+
+// `wearplace help [COMMAND]`
+int print_help(const CLI::App& cli, int argc, char** argv, std::ostream& out) {
+  if (argc < 3) {
+    out << cli.help();
+    return static_cast<int>(ExitCode::kSuccess);
+  }
+  std::vector<std::string> names;
+  for (const CLI::App* sub : cli.get_subcommands({})) {
+    names.push_back(sub->get_name());
+    if (sub->get_name() == argv[2]) {
+      out << sub->help();
+      return static_cast<int>(ExitCode::kSuccess);
+    }
+  }
+  throw InputError(fmt::format("no command '{}'{}", argv[2], did_you_mean(argv[2], names)), "commands: " + quoted_list(names));
+}
+
+// A parse error in our words: an unknown option with the nearest one of its command, else CLI11's
+// message; and where the options are listed.
+std::string option_error(const CLI::App& cli, const CLI::ParseError& e, int argc, char** argv) {
+  const CLI::App* command = &cli;
+  for (const CLI::App* sub : cli.get_subcommands({}))
+    if (argc >= 2 && sub->get_name() == argv[1]) command = sub;
+  const std::string where = command == &cli ? "wearplace" : "wearplace " + command->get_name();
+  const std::string help = command == &cli ? "`wearplace help`" : "`wearplace help " + command->get_name() + "`";
+  if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
+    std::vector<std::string> options;
+    for (const CLI::App* app : {command, &cli})
+      for (const CLI::Option* o : app->get_options()) {
+        for (const std::string& l : o->get_lnames()) options.push_back("--" + l);
+        for (const std::string& sn : o->get_snames()) options.push_back("-" + sn);
+      }
+    for (int i = command == &cli ? 1 : 2; i < argc; ++i) {
+      std::string arg = argv[i];
+      if (arg.size() < 2 || arg[0] != '-') continue;
+      arg = arg.substr(0, arg.find('='));
+      if (std::find(options.begin(), options.end(), arg) != options.end()) continue;
+      return fmt::format("unknown option '{}' for `{}`{}; {} lists its options", arg, where, did_you_mean(arg, options), help);
+    }
+  }
+  std::string what = e.what();
+  if (!what.empty()) what[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(what[0])));
+  return fmt::format("{} (`{}`); {} lists its options", what, where, help);
 }
 
 }  // namespace
@@ -48,13 +112,14 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   CLI::App cli{"wearplace: find where to mount a robot arm so that its joints wear least along a tool path.",
                "wearplace"};
   cli.set_version_flag("--version", fmt::format("wearplace {} (git {})", WEARPLACE_VERSION, WEARPLACE_GIT_REVISION));
-  cli.require_subcommand(0, 1);  // none: the embedded default study
-  cli.footer("Run `wearplace SUBCOMMAND --help` for the options of a subcommand; with no command, the embedded paper study runs.");
+  cli.require_subcommand(0, 1);  // none: the short usage
+  cli.footer("`wearplace help COMMAND` (or `wearplace COMMAND --help`) shows a command's options; `wearplace run` runs the paper's UR3 study.");
   cli.fallthrough();  // --log-level and -v also after the subcommand
   std::string log_level = "info";
   bool verbose = false;
   cli.add_option("--log-level", log_level, "error, warn, info (default: warnings and notes of loading) or debug (also the time per stage)")
-      ->check(CLI::IsMember({"error", "warn", "info", "debug"}));
+      ->check(CLI::IsMember({"error", "warn", "info", "debug"}).description(""))
+      ->type_name("LEVEL");
   cli.add_flag("-v,--verbose", verbose, "The same as --log-level debug");
 
   // torques
@@ -65,15 +130,15 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   torques_cmd->footer(
       "Example: wearplace torques --robot ur3 --states examples/torques/ur3_states.csv > tau.csv\n"
       "Output: CSV with header tau1..tauN (N m for revolute, N for prismatic joints), one row per input row.");
-  torques_cmd->add_option("--robot", torques.robot, "URDF file, or a built-in robot name (ur3)")->required();
-  torques_cmd->add_option("--tip", torques.tip, "Tip frame (a URDF link) ending the chain")->capture_default_str();
+  torques_cmd->add_option("--robot", torques.robot, "URDF file, or a built-in robot name (ur3)")->required()->type_name("URDF");
+  torques_cmd->add_option("--tip", torques.tip, "Tip frame (a URDF link) ending the chain")->capture_default_str()->type_name("FRAME");
   torques_cmd->add_option("--package-path", torques.package_paths,
-                          "Directory searched for package:// mesh URIs (repeatable; ROS_PACKAGE_PATH is searched too)");
-  torques_cmd->add_option("--gravity", gravity_text, "Gravity in the robot's root frame, m/s^2 (default 0,0,-9.81)");
-  torques_cmd->add_option("--payload-mass", torques.payload_mass, "Payload mass at the tip, kg (default 0)");
-  torques_cmd->add_option("--payload-com", com_text, "Payload centre of mass in the tip frame, m (default 0,0,0)");
-  torques_cmd->add_option("--states", torques.states_csv, "CSV of joint states, radians and SI units")
-      ->required();
+                          "Directory searched for package:// mesh URIs (repeatable; ROS_PACKAGE_PATH is searched too)")
+      ->type_name("DIR");
+  torques_cmd->add_option("--gravity", gravity_text, "Gravity in the robot's root frame, m/s^2 (default 0,0,-9.81)")->type_name("GX,GY,GZ");
+  torques_cmd->add_option("--payload-mass", torques.payload_mass, "Payload mass at the tip, kg (default 0)")->type_name("KG");
+  torques_cmd->add_option("--payload-com", com_text, "Payload centre of mass in the tip frame, m (default 0,0,0)")->type_name("X,Y,Z");
+  torques_cmd->add_option("--states", torques.states_csv, "CSV of joint states, radians and SI units")->required()->type_name("CSV");
 
   // path
   PathRequest path;
@@ -84,9 +149,9 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
       "Example: wearplace path examples/paths/A.yaml --speed 0.2 > A2.csv\n"
       "Output: CSV t,x,y,z,qx,qy,qz,qw,vx,vy,vz,wx,wy,wz,ax,ay,az,alx,aly,alz,s,sd,sdd (SI units); a summary on stderr.\n"
       "A .csv input (t,x,y,z,qx,qy,qz,qw or t,x,y,z,roll_deg,pitch_deg,yaw_deg) is imported as a timed pose list.");
-  path_cmd->add_option("file", path.file, "Path file (.yaml) or timed pose list (.csv)")->required();
-  CLI::Option* dt_option = path_cmd->add_option("--dt", path.dt, "Sample step, s (default 0.008)");
-  CLI::Option* speed_option = path_cmd->add_option("--speed", speed, "Nominal TCP speed, m/s (replaces the file's)");
+  path_cmd->add_option("file", path.file, "Path file (.yaml) or timed pose list (.csv)")->required()->type_name("PATH");
+  CLI::Option* dt_option = path_cmd->add_option("--dt", path.dt, "Sample step, s (default 0.008)")->type_name("S");
+  CLI::Option* speed_option = path_cmd->add_option("--speed", speed, "Nominal TCP speed, m/s (replaces the file's)")->type_name("M_S");
 
   // cell
   CellRequest cell;
@@ -96,13 +161,13 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   cell_cmd->footer(
       "Example: wearplace cell assets/cells/workcell/cell.yaml --q 0,-1.57,0,-1.57,0,0 --base -0.3,0,0.8\n"
       "Exit code 0 when the pose (if given) is clear, 3 when it collides, 2 for bad input.");
-  cell_cmd->add_option("file", cell.file, "Cell file (.yaml, docs/cell-format.md)")->required();
-  cell_cmd->add_option("--robot", cell.robot, "URDF file, or a built-in robot name")->capture_default_str();
-  cell_cmd->add_option("--tip", cell.tip, "Tip frame (a URDF link) ending the chain")->capture_default_str();
-  cell_cmd->add_option("--package-path", cell.package_paths, "Directory searched for package:// mesh URIs (repeatable)");
-  cell_cmd->add_option("--q", cell.q, "Joint angles to check, rad, comma separated")->delimiter(',');
-  cell_cmd->add_option("--base", base_text, "Base origin in the cell frame, m (default 0,0,0)");
-  cell_cmd->add_option("--base-rpy-deg", base_rpy_text, "Base roll, pitch, yaw in the cell frame, degrees (default 0,0,0)");
+  cell_cmd->add_option("file", cell.file, "Cell file (.yaml, docs/cell-format.md)")->required()->type_name("CELL");
+  cell_cmd->add_option("--robot", cell.robot, "URDF file, or a built-in robot name")->capture_default_str()->type_name("URDF");
+  cell_cmd->add_option("--tip", cell.tip, "Tip frame (a URDF link) ending the chain")->capture_default_str()->type_name("FRAME");
+  cell_cmd->add_option("--package-path", cell.package_paths, "Directory searched for package:// mesh URIs (repeatable)")->type_name("DIR");
+  cell_cmd->add_option("--q", cell.q, "Joint angles to check, rad, comma separated")->delimiter(',')->type_name("Q1,...,QN");
+  cell_cmd->add_option("--base", base_text, "Base origin in the cell frame, m (default 0,0,0)")->type_name("X,Y,Z");
+  cell_cmd->add_option("--base-rpy-deg", base_rpy_text, "Base roll, pitch, yaw in the cell frame, degrees (default 0,0,0)")->type_name("R,P,Y");
 
   // run
   RunRequest run;
@@ -112,19 +177,20 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
       "Writes results.json, candidates.csv, task.csv, timeseries/, scene.json, run.json and the report index.html\n"
       "to --out (default reports/<study name>).\n"
       "Exit code 3 when a trajectory has no valid location (the results are still written).");
-  run_cmd->add_option("study", run.study, "Study file (.yaml, docs/study-format.md); none: the embedded paper study");
-  run_cmd->add_option("--out", run.out, "Output folder (default reports/<slug of the study name>)");
-  run_cmd->add_option("--threads", run.threads, "Worker threads (default: all cores)");
+  run_cmd->add_option("study", run.study, "Study file (.yaml, docs/study-format.md); none: the embedded paper study")->type_name("STUDY");
+  run_cmd->add_option("--out", run.out, "Output folder (default reports/<slug of the study name>)")->type_name("DIR");
+  run_cmd->add_option("--threads", run.threads, "Worker threads (default: all cores)")->type_name("N");
   run_cmd->add_flag("--force", run.force, "Accept more candidates than search.max_candidates");
-  run_cmd->add_flag("--quiet", run.quiet, "No progress lines");
-  run_cmd->add_option("--spacing", run.spacing, "Grid spacing, m: replaces search.spacing (e.g. 0.1 for a quick look)");
+  run_cmd->add_flag("-q,--quiet", run.quiet, "No progress lines");
+  run_cmd->add_option("--spacing", run.spacing, "Grid spacing, m: replaces search.spacing (e.g. 0.1 for a quick look)")->type_name("M");
   bool no_report = false;
   run_cmd->add_flag("--no-report", no_report, "Write the results only, no index.html");
   run_cmd->add_flag("--timestamped", run.timestamped, "Write to <out>/<UTC timestamp>/ and point <out>/latest at it (nightly runs)");
   run_cmd->add_option("--fail-on-change", run.fail_on_change,
                       "Exit code 5 when, since the previous run, a best location moved or ff_best or a valid count changed by more than PCT %")
-      ->check(CLI::NonNegativeNumber);
-  run_cmd->add_option("--keep", run.keep, "With --timestamped: keep only the newest N runs (default: all)")->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative)
+      ->type_name("PCT");
+  run_cmd->add_option("--keep", run.keep, "With --timestamped: keep only the newest N runs (default: all)")->check(kNonNegative)->type_name("N");
   add_report_flags(run_cmd, run.report_flags, "Report: ");
 
   // report
@@ -132,8 +198,8 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   CLI::App* report_cmd = cli.add_subcommand("report", "Rebuild the HTML report of a saved output folder, without recomputing.");
   report_cmd->footer("Example: wearplace report reports/ur3-paper-study --out /tmp/review\n"
                      "Reads results.json, candidates.csv, task.csv, timeseries/, scene.json and run.json; writes index.html.");
-  report_cmd->add_option("folder", report_request.folder, "Output folder of `wearplace run`")->required();
-  report_cmd->add_option("--out", report_request.out, "Folder for index.html (default: the output folder itself)");
+  report_cmd->add_option("folder", report_request.folder, "Output folder of `wearplace run`")->required()->type_name("DIR");
+  report_cmd->add_option("--out", report_request.out, "Folder for index.html (default: the output folder itself)")->type_name("DIR");
   add_report_flags(report_cmd, report_request.flags, "");
 
   // diff
@@ -141,18 +207,19 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   double diff_fail = -1;
   CLI::App* diff_cmd = cli.add_subcommand("diff", "What changed between two runs (two output folders): best locations, ff_best, valid counts, inputs.");
   diff_cmd->footer("Example: wearplace diff reports/my-cell/20261212T020000Z reports/my-cell/latest --fail-on-change 2");
-  diff_cmd->add_option("old", diff.previous, "The earlier output folder")->required();
-  diff_cmd->add_option("new", diff.current, "The later output folder")->required();
-  diff_cmd->add_option("--threshold", diff.threshold_pct, "Mark ff and valid-count changes above PCT % (default 1)")->check(CLI::NonNegativeNumber);
+  diff_cmd->add_option("old", diff.previous, "The earlier output folder")->required()->type_name("OLD");
+  diff_cmd->add_option("new", diff.current, "The later output folder")->required()->type_name("NEW");
+  diff_cmd->add_option("--threshold", diff.threshold_pct, "Mark ff and valid-count changes above PCT % (default 1)")->check(kNonNegative)->type_name("PCT");
   diff_cmd->add_option("--fail-on-change", diff_fail, "Exit code 5 when a best location moved or a change exceeds PCT % (sets --threshold)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative)
+      ->type_name("PCT");
 
   // init
   InitRequest init;
   CLI::App* init_cmd = cli.add_subcommand("init", "Write a commented starter study, path and cell that run as is.");
   init_cmd->footer("Example: wearplace init my-cell && wearplace run my-cell/study.yaml");
-  init_cmd->add_option("dir", init.dir, "Folder for study.yaml, path.yaml and cell.yaml (made if missing)")->required();
-  init_cmd->add_option("--robot", init.robot, "URDF file or built-in robot written into the study")->capture_default_str();
+  init_cmd->add_option("dir", init.dir, "Folder for study.yaml, path.yaml and cell.yaml (made if missing)")->required()->type_name("DIR");
+  init_cmd->add_option("--robot", init.robot, "URDF file or built-in robot written into the study")->capture_default_str()->type_name("URDF");
   init_cmd->add_flag("--force", init.force, "Overwrite starter files that exist already");
 
   // validate
@@ -160,8 +227,8 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   CLI::App* validate_cmd = cli.add_subcommand("validate", "Load a study and print what it understood, with a time estimate; no search.");
   validate_cmd->footer("Example: wearplace validate examples/ur3-paper/study.yaml\n"
                        "Exit code 0 when the study loads, 2 with every problem listed.");
-  validate_cmd->add_option("study", validate.study, "Study file (.yaml, docs/study-format.md)")->required();
-  validate_cmd->add_option("--threads", validate.threads, "Threads the estimate assumes (default: all cores)");
+  validate_cmd->add_option("study", validate.study, "Study file (.yaml, docs/study-format.md)")->required()->type_name("STUDY");
+  validate_cmd->add_option("--threads", validate.threads, "Threads the estimate assumes (default: all cores)")->type_name("N");
   bool no_estimate = false;
   validate_cmd->add_flag("--no-estimate", no_estimate, "Skip the time estimate (it evaluates up to 200 candidates)");
 
@@ -173,29 +240,35 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   inspect_cmd->footer(
       "Example: wearplace inspect examples/ur3-paper/study.yaml --trajectory A1 --at 0,0.3,-0.3 > A1.csv\n"
       "Output: CSV t,q1..qN,qd1..qdN,qdd1..qddN,tau1..tauN,p1..pN (p = tau * omega); exit 3 when the candidate is rejected.");
-  inspect_cmd->add_option("study", inspect.study, "Study file (.yaml)")->required();
-  inspect_cmd->add_option("--trajectory", inspect.trajectory, "Trajectory name")->required();
-  inspect_cmd->add_option("--at", at_text, "Base origin in the cell frame, m: x,y,z")->required();
-  inspect_cmd->add_option("--mounting", inspect.mounting, "One of the study's mountings (default its first)");
-  CLI::Option* yaw_option = inspect_cmd->add_option("--yaw", inspect_yaw, "One of the study's yaws, degrees (default its first)");
-  inspect_cmd->add_option("--branch", inspect.branch, "IK branch (LUF ...; default: the best valid one)");
+  inspect_cmd->add_option("study", inspect.study, "Study file (.yaml)")->required()->type_name("STUDY");
+  inspect_cmd->add_option("--trajectory", inspect.trajectory, "Trajectory name")->required()->type_name("NAME");
+  inspect_cmd->add_option("--at", at_text, "Base origin in the cell frame, m: x,y,z")->required()->type_name("X,Y,Z");
+  inspect_cmd->add_option("--mounting", inspect.mounting, "One of the study's mountings (default its first)")->type_name("NAME");
+  CLI::Option* yaw_option = inspect_cmd->add_option("--yaw", inspect_yaw, "One of the study's yaws, degrees (default its first)")->type_name("DEG");
+  inspect_cmd->add_option("--branch", inspect.branch, "IK branch (LUF ...; default: the best valid one)")->type_name("BRANCH");
 
   Diagnostics diagnostics;
   try {
-    // a misspelt subcommand gets a suggestion (CLI11 would only say that one is required)
-    if (argc >= 2 && argv[1][0] != '-') {
-      std::vector<std::string> names;
-      for (const CLI::App* sub : cli.get_subcommands({})) names.push_back(sub->get_name());
-      if (std::find(names.begin(), names.end(), argv[1]) == names.end())
-        throw InputError(fmt::format("unknown command '{}'{}", argv[1], did_you_mean(argv[1], names)),
-                         "commands: " + quoted_list(names) + "; see wearplace --help");
-    }
+    std::vector<std::string> names;
+    for (const CLI::App* sub : cli.get_subcommands({})) names.push_back(sub->get_name());
+    if (argc >= 2 && std::string(argv[1]) == "help") return print_help(cli, argc, argv, out);
+    // a misspelt command gets a suggestion (CLI11 would only say that one is required)
+    if (argc >= 2 && argv[1][0] != '-' && std::find(names.begin(), names.end(), argv[1]) == names.end())
+      throw InputError(fmt::format("unknown command '{}'{}", argv[1], did_you_mean(argv[1], names)),
+                       "commands: " + quoted_list(names) + "; see `wearplace help`");
     try {
       cli.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-      // --help and --version arrive here too, with exit code 0; help is the selected subcommand's
-      const int code = cli.exit(e, out, err);
-      return code == 0 ? static_cast<int>(ExitCode::kSuccess) : static_cast<int>(ExitCode::kBadInput);
+      if (e.get_exit_code() == 0) {  // --help and --version: the selected command's help, exit 0
+        cli.exit(e, out, err);
+        return static_cast<int>(ExitCode::kSuccess);
+      }
+      err << "error: " << option_error(cli, e, argc, argv) << '\n';
+      return static_cast<int>(ExitCode::kBadInput);
+    }
+    if (cli.get_subcommands().empty()) {
+      out << short_usage(cli);
+      return static_cast<int>(ExitCode::kSuccess);
     }
     g_level = verbose || log_level == "debug" ? LogLevel::kDebug
               : log_level == "error"        ? LogLevel::kError
@@ -212,8 +285,7 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
       path.dt_given = dt_option->count() > 0;
       run_path(path, out, err, diagnostics);
     }
-    const bool default_run = cli.get_subcommands().empty();  // no command: the embedded study
-    if (run_cmd->parsed() || default_run) {
+    if (run_cmd->parsed()) {
       for (int i = 0; i < argc; ++i) run.command_line += (i ? " " : "") + std::string(argv[i]);
       run.report = !no_report;
       std::optional<DefaultStudy> embedded;
@@ -221,7 +293,7 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
         embedded.emplace();
         run.study = embedded->study_file();
         err << "wearplace: no study given: running the embedded default, the paper's UR3 study (examples/ur3-paper/study.yaml;\n"
-               "  a few minutes on 2 cores; `wearplace run STUDY.yaml` runs yours, `wearplace --help` lists the commands)\n";
+               "  under a minute on 2 cores; `wearplace run STUDY.yaml` runs yours, `wearplace help` lists the commands)\n";
       }
       const int code = run_study(run, out, err, diagnostics);
       print_diagnostics(diagnostics, err);

@@ -36,24 +36,28 @@ void ProgressReporter::update(long done, long total) {
   const auto now = std::chrono::steady_clock::now();
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
-  // no estimate from the first moments (the reach screen rejects the first candidates at a much higher rate)
-  const bool can_estimate = elapsed >= 1.0 && done * 50 >= total;
-  const double left = can_estimate && rate > 0 ? static_cast<double>(total - done) / rate : -1.0;
   const double pct = total > 0 ? 100.0 * static_cast<double>(done) / static_cast<double>(total) : 100.0;
+  const std::string left = time_left(done, total, elapsed, rate);
   if (terminal_) {
     if (done < total && now - last_draw_ < std::chrono::milliseconds(100)) return;
     last_draw_ = now;
     const int width = 30, filled = static_cast<int>(width * pct / 100.0);
-    err_ << fmt::format("\r{} [{}{}] {:3.0f} % {}/{}, {:.0f}/s, {} left  ", what_, std::string(static_cast<std::size_t>(filled), '#'),
-                        std::string(static_cast<std::size_t>(width - filled), '.'), pct, done, total, rate, format_duration(left))
+    err_ << fmt::format("\r{} [{}{}] {:3.0f} % {}/{}, {:.0f}/s{}  ", what_, std::string(static_cast<std::size_t>(filled), '#'),
+                        std::string(static_cast<std::size_t>(width - filled), '.'), pct, done, total, rate, left)
          << std::flush;
     drawn_ = true;
     return;
   }
   if (done < next_line_ && done < total) return;
   next_line_ = done + std::max(1L, total / 10);
-  err_ << fmt::format("{}: {} of {} ({:.0f} %), {:.0f}/s, {} elapsed, {} left\n", what_, done, total, pct, rate, format_duration(elapsed),
-                      format_duration(left));
+  err_ << fmt::format("{}: {} of {} ({:.0f} %), {:.0f}/s, {} elapsed{}\n", what_, done, total, pct, rate, format_duration(elapsed), left);
+}
+
+std::string ProgressReporter::time_left(long done, long total, double elapsed, double rate) {
+  if (done >= total) return ", done";
+  // no estimate from the first moments (the reach screen rejects the first candidates at a much higher rate)
+  if (elapsed < 1.0 || done * 50 < total || !(rate > 0)) return "";
+  return ", " + format_duration(static_cast<double>(total - done) / rate) + " left";
 }
 
 void ProgressReporter::finish() {

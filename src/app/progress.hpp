@@ -18,6 +18,8 @@ class ProgressReporter {
   void finish();                        // ends the bar's line
 
  private:
+  // ", 12 s left", ", done" at the end, or "" while no estimate can be made
+  static std::string time_left(long done, long total, double elapsed, double rate);
   std::ostream& err_;
   bool terminal_;
   std::string what_;

@@ -15,7 +15,10 @@
 #include <fmt/format.h>
 
 #include "app/progress.hpp"
+#include "core/host.hpp"
+#include "core/text.hpp"
 #include "io/output_folder.hpp"
+#include "io/output_series.hpp"
 #include "report/changes.hpp"
 #include "search/results_writer.hpp"
 #include "wearplace_version.hpp"
@@ -23,84 +26,6 @@
 namespace wearplace::app {
 
 namespace {
-
-std::string utc_stamp() {
-  const std::time_t t = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y%m%dT%H%M%SZ", std::gmtime(&t));
-  return buf;
-}
-
-// base/latest -> name, replaced atomically (a symbolic link renamed over the old one)
-void point_latest(const std::filesystem::path& base, const std::string& name) {
-  namespace fs = std::filesystem;
-  const fs::path tmp = base / ".latest.tmp", latest = base / "latest";
-  std::error_code ec;
-  fs::remove(tmp, ec);
-  fs::create_directory_symlink(name, tmp, ec);
-  if (!ec) fs::rename(tmp, latest, ec);
-  if (ec) throw OutputError(fmt::format("cannot point '{}' at '{}': {}", latest.string(), name, ec.message()));
-}
-
-// the stamped runs in base beyond the newest `keep` (0: keep all), oldest first, removed; only folders
-// this tool wrote (with its marker) and named by a stamp are touched
-std::vector<std::string> prune_stamped(const std::filesystem::path& base, int keep) {
-  namespace fs = std::filesystem;
-  std::vector<std::string> removed;
-  if (keep <= 0) return removed;
-  std::vector<std::string> runs;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(base, ec)) {
-    const std::string name = e.path().filename().string();
-    const bool stamp = name.size() >= 16 && name[8] == 'T' && name[15] == 'Z' &&
-                       std::all_of(name.begin(), name.begin() + 8, [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; });
-    if (stamp && e.is_directory() && !e.is_symlink() && fs::exists(e.path() / io::kOutputMarker)) runs.push_back(name);
-  }
-  std::sort(runs.begin(), runs.end());
-  for (std::size_t i = 0; i + static_cast<std::size_t>(keep) < runs.size(); ++i) {
-    fs::remove_all(base / runs[i], ec);
-    if (ec) continue;
-    fs::remove(base / ("." + runs[i] + ".lock"), ec);  // its writer's lock file (io::OutputFolder)
-    removed.push_back(runs[i]);
-  }
-  return removed;
-}
-
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return buf;
-}
-
-std::string host_name() {
-  char buf[256] = {};
-  return gethostname(buf, sizeof buf - 1) == 0 ? std::string(buf) : std::string("?");
-}
-
-// the CPU from /proc/cpuinfo and the load from /proc/loadavg (Linux); fields stay empty elsewhere
-HostCpu host_cpu() {
-  HostCpu cpu;
-  std::ifstream info("/proc/cpuinfo");
-  std::string line, flags;
-  while (std::getline(info, line)) {
-    const std::size_t colon = line.find(':');
-    if (colon == std::string::npos) continue;
-    std::string key = line.substr(0, colon);
-    while (!key.empty() && std::isspace(static_cast<unsigned char>(key.back()))) key.pop_back();
-    const std::size_t start = line.find_first_not_of(' ', colon + 1);
-    const std::string value = start == std::string::npos ? std::string() : line.substr(start);
-    if (key == "processor") ++cpu.logical_cpus;
-    if (key == "model name" && cpu.model.empty()) cpu.model = value;
-    if (key == "flags" && flags.empty()) flags = " " + value + " ";
-  }
-  for (const char* e : {"sse4_2", "avx", "avx2", "fma", "avx512f"})
-    if (flags.find(std::string(" ") + e + " ") != std::string::npos) cpu.vector_extensions.push_back(e);
-  std::ifstream load("/proc/loadavg");
-  double one = -1.0;
-  if (load >> one && one >= 0) cpu.load_average = one;
-  return cpu;
-}
 
 std::string location_text(const LocationSummary& l) {
   return fmt::format("({:.3f}, {:.3f}, {:.3f}) m, {}, yaw {:.3g} deg", l.p.x(), l.p.y(), l.p.z(), l.mounting, l.yaw * 180 / M_PI);
@@ -111,7 +36,7 @@ std::string location_text(const LocationSummary& l) {
 int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, Diagnostics& diagnostics) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::string started = utc_now();
-  const HostCpu cpu = host_cpu();  // before the run loads the machine
+  const HostCpu cpu = read_host_cpu();  // before the run loads the machine
   StudySpec study = load_study_file(request.study);
   if (request.spacing > 0) study.search.spacing = request.spacing;
   const std::string base = request.out.empty() ? (std::filesystem::path("reports") / slug(study.name)).string() : request.out;
@@ -183,8 +108,8 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
   }
   folder.commit();
   if (request.timestamped) {
-    point_latest(base, stamp);
-    for (const std::string& gone : prune_stamped(base, request.keep))
+    io::point_latest(base, stamp);
+    for (const std::string& gone : io::prune_stamped(base, request.keep))
       if (!request.quiet) err << fmt::format("removed the old run {} (--keep {})\n", (std::filesystem::path(base) / gone).string(), request.keep);
   }
 
@@ -192,16 +117,17 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
     const StageSeconds& c = results.times.cpu;
     err << fmt::format("debug: wall clock: set-up {:.2f} s, search {:.2f} s, statistics {:.2f} s, report {:.2f} s, total {:.2f} s\n", results.times.setup,
                        results.times.search, results.times.statistics, std::max(0.0, info.report_seconds), info.total_seconds);
-    err << fmt::format("debug: CPU of the search: reach screen {:.2f} s, kinematics {:.2f} s, clearance {:.2f} s, dynamics {:.2f} s on {} threads\n",
-                       c.screen, c.kinematics, c.clearance, c.dynamics, results.threads);
+    err << fmt::format("debug: CPU of the search: reach screen {:.2f} s, kinematics {:.2f} s, clearance {:.2f} s, dynamics {:.2f} s on {}\n",
+                       c.screen, c.kinematics, c.clearance, c.dynamics, count_of(results.threads, "thread"));
   }
   if (changes && (!request.quiet || request.fail_on_change >= 0) && !changes->items.empty()) {
     out << fmt::format("changes since the previous run ({}):\n", changes->previous);
     for (const report::Change& c : changes->items) out << fmt::format("  {}{}: {}\n", c.counts ? "* " : "  ", c.subject, c.what);
   }
   bool all_valid = true;
-  out << fmt::format("study '{}': {} candidates ({} grid points), {} trajectories, {:.1f} s on {} threads\n", study.name,
-                     p.candidate_count(), p.grid.points.size(), p.trajectories.size(), info.total_seconds, results.threads);
+  out << fmt::format("study '{}': {} ({}), {}, {:.1f} s on {}\n", study.name, count_of(static_cast<long>(p.candidate_count()), "candidate"),
+                     count_of(static_cast<long>(p.grid.points.size()), "grid point"), count_of(static_cast<long>(p.trajectories.size()), "trajectory", "trajectories"),
+                     info.total_seconds, count_of(results.threads, "thread"));
   for (const Statistics& s : results.trajectories) {
     if (!s.best) {
       all_valid = false;
@@ -222,6 +148,8 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
   if (results.task.best)
     out << fmt::format("  task: {} locations valid for every trajectory, best ff {:.4g} at {}\n", results.task.valid,
                        results.task.best->wear.ff, location_text(*results.task.best));
+  out << "  imp_WB: how much less the best location B wears the joints than the worst valid one W, 100 (1 - ff_B / ff_W)\n"
+         "  imp_AB: the same against the average valid location of the searched region (so it grows with the region)\n";
   out << fmt::format("results: {}{}\n", folder.target(), request.report ? fmt::format(" (report: {})", (std::filesystem::path(folder.target()) / "index.html").string()) : "");
   if (request.fail_on_change >= 0 && changes && changes->any_counts()) {
     err << fmt::format("error: the results changed beyond --fail-on-change {} % since the previous run (marked * above)\n", request.fail_on_change);

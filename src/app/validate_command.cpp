@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "app/progress.hpp"
+#include "core/text.hpp"
 #include "problem/problem.hpp"
 #include "search/evaluate.hpp"
 
@@ -84,11 +85,12 @@ int run_validate(const ValidateRequest& request, std::ostream& out, Diagnostics&
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const int threads = request.threads > 0 ? request.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const double estimate = seconds / static_cast<double>(evaluated) * static_cast<double>(n) / threads;
-    out << fmt::format("estimate: about {} for the search on {} threads (measured on {} candidates spread over the grid; the report adds a "
+    out << fmt::format("estimate: about {} for the search on {} (measured on {} candidates spread over the grid; the report adds a "
                        "few seconds)\n",
-                       format_duration(estimate), threads, evaluated);
+                       format_duration(estimate), count_of(threads, "thread"), evaluated);
   }
-  out << fmt::format("{} kinematic samples per candidate over all paths; {} warnings\n", samples, diagnostics.warning_count());
+  out << fmt::format("{} per candidate over all paths; {}\n", count_of(samples, "kinematic sample"),
+                     count_of(static_cast<long>(diagnostics.warning_count()), "warning"));
   out << "valid: the study loads; `wearplace run " << request.study << "` searches it\n";
   return 0;
 }

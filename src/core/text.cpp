@@ -88,4 +88,11 @@ DecimalParse parse_decimal(std::string_view text, double& value) {
   return DecimalParse::kOk;
 }
 
+std::string count_of(long n, std::string_view noun, std::string_view plural) {
+  std::string s = std::to_string(n) + " ";
+  if (n == 1) return s.append(noun);
+  if (plural.empty()) return s.append(noun).append("s");
+  return s.append(plural);
+}
+
 }  // namespace wearplace

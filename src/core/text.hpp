@@ -21,6 +21,9 @@ std::string did_you_mean(std::string_view word, const std::vector<std::string>& 
 // "'a', 'b', 'c'" (all of them; at most `max_items`, then "... and N more")
 std::string quoted_list(const std::vector<std::string>& items, std::size_t max_items = 40);
 
+// "1 thread", "2 threads": the count and the noun, plural (`plural`, or the noun and "s") but for 1
+std::string count_of(long n, std::string_view noun, std::string_view plural = {});
+
 // true if `text` ends with `suffix`
 bool ends_with(std::string_view text, std::string_view suffix);
 

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "core/text.hpp"
 #include "report/changes.hpp"
 #include "report/charts.hpp"
 #include "report/svg.hpp"
@@ -94,7 +95,7 @@ void ReportSections::run_metadata(Data& d) const {
   if (f_.has_run) {
     d.set("version", f_.run["version"].str());
     d.set("git_revision", f_.run["git_revision"].str());
-    d.set("threads", std::to_string(f_.run["threads"].integer()));
+    d.set("threads", count_of(f_.run["threads"].integer(), "thread"));
     d.set("command_line", f_.run["command_line"].str());
     const Json& sec = f_.run["seconds"];
     // the search's time only: run.json's total also counts this report, written after it
@@ -114,7 +115,7 @@ void ReportSections::run_metadata(Data& d) const {
   } else {
     d.set("version", "?");
     d.set("git_revision", "?");
-    d.set("threads", "?");
+    d.set("threads", "? threads");
     d.set("command_line", "(run.json missing)");
     d.set("run_seconds", "?");
     d.set("has_warnings", false);

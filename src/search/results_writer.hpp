@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/host.hpp"
 #include "search/search.hpp"
 
 namespace wearplace {
@@ -32,12 +33,6 @@ std::string series_csv(const Series& series, int dof);
 
 // The machine a run ran on, for comparing the timings of runs (a shared machine is not always the same
 // kind of CPU, nor idle): empty or negative where the system does not say.
-struct HostCpu {
-  std::string model;                           // "AMD EPYC 7B13"
-  int logical_cpus = 0;                        // the processors the system lists
-  std::vector<std::string> vector_extensions;  // of sse4_2, avx, avx2, fma, avx512f: those it has
-  double load_average = -1.0;                  // the 1-minute load average when the run started
-};
 struct RunInfo {
   std::string version, git_revision, command_line, host, started_utc;
   HostCpu cpu;

@@ -72,12 +72,12 @@ TEST(Init, WritesAStarterThatRunsAndGivesAReport) {
   EXPECT_NE(read_text(dir.file("other/study.yaml")).find("urdf: my_arm.urdf"), std::string::npos);
 }
 
-TEST(DefaultStudy, NoArgumentsRunsThePaperStudyAndCtrlCStopsIt) {
+TEST(DefaultStudy, RunWithoutAStudyRunsThePaperStudyAndCtrlCStopsIt) {
   TempDir dir("default");
   // SIGINT once its progress shows (within 60 s; on a loaded machine a fixed delay could come before
   // the search starts): the embedded study takes minutes, and stops cleanly with 130
   const testing::CommandResult r = run_script(dir.path().string(),
-                                              "$W 2>err & pid=$!; for i in $(seq 600); do grep -q 226005 err && break; sleep 0.1; done; "
+                                              "$W run 2>err & pid=$!; for i in $(seq 600); do grep -q 226005 err && break; sleep 0.1; done; "
                                               "kill -INT $pid; wait $pid; code=$?; cat err >&2; exit $code");
   EXPECT_EQ(r.exit_code, 130) << r.err;
   EXPECT_NE(r.err.find("running the embedded default, the paper's UR3 study"), std::string::npos) << r.err;
@@ -85,6 +85,63 @@ TEST(DefaultStudy, NoArgumentsRunsThePaperStudyAndCtrlCStopsIt) {
   EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir.file("reports/ur3-paper-study/results.json")));
   for (const auto& e : fs::directory_iterator("/tmp")) EXPECT_EQ(e.path().filename().string().rfind("wearplace-default-", 0) == 0 && fs::is_empty(e.path()), false);
+}
+
+// `wearplace` alone runs nothing: a short usage with every command, and where the paper study is
+TEST(Usage, NoArgumentsPrintsTheCommandsAndHowToRunThePaperStudy) {
+  const testing::CommandResult r = run("");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("usage: wearplace COMMAND", 0), 0u) << r.out;
+  for (const char* command : {"torques", "path", "cell", "run", "report", "diff", "init", "validate", "inspect"})
+    EXPECT_NE(r.out.find(fmt::format("\n  {} ", command)), std::string::npos) << command << "\n" << r.out;
+  EXPECT_NE(r.out.find("`wearplace run` runs the paper's UR3 study"), std::string::npos) << r.out;
+  EXPECT_EQ(r.err, "");
+}
+
+TEST(Usage, HelpNamesACommandsOptionsWithPlaceholdersThatNameTheThing) {
+  const testing::CommandResult r = run("help run");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* line : {"--out DIR", "--threads N", "--spacing M", "--fail-on-change PCT", "--keep N", "-q,--quiet"})
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << "\n" << r.out;
+  for (const char* type : {"TEXT", "FLOAT", "INT", "NONNEGATIVE"}) EXPECT_EQ(r.out.find(type), std::string::npos) << type << "\n" << r.out;
+  EXPECT_EQ(run("help").exit_code, 0);
+  const testing::CommandResult bad = run("help ruin");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("error: no command 'ruin' (did you mean 'run'?)"), std::string::npos) << bad.err;
+}
+
+TEST(Usage, OptionErrorsStartWithErrorAndSuggestTheNearestOption) {
+  const testing::CommandResult r = run("run " + source_path("tests/data/small_study.yaml") + " --threds 2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err.rfind("error: unknown option '--threds' for `wearplace run` (did you mean '--threads'?)", 0), 0u) << r.err;
+  const testing::CommandResult keep = run("run --keep -1");
+  EXPECT_EQ(keep.exit_code, 2);
+  EXPECT_EQ(keep.err.rfind("error: --keep: '-1' is not a number of 0 or more", 0), 0u) << keep.err;
+  const testing::CommandResult missing = run("inspect " + source_path("tests/data/small_study.yaml"));
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_EQ(missing.err.rfind("error: ", 0), 0u) << missing.err;
+  EXPECT_NE(missing.err.find("`wearplace help inspect`"), std::string::npos) << missing.err;
+}
+
+// the run's lines as a log reads them: one thread in the singular, "done" at 100 % (never "? left"),
+// imp_WB and imp_AB explained, each loading note once
+TEST(Usage, ARunSaysOneThreadAndDoneAndExplainsTheImprovements) {
+  TempDir dir("words");
+  const testing::CommandResult r = run("run " + source_path("examples/workcell/study.yaml") + " -q --threads 1 --no-report --out " + dir.file("out"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("s on 1 thread\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\n  imp_WB: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\n  imp_AB: "), std::string::npos) << r.out;
+  EXPECT_EQ(r.err.find("search:"), std::string::npos) << "-q shows no progress: " << r.err;
+  const std::string note = "object 'fixture' (obstacle, stl)";
+  const std::size_t first = r.err.find(note);
+  ASSERT_NE(first, std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(note, first + 1), std::string::npos) << "a loading note printed twice:\n" << r.err;
+  const testing::CommandResult logged = run("run " + source_path("examples/workcell/study.yaml") + " --threads 2 --no-report --out " + dir.file("out"));
+  ASSERT_EQ(logged.exit_code, 0) << logged.err;
+  EXPECT_NE(logged.err.find("(100 %)"), std::string::npos) << logged.err;
+  EXPECT_NE(logged.err.find(", done\n"), std::string::npos) << logged.err;
+  EXPECT_EQ(logged.err.find("? left"), std::string::npos) << logged.err;
 }
 
 // On a terminal the progress is a bar redrawn in place on stderr; it ends its line before the summary
