@@ -1,6 +1,6 @@
 # One static library per stage (DESIGN.md, Layout); the command is a thin main on top.
 wearplace_module(core
-  SOURCES core/error.cpp core/diagnostics.cpp core/text.cpp core/spatial.cpp core/simd.cpp core/host.cpp
+  SOURCES core/error.cpp core/diagnostics.cpp core/text.cpp core/spatial.cpp core/simd.cpp core/host.cpp core/fault.cpp
   PUBLIC Eigen3::Eigen fmt::fmt)
 
 wearplace_module(io

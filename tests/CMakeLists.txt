@@ -4,10 +4,10 @@
 if(WEARPLACE_BUILD_TESTS)
   include(GoogleTest)
 
-  # KDL oracle: test-only, built from urdfdom directly
-  add_library(wearplace_oracles STATIC oracles/kdl_oracle.cpp)
+  # the dynamics oracles, test-only: KDL (built from urdfdom directly) and MuJoCo (its own URDF importer)
+  add_library(wearplace_oracles STATIC oracles/kdl_oracle.cpp oracles/mujoco_oracle.cpp)
   target_include_directories(wearplace_oracles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(wearplace_oracles PUBLIC Eigen3::Eigen PRIVATE wearplace_kdl wearplace_urdfdom wearplace_options)
+  target_link_libraries(wearplace_oracles PUBLIC Eigen3::Eigen PRIVATE wearplace_kdl wearplace_urdfdom mujoco::mujoco wearplace_options)
 
   # every test program labelled `unit`, for the sanitizer build (`cmake --build ... --target unit_tests`)
   add_custom_target(unit_tests)
@@ -44,6 +44,7 @@ if(WEARPLACE_BUILD_TESTS)
     LIBS wearplace_kinematics wearplace_oracles wearplace_path)
   wearplace_test(test_cell LABEL unit SOURCES cell/test_mesh.cpp cell/test_distance.cpp cell/test_clearance.cpp cell/test_cell_file.cpp
     LIBS wearplace_cell)
+  wearplace_test(test_problem LABEL unit SOURCES problem/test_problem.cpp LIBS wearplace_problem)
   wearplace_test(test_wear LABEL unit SOURCES search/test_wear.cpp LIBS wearplace_search)
   # whole searches of small studies: labelled integration (seconds each; too slow under the sanitizers)
   wearplace_test(test_search LABEL integration SOURCES search/test_search.cpp

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/fault.hpp"
 
 namespace wearplace {
 
@@ -119,7 +120,14 @@ DynamicsModel::DynamicsModel(const RobotModel& robot, const DynamicsOptions& opt
   m.system.realizeTopology();
   m.default_state = m.system.getDefaultState();
   m.system.realizeModel(m.default_state);
-  m.newton_euler.emplace(robot, options);
+  if (fault_injected("newton-euler-inertia")) {
+    // the Newton-Euler alone gets a wrong inertia, so that a test sees the check below stop the run
+    RobotModel wrong = robot;
+    wrong.bodies.back().mass_properties.I_Bcm *= 1.5;
+    m.newton_euler.emplace(wrong, options);
+  } else {
+    m.newton_euler.emplace(robot, options);
+  }
   check_newton_euler(m, robot);
 }
 

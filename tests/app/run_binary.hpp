@@ -14,11 +14,11 @@ struct CommandResult {
   std::string out, err;
 };
 
-// runs the binary with `args` in the working directory `cwd`
-inline CommandResult run_in(const std::string& cwd, const std::string& args) {
+// runs the binary with `args` in the working directory `cwd`; `env`: assignments put before it
+inline CommandResult run_in(const std::string& cwd, const std::string& args, const std::string& env = "") {
   TempDir dir("cli");
-  const std::string cmd = "cd '" + cwd + "' && " + std::string(WEARPLACE_BINARY) + " " + args + " >" + dir.file("out") +
-                          " 2>" + dir.file("err");
+  const std::string cmd = "cd '" + cwd + "' && " + env + (env.empty() ? "" : " ") + std::string(WEARPLACE_BINARY) + " " + args + " >" +
+                          dir.file("out") + " 2>" + dir.file("err");
   const int status = std::system(cmd.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -27,6 +27,6 @@ inline CommandResult run_in(const std::string& cwd, const std::string& args) {
   return r;
 }
 
-inline CommandResult run(const std::string& args) { return run_in(".", args); }
+inline CommandResult run(const std::string& args, const std::string& env = "") { return run_in(".", args, env); }
 
 }  // namespace wearplace::testing

@@ -99,6 +99,26 @@ TEST(RunCommand, BadInputAndAForeignFolderExitWithTwoAndLeaveItAlone) {
     EXPECT_EQ(e.path().filename().string().find(".writing"), std::string::npos) << e.path();
 }
 
+// The Newton-Euler terms are checked against Simbody's whenever a dynamics model is built: a wrong
+// inertia in ours alone (an injected fault, core/fault.hpp) stops the run as a bug (exit 1), before any
+// search, and the previous output stays
+TEST(RunCommand, ANewtonEulerThatDisagreesWithSimbodyStopsTheRunAsABug) {
+  TempDir dir("fault");
+  write_text(dir.file("study.yaml"), study("{min: [-0.1, 0.2, -0.4], max: [0.1, 0.4, -0.2]}"));
+  ASSERT_EQ(run("run " + dir.file("study.yaml") + " --out " + dir.file("out") + " -q --no-report").exit_code, 0);
+  const std::string before = testing::read_text(dir.file("out/results.json"));
+  const testing::CommandResult r =
+      run("run " + dir.file("study.yaml") + " --out " + dir.file("out") + " -q --no-report", "WEARPLACE_FAULT=newton-euler-inertia");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("internal check failed: the dynamics term"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("by our Newton-Euler and"), std::string::npos) << r.err;
+  EXPECT_EQ(testing::read_text(dir.file("out/results.json")), before);
+  for (const auto& e : std::filesystem::directory_iterator(dir.path()))
+    EXPECT_EQ(e.path().filename().string().find(".writing"), std::string::npos) << e.path();
+  // without the fault the same run passes the check
+  EXPECT_EQ(run("run " + dir.file("study.yaml") + " --out " + dir.file("out") + " -q --no-report").exit_code, 0);
+}
+
 }  // namespace
 }  // namespace wearplace
 

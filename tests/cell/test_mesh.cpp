@@ -33,7 +33,7 @@ TEST(Mesh, OneBoxInEveryFormatUnitAndUpAxisGivesOneWorldBoundingBox) {
   // (tests/data/meshes/make_meshes.py writes the same box in each)
   for (const Case& c : {Case{"box_mm.stl", 0.001, {}}, Case{"box_mm_ascii.stl", 0.001, {}}, Case{"box_m.obj", 1.0, {}},
                         Case{"box_in_zup.dae", {}, {}}, Case{"box_m_yup.dae", {}, {}}, Case{"box.gltf", {}, {}},
-                        Case{"box_mm.3mf", {}, {}}}) {
+                        Case{"box_mm.3mf", {}, {}}, Case{"box_mm_quads.ply", 0.001, {}}, Case{"box_m.ply", 1.0, {}}}) {
     SCOPED_TRACE(c.file);
     MeshInfo info;
     Diagnostics d;

@@ -4,6 +4,7 @@
 
 #include "kinematics/forward_kinematics.hpp"
 #include "oracles/kdl_oracle.hpp"
+#include "oracles/mujoco_oracle.hpp"
 #include "robot/urdf_loader.hpp"
 #include "support/allocation_counter.hpp"
 #include "test_arms.hpp"
@@ -79,6 +80,44 @@ TEST(InverseDynamics, AgreesWithKdlOnRandomStates) {
     std::printf("[ figures  ] %s: worst relative difference to KDL over 1000 states: %.3g\n", arm.model.name.c_str(),
                 worst);
     EXPECT_LT(worst, 1e-9) << arm.model.name;
+  }
+}
+
+// MuJoCo reads the URDF with an importer of its own (fixed links fused into their parents, each body's
+// inertia kept in principal axes found by an iterative eigen solve): a second oracle that shares no
+// code with KDL's or ours. On the tilted arm's rotated and fused inertias its principal axes leave a few
+// 1e-9 of the torques; its gravity torques (masses and centres of mass alone) agree to rounding there,
+// which places the difference in MuJoCo's inertia axes.
+TEST(InverseDynamics, AgreesWithMujocoOnRandomStates) {
+  struct Case {
+    Arm arm;
+    double tolerance;          // of the torques at random states
+    double gravity_tolerance;  // of the torques at rest
+  };
+  for (const Case& c : {Case{ur3_arm(), 1e-12, 1e-12}, Case{tilted_arm(), 1e-8, 1e-12}}) {
+    const Arm& arm = c.arm;
+    const testing::MujocoOracle mujoco(arm.urdf_text, joint_names(arm.model));
+    const Vector3 g(0.4, -1.3, -9.7);
+    DynamicsOptions options;
+    options.gravity_R = g;
+    const DynamicsModel model(arm.model, options);
+    DynamicsData data(model);
+    const int n = model.dof();
+    VectorX tau(n);
+    const VectorX zero = VectorX::Zero(n);
+    RandomStates random(1998);
+    double worst = 0.0, worst_at_rest = 0.0;
+    for (int s = 0; s < 1000; ++s) {
+      const VectorX q = random.uniform(n, M_PI), qd = random.uniform(n, 3.0), qdd = random.uniform(n, 10.0);
+      calc_inverse_dynamics(model, data, q, qd, qdd, tau);
+      worst = std::max(worst, relative_error(tau, mujoco.inverse_dynamics(q, qd, qdd, g), 1e-3));
+      calc_inverse_dynamics(model, data, q, zero, zero, tau);
+      worst_at_rest = std::max(worst_at_rest, relative_error(tau, mujoco.inverse_dynamics(q, zero, zero, g), 1e-3));
+    }
+    std::printf("[ figures  ] %s: worst relative difference to MuJoCo over 1000 states: %.3g (at rest: %.3g)\n", arm.model.name.c_str(),
+                worst, worst_at_rest);
+    EXPECT_LT(worst, c.tolerance) << arm.model.name;
+    EXPECT_LT(worst_at_rest, c.gravity_tolerance) << arm.model.name;
   }
 }
 

@@ -1,5 +1,6 @@
 #include "kinematics/arm_lanes.hpp"
 
+#include <cstdio>
 #include <cstring>
 #include <string>
 #include <utility>
@@ -167,6 +168,7 @@ TEST(ArmLanes, GiveEachStateTheSameBitsAloneAndInLanesOfFour) {
   // near the wrist singularity, whose blocks fail and which invert6 finishes. The four lanes with
   // AVX2 (where this CPU has it) and in SSE2 pairs.
   const testing::Arm arm = testing::ur3_arm();
+  if (!simd::cpu_has_avx2()) std::fprintf(stderr, "NOTE: this CPU has no AVX2; only the SSE2 pairs are checked against single states\n");
   RandomStates random(9);
   for (int round = 0; round < 40; ++round) {
     const bool baseline = round % 2 == 1;

@@ -1,5 +1,6 @@
 #include "kinematics/path_kinematics.hpp"
 
+#include <cstdio>
 #include <cstring>
 
 #include <fmt/format.h>
@@ -161,6 +162,9 @@ TEST(PathKinematics, TheBranchesAreTheSameBitsWithAvx2LanesAndWithSse2Pairs) {
   // SSE2 pairs) must give every branch the same outcome and the same q, q', q'' bit for bit
   const RobotModel ur3 = load_robot("ur3");
   ASSERT_TRUE(ArmLanes::supports(KinematicsData(ur3)));
+  // without AVX2 both runs take the SSE2 pairs: the comparison then checks nothing across widths
+  if (!simd::cpu_has_avx2())
+    std::fprintf(stderr, "NOTE: this CPU has no AVX2; the 4-lane kernel is not run and the comparison is of the SSE2 pairs with themselves\n");
   auto same = [](const std::vector<JointVector>& a, const std::vector<JointVector>& b) {
     if (a.size() != b.size()) return false;
     for (std::size_t k = 0; k < a.size(); ++k)

@@ -344,12 +344,74 @@ TEST(Search, StatisticsFollowTheirDefinitions) {
   ASSERT_TRUE(s.imp_reference_pct);
   EXPECT_NEAR(*s.imp_reference_pct, 100 * (1 - lo / s.reference_record->wear.ff), 1e-12);
   EXPECT_GE(*s.imp_reference_pct, 0.0);
-  // robustness: B's neighbours on this 3 x 3 x 3 grid
-  EXPECT_GE(s.robustness.neighbours, 7);
-  EXPECT_LE(s.robustness.ff_min, s.best->record->wear.ff);
   // the task of one trajectory is that trajectory
   EXPECT_EQ(r.task.valid, s.valid);
   EXPECT_NEAR(r.task.best->wear.ff, lo, 1e-12 * lo);
+}
+
+// The robustness of B against a brute-force count over the grid: every point within one step on every
+// axis (26 at most), at B's mounting and yaw, how many are not valid, and ff over B and the valid ones.
+// The grid is chosen so that B has invalid neighbours and worse valid ones, so each count is tested.
+TEST(Search, RobustnessCountsBsGridNeighboursByBruteForce) {
+  StudySpec s = study("  spacing: 0.05\n  region: {min: [-0.2, -0.45, -0.45], max: [0.2, -0.05, -0.25]}\n  yaw_deg: [0, 20]");
+  add_post(s);
+  const SearchResults r = run_search(s, {});
+  const PreparedProblem& p = *r.problem;
+  auto check = [&](const Statistics& st, auto valid, auto ff) {
+    ASSERT_TRUE(st.best);
+    const Candidate b = r.candidate(st.best->candidate);
+    const std::array<long, 3> bi = p.grid.points[static_cast<std::size_t>(b.point)].index;
+    Robustness expected;
+    expected.ff_min = expected.ff_max = ff(st.best->candidate);
+    for (long c = 0; c < static_cast<long>(p.candidate_count()); ++c) {
+      const Candidate other = r.candidate(c);
+      const std::array<long, 3> oi = p.grid.points[static_cast<std::size_t>(other.point)].index;
+      const bool near = std::abs(oi[0] - bi[0]) <= 1 && std::abs(oi[1] - bi[1]) <= 1 && std::abs(oi[2] - bi[2]) <= 1;
+      if (!near || other.point == b.point || other.mounting != b.mounting || other.yaw != b.yaw) continue;
+      ++expected.neighbours;
+      if (!valid(c)) {
+        ++expected.invalid;
+        continue;
+      }
+      expected.ff_min = std::min(expected.ff_min, ff(c));
+      expected.ff_max = std::max(expected.ff_max, ff(c));
+    }
+    EXPECT_EQ(st.robustness.neighbours, expected.neighbours) << st.name;
+    EXPECT_EQ(st.robustness.invalid, expected.invalid) << st.name;
+    EXPECT_EQ(st.robustness.ff_min, expected.ff_min) << st.name;
+    EXPECT_EQ(st.robustness.ff_max, expected.ff_max) << st.name;
+    // the grid makes every count matter
+    EXPECT_GT(expected.invalid, 0) << st.name;
+    EXPECT_GT(expected.neighbours - expected.invalid, 0) << st.name;
+    EXPECT_GT(expected.ff_max, ff(st.best->candidate)) << st.name;
+  };
+  check(r.trajectories[0], [&](long c) { return r.record(c, 0).status == Rejection::kValid; }, [&](long c) { return r.record(c, 0).wear.ff; });
+  check(r.task, [&](long c) { return r.record(c, 0).status == Rejection::kValid; },
+        [&](long c) { return r.task_wear[static_cast<std::size_t>(c)].ff; });
+}
+
+// A base yaw of the UR is an offset of q1 (DESIGN.md, Conventions): with collisions off, every location
+// valid at both yaws has the same wear at both, to rounding
+TEST(Search, ABaseYawIsAnOffsetOfJointOne) {
+  const SearchResults r = run_search(study("  spacing: 0.05\n  region: {min: [-0.2, -0.45, -0.45], max: [0.2, -0.05, -0.25]}\n  yaw_deg: [0, 40, -75]",
+                                           "dt: 0.008\n  collisions: false"),
+                                     {});
+  const PreparedProblem& p = *r.problem;
+  ASSERT_EQ(p.study.search.yaw.size(), 3u);
+  long compared = 0;
+  for (long c = 0; c + 2 < static_cast<long>(p.candidate_count()); c += 3) {
+    const Record& at0 = r.record(c, 0);
+    for (long y = 1; y < 3; ++y) {
+      const Record& turned = r.record(c + y, 0);
+      ASSERT_EQ(r.candidate(c + y).point, r.candidate(c).point);
+      if (at0.status != Rejection::kValid || turned.status != Rejection::kValid) continue;
+      ++compared;
+      EXPECT_NEAR(turned.wear.ff, at0.wear.ff, 1e-9 * at0.wear.ff) << c;
+      EXPECT_EQ(turned.branch, at0.branch) << c;
+      for (int j = 0; j < 6; ++j) EXPECT_NEAR(turned.wear.w[j], at0.wear.w[j], 1e-9 * at0.wear.ff + 1e-15) << c << " joint " << j + 1;
+    }
+  }
+  EXPECT_GT(compared, 20);
 }
 
 TEST(Search, RejectionsAreMappedByReason) {

@@ -99,6 +99,27 @@ def three_mf(name, vs):
             info = zipfile.ZipInfo(n, date_time=(2026, 1, 1, 0, 0, 0))
             z.writestr(info, text)
 
+def ply_ascii_quads(name, vs):
+    # the box's faces as quads, as CAD exporters write PLY: the loader triangulates them
+    with open(name, "w") as f:
+        f.write("ply\nformat ascii 1.0\ncomment wearplace test box\n")
+        f.write(f"element vertex {len(vs)}\nproperty float x\nproperty float y\nproperty float z\n")
+        f.write(f"element face {len(QUADS)}\nproperty list uchar int vertex_indices\nend_header\n")
+        for v in vs:
+            f.write("%.9g %.9g %.9g\n" % v)
+        for q in QUADS:
+            f.write("4 %d %d %d %d\n" % q)
+
+def ply_binary(name, vs):
+    with open(name, "wb") as f:
+        f.write(b"ply\nformat binary_little_endian 1.0\n")
+        f.write(f"element vertex {len(vs)}\nproperty float x\nproperty float y\nproperty float z\n".encode())
+        f.write(f"element face {len(T)}\nproperty list uchar int vertex_indices\nend_header\n".encode())
+        for v in vs:
+            f.write(struct.pack("<3f", *v))
+        for t in T:
+            f.write(struct.pack("<B3i", 3, *t))
+
 stl_binary("box_mm.stl", scaled(0.001))
 stl_ascii("box_mm_ascii.stl", scaled(0.001))
 obj("box_m.obj", scaled(1.0))
@@ -106,3 +127,5 @@ dae("box_in_zup.dae", scaled(0.0254), 0.0254, "inch", "Z_UP")
 dae("box_m_yup.dae", scaled(1.0, yup=True), 1, "meter", "Y_UP")
 gltf("box.gltf", scaled(1.0, yup=True))
 three_mf("box_mm.3mf", scaled(0.001))
+ply_ascii_quads("box_mm_quads.ply", scaled(0.001))
+ply_binary("box_m.ply", scaled(1.0))
