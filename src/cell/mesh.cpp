@@ -142,7 +142,7 @@ TriangleMesh load_mesh(const MeshImport& import, MeshInfo& info, Diagnostics& di
   Assimp::Importer importer;
   // the up axis of a DAE file is applied by assimp (to y up) unless the study gives its own
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, import.up_axis.has_value());
-  // JoinIdenticalVertices would be 95 % of the load time, and collision does not need shared vertices
+  // no JoinIdenticalVertices: it dominates the load time (DESIGN.md, traps), and collision needs no shared vertices
   const aiScene* scene = importer.ReadFile(import.file, aiProcess_Triangulate);
   if (!scene || !scene->mRootNode) {
     fail(import, fmt::format("assimp could not read it: {}", importer.GetErrorString()),

@@ -77,8 +77,8 @@ void calc_inverse_dynamics(const DynamicsModel& model, DynamicsData& data, const
 // qdd = q_s s_ddot + q_ss s_dot^2 (q_s = dq/ds, q_ss = d2q/ds2), the joint forces are
 //   tau = a s_ddot + b s_dot^2 + g,
 // a = M(q) q_s, b = M(q) q_ss + c(q, q_s) (c: the Coriolis and centrifugal forces, quadratic in the speeds),
-// g = the joint forces that hold gravity (with the payload). By the recursive Newton-Euler (one pose,
-// a pass per term), about a tenth of one Simbody calc_inverse_dynamics. Vectors have dof() entries.
+// g = the joint forces that hold gravity (with the payload). By our recursive Newton-Euler (one pose,
+// a pass per term), checked against Simbody when the model is built. Vectors have dof() entries.
 // `with_a` false: a is set to zero and its product (M q_s) is not made, for a sample where every
 // timing has s_ddot = 0 (a s_ddot is then zero anyway).
 void calc_path_dynamics_terms(const DynamicsModel& model, DynamicsData& data, const Eigen::Ref<const VectorX>& q,

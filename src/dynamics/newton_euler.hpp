@@ -2,11 +2,10 @@
 // Internal to src/dynamics: the path terms a, b, g of calc_path_dynamics_terms and the process wrench's
 // term, by a recursive Newton-Euler of our own. No Simbody here, and this file is compiled as usual.
 //
-// Why: the search needs the terms at every dynamics sample of every branch it follows, and Simbody's
-// general machinery (state caches, stage checks, Debian's build keeps its debug checks) cost about ten
-// times the arithmetic of a 6-joint chain (docs/PERFORMANCE.md). Simbody stays the reference: every
-// DynamicsModel compares these terms with Simbody's when it is built (inverse_dynamics.cpp) and refuses
-// to run on a disagreement, and the tests compare both engines and KDL on random states.
+// Why: the search needs the terms at every dynamics sample of every branch it follows, where Simbody's
+// general machinery costs many times the arithmetic of a 6-joint chain (docs/PERFORMANCE.md). Simbody
+// stays the reference: every DynamicsModel compares these terms with Simbody's when it is built
+// (inverse_dynamics.cpp) and refuses to run on a disagreement.
 //
 // Every vector is in the root frame R; body i + 1 is the child of joint i (the chain of RobotModel).
 

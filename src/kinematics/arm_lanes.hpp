@@ -1,19 +1,9 @@
 #pragma once
-// The tracker's evaluation of a 6-joint arm, for several arm states at once.
-//
-// At every sample the path tracker evaluates each branch it follows at a predicted q: forward
-// kinematics, the tip Jacobian J, the inverse of the scaled Jacobian S = diag(I / reach, I) J, the
-// Newton step towards the sample's pose, the joint rates and accelerations (the bias acceleration
-// Jdot qdot by the forward recursion of calc_tip_bias_acceleration). The branches are independent, so
-// they go through the same arithmetic side by side in SIMD lanes (4 doubles with AVX2 where the CPU
-// has it, else 2 with SSE2). Each lane does exactly the operations a single state does alone, in the
-// same order, and no operation mixes lanes: a state's numbers are the same bit for bit whether it is
-// evaluated alone or with others, and on any x86-64 CPU (the lane arithmetic is compiled without
-// fused multiply-adds).
-//
-// It takes arms whose 6 joints all turn about z of joint frames that their parents' frames carry over
-// unturned or turned by quarter turns (KinematicsData::Link::mapped): the built-in UR3, and URDFs that
-// write pi/2 to full precision (one rounded to 1.57079632679 is not a quarter turn: AxisMap).
+// The tracker's evaluation of a 6-joint arm for several states at once: forward kinematics, the tip
+// Jacobian, S^-1 of the scaled Jacobian, the Newton step, the joint rates and accelerations, in SIMD
+// lanes (core/simd_lanes.hpp), each state with the bits it would have alone (docs/kinematics.md).
+// It takes arms whose 6 joints turn about z of joint frames their parents carry over unturned or by
+// quarter turns (KinematicsData::Link::mapped), as the built-in UR3 and URDFs that write pi/2 in full.
 
 #include "kinematics/arm_lanes_types.hpp"
 #include "kinematics/joint_rates.hpp"

@@ -219,6 +219,12 @@ class BranchTracker {
                 std::vector<SharedBranchResult>& out)
       : r_(request),
         model_(request.model),
+        points_(request.points),
+        timings_(request.timings),
+        checks_(request.checks),
+        ur_(request.ur),
+        extra_(request.extra),
+        solved_ddq_(request.solved_ddq),
         n_(model_.dof()),
         T_(request.timings.size()),
         reach_(arm_reach(model_)),
@@ -232,14 +238,14 @@ class BranchTracker {
         out_(out) {}
 
   void run() {
-    if (r_.points.empty()) {
+    if (points_.empty()) {
       out_.clear();
       return;
     }
     start_branches();
     prepare_evaluations();
-    std::size_t ready = r_.source ? 1 : r_.points.size();  // points made so far
-    for (std::size_t k = 0; k < r_.points.size(); ++k) {
+    std::size_t ready = r_.source ? 1 : points_.size();  // points made so far
+    for (std::size_t k = 0; k < points_.size(); ++k) {
       if (k >= ready) ready = r_.source->prepare(k);
       if (!begin_sample(k)) break;
       if (k > 0) {
@@ -256,12 +262,12 @@ class BranchTracker {
   // --- set-up
 
   // without a tool the TCP is the tip: no product (with the identity it would give the same numbers)
-  Pose tip_pose(std::size_t k) const { return tcp_is_tip_ ? r_.points[k].X_BaseTcp : Pose(r_.points[k].X_BaseTcp * X_TcpTip_); }
+  Pose tip_pose(std::size_t k) const { return tcp_is_tip_ ? points_[k].X_BaseTcp : Pose(points_[k].X_BaseTcp * X_TcpTip_); }
 
   // one branch per solution at the first sample, each into an element of `out` (buffers reused)
   void start_branches() {
     std::vector<IkSolution>& starts = buf_.starts;
-    starts = solutions_at<Vec>(model_, r_.ur, tip_pose(0), nullptr);
+    starts = solutions_at<Vec>(model_, ur_, tip_pose(0), nullptr);
     while (out_.size() > starts.size()) {
       spare_.push_back(std::move(out_.back()));
       out_.pop_back();
@@ -288,9 +294,9 @@ class BranchTracker {
       b.q.clear();
       b.dq.clear();
       b.ddq.clear();
-      b.q.reserve(r_.points.size());
-      b.dq.reserve(r_.points.size());
-      b.ddq.reserve(r_.points.size());
+      b.q.reserve(points_.size());
+      b.dq.reserve(points_.size());
+      b.ddq.reserve(points_.size());
       t.following.assign(T_, 1);
       t.limits_count.assign(T_, 0);
       t.q_prev = starts[i].q;
@@ -316,7 +322,7 @@ class BranchTracker {
       t.newton_try = false;
       t.one_step = false;
     }
-    if (r_.extra) r_.extra->begin(buf_.branches.size());
+    if (extra_) extra_->begin(buf_.branches.size());
   }
 
   // each branch's evaluation (its own forward kinematics, Jacobian, S^-1, Newton step and rates): in
@@ -353,9 +359,9 @@ class BranchTracker {
 
   // this sample's target; false once no branch is followed
   bool begin_sample(std::size_t k) {
-    const PathPoint& point = r_.points[k];
+    const PathPoint& point = points_[k];
     X_tip_ = tip_pose(k);
-    du_last_ = k > 0 ? point.u - r_.points[k - 1].u : 0.0;
+    du_last_ = k > 0 ? point.u - points_[k - 1].u : 0.0;
     inv_du_last_ = du_last_ > 0.0 ? 1.0 / du_last_ : 0.0;
     // the closed form for the live branches, solved when a branch first needs it in this sample; all 8
     // where a branch's nearest solution carries another name or is not close (two roots meeting)
@@ -384,14 +390,14 @@ class BranchTracker {
     // whether some branch may read the first step's accelerations: one whose sample, if that step
     // takes it, does not extrapolate q'' (where the step is not taken, the branch is evaluated again)
     bool accelerations = false;
-    const double du = r_.points[k].u - r_.points[k - 1].u;
+    const double du = points_[k].u - points_[k - 1].u;
     for (Branch<N>& tr : buf_.branches) {
       tr.newton_try = false;
       if (!tr.live) continue;
       tr.q_pred = tr.q_prev + tr.dq_prev * du + 0.5 * tr.ddq_prev * du * du;
       // |sin q5| < 1e-3, without the sine: q5 within asin(1e-3) of 0 or of +-pi
       const double q5 = std::abs(wrap_to_pi(tr.q_prev[4]));
-      tr.wrist_singular = r_.ur && (q5 < kWristSingular || M_PI - q5 < kWristSingular);
+      tr.wrist_singular = ur_ && (q5 < kWristSingular || M_PI - q5 < kWristSingular);
       tr.newton_try = !tr.wrist_singular && tr.lower_prev >= kNewtonMeasure;
       if (!tr.newton_try) continue;
       // to third order where the last two samples give the third derivative by their difference
@@ -433,13 +439,13 @@ class BranchTracker {
     joint_rates(tr, ev, k);
     if (!check_timings(tr, k)) return;
     if (exact_ && measure_ < threshold()) {
-      stop_all(tr, Rejection::kSingularity, fmt::format("singularity measure {:.3g} < {:.3g}", measure_, r_.checks.singularity_threshold), true);
+      stop_all(tr, Rejection::kSingularity, fmt::format("singularity measure {:.3g} < {:.3g}", measure_, checks_.singularity_threshold), true);
       return;
     }
-    if (r_.extra) {
+    if (extra_) {
       Rejection why = Rejection::kValid;
       std::string detail;
-      if (!r_.extra->accept(static_cast<std::size_t>(&tr - buf_.branches.data()), k, q_, *ev.data, why, detail)) {
+      if (!extra_->accept(static_cast<std::size_t>(&tr - buf_.branches.data()), k, q_, *ev.data, why, detail)) {
         stop_all(tr, why, detail, true);
         return;
       }
@@ -469,16 +475,16 @@ class BranchTracker {
       }
     }
     // near the wrist singularity the closed form needs this branch's own q6
-    const bool own = !r_.ur || tr.wrist_singular;
+    const bool own = !ur_ || tr.wrist_singular;
     if (!own) solve_common();
     buf_.mine.clear();
-    if (own) buf_.mine = solutions_at(model_, r_.ur, X_tip_, &tr.q_prev);
+    if (own) buf_.mine = solutions_at(model_, ur_, X_tip_, &tr.q_prev);
     double best = 1e300;
     const IkSolution* chosen = nearest(own ? buf_.mine : buf_.common, tr.q_pred, best);
     // all 8 also where the branch's own solution is not close to its prediction (1e-4 rad; a smooth
     // path at 125 Hz predicts to about 1e-8): there another branch's root may be nearer
     if (!own && live_ != kAllUrBranches && (!chosen || chosen->branch != tr.b->name || best > 1e-4)) {
-      if (buf_.common_all.empty()) solve_ur_ik(model_, *r_.ur, X_tip_, buf_.common_all, 0.0);
+      if (buf_.common_all.empty()) solve_ur_ik(model_, *ur_, X_tip_, buf_.common_all, 0.0);
       chosen = nearest(buf_.common_all, tr.q_pred, best);
     }
     if (!chosen) {
@@ -494,7 +500,7 @@ class BranchTracker {
   void solve_common() {
     if (solved_) return;
     solved_ = true;
-    solve_ur_ik(model_, *r_.ur, X_tip_, buf_.common, 0.0, 0.0, live_);
+    solve_ur_ik(model_, *ur_, X_tip_, buf_.common, 0.0, 0.0, live_);
     if (live_ == kAllUrBranches) buf_.common_all = buf_.common;
   }
 
@@ -517,7 +523,7 @@ class BranchTracker {
     return chosen;
   }
 
-  double threshold() const { return r_.checks.singularity ? r_.checks.singularity_threshold : 0.0; }
+  double threshold() const { return checks_.singularity ? checks_.singularity_threshold : 0.0; }
 
   // The singularity measure, or bounds of it, from S^-1: 1 / |S^-1|_F <= sigma_min <= sqrt(6) / |S^-1|_F.
   // The exact measure (an eigen solve) only where the bounds cannot decide the check, and for the least
@@ -566,7 +572,7 @@ class BranchTracker {
   // Where the caller needs q'' only at marked samples, an unmarked sample solved by one Newton step
   // right after another such sample whose q'' was solved takes q'' from the third derivative instead.
   bool may_extrapolate(const Branch<N>& tr, std::size_t k) const {
-    return r_.solved_ddq && tr.newton_prev && tr.has_dddq && tr.ddq_solved && !(*r_.solved_ddq)[k] && !(*r_.solved_ddq)[k - 1];
+    return solved_ddq_ && tr.newton_prev && tr.has_dddq && tr.ddq_solved && !(*solved_ddq_)[k] && !(*solved_ddq_)[k - 1];
   }
 
   // q' and q'' with respect to u (the bias acceleration is quadratic in the joint rates)
@@ -584,7 +590,7 @@ class BranchTracker {
       } else {
         bias = calc_tip_bias_acceleration(model_, *ev.data, dq_, p_TipTcp_);
       }
-      const Vector6 ddq6 = ev.S_inv * scale_rows(r_.points[k].A_u - bias);
+      const Vector6 ddq6 = ev.S_inv * scale_rows(points_[k].A_u - bias);
       ddq_ = ddq6;
     }
   }
@@ -597,7 +603,7 @@ class BranchTracker {
     if (k > 0) step_ = q_ - tr.q_prev;
     for (std::size_t i = 0; i < T_; ++i) {
       if (!tr.following[i]) continue;
-      const PathTiming& timing = *r_.timings[i];
+      const PathTiming& timing = *timings_[i];
       if (k > 0) {
         const double dt = timing.t[k] - timing.t[k - 1];
         expected_ = ((tr.dq_prev * timing.ud[k - 1] + dq_ * timing.ud[k]) * 0.5) * dt;
@@ -610,7 +616,7 @@ class BranchTracker {
           continue;
         }
       }
-      if (r_.checks.speed_limits) {
+      if (checks_.speed_limits) {
         qd_ = dq_ * timing.ud[k];
         const auto fast = qd_.cwiseAbs().array() > omega_limit_.array();
         if (fast.any()) {
@@ -637,7 +643,7 @@ class BranchTracker {
     b.q.emplace_back(q_);
     b.dq.emplace_back(dq_);
     // (the stores of the per-sample arrays are much of the tracker's memory traffic)
-    if (!r_.solved_ddq || (*r_.solved_ddq)[k]) b.ddq.emplace_back(ddq_);
+    if (!solved_ddq_ || (*solved_ddq_)[k]) b.ddq.emplace_back(ddq_);
     tr.has_dddq = du_last_ > 0.0;
     if (tr.has_dddq) tr.dddq_prev = (ddq_ - tr.ddq_prev) * inv_du_last_;
     tr.q_prev = q_;
@@ -663,7 +669,7 @@ class BranchTracker {
     TrackedTrajectory& on = tr.b->on[i];
     on.status = why;
     on.failed_sample = static_cast<int>(k_);
-    on.failed_time = r_.timings[i]->t[k_];
+    on.failed_time = timings_[i]->t[k_];
     on.detail = detail;
     on.min_singularity_measure = tr.minimum.value();
     tr.following[i] = 0;
@@ -759,12 +765,12 @@ class BranchTracker {
     for (std::size_t i = 0; i < T_; ++i) {
       TrackedTrajectory& on = b.on[i];
       if (tr.following[i]) {
-        tr.limits_count[i] = r_.points.size();
+        tr.limits_count[i] = points_.size();
         on.min_singularity_measure = tr.minimum.value();
       }
       // the 2 pi offsets that fit, or the first sample outside
       JointVector shift = JointVector::Zero(n_);
-      if (r_.checks.position_limits) {
+      if (checks_.position_limits) {
         if (fitted_count != tr.limits_count[i]) {
           fitted_detail.clear();
           fitted_bad = fit_position_limits(model_, b.q, tr.limits_count[i], fitted_shift, fitted_detail);
@@ -774,12 +780,12 @@ class BranchTracker {
         if (fitted_bad && (on.status == Rejection::kValid || *fitted_bad <= on.failed_sample)) {
           on.status = Rejection::kPositionLimit;
           on.failed_sample = *fitted_bad;
-          on.failed_time = r_.timings[i]->t[static_cast<std::size_t>(*fitted_bad)];
+          on.failed_time = timings_[i]->t[static_cast<std::size_t>(*fitted_bad)];
           on.detail = fitted_detail;
         }
       }
-      on.samples_done = on.status == Rejection::kValid ? static_cast<int>(r_.points.size()) : on.failed_sample;
-      if (on.status == Rejection::kValid && r_.checks.position_limits) valid_shift = shift;
+      on.samples_done = on.status == Rejection::kValid ? static_cast<int>(points_.size()) : on.failed_sample;
+      if (on.status == Rejection::kValid && checks_.position_limits) valid_shift = shift;
     }
     if (valid_shift)
       for (JointVector& q_k : b.q) q_k += *valid_shift;
@@ -790,6 +796,12 @@ class BranchTracker {
   // the call's inputs
   const TrackRequest& r_;
   const RobotModel& model_;
+  const std::vector<PathPoint>& points_;
+  const std::vector<const PathTiming*>& timings_;
+  const KinematicChecks checks_;
+  const std::optional<UrGeometry>& ur_;
+  SampleCheck* const extra_;
+  const std::vector<char>* const solved_ddq_;
   const int n_;
   const std::size_t T_;
   const double reach_, inv_reach_;  // (products, not quotients, at every sample)

@@ -140,7 +140,7 @@ struct TrackRequest {
   const std::vector<char>* solved_ddq = nullptr;
 };
 
-// Follows every branch of the first point for every timing (docs/kinematics.md, "Following a path").
+// Follows every branch of the first point for every timing (docs/kinematics.md, "Along a path").
 // A check that does not depend on speed (reach, singularity, the extra check) stops a branch for all
 // timings; a jump or a speed limit (judged in each timing's own time) only the timings that fail it; a
 // branch is followed while one timing still follows it. Each timing's result is what following it alone

@@ -303,7 +303,7 @@ std::string encode_png(const Image& image) {
   png_set_write_fn(png, &out, png_append, png_flush);
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  // zlib's default level: 9 took a third of the report's time for images 0.7 % smaller
+  // zlib's default level: 9 is far slower for images hardly smaller
   png_set_compression_level(png, 6);
   png_write_info(png, info);
   for (int y = 0; y < image.height; ++y)

@@ -192,8 +192,7 @@ void evaluate_branch_dynamics(const PreparedProblem& problem, const PreparedTraj
           // (a only where this trajectory accelerates: elsewhere its terms may not have been made)
           const std::array<double, 4>& wk = group.smooth_terms.weights[k];
           const double sdd = timing.udd[k], sd2 = timing.ud[k] * timing.ud[k];
-          // (node by node over the joints, each joint's sums in the stencil's order; b and g in one
-          // pass: two passes through a shared helper cost 2 % more instructions in the search)
+          // (node by node over the joints, each joint's sums in the stencil's order; b and g in one pass)
           double a[kMaxJointVector] = {}, bb[kMaxJointVector] = {}, gg[kMaxJointVector] = {};
           for (int i = first; i < end; ++i) {
             const double wi = wk[static_cast<std::size_t>(i - first)];
@@ -402,8 +401,7 @@ void evaluate_members(const PreparedProblem& problem, const Candidate& candidate
       for (std::size_t i = 0; i < branches; ++i) world.reset(scratch.tracks[i]);
     }
     bool accept(std::size_t i, std::size_t, const JointVector& q, const KinematicsData& fk, Rejection& reason, std::string& detail) override {
-      // its CPU time from every 64th call, times 64: two clock reads per call would cost a third of
-      // the check itself, and every 16th call still 1 % of the search's CPU (perf, 3 cm)
+      // its CPU time from every 64th call, times 64 (clock reads at every call cost much of the check)
       const bool timed = (scratch.clearance_calls++ & 63u) == 0;
       const double t0 = timed ? seconds_now() : 0.0;
       const bool clear = world.step(scratch.tracks[i], q, fk, X_CB, *scratch.clearance);

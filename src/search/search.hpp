@@ -36,21 +36,17 @@ struct SearchOptions {
   const std::atomic<bool>* stop = nullptr;  // set to stop early (InterruptedError)
 };
 
-// The order in which the search takes the candidates: chunks of `size` consecutive candidates
-// (neighbours along the grid's x axis, so that a thread's last policy branch is often the next
-// one's), the i-th chunk taken being chunk (i * stride) mod chunks, with the stride near chunks / golden
-// ratio and coprime to chunks. So every stretch of chunks taken is spread evenly over the grid. Most of
-// the grid is beyond reach and costs next to nothing, so in index order the costly candidates near the
-// paths came in a block and the progress's time left was wrong by several times; spread, the
-// candidates done are a fair measure of the work done. Results are stored by candidate index: the
-// order changes no byte of them.
+// The order in which the search takes the candidates: chunks of `size` consecutive candidates (grid
+// neighbours, so that a thread's last policy branch is often the next one's), the i-th chunk taken being
+// chunk (i * stride) mod chunks, the stride near chunks / golden ratio and coprime to chunks: every
+// stretch of chunks taken is spread over the grid, so the candidates done measure the work done (the
+// progress's time left). Results are stored by candidate index: the order changes no byte of them.
 struct ChunkOrder {
   long size = 1, chunks = 0, stride = 1;
   long first(long i) const;  // the first candidate of the i-th chunk taken
 };
 ChunkOrder make_chunk_order(long candidates, long size);
-// (chunks of 8 cost the search 1.6 % more instructions than index order, the dynamics 5 %: the last
-// policy branch came from further away; chunks of 32 cost 0.6 %)
+// (smaller chunks lose more of the last policy branch's head start: docs/PERFORMANCE.md)
 constexpr long kSearchChunk = 32;
 
 struct StageTimes {

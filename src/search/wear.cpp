@@ -35,10 +35,9 @@ void WearIntegrator::add_path(double t, const double* tau, const double* dq, dou
 }
 
 // N: the joint count where it is known when compiling (the loops unrolled), else 0. Plain loops over
-// raw arrays, the inputs copied first (they cannot alias the sums then) and the first sample apart:
-// this runs at every kinematic sample of every valid branch, where Eigen's expressions on 6-vectors of
-// run-time size cost several times more. The last sample is kept as |tau_j omega_j| and tau_j^2, the
-// terms its next trapezoid reads.
+// raw arrays with the inputs copied first (no aliasing of the sums): this runs at every kinematic sample
+// of every valid branch. The last sample is kept as |tau_j omega_j| and tau_j^2, what the next
+// trapezoid reads.
 template <int N>
 void WearIntegrator::add_n(double t, const double* tau_in, const double* dq, double s_dot) {
   constexpr int kMax = N > 0 ? N : kMaxJointVector;

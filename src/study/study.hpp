@@ -68,8 +68,8 @@ struct SearchSpec {
 
 struct SimulationSpec {
   double dt = 0.008;             // kinematic sample step (s)
-  // inverse dynamics at every n-th kinematic sample (and the last): 5 keeps ff within 0.3 % of the
-  // dt -> 0 limit on the example paths (docs/PERFORMANCE.md) at a fifth of the cost
+  // exact dynamics at most every n-th kinematic sample, cubic between (docs/PERFORMANCE.md: how ff
+  // converges with n)
   int dynamics_every = 40;
   bool position_limits = true;
   bool speed_limits = true;
