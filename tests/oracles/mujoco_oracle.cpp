@@ -4,7 +4,6 @@
 
 #include <cstdio>
 #include <fstream>
-#include <regex>
 #include <stdexcept>
 
 #include <mujoco/mujoco.h>
@@ -14,9 +13,16 @@ namespace wearplace::testing {
 namespace {
 
 // MuJoCo's importer would load the meshes of <visual> and <collision>: the oracle needs neither
-std::string without_geometry(const std::string& urdf) {
-  static const std::regex visual("<visual[\\s\\S]*?</visual>"), collision("<collision[\\s\\S]*?</collision>");
-  return std::regex_replace(std::regex_replace(urdf, visual, ""), collision, "");
+std::string without_geometry(std::string urdf) {
+  for (const std::string element : {"visual", "collision"}) {
+    const std::string open = "<" + element, close = "</" + element + ">";
+    for (std::size_t at = urdf.find(open); at != std::string::npos; at = urdf.find(open, at)) {
+      const std::size_t end = urdf.find(close, at);
+      if (end == std::string::npos) break;
+      urdf.erase(at, end + close.size() - at);
+    }
+  }
+  return urdf;
 }
 
 }  // namespace
