@@ -35,7 +35,7 @@ if(WEARPLACE_BUILD_TESTS)
   wearplace_test(test_core LABEL unit SOURCES core/test_text.cpp core/test_error.cpp core/test_spatial.cpp
     LIBS wearplace_core)
   wearplace_test(test_io LABEL unit SOURCES io/test_yaml.cpp io/test_csv.cpp io/test_json_reader.cpp io/test_base64.cpp LIBS wearplace_io)
-  wearplace_test(test_robot LABEL unit SOURCES robot/test_urdf_loader.cpp LIBS wearplace_robot)
+  wearplace_test(test_robot LABEL unit SOURCES robot/test_urdf_loader.cpp LIBS wearplace_robot wearplace_kinematics)
   wearplace_test(test_path LABEL unit SOURCES path/test_profile.cpp path/test_timed_path.cpp path/test_path_file.cpp
     path/test_pose_csv.cpp LIBS wearplace_path)
   wearplace_test(test_kinematics LABEL unit SOURCES kinematics/test_forward_kinematics.cpp
@@ -53,7 +53,7 @@ if(WEARPLACE_BUILD_TESTS)
   wearplace_test(test_dynamics LABEL unit SOURCES dynamics/test_inverse_dynamics.cpp support/allocation_counter.cpp
     LIBS wearplace_dynamics wearplace_kinematics wearplace_oracles)
   wearplace_test(test_app LABEL integration SOURCES app/test_torques_command.cpp app/test_path_command.cpp app/test_cell_command.cpp app/test_run_command.cpp
-    app/test_report_command.cpp app/test_command_ux.cpp
+    app/test_report_command.cpp app/test_command_ux.cpp app/test_real_robots.cpp
     LIBS wearplace_io wearplace_robot wearplace_dynamics wearplace_path wearplace_report)
   add_dependencies(test_app wearplace)
 

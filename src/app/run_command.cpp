@@ -50,6 +50,7 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
     if (ec) throw OutputError(fmt::format("cannot make '{}': {}", base, ec.message()));
   }
   io::OutputFolder folder(target);  // refuses a foreign folder before any work
+  for (const std::string& note : folder.notes()) diagnostics.note({}, note);
 
   SearchOptions options;
   options.threads = request.threads;

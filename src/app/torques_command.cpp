@@ -38,6 +38,9 @@ void run_torques(const TorquesRequest& request, std::ostream& out, Diagnostics& 
   load.tip = request.tip;
   load.package_paths = request.package_paths;
   const RobotModel robot = load_robot(request.robot, load, &diagnostics);
+  // torques of a robot without masses would be the payload's alone: refused (the torques command has
+  // no robot.links; a study does)
+  if (std::vector<Problem> problems = missing_mass_problems(robot); !problems.empty() && !(request.payload_mass > 0)) throw InputError(std::move(problems));
   const int n = robot.dof();
 
   // the columns this robot needs, by name

@@ -32,6 +32,9 @@ int run_validate(const ValidateRequest& request, std::ostream& out, Diagnostics&
   for (const Joint& j : p.model.joints)
     out << fmt::format("  {:<22} tau_max {:7.4g} N m  omega_max {:6.4g} rad/s  q {}\n", j.name, j.tau_max, j.omega_max,
                        std::isfinite(j.q_min) ? fmt::format("[{:.4g}, {:.4g}] rad", j.q_min, j.q_max) : std::string("continuous"));
+  for (const auto& [name, value] : p.model.locked) {
+    out << fmt::format("  {:<22} locked at {:.4g} (robot.locked_joints)\n", name, value);
+  }
   out << fmt::format("tool: TCP {} m in tool0, mass {:.4g} kg, {} collision capsules\n", fvec(p.X_TipTcp.translation()), study.tool.mass,
                      study.tool.capsules.size());
   if (p.world) {
@@ -45,6 +48,13 @@ int run_validate(const ValidateRequest& request, std::ostream& out, Diagnostics&
                            o.spec.follows_base ? " (base frame: follows the base)" : "");
       else if (o.spec.follows_base)
         out << " follows the base";
+      if (o.spec.role == ObjectRole::kMount) {
+        const std::vector<std::string> touch = p.world->touch_links(static_cast<std::size_t>(&o - p.world->cell().objects.data()));
+        std::string links;
+        for (const std::string& l : touch) links += (links.empty() ? "" : ", ") + l;
+        out << fmt::format("; may touch it: {} ({})", links.empty() ? "none" : links,
+                           o.spec.touch_links ? "touch_links" : o.spec.follows_base ? "touching in every sampled pose" : "the root link");
+      }
       out << '\n';
     }
   } else {

@@ -54,7 +54,7 @@ double non_negative_length(const io::YamlNode& node) {
 
 CellObjectSpec read_object(const io::YamlNode& item, const std::string& base_dir, std::size_t index) {
   const std::vector<std::string> shapes = {"mesh", "box", "cylinder", "sphere", "plane"};
-  item.check_keys({"name", "role", "follows_base", "mesh", "box", "cylinder", "sphere", "plane", "units", "scale",
+  item.check_keys({"name", "role", "follows_base", "touch_links", "mesh", "box", "cylinder", "sphere", "plane", "units", "scale",
                    "up_axis", "xyz", "rpy_deg", "quaternion"});
   CellObjectSpec o;
   o.where = item.location();
@@ -69,6 +69,13 @@ CellObjectSpec read_object(const io::YamlNode& item, const std::string& base_dir
   if (o.follows_base && o.role != ObjectRole::kMount)
     item.at("follows_base").fail("only a mount can follow the base", "set `role: mount` or remove follows_base");
   o.X_PO = io::read_pose(item);
+  if (const auto touch = item.find("touch_links")) {
+    if (o.role != ObjectRole::kMount) touch->fail("only a mount has links that may touch it", "set `role: mount` or remove touch_links");
+    if (!touch->is_sequence()) touch->fail("a list of link names", "e.g. touch_links: [base_link, shoulder_link]");
+    std::vector<std::string> links;
+    for (std::size_t i = 0; i < touch->size(); ++i) links.push_back(touch->at(i).as_string());
+    o.touch_links = links;
+  }
 
   std::vector<std::string> given;
   for (const std::string& s : shapes)

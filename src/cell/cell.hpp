@@ -35,6 +35,9 @@ struct CellObjectSpec {
   double length = 0.0;              // kCylinder (m), along z of the object frame
   // kPlane: the plane z = 0 of the object frame, solid below (a floor or a table top)
   Pose X_PO = Pose::Identity();     // in the cell frame, or in the base frame when follows_base
+  // a mount: the links that may touch it, replacing the list sampled for a mount that follows the base
+  // (the links that touch it in every sampled pose) and the root link alone for a fixed one
+  std::optional<std::vector<std::string>> touch_links;
   SourceLocation where;
 };
 

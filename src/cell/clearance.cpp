@@ -4,13 +4,15 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <random>
 
 #include <embree3/rtcore.h>
 #include <fmt/format.h>
 
 #include "cell/displacement_due.hpp"
-#include "core/simd.hpp"
 #include "cell/distance.hpp"
+#include "core/simd.hpp"
+#include "core/text.hpp"
 
 namespace wearplace {
 
@@ -58,6 +60,81 @@ struct CollisionWorld::Impl {
   std::vector<double> lever;
   std::vector<double> item_margin;  // margin for a capsule, self_margin for a pair; 0 for the padding
   due::Items due_items;             // the two above, the padded count and the joints, for the due test
+  std::vector<std::vector<char>> touching;  // [object][capsule]: a mount the capsule may touch
+
+  // Per mount, the capsules that may touch it: those of touch_links where given; else, for a mount
+  // that follows the base, those that touch it (closer than the margin) in every one of kMountSamples
+  // random poses, as a housing below the base plane does by design (for a fixed mount, the root
+  // link's alone). Other objects: none.
+  static constexpr int kMountSamples = 64;
+  std::vector<std::vector<char>> mount_touches() const {
+    const std::size_t nc = shapes.capsules.size();
+    std::vector<std::vector<char>> out(cell.objects.size(), std::vector<char>(nc, 0));
+    std::vector<std::size_t> sampled;
+    for (std::size_t o = 0; o < cell.objects.size(); ++o) {
+      const CellObjectSpec& spec = cell.objects[o].spec;
+      if (spec.role != ObjectRole::kMount) continue;
+      if (spec.touch_links) {
+        std::vector<std::string> names;
+        for (const Body& b : model.bodies) names.insert(names.end(), b.links.begin(), b.links.end());
+        std::vector<Problem> problems;
+        for (const std::string& link : *spec.touch_links) {
+          if (std::find(names.begin(), names.end(), link) == names.end()) {
+            problems.push_back({spec.where, fmt::format("touch_links: no link '{}' on the robot{}", link, did_you_mean(link, names)),
+                                "links: " + quoted_list(names)});
+            continue;
+          }
+          for (std::size_t c = 0; c < nc; ++c) {
+            const Body& body = model.bodies[static_cast<std::size_t>(shapes.capsules[c].body)];
+            if (!shapes.capsules[c].tool && std::find(body.links.begin(), body.links.end(), link) != body.links.end()) out[o][c] = 1;
+          }
+        }
+        if (!problems.empty()) throw InputError(std::move(problems));
+        continue;
+      }
+      for (std::size_t c = 0; c < nc; ++c) out[o][c] = shapes.capsules[c].body == 0;
+      if (spec.follows_base) sampled.push_back(o);
+    }
+    if (sampled.empty()) return out;
+    std::vector<std::vector<int>> count(cell.objects.size(), std::vector<int>(nc, 0));
+    std::mt19937_64 rng(2021);
+    KinematicsData data(model);
+    const int n = model.dof();
+    VectorX q(n);
+    for (int s = 0; s < kMountSamples; ++s) {
+      for (int j = 0; j < n; ++j) {
+        const Joint& joint = model.joints[static_cast<std::size_t>(j)];
+        const double lo = std::isfinite(joint.q_min) ? std::max(joint.q_min, -M_PI) : -M_PI;
+        const double hi = std::isfinite(joint.q_max) ? std::min(joint.q_max, M_PI) : M_PI;
+        q[j] = lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
+      }
+      calc_forward_kinematics(model, q, data);
+      for (std::size_t c = 0; c < nc; ++c) {
+        const Capsule& cap = shapes.capsules[c];
+        const Pose& X = data.X_RB[static_cast<std::size_t>(cap.body)];
+        const Vector3 a = X * cap.a, b = X * cap.b;
+        for (const std::size_t o : sampled)
+          if (surface_distance(o, a, b, cap.radius + cell.collision.margin) - cap.radius < cell.collision.margin) ++count[o][c];
+      }
+    }
+    for (const std::size_t o : sampled)
+      for (std::size_t c = 0; c < nc; ++c) out[o][c] = out[o][c] || count[o][c] == kMountSamples;
+    return out;
+  }
+
+  // the distance from segment [a, b] (the object's frame) to object o's surface, or `enough` as soon
+  // as it is known to be at least that
+  double surface_distance(std::size_t o, const Vector3& a, const Vector3& b, double enough) const {
+    const CellObject& obj = cell.objects[o];
+    if (obj.spec.shape == ShapeKind::kSphere) return point_segment_distance(obj.center, a, b) - obj.spec.radius;
+    if (obj.spec.shape == ShapeKind::kPlane) return std::min(obj.normal.dot(a - obj.center), obj.normal.dot(b - obj.center));
+    double best = INFINITY;
+    for (const Triangle& t : triangles[o]) {
+      best = std::min(best, segment_triangle_distance(a, b, t));
+      if (best < enough) break;
+    }
+    return best;
+  }
   std::vector<int> analytic;                         // spheres and planes
 
   Impl(const RobotModel& m, const Cell& cell_in, RobotShapes s) : model(m), cell(cell_in), shapes(std::move(s)) {
@@ -109,13 +186,15 @@ struct CollisionWorld::Impl {
     rtcCommitScene(base.scene);
 
     const int n = model.dof();
-    for (const Capsule& c : shapes.capsules) {
+    touching = mount_touches();
+    for (std::size_t ci = 0; ci < shapes.capsules.size(); ++ci) {
+      const Capsule& c = shapes.capsules[ci];
       std::vector<char> row(cell.objects.size(), 0);
       for (std::size_t o = 0; o < cell.objects.size(); ++o) {
         switch (cell.objects[o].spec.role) {
           case ObjectRole::kObstacle: row[o] = 1; break;
           case ObjectRole::kWorkpiece: row[o] = !(c.tool || c.body == n); break;
-          case ObjectRole::kMount: row[o] = c.body != 0; break;
+          case ObjectRole::kMount: row[o] = !touching[o][ci]; break;
         }
       }
       applies.push_back(std::move(row));
@@ -350,6 +429,14 @@ struct CollisionWorld::Impl {
 CollisionWorld::CollisionWorld(const RobotModel& model, const Cell& cell, RobotShapes shapes)
     : impl_(std::make_unique<Impl>(model, cell, std::move(shapes))) {}
 CollisionWorld::~CollisionWorld() = default;
+
+std::vector<std::string> CollisionWorld::touch_links(std::size_t object) const {
+  std::vector<std::string> links;
+  for (std::size_t c = 0; c < impl_->shapes.capsules.size(); ++c)
+    if (impl_->touching[object][c] && std::find(links.begin(), links.end(), impl_->shapes.capsules[c].link) == links.end())
+      links.push_back(impl_->shapes.capsules[c].link);
+  return links;
+}
 
 const RobotShapes& CollisionWorld::shapes() const { return impl_->shapes; }
 const Cell& CollisionWorld::cell() const { return impl_->cell; }

@@ -64,6 +64,8 @@ class CollisionWorld {
 
   const RobotShapes& shapes() const;
   const Cell& cell() const;
+  // the links whose capsules may touch cell object `object` (a mount: given or sampled; else none)
+  std::vector<std::string> touch_links(std::size_t object) const;
   std::unique_ptr<ClearanceData> make_data() const;
 
   // One pose: `fk` holds the forward kinematics at that pose (robot base frame); X_CB is the base in

@@ -42,7 +42,7 @@ Capsule fit_box_capsule(const Pose& X_BG, const Vector3& size) {
   return fit_cylinder_capsule(X, 0.5 * std::hypot(size[u], size[v]), size[axis]);
 }
 
-Capsule capsule_of(const Geometry& g, const std::string& link, Diagnostics& diagnostics) {
+Capsule capsule_of(const Geometry& g, const std::string& link, const SourceLocation& where, Diagnostics& diagnostics) {
   switch (g.kind) {
     case Geometry::Kind::kSphere: {
       Capsule c;
@@ -54,7 +54,7 @@ Capsule capsule_of(const Geometry& g, const std::string& link, Diagnostics& diag
     case Geometry::Kind::kBox: return fit_box_capsule(g.X_BG, g.box_size);
     case Geometry::Kind::kMesh: {
       if (g.mesh_path.empty())
-        throw InputError(Problem{{}, fmt::format("link '{}': collision mesh '{}' could not be found", link, g.mesh_uri),
+        throw InputError(Problem{where, fmt::format("link '{}': collision mesh '{}' could not be found", link, g.mesh_uri),
                                  "give robot.package_paths (the folder that holds the package), or replace the mesh by "
                                  "a primitive in the URDF"});
       MeshImport import;
@@ -99,16 +99,24 @@ RobotShapes make_robot_shapes(const RobotModel& model, const std::vector<Capsule
   const int n = model.dof();
   for (int i = 0; i <= n; ++i) shapes.group_names.push_back(model.bodies[static_cast<std::size_t>(i)].name);
   shapes.group_names.push_back("tool");
+  std::vector<Problem> missing;
   for (int i = 0; i <= n; ++i) {
     const Body& body = model.bodies[static_cast<std::size_t>(i)];
     for (const Geometry& g : body.collisions) {
-      Capsule c = capsule_of(g, g.link, diagnostics);
+      Capsule c;
+      try {
+        c = capsule_of(g, g.link, model.where("link", g.link, g.link + " <collision>"), diagnostics);
+      } catch (const InputError& e) {  // every missing mesh named at once
+        missing.insert(missing.end(), e.problems().begin(), e.problems().end());
+        continue;
+      }
       c.body = i;
       c.link = g.link;
       shapes.capsules.push_back(c);
       shapes.group_of.push_back(i);
     }
   }
+  if (!missing.empty()) throw InputError(std::move(missing));
   const Frame& tool0 = model.frames[static_cast<std::size_t>(tool_frame)];
   for (const Capsule& t : tool_capsules_in_tool0) {
     Capsule c = t;

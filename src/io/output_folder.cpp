@@ -4,7 +4,11 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <signal.h>
+
+#include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 
 #include <filesystem>
@@ -54,11 +58,41 @@ OutputFolder::OutputFolder(const std::string& target) : target_(fs::path(target)
   if (::ftruncate(lock_fd_, 0) != 0 || ::pwrite(lock_fd_, pid.data(), pid.size(), 0) < 0) {
     // the pid is only for the message of a second writer
   }
+  remove_stale_staging(parent);
   std::random_device rd;
   staging_ = (parent / fmt::format(".{}.writing-{}-{:08x}", fs::path(target_).filename().string(), ::getpid(), rd())).string();
   if (!fs::create_directories(staging_, ec) || ec)
     throw OutputError(fmt::format("cannot create the folder '{}': {}", staging_, ec.message()));
   write(kOutputMarker, "This folder was written by wearplace; a later run may replace it.\n");
+}
+
+// With the lock held no other run writes this folder: staging folders of it whose process is gone are
+// left by a crash or a kill, and go. A previous output moved aside by a commit that was cut short comes
+// back where the folder is missing.
+void OutputFolder::remove_stale_staging(const fs::path& parent) {
+  const std::string prefix = fmt::format(".{}.writing-", fs::path(target_).filename().string());
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (const auto& e : fs::directory_iterator(parent, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(prefix, 0) != 0 || !e.is_directory(ec)) continue;
+    const long pid = std::atol(name.c_str() + prefix.size());
+    if (pid > 0 && pid != ::getpid() && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM)) continue;  // alive: not ours to touch
+    stale.push_back(e.path());
+  }
+  std::sort(stale.begin(), stale.end());
+  for (const fs::path& p : stale) {
+    const bool old = p.extension() == ".old";
+    if (old && !fs::exists(target_, ec) && fs::exists(p / kOutputMarker, ec)) {
+      fs::rename(p, target_, ec);
+      if (!ec) {
+        notes_.push_back(fmt::format("restored the previous output '{}' from '{}', which a cut-short run had moved aside", target_, p.string()));
+        continue;
+      }
+    }
+    fs::remove_all(p, ec);
+    if (!ec) notes_.push_back(fmt::format("removed '{}', left by a run that did not finish (its process is gone)", p.string()));
+  }
 }
 
 OutputFolder::~OutputFolder() {

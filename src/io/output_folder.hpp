@@ -5,7 +5,9 @@
 // non-empty folder without the marker is refused. While one run writes a folder, a second one is
 // refused (an advisory lock on `.<name>.lock` beside it).
 
+#include <filesystem>
 #include <string>
+#include <vector>
 
 namespace wearplace::io {
 
@@ -26,10 +28,14 @@ class OutputFolder {
   void write(const std::string& name, const std::string& content) const;
   // swaps the staging folder in place of the target
   void commit();
+  // what opening the folder cleaned up (staging folders of dead runs), for the run's notes
+  const std::vector<std::string>& notes() const { return notes_; }
 
  private:
+  void remove_stale_staging(const std::filesystem::path& parent);
   std::string target_, staging_;
   bool committed_ = false;
+  std::vector<std::string> notes_;
   int lock_fd_ = -1;
 };
 

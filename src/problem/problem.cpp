@@ -40,7 +40,8 @@ void make_dynamics_models(const StudySpec& study, const Pose& X_TipTool0, Prepar
     }
 }
 
-// the checks along the path, and the wear normalisation of every joint (refused without it)
+// the checks along the path, and the wear normalisation of every joint: refused without it (every
+// joint that lacks it named at once)
 void set_limits(const StudySpec& study, PreparedProblem& p) {
   p.checks.position_limits = study.simulation.position_limits;
   p.checks.speed_limits = study.simulation.speed_limits;
@@ -49,15 +50,19 @@ void set_limits(const StudySpec& study, PreparedProblem& p) {
   const int n = p.model.dof();
   p.tau_max.resize(n);
   p.omega_max.resize(n);
+  std::vector<Problem> problems;
   for (int j = 0; j < n; ++j) {
     const Joint& joint = p.model.joints[static_cast<std::size_t>(j)];
     if (!(joint.tau_max > 0) || !(joint.omega_max > 0))
-      throw InputError(Problem{{study.file, 0, 0, "robot.limits"},
-                               fmt::format("joint '{}' has no positive tau_max and omega_max (URDF effort and velocity limits)", joint.name),
-                               "give robot.limits.tau_max and omega_max for it"});
+      problems.push_back({p.model.where("joint", joint.name, joint.name + " <limit>"),
+                          fmt::format("effort {} and velocity {}: the wear of joint '{}' needs both positive (they normalise it)",
+                                      joint.tau_max, joint.omega_max, joint.name),
+                          fmt::format("give the vendor's rated values in the study: robot.limits.tau_max.{0} (N m) and omega_max.{0} (rad/s)",
+                                      joint.name)});
     p.tau_max[j] = joint.tau_max;
     p.omega_max[j] = joint.omega_max;
   }
+  if (!problems.empty()) throw InputError(std::move(problems));
 }
 
 }  // namespace
@@ -66,8 +71,33 @@ std::unique_ptr<PreparedProblem> prepare_problem(const StudySpec& study) {
   auto problem = std::make_unique<PreparedProblem>();
   PreparedProblem& p = *problem;
   p.study = study;
-  p.model = load_robot(study.robot_urdf, study.robot_options);
+  p.model = load_robot(study.robot_urdf, study.robot_options, &p.diagnostics);
   if (p.model.dof() < 1) throw InputError("the robot has no movable joint");
+  // the tool path fixes all 6 degrees of freedom of the TCP: a chain of another joint count cannot
+  // follow it as the search does (a 7-axis arm's redundancy is not searched yet)
+  if (p.model.dof() != 6) {
+    std::string names;
+    for (const Joint& j : p.model.joints) names += (names.empty() ? "'" : ", '") + j.name + "'";
+    throw InputError(Problem{{study.file, 0, 0, "robot"},
+                             fmt::format("the chain from '{}' to '{}' has {} movable joints ({}); the search follows tool paths with 6",
+                                         p.model.root_link, p.model.tip_frame, p.model.dof(), names),
+                             p.model.dof() > 6 ? fmt::format("lock the joints beyond 6 with robot.locked_joints (e.g. {}: {{value_deg: 0}}) "
+                                                             "to study the arm with them held; the search over a 7-axis arm's "
+                                                             "redundancy is not built yet",
+                                                             p.model.joints[2].name)
+                                               : "a chain of fewer than 6 joints cannot hold every pose of a tool path"});
+  }
+  // a robot without masses or without limits gives no meaningful wear: refused, with every problem of
+  // the robot and its collision shapes at once
+  std::vector<Problem> problems = missing_mass_problems(p.model);
+  auto gather = [&](const auto& step) {
+    try {
+      step();
+    } catch (const InputError& e) {
+      problems.insert(problems.end(), e.problems().begin(), e.problems().end());
+    }
+  };
+  gather([&] { set_limits(study, p); });
   p.ur = detect_ur_geometry(p.model);
   p.screen = make_reach_screen(p.model);
   const ToolFrames tool = tool_frames(p.model);
@@ -76,13 +106,14 @@ std::unique_ptr<PreparedProblem> prepare_problem(const StudySpec& study) {
   PreparedTrajectories prepared = prepare_trajectories(study, p.X_TipTcp, p.diagnostics);
   p.trajectories = std::move(prepared.trajectories);
   p.groups = std::move(prepared.groups);
+  if (study.simulation.collisions)
+    gather([&] {
+      Cell cell = build_cell(study.cell, p.diagnostics);
+      RobotShapes shapes = make_robot_shapes(p.model, study.tool.capsules, tool.tool_frame, study.cell.collision, p.diagnostics);
+      p.world = std::make_unique<CollisionWorld>(p.model, cell, std::move(shapes));
+    });
+  if (!problems.empty()) throw InputError(std::move(problems));
   make_dynamics_models(study, tool.X_TipTool0, p);
-  if (study.simulation.collisions) {
-    Cell cell = build_cell(study.cell, p.diagnostics);
-    RobotShapes shapes = make_robot_shapes(p.model, study.tool.capsules, tool.tool_frame, study.cell.collision, p.diagnostics);
-    p.world = std::make_unique<CollisionWorld>(p.model, cell, std::move(shapes));
-  }
-  set_limits(study, p);
 
   // the default region: every base origin from which the TCP could reach the paths
   const double reach = p.screen.reach + p.X_TipTcp.translation().norm() + p.screen.p_BaseO1.norm();

@@ -1,5 +1,7 @@
 #include "robot/robot_model.hpp"
 
+#include <fmt/format.h>
+
 namespace wearplace {
 
 const char* to_string(JointType type) {
@@ -24,10 +26,30 @@ std::vector<std::string> RobotModel::frame_names() const {
   return out;
 }
 
+SourceLocation RobotModel::where(const std::string& element, const std::string& element_name, const std::string& key) const {
+  const auto it = source_lines.find(element + " " + element_name);
+  return {source, it == source_lines.end() ? 0 : it->second, 0, key};
+}
+
 double RobotModel::moving_mass() const {
   double m = 0.0;
   for (std::size_t i = 1; i < bodies.size(); ++i) m += bodies[i].mass_properties.mass;
   return m;
+}
+
+std::vector<Problem> missing_mass_problems(const RobotModel& model) {
+  std::vector<Problem> problems;
+  if (model.moving_mass() > 0.0) return problems;
+  for (std::size_t i = 1; i < model.bodies.size(); ++i) {
+    const Body& b = model.bodies[i];
+    std::string links;
+    for (const std::string& l : b.links) links += (links.empty() ? "'" : ", '") + l + "'";
+    problems.push_back({model.where("link", b.name, b.name),
+                        fmt::format("the moving link{} {} carr{} no mass (no <inertial>): no joint torques, so no wear, can be computed",
+                                    b.links.size() > 1 ? "s" : "", links, b.links.size() > 1 ? "y" : "ies"),
+                        fmt::format("give its mass properties in the study: robot.links.{}: {{mass, com, inertia}} (docs/robot-model.md)", b.name)});
+  }
+  return problems;
 }
 
 }  // namespace wearplace

@@ -8,10 +8,12 @@
 // All poses are in SI units; a body's frame is the frame of the link that starts it.
 
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "core/spatial.hpp"
 
 namespace wearplace {
@@ -75,6 +77,9 @@ struct RobotModel {
   std::vector<Body> bodies;   // dof() + 1
   std::vector<Frame> frames;  // every link, in URDF order
   int tip_index = 0;          // index into frames
+  // the line of each element in the URDF text, for messages: "joint NAME" and "link NAME" (1-based)
+  std::map<std::string, int> source_lines;
+  std::vector<std::pair<std::string, double>> locked;  // joints held fixed, and their values (rad or m)
 
   int dof() const { return static_cast<int>(joints.size()); }
   const Frame& tip() const { return frames[static_cast<std::size_t>(tip_index)]; }
@@ -83,6 +88,12 @@ struct RobotModel {
   std::vector<std::string> frame_names() const;
   // total mass of the moving bodies (kg)
   double moving_mass() const;
+  // where a joint or link is written: the URDF and the element's line (0 when unknown)
+  SourceLocation where(const std::string& element, const std::string& element_name, const std::string& key) const;
 };
+
+// A robot whose moving links carry no mass at all has no joint torques but its payload's: one problem
+// per moving body, naming its links and how to give their masses. Empty when some moving body has mass.
+std::vector<Problem> missing_mass_problems(const RobotModel& model);
 
 }  // namespace wearplace

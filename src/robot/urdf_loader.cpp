@@ -60,35 +60,45 @@ class CapturedConsole : public console_bridge::OutputHandler {
 
 // ---- checks ---------------------------------------------------------------------------------------
 
-// Mass properties of one link must be physically possible. Tolerance: 1e-6 of the trace, for values
-// printed with a few significant digits (exact rods and discs sit on the triangle inequality).
-void check_inertial(const urdf::Link& link, const std::string& source) {
-  const urdf::Inertial& in = *link.inertial;
-  const Matrix3 I = (Matrix3() << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz).finished();
-  auto fail = [&](const std::string& what, const std::string& hint) {
-    throw InputError(Problem{{source, 0, 0, fmt::format("link '{}' <inertial>", link.name)}, what, hint});
-  };
-  if (!std::isfinite(in.mass) || !I.allFinite()) fail("mass or inertia is not a finite number", "check the values");
-  if (in.mass < 0.0) fail(fmt::format("negative mass {} kg", in.mass), "a mass is zero or positive");
+// Mass properties of one link (its mass, and its inertia about the centre of mass) must be physically
+// possible; a mass with no inertia at all is a point mass, which real links are not (a warning).
+// Tolerance: 1e-6 of the trace, for values printed with a few significant digits (exact rods and discs
+// sit on the triangle inequality).
+void check_inertial(double mass, const Matrix3& I, const SourceLocation& where, std::vector<Problem>& problems, Diagnostics* diagnostics) {
+  auto fail = [&](const std::string& what, const std::string& hint) { problems.push_back(Problem{where, what, hint}); };
+  if (!std::isfinite(mass) || !I.allFinite()) return fail("mass or inertia is not a finite number", "check the values");
+  if (mass < 0.0) return fail(fmt::format("negative mass {} kg", mass), "a mass is zero or positive");
   const double trace = I.trace();
   const double tol = 1e-6 * std::abs(trace);
-  if (in.mass == 0.0) {
+  if (mass == 0.0) {
     if (I.cwiseAbs().maxCoeff() > 0.0)
-      fail(fmt::format("zero mass with a non-zero inertia (ixx={}, iyy={}, izz={}, ixy={}, ixz={}, iyz={})", in.ixx,
-                       in.iyy, in.izz, in.ixy, in.ixz, in.iyz),
+      fail(fmt::format("zero mass with a non-zero inertia (ixx={}, iyy={}, izz={}, ixy={}, ixz={}, iyz={})", I(0, 0), I(1, 1), I(2, 2),
+                       I(0, 1), I(0, 2), I(1, 2)),
            "give the link its mass, or zero inertia for a massless frame");
+    return;
+  }
+  if (I.cwiseAbs().maxCoeff() == 0.0) {
+    if (diagnostics)
+      diagnostics->warn(where, fmt::format("mass {} kg with no inertia (a point mass): implausible for a link; the torques of its "
+                                           "turning are left out",
+                                           mass));
     return;
   }
   Eigen::SelfAdjointEigenSolver<Matrix3> solver(I, Eigen::EigenvaluesOnly);
   const Vector3 moments = solver.eigenvalues();  // ascending
   if (moments[0] < -tol)
-    fail(fmt::format("inertia is not positive semi-definite (principal moments {:.6g}, {:.6g}, {:.6g} kg m^2)",
-                     moments[0], moments[1], moments[2]),
-         "the inertia must be about the centre of mass; check signs of the products of inertia");
+    return fail(fmt::format("inertia is not positive semi-definite (principal moments {:.6g}, {:.6g}, {:.6g} kg m^2)", moments[0],
+                            moments[1], moments[2]),
+                "the inertia must be about the centre of mass; check signs of the products of inertia");
   if (moments[0] + moments[1] < moments[2] - tol)
-    fail(fmt::format("principal moments {:.6g}, {:.6g}, {:.6g} kg m^2 break the triangle inequality (I1 + I2 >= I3)",
-                     moments[0], moments[1], moments[2]),
-         "no rigid body has such an inertia; check the values and their units (kg m^2)");
+    fail(fmt::format("principal moments {:.6g}, {:.6g}, {:.6g} kg m^2 break the triangle inequality (I1 + I2 >= I3)", moments[0],
+                     moments[1], moments[2]),
+         "no rigid body has such an inertia; check the values and their units (kg m^2), or give the vendor's values in "
+         "robot.links");
+}
+
+Matrix3 inertia_matrix(const urdf::Inertial& in) {
+  return (Matrix3() << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz).finished();
 }
 
 MassProperties link_mass_properties(const urdf::Link& link) {
@@ -109,9 +119,44 @@ std::string read_file(const std::string& path) {
   return text.str();
 }
 
+// xacro's output keeps xmlns:xacro on <robot>: only xacro elements or substitutions make a file xacro
 bool looks_like_xacro(const std::string& name, const std::string& text) {
-  return ends_with(name, ".xacro") || text.find("xmlns:xacro") != std::string::npos ||
-         text.find("<xacro:") != std::string::npos;
+  return ends_with(name, ".xacro") || text.find("<xacro:") != std::string::npos || text.find("${") != std::string::npos ||
+         text.find("$(") != std::string::npos;
+}
+
+// the line of every <joint name=...> and <link name=...> of the text: "joint NAME" -> line (1-based)
+std::map<std::string, int> element_lines(const std::string& xml) {
+  std::map<std::string, int> lines;
+  int line = 1;
+  for (std::size_t i = 0; i < xml.size(); ++i) {
+    if (xml[i] == '\n') ++line;
+    if (xml[i] != '<') continue;
+    for (const char* element : {"joint", "link"}) {
+      const std::size_t len = std::char_traits<char>::length(element);
+      if (xml.compare(i + 1, len, element) != 0 || i + 1 + len >= xml.size() || !std::isspace(static_cast<unsigned char>(xml[i + 1 + len])))
+        continue;
+      const std::size_t end = xml.find('>', i);
+      const std::size_t at = xml.find("name", i);
+      if (at == std::string::npos || at > end) continue;
+      const std::size_t quote = xml.find_first_of("\"'", at);
+      if (quote == std::string::npos || quote > end) continue;
+      const std::size_t close = xml.find(xml[quote], quote + 1);
+      if (close == std::string::npos || close > end) continue;
+      lines.emplace(std::string(element) + " " + xml.substr(quote + 1, close - quote - 1), line);
+    }
+  }
+  return lines;
+}
+
+// the motion of a joint held at `value`: a turn about its axis, or a slide along it
+Pose joint_motion(const Vector3& axis, bool revolute, double value) {
+  Pose X = Pose::Identity();
+  if (revolute)
+    X.linear() = Eigen::AngleAxisd(value, axis).toRotationMatrix();
+  else
+    X.translation() = value * axis;
+  return X;
 }
 
 std::vector<std::string> search_dirs(const RobotLoadOptions& options) {
@@ -128,7 +173,7 @@ std::vector<std::string> search_dirs(const RobotLoadOptions& options) {
 }
 
 Geometry to_geometry(const urdf::Geometry& g, const std::string& link, const Pose& X_BG, const std::string& base_dir,
-                     const std::vector<std::string>& dirs, const std::string& source, Diagnostics* diagnostics) {
+                     const std::vector<std::string>& dirs, const SourceLocation& where, Diagnostics* diagnostics) {
   Geometry out;
   out.link = link;
   out.X_BG = X_BG;
@@ -153,7 +198,7 @@ Geometry to_geometry(const urdf::Geometry& g, const std::string& link, const Pos
       out.mesh_scale = to_eigen(mesh.scale);
       out.mesh_path = resolve_mesh_uri(mesh.filename, base_dir, dirs);
       if (out.mesh_path.empty() && diagnostics)
-        diagnostics->warn({source, 0, 0, fmt::format("link '{}' mesh", link)},
+        diagnostics->warn(where,
                           fmt::format("cannot find mesh '{}'; add its package's parent directory with --package-path "
                                       "(or ROS_PACKAGE_PATH)",
                                       mesh.filename));
@@ -163,28 +208,49 @@ Geometry to_geometry(const urdf::Geometry& g, const std::string& link, const Pos
   return out;
 }
 
-// tau_max / omega_max overrides by joint name; unknown names and non-positive values are errors
-void apply_limit_overrides(RobotModel& model, const RobotLoadOptions& options, const std::string& source) {
+// where a key of the robot's options is written (the study's line), or at least the file and the key
+SourceLocation option_location(const RobotLoadOptions& options, const std::string& key) {
+  const auto it = options.where.find(key);
+  return it != options.where.end() ? it->second : SourceLocation{options.options_file, 0, 0, key};
+}
+
+// tau_max, omega_max and position overrides by joint name, into the model; unknown names and bad values
+// are problems
+void apply_limit_overrides(RobotModel& model, const RobotLoadOptions& options, std::vector<Problem>& problems) {
   std::vector<std::string> names;
   for (const Joint& j : model.joints) names.push_back(j.name);
-  std::vector<Problem> problems;
+  auto joint_of = [&](const std::string& name, const std::string& key) -> Joint* {
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it != names.end()) return &model.joints[static_cast<std::size_t>(it - names.begin())];
+    problems.push_back({option_location(options, key), fmt::format("no movable joint '{}' on the chain{}", name, did_you_mean(name, names)),
+                        "joints: " + quoted_list(names)});
+    return nullptr;
+  };
   auto apply = [&](const std::map<std::string, double>& overrides, const char* what, double Joint::*field) {
     for (const auto& [name, value] : overrides) {
-      const auto it = std::find(names.begin(), names.end(), name);
-      const SourceLocation where{source, 0, 0, fmt::format("{}.{}", what, name)};
-      if (it == names.end()) {
-        problems.push_back({where, fmt::format("no movable joint '{}' on the chain{}", name, did_you_mean(name, names)),
-                            "joints: " + quoted_list(names)});
-      } else if (!(value > 0.0) || !std::isfinite(value)) {
-        problems.push_back({where, fmt::format("{} must be a positive number, got {}", what, value), ""});
-      } else {
-        model.joints[static_cast<std::size_t>(it - names.begin())].*field = value;
-      }
+      const std::string key = fmt::format("robot.limits.{}.{}", what, name);
+      Joint* joint = joint_of(name, key);
+      if (!joint) continue;
+      if (!(value > 0.0) || !std::isfinite(value))
+        problems.push_back({option_location(options, key), fmt::format("{} must be a positive number, got {}", what, value), ""});
+      else
+        joint->*field = value;
     }
   };
   apply(options.tau_max, "tau_max", &Joint::tau_max);
   apply(options.omega_max, "omega_max", &Joint::omega_max);
-  if (!problems.empty()) throw InputError(std::move(problems));
+  for (const auto& [name, range] : options.position) {
+    Joint* joint = joint_of(name, "robot.limits.position." + name);
+    if (!joint) continue;
+    if (!(range.first <= range.second) || !std::isfinite(range.first) || !std::isfinite(range.second)) {
+      problems.push_back({option_location(options, "robot.limits.position." + name),
+                          fmt::format("[{}, {}] is not a range: lower above upper, or not finite", range.first, range.second), "give [lower, upper]"});
+      continue;
+    }
+    joint->q_min = range.first;
+    joint->q_max = range.second;
+    if (joint->type == JointType::kContinuous) joint->type = JointType::kRevolute;  // limited now
+  }
 }
 
 }  // namespace
@@ -281,58 +347,104 @@ RobotModel load_robot_from_string(const std::string& xml, const std::string& sou
     }
   };
 
+  model.source_lines = element_lines(xml);
+  auto option_key = [&](const std::string& key) { return option_location(options, key); };
+  // every problem of the robot is gathered, then reported at once
+  std::vector<Problem> problems;
+  std::vector<std::string> movable_names, link_names;
+  for (const auto& [name, joint] : urdf_model->joints_)
+    if (is_movable(joint->type)) movable_names.push_back(name);
+  for (const auto& [name, link] : urdf_model->links_) link_names.push_back(name);
+  for (const auto& [name, value] : options.locked_joints) {
+    const auto j = urdf_model->getJoint(name);
+    if (!j || !is_movable(j->type)) {
+      problems.push_back({option_key("robot.locked_joints." + name), fmt::format("no movable joint '{}' in the URDF{}", name, did_you_mean(name, movable_names)),
+                          "movable joints: " + quoted_list(movable_names)});
+    } else if (j->type != urdf::Joint::CONTINUOUS && j->limits && (value < j->limits->lower || value > j->limits->upper)) {
+      problems.push_back({option_key("robot.locked_joints." + name),
+                          fmt::format("{} is outside the joint's limits [{}, {}]", value, j->limits->lower, j->limits->upper),
+                          "lock it at a value inside its limits (radians, or metres for a prismatic joint)"});
+    }
+  }
+  for (const auto& [name, inertia] : options.links)
+    if (!urdf_model->getLink(name))
+      problems.push_back({option_key("robot.links." + name), fmt::format("no link '{}' in the URDF{}", name, did_you_mean(name, link_names)),
+                          "links: " + quoted_list(link_names)});
+
   // bodies along the chain: body 0 is the root, every movable joint starts a new body
   const std::vector<std::string> dirs = search_dirs(options);
   model.bodies.push_back(Body{root->name, {}, {}, {}, {}});
-  std::map<std::string, std::pair<int, Pose>> placement;  // link -> (body, X_BodyLink)
+
+  // the link's mass properties in its own frame: robot.links, else its <inertial>
+  auto link_inertia = [&](const urdf::Link& link) -> MassProperties {
+    if (const auto it = options.links.find(link.name); it != options.links.end()) {
+      check_inertial(it->second.mass, it->second.inertia, option_key("robot.links." + link.name), problems, diagnostics);
+      return {it->second.mass, it->second.com, it->second.inertia};
+    }
+    if (!link.inertial) return {};
+    const urdf::Inertial& in = *link.inertial;
+    check_inertial(in.mass, inertia_matrix(in), model.where("link", link.name, link.name + " <inertial>"), problems,
+                   diagnostics);
+    return link_mass_properties(link);
+  };
 
   // depth-first over the whole tree, in the order urdfdom lists children
-  std::function<void(const urdf::Link&, int, const Pose&)> visit = [&](const urdf::Link& link, int body,
-                                                                        const Pose& X_BL) {
-    placement[link.name] = {body, X_BL};
+  std::function<void(const urdf::Link&, int, const Pose&)> visit = [&](const urdf::Link& link, int body, const Pose& X_BL) {
     model.frames.push_back(Frame{link.name, body, X_BL});
     Body& b = model.bodies[static_cast<std::size_t>(body)];
     b.links.push_back(link.name);
-    if (link.inertial) {
-      check_inertial(link, source);
-      b.mass_properties = b.mass_properties.combined_with(link_mass_properties(link).expressed_in(X_BL));
-    }
+    b.mass_properties = b.mass_properties.combined_with(link_inertia(link).expressed_in(X_BL));
     for (const auto& c : link.collision_array)
       if (c && c->geometry)
-        b.collisions.push_back(to_geometry(*c->geometry, link.name, X_BL * to_pose(c->origin), base_dir, dirs, source, diagnostics));
+        b.collisions.push_back(to_geometry(*c->geometry, link.name, X_BL * to_pose(c->origin), base_dir, dirs,
+                                           model.where("link", link.name, link.name + " <collision>"), diagnostics));
     for (const auto& v : link.visual_array)
       if (v && v->geometry)
-        b.visuals.push_back(to_geometry(*v->geometry, link.name, X_BL * to_pose(v->origin), base_dir, dirs, source, diagnostics));
+        b.visuals.push_back(to_geometry(*v->geometry, link.name, X_BL * to_pose(v->origin), base_dir, dirs,
+                                        model.where("link", link.name, link.name + " <visual>"), nullptr));  // (drawn only where found)
 
     for (const auto& child : link.child_links) {
       const urdf::Joint& j = *child->parent_joint;
       const Pose X_LJ = to_pose(j.parent_to_joint_origin_transform);
+      const SourceLocation where = model.where("joint", j.name, j.name);
       if (j.type == urdf::Joint::FIXED) {
         visit(*child, body, X_BL * X_LJ);
         continue;
       }
-      if (!is_movable(j.type))
-        throw InputError(Problem{{source, 0, 0, fmt::format("joint '{}'", j.name)},
-                                 fmt::format("unsupported joint type '{}' (from '{}' to '{}')", type_name(j.type),
-                                             j.parent_link_name, j.child_link_name),
-                                 "wearplace models revolute, continuous, prismatic and fixed joints"});
-      if (on_chain.count(child->name) == 0)
-        throw InputError(Problem{{source, 0, 0, fmt::format("joint '{}'", j.name)},
-                                 fmt::format("movable joint '{}' ({}, from '{}' to '{}') is off the chain '{}' -> '{}'",
-                                             j.name, type_name(j.type), j.parent_link_name, j.child_link_name,
-                                             model.root_link, model.tip_frame),
-                                 "wearplace models the serial chain from the root to the tip only; choose a tip past "
-                                 "this joint with --tip, or make the joint fixed"});
+      // (a joint with a problem is followed as a fixed one, so that the problems beyond it are found too)
+      if (!is_movable(j.type)) {
+        problems.push_back({where, fmt::format("unsupported joint type '{}' (from '{}' to '{}')", type_name(j.type), j.parent_link_name, j.child_link_name),
+                            "wearplace models revolute, continuous, prismatic and fixed joints; lock it with robot.locked_joints"});
+        visit(*child, body, X_BL * X_LJ);
+        continue;
+      }
+      Vector3 axis = to_eigen(j.axis);
+      if (!(axis.norm() > 1e-12)) {
+        problems.push_back({model.where("joint", j.name, j.name + " <axis>"), "the axis is zero",
+                            "give a non-zero axis, such as xyz=\"0 0 1\""});
+        axis = Vector3::UnitZ();
+      }
+      if (const auto locked = options.locked_joints.find(j.name); locked != options.locked_joints.end()) {
+        // held fixed at its value: a fixed joint there
+        model.locked.push_back({j.name, locked->second});
+        visit(*child, body, X_BL * X_LJ * joint_motion(axis.normalized(), j.type != urdf::Joint::PRISMATIC, locked->second));
+        continue;
+      }
+      if (on_chain.count(child->name) == 0) {
+        problems.push_back({where,
+                            fmt::format("movable joint '{}' ({}, from '{}' to '{}') is off the chain '{}' -> '{}'", j.name, type_name(j.type),
+                                        j.parent_link_name, j.child_link_name, model.root_link, model.tip_frame),
+                            "wearplace models the serial chain from the root to the tip only: lock it with robot.locked_joints "
+                            "(e.g. {" + j.name + ": {value_deg: 0}}), or choose a tip past it"});
+        visit(*child, body, X_BL * X_LJ);
+        continue;
+      }
       Joint joint;
       joint.name = j.name;
       joint.type = j.type == urdf::Joint::REVOLUTE     ? JointType::kRevolute
                    : j.type == urdf::Joint::CONTINUOUS ? JointType::kContinuous
                                                        : JointType::kPrismatic;
       joint.X_PJ = X_BL * X_LJ;
-      const Vector3 axis = to_eigen(j.axis);
-      if (!(axis.norm() > 1e-12))
-        throw InputError(Problem{{source, 0, 0, fmt::format("joint '{}' <axis>", j.name)}, "the axis is zero",
-                                 "give a non-zero axis, such as xyz=\"0 0 1\""});
       joint.axis_J = axis.normalized();
       if (j.limits) {
         joint.velocity_limit = j.limits->velocity;
@@ -341,27 +453,25 @@ RobotModel load_robot_from_string(const std::string& xml, const std::string& sou
           joint.q_min = j.limits->lower;
           joint.q_max = j.limits->upper;
           if (!(joint.q_min <= joint.q_max))
-            throw InputError(Problem{{source, 0, 0, fmt::format("joint '{}' <limit>", j.name)},
-                                     fmt::format("lower limit {} is above upper limit {}", joint.q_min, joint.q_max),
-                                     "swap them"});
+            problems.push_back({model.where("joint", j.name, j.name + " <limit>"),
+                                fmt::format("lower limit {} is above upper limit {}", joint.q_min, joint.q_max), "swap them"});
         }
       }
       joint.tau_max = joint.effort_limit;
       joint.omega_max = joint.velocity_limit;
-      if (diagnostics && (!(joint.effort_limit > 0.0) || !(joint.velocity_limit > 0.0)))
-        diagnostics->warn({source, 0, 0, fmt::format("joint '{}' <limit>", j.name)},
-                          fmt::format("effort limit {} and velocity limit {}: wear needs both positive; set "
-                                      "robot.limits tau_max / omega_max",
-                                      joint.effort_limit, joint.velocity_limit));
       model.joints.push_back(joint);
       model.bodies.push_back(Body{child->name, {}, {}, {}, {}});
       visit(*child, static_cast<int>(model.bodies.size()) - 1, Pose::Identity());
     }
   };
   visit(*root, 0, Pose::Identity());
-
+  if (model.joints.empty() && problems.empty())
+    problems.push_back({{source, 0, 0, {}}, fmt::format("no movable joint between root '{}' and tip '{}' once the locked joints are fixed",
+                                                        model.root_link, model.tip_frame),
+                        "choose a tip frame at the end of the arm, such as tool0"});
+  apply_limit_overrides(model, options, problems);
+  if (!problems.empty()) throw InputError(std::move(problems));
   model.tip_index = *model.find_frame(options.tip);
-  apply_limit_overrides(model, options, source);
   return model;
 }
 

@@ -17,6 +17,22 @@ struct RobotLoadOptions {
   // wear normalisation overrides by joint name (N m or N; rad/s or m/s); default: URDF effort, velocity
   std::map<std::string, double> tau_max;
   std::map<std::string, double> omega_max;
+  // position limit overrides by joint name: [lower, upper] (rad or m); default: URDF lower, upper
+  std::map<std::string, std::pair<double, double>> position;
+  // joints held at a value (rad or m) and so fixed: fingers, grippers, axes not searched
+  std::map<std::string, double> locked_joints;
+  // a link's mass properties, replacing its <inertial> (or standing for a missing one): mass (kg),
+  // centre of mass in the link frame (m), inertia about the centre of mass in the link's axes (kg m^2)
+  struct LinkInertia {
+    double mass = 0.0;
+    Vector3 com = Vector3::Zero();
+    Matrix3 inertia = Matrix3::Zero();
+  };
+  std::map<std::string, LinkInertia> links;
+  // where these came from, for messages: the study file, and each key's place in it ("robot.links.NAME",
+  // "robot.locked_joints.NAME", "robot.limits.tau_max.NAME", ...)
+  std::string options_file;
+  std::map<std::string, SourceLocation> where;
 };
 
 // Load a robot from `urdf`: a path to a .urdf file, or the name of a built-in robot ("ur3").

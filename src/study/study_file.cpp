@@ -45,7 +45,8 @@ double non_negative(const YamlNode& node, const std::string& unit) {
 }
 
 void read_robot(const YamlNode& node, StudySpec& s) {
-  node.check_keys({"urdf", "tip", "package_paths", "limits", "tool"});
+  node.check_keys({"urdf", "tip", "package_paths", "limits", "locked_joints", "links", "tool"});
+  s.robot_options.options_file = s.file;
   s.robot_urdf = node.get_string("urdf", "ur3");
   // a file path (not a built-in name) resolves against the study's folder
   if (s.robot_urdf.find('/') != std::string::npos || ends_with(s.robot_urdf, ".urdf"))
@@ -54,14 +55,57 @@ void read_robot(const YamlNode& node, StudySpec& s) {
   if (const auto pp = node.find("package_paths"))
     for (std::size_t i = 0; i < pp->size(); ++i) s.robot_options.package_paths.push_back(resolve(s.base_dir, pp->at(i).as_string()));
   if (const auto limits = node.find("limits")) {
-    limits->check_keys({"tau_max", "omega_max"});
+    limits->check_keys({"tau_max", "omega_max", "position_deg", "position_m"});
     for (const char* key : {"tau_max", "omega_max"}) {
       const auto m = limits->find(key);
       if (!m) continue;
       if (!m->is_map()) m->fail("a map of joint name to value", "e.g. tau_max: {shoulder_pan_joint: 56}");
-      for (const std::string& joint : m->keys())
+      for (const std::string& joint : m->keys()) {
         (std::string(key) == "tau_max" ? s.robot_options.tau_max : s.robot_options.omega_max)[joint] =
             positive(m->at(joint), std::string(key) == "tau_max" ? "N m" : "rad/s");
+        s.robot_options.where[fmt::format("robot.limits.{}.{}", key, joint)] = m->at(joint).location();
+      }
+    }
+    // position limits: [lower, upper] in degrees for revolute joints, in metres for prismatic ones
+    for (const char* key : {"position_deg", "position_m"}) {
+      const auto m = limits->find(key);
+      if (!m) continue;
+      if (!m->is_map()) m->fail("a map of joint name to [lower, upper]", "e.g. position_deg: {shoulder_pan_joint: [-170, 170]}");
+      const double scale = std::string(key) == "position_deg" ? M_PI / 180 : 1.0;
+      for (const std::string& joint : m->keys()) {
+        const std::vector<double> v = m->at(joint).as_doubles(2);
+        if (!(v[0] <= v[1])) m->at(joint).fail(fmt::format("lower {} is above upper {}", v[0], v[1]), "give [lower, upper]");
+        s.robot_options.position[joint] = {v[0] * scale, v[1] * scale};
+        s.robot_options.where["robot.limits.position." + joint] = m->at(joint).location();
+      }
+    }
+  }
+  // joints held fixed: {name: value}, degrees for revolute joints (value_deg) or metres (value_m)
+  if (const auto locked = node.find("locked_joints")) {
+    if (!locked->is_map()) locked->fail("a map of joint name to its value", "e.g. locked_joints: {panda_finger_joint1: {value_m: 0.02}}");
+    for (const std::string& joint : locked->keys()) {
+      const YamlNode v = locked->at(joint);
+      v.check_keys({"value_deg", "value_m"});
+      if (v.has("value_deg") == v.has("value_m")) v.fail("give one of value_deg (a revolute joint) or value_m (a prismatic joint)");
+      s.robot_options.locked_joints[joint] = v.has("value_deg") ? v.at("value_deg").as_double() : v.at("value_m").as_double();
+      s.robot_options.where["robot.locked_joints." + joint] = v.location();
+    }
+  }
+  // a link's mass properties, replacing or standing for its <inertial>
+  if (const auto links = node.find("links")) {
+    if (!links->is_map()) links->fail("a map of link name to {mass, com, inertia}", "e.g. links: {link_1: {mass: 4.2, com: [0, 0, 0.1], inertia: [0.02, 0.02, 0.01, 0, 0, 0]}}");
+    for (const std::string& link : links->keys()) {
+      const YamlNode l = links->at(link);
+      l.check_keys({"mass", "com", "inertia"});
+      RobotLoadOptions::LinkInertia in;
+      in.mass = non_negative(l.at("mass"), "kg");
+      in.com = l.get_vector3("com", Vector3::Zero());
+      if (const auto I = l.find("inertia")) {
+        const std::vector<double> v = I->as_doubles(6);  // ixx, iyy, izz, ixy, ixz, iyz, about the centre of mass
+        in.inertia << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
+      }
+      s.robot_options.links[link] = in;
+      s.robot_options.where["robot.links." + link] = l.location();
     }
   }
   if (const auto tool = node.find("tool")) {

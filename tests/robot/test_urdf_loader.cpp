@@ -1,10 +1,13 @@
 #include "robot/urdf_loader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 
 #include <gtest/gtest.h>
 
+#include "kinematics/forward_kinematics.hpp"
 #include "test_support.hpp"
 
 namespace wearplace {
@@ -184,7 +187,7 @@ TEST(UrdfLoader, MovableJointOffTheChainIsNamed) {
 TEST(UrdfLoader, UnsupportedJointTypeIsNamed) {
   const std::string msg = load_error(small_arm(R"(<link name="free"/>
   <joint name="free_joint" type="floating"><parent link="link1"/><child link="free"/></joint>)"));
-  EXPECT_NE(msg.find("'joint 'free_joint'': unsupported joint type 'floating'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'free_joint': unsupported joint type 'floating'"), std::string::npos) << msg;
 }
 
 TEST(UrdfLoader, InvalidMassPropertiesAreErrors) {
@@ -197,7 +200,7 @@ TEST(UrdfLoader, InvalidMassPropertiesAreErrors) {
            "\" ixy=\"" + ixy + "\" ixz=\"" + ixz + "\" iyz=\"" + iyz + "\"/></inertial>";
   };
   const std::string negative = load_error(small_arm("", inertial("-1", "0.01 0.01 0.01")));
-  EXPECT_NE(negative.find("'link 'link1' <inertial>': negative mass -1 kg"), std::string::npos) << negative;
+  EXPECT_NE(negative.find("'link1 <inertial>': negative mass -1 kg"), std::string::npos) << negative;
   const std::string massless = load_error(small_arm("", inertial("0", "0.01 0.01 0.01")));
   EXPECT_NE(massless.find("zero mass with a non-zero inertia"), std::string::npos) << massless;
   const std::string not_psd = load_error(small_arm("", inertial("1", "0.01 0.01 0.01", "0.02 0 0")));
@@ -212,10 +215,10 @@ TEST(UrdfLoader, InvalidMassPropertiesAreErrors) {
 TEST(UrdfLoader, BadJointDataIsNamed) {
   std::string swapped = small_arm();
   swapped.replace(swapped.find("lower=\"-1\" upper=\"1\""), 20, "lower=\"1\" upper=\"-1\"");
-  EXPECT_NE(load_error(swapped).find("'joint 'j1' <limit>': lower limit 1 is above upper limit -1"), std::string::npos);
+  EXPECT_NE(load_error(swapped).find("'j1 <limit>': lower limit 1 is above upper limit -1"), std::string::npos);
   std::string zero_axis = small_arm();
   zero_axis.replace(zero_axis.find("<axis xyz=\"0 0 1\"/>"), 19, "<axis xyz=\"0 0 0\"/>");
-  EXPECT_NE(load_error(zero_axis).find("'joint 'j1' <axis>': the axis is zero"), std::string::npos);
+  EXPECT_NE(load_error(zero_axis).find("'j1 <axis>': the axis is zero"), std::string::npos);
   const std::string no_joint = load_error(small_arm(), "base");
   EXPECT_NE(no_joint.find("no movable joint between root 'base' and tip 'base'"), std::string::npos) << no_joint;
 }
@@ -233,8 +236,8 @@ TEST(UrdfLoader, WearLimitsCanBeOverriddenByJointName) {
   RobotLoadOptions bad;
   bad.tau_max = {{"elbow", 30.0}, {"wrist_1_joint", -1.0}};
   const std::string msg = message_of([&] { load_robot("ur3", bad); });
-  EXPECT_NE(msg.find("'tau_max.elbow': no movable joint 'elbow' on the chain"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("'tau_max.wrist_1_joint': tau_max must be a positive number, got -1"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'robot.limits.tau_max.elbow': no movable joint 'elbow' on the chain"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'robot.limits.tau_max.wrist_1_joint': tau_max must be a positive number, got -1"), std::string::npos) << msg;
 }
 
 TEST(UrdfLoader, PackageUrisResolveThroughPackagePaths) {
@@ -255,14 +258,168 @@ TEST(UrdfLoader, PackageUrisResolveThroughPackagePaths) {
   EXPECT_EQ(g.kind, Geometry::Kind::kMesh);
   EXPECT_EQ(g.mesh_path, (dir.path() / "ws" / "my_robot" / "meshes" / "link1.stl").string());
   EXPECT_DOUBLE_EQ(g.mesh_scale.x(), 0.001);
-  // the unresolved visual mesh is a warning, not an error
-  ASSERT_EQ(diagnostics.warning_count(), 1u);
-  EXPECT_NE(diagnostics.items()[0].message.find("cannot find mesh 'package://other_robot/meshes/nope.dae'"),
-            std::string::npos);
+  // the unresolved visual mesh is neither an error nor a warning (visuals are drawn only where found)
+  EXPECT_EQ(diagnostics.warning_count(), 0u);
+  EXPECT_EQ(arm.bodies[1].visuals.at(0).mesh_path, "");
   // the package folder itself as a search path also works
   EXPECT_EQ(resolve_mesh_uri("package://my_robot/meshes/link1.stl", ".", {(dir.path() / "ws" / "my_robot").string()}),
             g.mesh_path);
   EXPECT_EQ(resolve_mesh_uri("meshes/link1.stl", (dir.path() / "ws" / "my_robot").string(), {}), g.mesh_path);
+}
+
+}  // namespace
+}  // namespace wearplace
+
+namespace wearplace {
+namespace {
+
+using testing::source_path;
+
+const std::string kRobots = "tests/data/robots";
+
+RobotModel load_real(const std::string& relative, RobotLoadOptions options = {}) {
+  options.package_paths = {source_path(kRobots)};
+  options.use_ros_package_path = false;
+  return load_robot(source_path(kRobots + "/" + relative), options);
+}
+
+std::vector<std::string> joint_names_of(const RobotModel& m) {
+  std::vector<std::string> names;
+  for (const Joint& j : m.joints) names.push_back(j.name);
+  return names;
+}
+
+// URDFs as xacro writes them (xmlns:xacro kept on <robot>) from public description packages load
+TEST(RealUrdfs, ExpandedFilesFromDescriptionPackagesLoad) {
+  const std::vector<std::string> six = {"joint_1", "joint_2", "joint_3", "joint_4", "joint_5", "joint_6"};
+  for (const char* file : {"abb_irb2400_support/urdf/irb2400.urdf", "kuka_kr16_support/urdf/kr16_2.urdf",
+                           "fanuc_lrmate200id_support/urdf/lrmate200id.urdf"}) {
+    SCOPED_TRACE(file);
+    const RobotModel m = load_real(file);
+    EXPECT_EQ(m.dof(), 6);
+    if (std::string(file).find("kuka") == std::string::npos) {
+      EXPECT_EQ(joint_names_of(m), six);
+    }
+    EXPECT_NE(testing::read_text(source_path(kRobots + "/" + file)).find("xmlns:xacro"), std::string::npos);
+  }
+  const RobotModel ur5 = load_real("example-robot-data/robots/ur_description/urdf/ur5_robot.urdf");
+  EXPECT_EQ(ur5.dof(), 6);
+  EXPECT_GT(ur5.moving_mass(), 15.0);
+  const RobotModel iiwa = load_real("kuka_lbr_iiwa_support/urdf/lbr_iiwa_14_r820.urdf");
+  EXPECT_EQ(iiwa.dof(), 7);
+}
+
+TEST(UrdfLoader, OnlyXacroElementsOrSubstitutionsMakeAFileXacro) {
+  const std::string ns = small_arm();
+  std::string with_ns = ns;
+  with_ns.replace(with_ns.find("<robot name=\"small\">"), 20, "<robot name=\"small\" xmlns:xacro=\"http://ros.org/wiki/xacro\">");
+  EXPECT_NO_THROW(load_robot_from_string(with_ns, "expanded.urdf", "."));
+  for (const std::string& xacro : {std::string("<xacro:property name=\"a\" value=\"1\"/>"), std::string("<link name=\"${prefix}x\"/>"),
+                                   std::string("<link name=\"$(arg name)\"/>")}) {
+    const std::string msg = load_error(small_arm(xacro));
+    EXPECT_NE(msg.find("this is a xacro file"), std::string::npos) << xacro << ": " << msg;
+  }
+}
+
+// every problem of the file at once, each with its line
+TEST(UrdfLoader, EveryProblemIsListedAtOnceWithItsLine) {
+  std::string text = small_arm();
+  text.replace(text.find("<axis xyz=\"0 0 1\"/>"), 19, "<axis xyz=\"0 0 0\"/>");
+  text.replace(text.find("<mass value=\"0.5\"/>"), 19, "<mass value=\"-2\"/>");
+  try {
+    load_robot_from_string(text, "arm.urdf", ".");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.problems().size(), 2u) << e.what();
+    auto line_of = [&](const std::string& what) {
+      const std::size_t at = text.find(what);
+      return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+    };
+    std::map<std::string, int> lines;
+    for (const Problem& p : e.problems()) lines[p.where.key] = p.where.line;
+    ASSERT_EQ(lines.count("link2 <inertial>") + lines.count("j1 <axis>"), 2u) << e.what();
+    EXPECT_EQ(lines.at("link2 <inertial>"), line_of("<link name=\"link2\">"));
+    EXPECT_EQ(lines.at("j1 <axis>"), line_of("<joint name=\"j1\""));
+    for (const Problem& p : e.problems()) EXPECT_EQ(p.where.file, "arm.urdf");
+  }
+}
+
+// a locked joint is a fixed joint at its value: every frame of the locked model is where the full
+// model puts it with that joint at that value
+TEST(UrdfLoader, ALockedJointIsFixedAtItsValue) {
+  RobotLoadOptions locked;
+  locked.locked_joints = {{"elbow_joint", 0.7}};
+  const RobotModel full = load_robot("ur3");
+  const RobotModel five = load_robot("ur3", locked);
+  ASSERT_EQ(five.dof(), 5);
+  EXPECT_EQ(five.locked, (std::vector<std::pair<std::string, double>>{{"elbow_joint", 0.7}}));
+  KinematicsData fk_full(full), fk_five(five);
+  testing::RandomStates random(5);
+  for (int s = 0; s < 50; ++s) {
+    const VectorX q5 = random.uniform(5, M_PI);
+    VectorX q6(6);
+    q6 << q5[0], q5[1], 0.7, q5[2], q5[3], q5[4];
+    calc_forward_kinematics(full, q6, fk_full);
+    calc_forward_kinematics(five, q5, fk_five);
+    EXPECT_LT((fk_full.X_RTip.matrix() - fk_five.X_RTip.matrix()).norm(), 1e-12);
+  }
+  // the masses of the bodies it joined go together
+  EXPECT_NEAR(five.moving_mass(), full.moving_mass(), 1e-12);
+  RobotLoadOptions bad;
+  bad.locked_joints = {{"elbow", 0.1}, {"shoulder_lift_joint", 9.0}};
+  const std::string msg = message_of([&] { load_robot("ur3", bad); });
+  EXPECT_NE(msg.find("'robot.locked_joints.elbow': no movable joint 'elbow' in the URDF (did you mean 'elbow_joint'?)"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'robot.locked_joints.shoulder_lift_joint': 9 is outside the joint's limits"), std::string::npos) << msg;
+}
+
+// the Panda's fingers off the chain: locked, the arm loads
+TEST(RealUrdfs, ThePandasFingersLockedTheArmLoads) {
+  RobotLoadOptions options;
+  options.tip = "panda_hand_tcp";
+  EXPECT_THROW(load_real("example-robot-data/robots/panda_description/urdf/panda.urdf", options), InputError);
+  options.locked_joints = {{"panda_finger_joint1", 0.02}, {"panda_finger_joint2", 0.02}};
+  const RobotModel panda = load_real("example-robot-data/robots/panda_description/urdf/panda.urdf", options);
+  EXPECT_EQ(panda.dof(), 7);
+}
+
+TEST(UrdfLoader, LinksAndPositionLimitsFromTheStudyReplaceTheUrdfs) {
+  RobotLoadOptions options;
+  RobotLoadOptions::LinkInertia in;
+  in.mass = 12.0;
+  in.com = Vector3(0.1, 0.0, 0.2);
+  in.inertia = Vector3(0.3, 0.4, 0.2).asDiagonal();
+  options.links = {{"link_2", in}};
+  options.position = {{"joint_1", {-1.0, 1.5}}};
+  const RobotModel m = load_real("abb_irb2400_support/urdf/irb2400.urdf", options);
+  EXPECT_DOUBLE_EQ(m.bodies[2].mass_properties.mass, 12.0);
+  EXPECT_LT((m.bodies[2].mass_properties.p_BoBcm - in.com).norm(), 1e-15);
+  EXPECT_DOUBLE_EQ(m.bodies[1].mass_properties.mass, 0.0);
+  EXPECT_DOUBLE_EQ(m.joints[0].q_min, -1.0);
+  EXPECT_DOUBLE_EQ(m.joints[0].q_max, 1.5);
+  // a point mass is implausible for a link: a warning; an impossible inertia an error
+  RobotLoadOptions point = options;
+  point.links["link_2"].inertia.setZero();
+  Diagnostics d;
+  point.package_paths = {source_path(kRobots)};
+  point.use_ros_package_path = false;
+  load_robot(source_path(kRobots + "/abb_irb2400_support/urdf/irb2400.urdf"), point, &d);
+  EXPECT_EQ(d.warning_count(), 1u);
+  RobotLoadOptions impossible = options;
+  impossible.links["link_2"].inertia = Vector3(0.1, 0.1, 0.5).asDiagonal();
+  impossible.links["nowhere"] = in;
+  const std::string msg = message_of([&] { load_real("abb_irb2400_support/urdf/irb2400.urdf", impossible); });
+  EXPECT_NE(msg.find("'robot.links.link_2': principal moments"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'robot.links.nowhere': no link 'nowhere' in the URDF"), std::string::npos) << msg;
+}
+
+TEST(RobotModel, ARobotWithoutMassesIsNamedLinkByLink) {
+  const RobotModel m = load_real("abb_irb2400_support/urdf/irb2400.urdf");
+  const std::vector<Problem> problems = missing_mass_problems(m);
+  ASSERT_EQ(problems.size(), 6u);
+  EXPECT_EQ(problems[0].where.key, "link_1");
+  EXPECT_GT(problems[0].where.line, 0);
+  EXPECT_NE(problems[0].hint.find("robot.links.link_1"), std::string::npos);
+  EXPECT_TRUE(missing_mass_problems(load_robot("ur3")).empty());
 }
 
 }  // namespace

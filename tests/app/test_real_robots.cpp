@@ -1,0 +1,184 @@
+// Real robots from public description packages (tests/data/robots/SOURCES.md), through the binary as a
+// user runs them: each loads, a small study finds valid locations, and `inspect` at the best one
+// recomputes its ff (exact dynamics at every sample) within 0.5 %. Masses and limits the files lack come
+// from the study (robot.links, robot.limits); their values here are illustrative, not the vendors'.
+
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "app/run_binary.hpp"
+
+namespace wearplace {
+namespace {
+
+using testing::run;
+using testing::source_path;
+using testing::TempDir;
+using testing::write_text;
+
+struct RobotCase {
+  std::string name, robot, region;
+  std::string simulation = "";
+};
+
+std::string study_of(const RobotCase& c) {
+  return fmt::format(R"(name: {}
+robot:
+{}
+cell:
+  objects:
+    - {{name: stand, plane: true, role: mount, follows_base: true}}
+trajectories:
+  - {{name: A1, path: {}, speed: 0.1}}
+search:
+  spacing: 0.1
+  region: {}
+{}
+)",
+                     c.name, c.robot, source_path("examples/paths/A.yaml"), c.region, c.simulation);
+}
+
+std::string robots(const std::string& file) { return source_path("tests/data/robots/" + file); }
+
+const std::vector<RobotCase>& cases() {
+  static const std::vector<RobotCase> all = {
+      {"ur5", fmt::format("  urdf: {}\n  package_paths: [{}]", robots("example-robot-data/robots/ur_description/urdf/ur5_robot.urdf"), robots("")),
+       "{min: [-0.4, -0.5, -0.7], max: [0.0, -0.1, -0.3]}"},
+      {"irb2400",
+       fmt::format("  urdf: {}\n  package_paths: [{}]\n"
+                   "  limits: {{tau_max: {{joint_1: 1500, joint_2: 1500, joint_3: 700, joint_4: 150, joint_5: 150, joint_6: 80}}}}\n"
+                   "  links:\n"
+                   "    link_1: {{mass: 90, com: [0.05, 0, 0.3], inertia: [4, 4, 3, 0, 0, 0]}}\n"
+                   "    link_2: {{mass: 40, com: [0, 0, 0.35], inertia: [2, 2, 0.3, 0, 0, 0]}}\n"
+                   "    link_3: {{mass: 40, com: [0.1, 0, 0.1], inertia: [0.6, 0.8, 0.6, 0, 0, 0]}}\n"
+                   "    link_4: {{mass: 15, com: [0.25, 0, 0], inertia: [0.05, 0.3, 0.3, 0, 0, 0]}}\n"
+                   "    link_5: {{mass: 5, com: [0.02, 0, 0], inertia: [0.01, 0.01, 0.01, 0, 0, 0]}}\n"
+                   "    link_6: {{mass: 1, com: [0.01, 0, 0], inertia: [0.001, 0.001, 0.001, 0, 0, 0]}}",
+                   robots("abb_irb2400_support/urdf/irb2400.urdf"), robots("")),
+       "{min: [-0.2, -0.7, -1.8], max: [0.2, -0.3, -1.4]}"},
+      {"kr16",
+       fmt::format("  urdf: {}\n  package_paths: [{}]\n"
+                   "  limits: {{tau_max: {{joint_a1: 1000, joint_a2: 1000, joint_a3: 500, joint_a4: 100, joint_a5: 100, joint_a6: 60}}}}",
+                   robots("kuka_kr16_support/urdf/kr16_2.urdf"), robots("")),
+       "{min: [-0.6, 0.8, -0.4], max: [-0.2, 1.2, 0.0]}"},
+      {"lrmate200id",
+       fmt::format("  urdf: {}\n"
+                   "  limits: {{tau_max: {{joint_1: 100, joint_2: 100, joint_3: 50, joint_4: 12, joint_5: 12, joint_6: 6}}}}\n"
+                   "  links:\n"
+                   "    link_1: {{mass: 8, com: [0, 0, -0.1], inertia: [0.1, 0.1, 0.08, 0, 0, 0]}}\n"
+                   "    link_2: {{mass: 6, com: [0, 0, 0.16], inertia: [0.08, 0.08, 0.01, 0, 0, 0]}}\n"
+                   "    link_3: {{mass: 3, com: [0.05, 0, 0.02], inertia: [0.01, 0.02, 0.02, 0, 0, 0]}}\n"
+                   "    link_4: {{mass: 2, com: [0.15, 0, 0], inertia: [0.003, 0.02, 0.02, 0, 0, 0]}}\n"
+                   "    link_5: {{mass: 0.8, com: [0.02, 0, 0], inertia: [0.001, 0.001, 0.001, 0, 0, 0]}}\n"
+                   "    link_6: {{mass: 0.2, com: [0.01, 0, 0], inertia: [0.0002, 0.0002, 0.0002, 0, 0, 0]}}",
+                   robots("fanuc_lrmate200id_support/urdf/lrmate200id.urdf")),
+       "{min: [-0.2, 0.1, 0.0], max: [0.2, 0.5, 0.4]}", "simulation: {collisions: false}  # (no meshes kept for this arm)"},
+      {"panda",
+       fmt::format("  urdf: {}\n  tip: panda_hand_tcp\n  package_paths: [{}]\n"
+                   "  locked_joints: {{panda_joint3: {{value_deg: 0}}, panda_finger_joint1: {{value_m: 0.02}}, panda_finger_joint2: {{value_m: 0.02}}}}",
+                   robots("example-robot-data/robots/panda_description/urdf/panda.urdf"), robots("")),
+       "{min: [-0.2, -0.1, -1.0], max: [0.2, 0.3, -0.6]}"},
+  };
+  return all;
+}
+
+TEST(RealRobots, EachFindsValidLocationsAndInspectReproducesTheBest) {
+  for (const RobotCase& c : cases()) {
+    SCOPED_TRACE(c.name);
+    TempDir dir("robot");
+    write_text(dir.file("study.yaml"), study_of(c));
+    const testing::CommandResult r = run("run " + dir.file("study.yaml") + " --out " + dir.file("out") + " -q --no-report --threads 2");
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    const nlohmann::json results = nlohmann::json::parse(testing::read_text(dir.file("out/results.json")));
+    const nlohmann::json& t = results["trajectories"][0];
+    ASSERT_GT(t["valid"].get<long>(), 0) << r.out;
+    const std::vector<double> p = t["best"]["position_m"].get<std::vector<double>>();
+    const double ff = t["best"]["ff"].get<double>();
+    const testing::CommandResult inspected =
+        run(fmt::format("inspect {} --trajectory A1 --at {},{},{} --branch {}", dir.file("study.yaml"), p[0], p[1], p[2], t["best"]["branch"].get<std::string>()));
+    ASSERT_EQ(inspected.exit_code, 0) << inspected.err;
+    const std::size_t at = inspected.err.find(", ff ");
+    ASSERT_NE(at, std::string::npos) << inspected.err;
+    const double ff_inspect = std::stod(inspected.err.substr(at + 5));
+    EXPECT_NEAR(ff_inspect, ff, 0.005 * ff) << inspected.err;
+  }
+}
+
+// The UR5 on the paper's stand plane: its shoulder housing reaches below the base plane in every pose,
+// so it may touch the stand (sampled as the self-collision list is); given, touch_links replaces that
+TEST(RealRobots, TheMountCarriesTheLinksThatStandOnIt) {
+  const RobotCase& ur5 = cases()[0];
+  TempDir dir("mount");
+  write_text(dir.file("study.yaml"), study_of(ur5));
+  const testing::CommandResult v = run("validate " + dir.file("study.yaml") + " --no-estimate");
+  ASSERT_EQ(v.exit_code, 0) << v.err;
+  EXPECT_NE(v.out.find("may touch it: base_link, shoulder_link"), std::string::npos) << v.out;
+  EXPECT_NE(v.out.find("(touching in every sampled pose)"), std::string::npos) << v.out;
+  // only the root link, as before: every candidate collides with the stand
+  std::string root_only = study_of(ur5);
+  root_only.replace(root_only.find("follows_base: true}"), 19, "follows_base: true, touch_links: [base_link]}");
+  write_text(dir.file("root_only.yaml"), root_only);
+  const testing::CommandResult r = run("run " + dir.file("root_only.yaml") + " --out " + dir.file("out") + " -q --no-report --threads 2");
+  EXPECT_EQ(r.exit_code, 3) << r.out << r.err;
+  EXPECT_NE(r.out.find("A1: no valid location"), std::string::npos) << r.out;
+  std::string wrong = study_of(ur5);
+  wrong.replace(wrong.find("follows_base: true}"), 19, "follows_base: true, touch_links: [shoulder]}");
+  write_text(dir.file("wrong.yaml"), wrong);
+  const testing::CommandResult w = run("validate " + dir.file("wrong.yaml") + " --no-estimate");
+  EXPECT_EQ(w.exit_code, 2);
+  EXPECT_NE(w.err.find("touch_links: no link 'shoulder' on the robot (did you mean 'shoulder_link'?)"), std::string::npos) << w.err;
+}
+
+// A robot file as ROS-Industrial ships it (no masses, effort="0", no meshes found): every problem in
+// one run, each with the URDF's line; a 7-axis chain is refused with the way to lock a joint
+TEST(RealRobots, WhatARobotLacksIsListedAtOnceAndASevenAxisChainIsRefusedCleanly) {
+  TempDir dir("lacks");
+  RobotCase bare{"bare", fmt::format("  urdf: {}", robots("abb_irb2400_support/urdf/irb2400.urdf")), "{min: [0, 0, 0], max: [0, 0, 0]}"};
+  write_text(dir.file("study.yaml"), study_of(bare));
+  const testing::CommandResult r = run("run " + dir.file("study.yaml") + " --out " + dir.file("out") + " -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("error: 19 problems:"), std::string::npos) << r.err;  // 6 masses, 6 limits, 7 meshes
+  EXPECT_NE(r.err.find("irb2400.urdf:46: 'link_1': the moving link 'link_1' carries no mass"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("irb2400.urdf:204: 'joint_6 <limit>': effort 0"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'link_2 <collision>': link 'link_2': collision mesh 'package://abb_irb2400_support/meshes/irb2400/collision/link_2_whole.stl' could not be found"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out")));
+  RobotCase iiwa{"iiwa", fmt::format("  urdf: {}\n  package_paths: [{}]", robots("kuka_lbr_iiwa_support/urdf/lbr_iiwa_14_r820.urdf"), robots("")),
+                 "{min: [0, 0, 0], max: [0, 0, 0]}"};
+  write_text(dir.file("iiwa.yaml"), study_of(iiwa));
+  const testing::CommandResult seven = run("run " + dir.file("iiwa.yaml") + " --out " + dir.file("out") + " -q");
+  EXPECT_EQ(seven.exit_code, 2) << seven.err;
+  EXPECT_NE(seven.err.find("has 7 movable joints"), std::string::npos) << seven.err;
+  EXPECT_NE(seven.err.find("robot.locked_joints"), std::string::npos) << seven.err;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path()))
+    EXPECT_EQ(e.path().filename().string().find(".writing"), std::string::npos) << e.path();
+}
+
+// A run that died leaves its staging folder; the next run into the same folder removes it and says so
+TEST(RunCommand, AStagingFolderOfADeadRunIsRemovedByTheNext) {
+  TempDir dir("stale");
+  const RobotCase& ur5 = cases()[0];
+  write_text(dir.file("study.yaml"), study_of(ur5));
+  std::filesystem::create_directories(dir.file(".out.writing-999999999-deadbeef/timeseries"));
+  write_text(dir.file(".out.writing-999999999-deadbeef/results.json"), "half");
+  const testing::CommandResult r = run("run " + dir.file("study.yaml") + " --out " + dir.file("out") + " -q --no-report --threads 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file(".out.writing-999999999-deadbeef")));
+  EXPECT_NE(r.err.find("removed '" + dir.file(".out.writing-999999999-deadbeef") + "', left by a run that did not finish"), std::string::npos) << r.err;
+  // a previous output moved aside by a commit that was cut short comes back before the new run replaces it
+  std::filesystem::rename(dir.file("out"), dir.file(".out.writing-999999998-cafe.old"));
+  const testing::CommandResult again = run("run " + dir.file("study.yaml") + " --out " + dir.file("out") + " -q --no-report --threads 2");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.err.find("restored the previous output"), std::string::npos) << again.err;
+  EXPECT_TRUE(std::filesystem::exists(dir.file("out/results.json")));
+  for (const auto& e : std::filesystem::directory_iterator(dir.path()))
+    EXPECT_EQ(e.path().filename().string().find(".writing"), std::string::npos) << e.path();
+}
+
+}  // namespace
+}  // namespace wearplace
