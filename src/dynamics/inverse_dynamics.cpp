@@ -78,6 +78,7 @@ void init_data(const DynamicsModel::Impl& m, DynamicsData::Impl& d) {
     d.mass_center.push_back(body.getBodyMassCenterStation(d.state));
   }
   d.newton_euler.emplace(*m.newton_euler);
+  for (VectorX& v : d.terms) v = VectorX::Zero(m.dof);
 }
 
 void check_newton_euler(const DynamicsModel::Impl& m, const RobotModel& robot);
@@ -196,14 +197,6 @@ void prepare_kinematics(const DynamicsModel::Impl& m, DynamicsData::Impl& d, con
   }
 }
 
-// after simbody_path_terms: Simbody's -J^T W for the wrench W_Tcp on the tool
-void simbody_wrench_term(const DynamicsModel::Impl& m, DynamicsData::Impl& d, const Wrench& W_Tcp, VectorX& w) {
-  for (int b = 0; b < d.wrench_forces.size(); ++b) d.wrench_forces[b] = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
-  d.wrench_forces[m.tool_index] = tool_force(m, d, W_Tcp);
-  m.matter.multiplyBySystemJacobianTranspose(d.state, d.wrench_forces, d.tau);
-  for (int i = 0; i < m.dof; ++i) w[i] = -d.tau[i];
-}
-
 // The Newton-Euler terms against Simbody's on a few fixed states spread over the joint ranges: a
 // disagreement is a bug of ours (some model feature the recursion misreads), so no search runs on it.
 void check_newton_euler(const DynamicsModel::Impl& m, const RobotModel& robot) {
@@ -250,6 +243,13 @@ void check_newton_euler(const DynamicsModel::Impl& m, const RobotModel& robot) {
 
 }  // namespace
 
+void simbody_wrench_term(const DynamicsModel::Impl& m, DynamicsData::Impl& d, const Wrench& W_Tcp, VectorX& w) {
+  for (int b = 0; b < d.wrench_forces.size(); ++b) d.wrench_forces[b] = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
+  d.wrench_forces[m.tool_index] = tool_force(m, d, W_Tcp);
+  m.matter.multiplyBySystemJacobianTranspose(d.state, d.wrench_forces, d.tau);
+  for (int i = 0; i < m.dof; ++i) w[i] = -d.tau[i];
+}
+
 void simbody_path_terms(const DynamicsModel::Impl& m, DynamicsData::Impl& d, const VectorX& q, const VectorX& q_s,
                         const VectorX& q_ss, VectorX& a, VectorX& b, VectorX& g) {
   prepare_kinematics(m, d, q, q_s);  // the speeds q_s: c(q, q_s)
@@ -281,11 +281,30 @@ void calc_inverse_dynamics(const DynamicsModel& model, DynamicsData& data, const
 void calc_path_dynamics_terms(const DynamicsModel& model, DynamicsData& data, const Eigen::Ref<const VectorX>& q,
                               const Eigen::Ref<const VectorX>& q_s, const Eigen::Ref<const VectorX>& q_ss,
                               Eigen::Ref<VectorX> a, Eigen::Ref<VectorX> b, Eigen::Ref<VectorX> g, bool with_a) {
-  model.impl().newton_euler->path_terms(*data.impl().newton_euler, q, q_s, q_ss, a, b, g, with_a);
+  const DynamicsModel::Impl& m = model.impl();
+  DynamicsData::Impl& d = data.impl();
+  if (m.options.engine == DynamicsEngine::kNewtonEuler) {
+    m.newton_euler->path_terms(*d.newton_euler, q, q_s, q_ss, a, b, g, with_a);
+    return;
+  }
+  d.terms[0] = q;
+  d.terms[1] = q_s;
+  d.terms[2] = q_ss;
+  simbody_path_terms(m, d, d.terms[0], d.terms[1], d.terms[2], d.terms[3], d.terms[4], d.terms[5]);
+  a = with_a ? d.terms[3] : VectorX::Zero(m.dof);
+  b = d.terms[4];
+  g = d.terms[5];
 }
 
 void calc_wrench_term(const DynamicsModel& model, DynamicsData& data, const Wrench& W_Tcp, Eigen::Ref<VectorX> w) {
-  model.impl().newton_euler->wrench_term(*data.impl().newton_euler, W_Tcp, w);
+  const DynamicsModel::Impl& m = model.impl();
+  DynamicsData::Impl& d = data.impl();
+  if (m.options.engine == DynamicsEngine::kNewtonEuler) {
+    m.newton_euler->wrench_term(*d.newton_euler, W_Tcp, w);
+    return;
+  }
+  simbody_wrench_term(m, d, W_Tcp, d.terms[3]);  // (after calc_path_dynamics_terms at the same state)
+  w = d.terms[3];
 }
 
 void calc_forward_dynamics(const DynamicsModel& model, DynamicsData& data, const Eigen::Ref<const VectorX>& q,

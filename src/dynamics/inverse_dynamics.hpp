@@ -22,8 +22,13 @@ struct Payload {
   Matrix3 I_com = Matrix3::Zero();    // inertia about the centre of mass, tip axes (kg m^2)
 };
 
+// The engine of the search's path terms (calc_path_dynamics_terms, calc_wrench_term): our recursive
+// Newton-Euler (checked against Simbody when the model is built), or Simbody itself at every call.
+enum class DynamicsEngine { kNewtonEuler, kSimbody };
+
 struct DynamicsOptions {
   Vector3 gravity_R = Vector3(0.0, 0.0, -9.81);  // gravity in the root frame (m/s^2)
+  DynamicsEngine engine = DynamicsEngine::kNewtonEuler;
   Payload payload;
   Pose X_TipTcp = Pose::Identity();  // where a process wrench acts
 };

@@ -44,11 +44,14 @@ struct DynamicsData::Impl {
   std::vector<double> mass;
   std::vector<SimTK::Vec3> mass_center;
   std::optional<NewtonEuler::Data> newton_euler;
+  VectorX terms[6];  // q, q_s, q_ss, a, b, g of the Simbody engine's path terms (no allocation per call)
 };
 
 // Simbody's own path terms (the reference of calc_path_dynamics_terms, which uses NewtonEuler): one
 // state realized to velocity kinematics, the residual for b, M q_s for a, -J^T of gravity for g.
 void simbody_path_terms(const DynamicsModel::Impl& m, DynamicsData::Impl& d, const VectorX& q, const VectorX& q_s,
                         const VectorX& q_ss, VectorX& a, VectorX& b, VectorX& g);
+// after simbody_path_terms: Simbody's -J^T W for the wrench W_Tcp on the tool
+void simbody_wrench_term(const DynamicsModel::Impl& m, DynamicsData::Impl& d, const Wrench& W_Tcp, VectorX& w);
 
 }  // namespace wearplace

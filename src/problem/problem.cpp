@@ -29,6 +29,7 @@ ToolFrames tool_frames(const RobotModel& model) {
 // one dynamics model per (mounting, yaw), with the tool's payload in the tip frame
 void make_dynamics_models(const StudySpec& study, const Pose& X_TipTool0, PreparedProblem& p) {
   DynamicsOptions options;
+  options.engine = study.simulation.simbody_dynamics ? DynamicsEngine::kSimbody : DynamicsEngine::kNewtonEuler;
   options.X_TipTcp = p.X_TipTcp;
   options.payload.mass = study.tool.mass;
   options.payload.p_TipCom = X_TipTool0 * study.tool.com;

@@ -155,6 +155,7 @@ std::string results_json(const SearchResults& r) {
   j.field("position_limits", sim.position_limits).field("speed_limits", sim.speed_limits);
   j.field("singularity_threshold", sim.singularity ? sim.singularity_threshold : 0.0);
   j.field("collisions", sim.collisions).field("torque_limits", sim.torque_limits);
+  if (sim.simbody_dynamics) j.field("dynamics", "simbody");  // (the default, newton-euler, is not written)
   j.end_object();
 
   j.key("trajectories").begin_array();

@@ -77,6 +77,7 @@ struct SimulationSpec {
   double singularity_threshold = 0.01;
   bool collisions = true;
   bool torque_limits = false;
+  bool simbody_dynamics = false;  // the search's torques by Simbody itself, not our checked Newton-Euler
 };
 
 struct StudySpec {

@@ -288,7 +288,7 @@ void read_search(const YamlNode& node, StudySpec& s) {
 }
 
 void read_simulation(const YamlNode& node, StudySpec& s) {
-  node.check_keys({"dt", "dynamics_every", "position_limits", "speed_limits", "singularity_threshold", "collisions",
+  node.check_keys({"dt", "dynamics_every", "dynamics", "position_limits", "speed_limits", "singularity_threshold", "collisions",
                    "torque_limits"});
   SimulationSpec& sim = s.simulation;
   if (const auto dt = node.find("dt")) {
@@ -308,6 +308,13 @@ void read_simulation(const YamlNode& node, StudySpec& s) {
   }
   sim.collisions = node.get_bool("collisions", true);
   sim.torque_limits = node.get_bool("torque_limits", false);
+  if (const auto engine = node.find("dynamics")) {
+    const std::string name = engine->as_string();
+    if (name != "newton-euler" && name != "simbody")
+      engine->fail(fmt::format("unknown dynamics engine '{}'{}", name, did_you_mean(name, {"newton-euler", "simbody"})),
+                   "newton-euler (the default, checked against Simbody) or simbody (Simbody at every dynamics sample)");
+    sim.simbody_dynamics = name == "simbody";
+  }
 }
 
 StudySpec read_study(const io::YamlDocument& doc, const std::string& base_dir) {

@@ -3,8 +3,13 @@
 // recomputes its ff (exact dynamics at every sample) within 0.5 %. Masses and limits the files lack come
 // from the study (robot.links, robot.limits); their values here are illustrative, not the vendors'.
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <map>
+#include <sstream>
+#include <tuple>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -178,6 +183,83 @@ TEST(RunCommand, AStagingFolderOfADeadRunIsRemovedByTheNext) {
   EXPECT_TRUE(std::filesystem::exists(dir.file("out/results.json")));
   for (const auto& e : std::filesystem::directory_iterator(dir.path()))
     EXPECT_EQ(e.path().filename().string().find(".writing"), std::string::npos) << e.path();
+}
+
+}  // namespace
+}  // namespace wearplace
+
+namespace wearplace {
+namespace {
+
+// rows of candidates.csv by (trajectory, candidate): status, branch and ff
+std::map<std::pair<std::string, std::string>, std::tuple<std::string, std::string, double>> candidate_rows(const std::string& file) {
+  std::istringstream in(testing::read_text(file));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  for (std::stringstream h(line); std::getline(h, line, ',');) header.push_back(line);
+  auto col = [&](const char* name) { return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin()); };
+  const std::size_t ct = col("trajectory"), cc = col("candidate"), cs = col("status"), cb = col("branch"), cf = col("ff");
+  std::map<std::pair<std::string, std::string>, std::tuple<std::string, std::string, double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    for (std::stringstream r(line); std::getline(r, line, ',');) cells.push_back(line);
+    if (cells.size() < header.size()) cells.resize(header.size());
+    rows[{cells[ct], cells[cc]}] = {cells[cs], cells[cb], cells[cs] == "valid" ? std::stod(cells[cf]) : 0.0};
+  }
+  return rows;
+}
+
+// simulation.dynamics: simbody computes every dynamics sample's terms through Simbody itself: the same
+// statuses and branches, ff within 1e-9 relative of the checked Newton-Euler's, on the example studies
+// and on every real robot
+TEST(DynamicsEngine, SimbodyInTheSearchGivesTheNewtonEulersWear) {
+  std::vector<std::pair<std::string, std::string>> studies;  // name, text (absolute paths)
+  std::string paper = testing::read_text(source_path("examples/ur3-paper/study.yaml"));
+  for (std::size_t at = paper.find("../paths/"); at != std::string::npos; at = paper.find("../paths/")) paper.replace(at, 9, source_path("examples/paths/"));
+  paper.replace(paper.find("spacing: 0.03"), 13, "spacing: 0.1");
+  studies.push_back({"paper", paper});
+  std::string cell = testing::read_text(source_path("examples/workcell/study.yaml"));
+  cell.replace(cell.find("../../assets/"), 13, source_path("assets/"));
+  for (std::size_t at = cell.find("path: edge.yaml"); at != std::string::npos; at = cell.find("path: edge.yaml")) cell.replace(at, 15, "path: " + source_path("examples/workcell/edge.yaml"));
+  studies.push_back({"workcell", cell});
+  for (const RobotCase& c : cases()) studies.push_back({c.name, study_of(c)});
+  for (const auto& [name, text] : studies) {
+    SCOPED_TRACE(name);
+    TempDir dir("engine");
+    write_text(dir.file("newton-euler.yaml"), text);
+    std::string simbody = text;
+    if (const std::size_t at = simbody.find("simulation: {"); at != std::string::npos)
+      simbody.insert(at + 13, "dynamics: simbody, ");
+    else if (const std::size_t block = simbody.find("\nsimulation:\n"); block != std::string::npos)
+      simbody.insert(block + 13, "  dynamics: simbody\n");
+    else
+      simbody += "\nsimulation: {dynamics: simbody}\n";
+    write_text(dir.file("simbody.yaml"), simbody);
+    for (const char* engine : {"newton-euler", "simbody"})
+      ASSERT_EQ(run(fmt::format("run {}/{}.yaml --out {}/{} -q --no-report --threads 2", dir.path().string(), engine, dir.path().string(), engine)).exit_code, 0);
+    EXPECT_NE(testing::read_text(dir.file("simbody/results.json")).find("\"dynamics\": \"simbody\""), std::string::npos);
+    const auto a = candidate_rows(dir.file("newton-euler/candidates.csv")), b = candidate_rows(dir.file("simbody/candidates.csv"));
+    ASSERT_EQ(a.size(), b.size());
+    long valid = 0;
+    double worst = 0.0;
+    for (const auto& [key, row] : a) {
+      const auto& other = b.at(key);
+      EXPECT_EQ(std::get<0>(row), std::get<0>(other)) << key.first << " " << key.second;
+      // (the numeric solver may find one solution from two seeds: its branches nN then tie in ff, and
+      // either may be the policy branch; the closed form's names are one per solution)
+      const bool numeric = std::get<1>(row).rfind('n', 0) == 0 && std::get<1>(other).rfind('n', 0) == 0;
+      if (!numeric) {
+        EXPECT_EQ(std::get<1>(row), std::get<1>(other)) << key.first << " " << key.second;
+      }
+      if (std::get<0>(row) != "valid") continue;
+      ++valid;
+      worst = std::max(worst, std::abs(std::get<2>(row) - std::get<2>(other)) / std::get<2>(row));
+    }
+    EXPECT_GT(valid, 0);
+    EXPECT_LT(worst, 1e-9);
+    std::printf("[ figures  ] %s: %ld valid rows, worst relative ff difference Simbody / Newton-Euler %.2g\n", name.c_str(), valid, worst);
+  }
 }
 
 }  // namespace

@@ -1,5 +1,8 @@
 #include "dynamics/inverse_dynamics.hpp"
 
+#include <map>
+
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "kinematics/forward_kinematics.hpp"
@@ -368,6 +371,63 @@ TEST(InverseDynamics, NoAllocationOfOursPerCall) {
     calc_wrench_term(model, data, W, w);
   }
   EXPECT_EQ(testing::stop_counting_allocations(), 0);
+}
+
+}  // namespace
+}  // namespace wearplace
+
+namespace wearplace {
+namespace {
+
+// Real robots from description packages (tests/data/robots): torques agree with KDL's on random states.
+// Where the URDF lacks masses, the study's robot.links give them to our loader, and the same values
+// written into the URDF as <inertial> elements give them to KDL, which reads the file itself.
+TEST(InverseDynamics, RealRobotsAgreeWithKdl) {
+  struct Case {
+    std::string file, tip;
+    std::map<std::string, RobotLoadOptions::LinkInertia> links;
+  };
+  auto inertia = [](double m, Vector3 com, Vector3 diagonal) {
+    RobotLoadOptions::LinkInertia in;
+    in.mass = m;
+    in.com = com;
+    in.inertia = diagonal.asDiagonal();
+    return in;
+  };
+  const std::map<std::string, RobotLoadOptions::LinkInertia> abb = {
+      {"link_1", inertia(90, {0.05, 0, 0.3}, {4, 4, 3})},  {"link_2", inertia(40, {0, 0, 0.35}, {2, 2, 0.3})},
+      {"link_3", inertia(40, {0.1, 0, 0.1}, {0.6, 0.8, 0.6})}, {"link_4", inertia(15, {0.25, 0, 0}, {0.05, 0.3, 0.3})},
+      {"link_5", inertia(5, {0.02, 0, 0}, {0.01, 0.01, 0.01})}, {"link_6", inertia(1, {0.01, 0, 0}, {0.001, 0.001, 0.001})}};
+  const std::vector<Case> cases = {{"example-robot-data/robots/ur_description/urdf/ur5_robot.urdf", "tool0", {}},
+                                   {"kuka_kr16_support/urdf/kr16_2.urdf", "tool0", {}},
+                                   {"abb_irb2400_support/urdf/irb2400.urdf", "tool0", abb},
+                                   {"fanuc_lrmate200id_support/urdf/lrmate200id.urdf", "tool0", abb}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.file);
+    const std::string path = testing::source_path("tests/data/robots/" + c.file);
+    std::string text = testing::read_text(path);
+    for (const auto& [link, in] : c.links) {
+      const std::string open = "<link name=\"" + link + "\">";
+      const std::size_t at = text.find(open);
+      ASSERT_NE(at, std::string::npos) << link;
+      text.insert(at + open.size(), fmt::format("<inertial><origin xyz=\"{} {} {}\" rpy=\"0 0 0\"/><mass value=\"{}\"/>"
+                                                "<inertia ixx=\"{}\" iyy=\"{}\" izz=\"{}\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>",
+                                                in.com.x(), in.com.y(), in.com.z(), in.mass, in.inertia(0, 0), in.inertia(1, 1), in.inertia(2, 2)));
+    }
+    RobotLoadOptions options;
+    options.tip = c.tip;
+    options.links = c.links;
+    options.use_ros_package_path = false;
+    const RobotModel model = load_robot(path, options);
+    ASSERT_GT(model.moving_mass(), 1.0);
+    const KdlOracle kdl(text, joint_names(model), c.tip);
+    const Vector3 g(0.4, -1.3, -9.7);
+    DynamicsOptions d;
+    d.gravity_R = g;
+    const double worst = worst_difference_to_kdl(DynamicsModel(model, d), kdl, g, 77, 300);
+    std::printf("[ figures  ] %s: worst relative difference to KDL over 300 states: %.3g\n", model.name.c_str(), worst);
+    EXPECT_LT(worst, 1e-9);
+  }
 }
 
 }  // namespace
