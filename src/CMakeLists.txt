@@ -17,7 +17,7 @@ wearplace_module(robot
   PRIVATE wearplace_urdfdom)
 
 wearplace_module(kinematics
-  SOURCES kinematics/forward_kinematics.cpp kinematics/inverse_kinematics.cpp kinematics/joint_rates.cpp kinematics/path_kinematics.cpp kinematics/branch_tracker.cpp
+  SOURCES kinematics/forward_kinematics.cpp kinematics/inverse_kinematics.cpp kinematics/joint_rates.cpp kinematics/path_kinematics.cpp kinematics/branch_tracker.cpp kinematics/wrist_ik.cpp
           kinematics/arm_lanes.cpp kinematics/arm_lanes_avx2.cpp
   PUBLIC wearplace_robot)
 # the tracker's SIMD lanes (kinematics/arm_lanes.hpp): the AVX2 kernel in a file of its own, chosen at

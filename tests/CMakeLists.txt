@@ -40,7 +40,7 @@ if(WEARPLACE_BUILD_TESTS)
     path/test_pose_csv.cpp LIBS wearplace_path)
   wearplace_test(test_kinematics LABEL unit SOURCES kinematics/test_forward_kinematics.cpp
     kinematics/test_inverse_kinematics.cpp kinematics/test_joint_rates.cpp kinematics/test_path_kinematics.cpp
-    kinematics/test_arm_lanes.cpp
+    kinematics/test_arm_lanes.cpp kinematics/test_wrist_ik.cpp
     LIBS wearplace_kinematics wearplace_oracles wearplace_path)
   wearplace_test(test_cell LABEL unit SOURCES cell/test_mesh.cpp cell/test_distance.cpp cell/test_clearance.cpp cell/test_cell_file.cpp
     LIBS wearplace_cell)

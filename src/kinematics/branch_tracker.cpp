@@ -15,6 +15,7 @@
 
 #include "kinematics/arm_lanes.hpp"
 #include "kinematics/path_kinematics.hpp"
+#include "kinematics/wrist_ik.hpp"
 
 namespace wearplace {
 
@@ -33,10 +34,17 @@ constexpr double kSecondStep = 1e-4;
 constexpr double kSecondMeasure = 1e-2;
 const double kWristSingular = std::asin(1e-3);  // rad
 
-// IK solutions at one sample: the closed form, or numeric (all seeds at the first sample, one seed after)
+// IK solutions at one sample: a closed form (the UR's, or the spherical wrist's: all branches), or
+// numeric (all seeds at the first sample, one seed after)
 template <class V>
-std::vector<IkSolution> solutions_at(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X, const V* seed) {
+std::vector<IkSolution> solutions_at(const RobotModel& model, const std::optional<UrGeometry>& ur, const WristGeometry* wrist, const Pose& X,
+                                     const V* seed) {
   if (ur) return solve_ur_ik(model, *ur, X, seed ? (*seed)[5] : 0.0, seed ? (*seed)[0] : 0.0);
+  if (wrist) {
+    std::vector<IkSolution> out;
+    solve_wrist_ik(*wrist, X, out, seed ? (*seed)[3] : 0.0);
+    return out;
+  }
   if (!seed) return solve_numeric_ik_all(model, X);
   std::vector<IkSolution> out;
   if (const std::optional<VectorX> q = solve_numeric_ik(model, X, VectorX(*seed))) out.push_back(make_ik_solution("", *q));
@@ -267,7 +275,7 @@ class BranchTracker {
   // one branch per solution at the first sample, each into an element of `out` (buffers reused)
   void start_branches() {
     std::vector<IkSolution>& starts = buf_.starts;
-    starts = solutions_at<Vec>(model_, ur_, tip_pose(0), nullptr);
+    starts = solutions_at<Vec>(model_, ur_, r_.wrist, tip_pose(0), nullptr);
     while (out_.size() > starts.size()) {
       spare_.push_back(std::move(out_.back()));
       out_.pop_back();
@@ -478,7 +486,7 @@ class BranchTracker {
     const bool own = !ur_ || tr.wrist_singular;
     if (!own) solve_common();
     buf_.mine.clear();
-    if (own) buf_.mine = solutions_at(model_, ur_, X_tip_, &tr.q_prev);
+    if (own) buf_.mine = solutions_at(model_, ur_, r_.wrist, X_tip_, &tr.q_prev);
     double best = 1e300;
     const IkSolution* chosen = nearest(own ? buf_.mine : buf_.common, tr.q_pred, best);
     // all 8 also where the branch's own solution is not close to its prediction (1e-4 rad; a smooth
@@ -843,10 +851,16 @@ void track_branches_shared(const TrackRequest& request, TrackerData& data, std::
 }
 
 bool has_first_solution(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp, const Pose& X_BaseTcp,
-                        TrackerData& data) {
-  if (!ur) return true;
+                        TrackerData& data, const WristGeometry* wrist) {
   std::vector<IkSolution>& found = data.impl().first;
-  solve_ur_ik(model, *ur, Pose(X_BaseTcp * X_TipTcp.inverse()), found);  // as solutions_at for the first sample
+  const Pose X_tip(X_BaseTcp * X_TipTcp.inverse());  // as solutions_at for the first sample
+  if (ur) {
+    solve_ur_ik(model, *ur, X_tip, found);
+  } else if (wrist) {
+    solve_wrist_ik(*wrist, X_tip, found);
+  } else {
+    return true;
+  }
   return !found.empty();
 }
 

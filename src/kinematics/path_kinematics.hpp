@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "kinematics/inverse_kinematics.hpp"
+#include "kinematics/wrist_ik.hpp"
 #include "kinematics/joint_rates.hpp"
 
 namespace wearplace {
@@ -138,6 +139,7 @@ struct TrackRequest {
   // per point (null: every point): where q'' must come from the bias acceleration (mark both samples
   // either side of every place where the third derivative may jump); elsewhere q'' may be extrapolated
   const std::vector<char>* solved_ddq = nullptr;
+  const WristGeometry* wrist = nullptr;  // the spherical wrist's closed form, for an arm without the UR's
 };
 
 // Follows every branch of the first point for every timing (docs/kinematics.md, "Along a path").
@@ -153,7 +155,7 @@ void track_branches_shared(const TrackRequest& request, TrackerData& data, std::
 // closed form has a solution there. True without the closed form (the numeric solver's seeds are costly
 // and the tracker tries them anyway).
 bool has_first_solution(const RobotModel& model, const std::optional<UrGeometry>& ur, const Pose& X_TipTcp, const Pose& X_BaseTcp,
-                        TrackerData& data);
+                        TrackerData& data, const WristGeometry* wrist = nullptr);
 
 // The time form: follows every branch of the first sample along the samples (the time as the
 // parameter), into `out` (reusing its elements' buffers).

@@ -100,6 +100,7 @@ std::unique_ptr<PreparedProblem> prepare_problem(const StudySpec& study) {
   };
   gather([&] { set_limits(study, p); });
   p.ur = detect_ur_geometry(p.model);
+  if (!p.ur) p.wrist = detect_wrist_geometry(p.model);
   p.screen = make_reach_screen(p.model);
   const ToolFrames tool = tool_frames(p.model);
   p.X_TipTcp = tool.X_TipTool0 * study.tool.X_Tool0Tcp;

@@ -21,6 +21,7 @@ struct PreparedProblem {
   StudySpec study;
   RobotModel model;
   std::optional<UrGeometry> ur;
+  std::optional<WristGeometry> wrist;  // the spherical wrist's closed form, for an arm without the UR's
   ReachScreen screen;
   Pose X_TipTcp = Pose::Identity();
   std::vector<PreparedTrajectory> trajectories;

@@ -369,7 +369,8 @@ void evaluate_members(const PreparedProblem& problem, const Candidate& candidate
   timer.emplace(scratch.seconds.kinematics);
   // most candidates that pass the screen have no solution at the first sample: the rest of the path is
   // not needed for them (the tracker would find no branch to follow)
-  if (!has_first_solution(problem.model, problem.ur, problem.X_TipTcp, points[0].X_BaseTcp, scratch.tracker)) {
+  if (!has_first_solution(problem.model, problem.ur, problem.X_TipTcp, points[0].X_BaseTcp, scratch.tracker,
+                          problem.wrist ? &*problem.wrist : nullptr)) {
     for (std::size_t i = 0; i < members.size(); ++i) {
       out[i].status = Rejection::kUnreachable;  // no IK solution at the first sample
       out[i].failed_sample = 0;
@@ -424,6 +425,7 @@ void evaluate_members(const PreparedProblem& problem, const Candidate& candidate
   request.extra = clearance ? &*clearance : nullptr;
   request.source = &source;
   request.solved_ddq = series ? nullptr : &group.at_dynamics_sample;
+  request.wrist = problem.wrist ? &*problem.wrist : nullptr;
   track_branches_shared(request, scratch.tracker, scratch.tracked);
   timer.reset();
   scratch.seconds.kinematics -= scratch.seconds.clearance - clearance_before;  // the clearance inside it, counted apart

@@ -132,13 +132,22 @@ long ChunkOrder::first(long i) const {
 }
 
 SearchResults run_search(const StudySpec& study, const SearchOptions& options, bool force) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::unique_ptr<PreparedProblem> problem = prepare_problem(study);
+  check_search_size(*problem, force);
+  const double setup = seconds_since(t0);
+  SearchResults r = run_search(std::move(problem), options);
+  r.times.setup = setup;
+  return r;
+}
+
+SearchResults run_search(std::unique_ptr<PreparedProblem> problem, const SearchOptions& options) {
   SearchResults r;
   auto t0 = std::chrono::steady_clock::now();
-  r.problem = prepare_problem(study);
-  check_search_size(*r.problem, force);
+  r.problem = std::move(problem);
   const PreparedProblem& p = *r.problem;
+  const StudySpec& study = p.study;
   const long n = static_cast<long>(p.candidate_count());
-  r.times.setup = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();
   const std::size_t T = p.trajectories.size();

@@ -105,6 +105,8 @@ struct SearchResults {
 // Runs the search of a study. Refuses (InputError) more than study.search.max_candidates candidates
 // unless `force`.
 SearchResults run_search(const StudySpec& study, const SearchOptions& options, bool force = false);
+// The same on a problem prepared already (prepare_problem, check_search_size).
+SearchResults run_search(std::unique_ptr<PreparedProblem> problem, const SearchOptions& options);
 
 // The time series (`inspect`'s exact dynamics at every sample) of each trajectory's best and worst
 // location, those that have one, on results.threads threads: per trajectory, its best then its worst.

@@ -7,6 +7,7 @@
 #include "kinematics/arm_lanes.hpp"
 #include "kinematics/inverse_kinematics.hpp"
 #include "kinematics/path_kinematics.hpp"
+#include "kinematics/wrist_ik.hpp"
 #include "path/path_file.hpp"
 #include "path/timed_path.hpp"
 #include "oracles/kdl_oracle.hpp"
@@ -48,6 +49,31 @@ void BM_UrClosedForm_AllBranches(benchmark::State& state) {
   state.counters["branches"] = static_cast<double>(solutions) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_UrClosedForm_AllBranches);
+
+// the spherical wrist's closed form, every branch of a pose, on the ABB IRB 2400 of tests/data/robots
+void BM_WristClosedForm_AllBranches(benchmark::State& state) {
+  RobotLoadOptions options;
+  options.use_ros_package_path = false;
+  const RobotModel model = load_robot(testing::source_path("tests/data/robots/abb_irb2400_support/urdf/irb2400.urdf"), options);
+  const WristGeometry g = *detect_wrist_geometry(model);
+  KinematicsData fk(model);
+  testing::RandomStates random(3);
+  std::vector<Pose> poses;
+  for (int s = 0; s < 256; ++s) {
+    calc_forward_kinematics(model, random.uniform(6, 1.5), fk);
+    poses.push_back(fk.X_RTip);
+  }
+  std::vector<IkSolution> out;
+  std::size_t i = 0;
+  double branches = 0;
+  for (auto _ : state) {
+    solve_wrist_ik(g, poses[i++ % poses.size()], out);
+    branches += static_cast<double>(out.size());
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.counters["branches"] = benchmark::Counter(branches, benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_WristClosedForm_AllBranches);
 
 void BM_NumericIk_FromNearbySeed(benchmark::State& state) {
   const testing::Arm arm = testing::ur3_arm();

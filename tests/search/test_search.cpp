@@ -533,3 +533,55 @@ TEST(StudyFile, MistakesAreReportedWithFileLineAndKey) {
 
 }  // namespace
 }  // namespace wearplace
+
+namespace wearplace {
+namespace {
+
+// The spherical wrist's closed form is a speed-up: a search with it and one with the numeric solver
+// find the same status at every candidate and the same ff (an ABB IRB 2400 from its description
+// package, its masses given by the study)
+TEST(Search, TheSphericalWristsClosedFormAgreesWithTheNumericSolver) {
+  const std::string text = fmt::format(R"(name: irb2400
+robot:
+  urdf: {0}/abb_irb2400_support/urdf/irb2400.urdf
+  package_paths: [{0}]
+  limits: {{tau_max: {{joint_1: 1500, joint_2: 1500, joint_3: 700, joint_4: 150, joint_5: 150, joint_6: 80}}}}
+  links:
+    link_1: {{mass: 90, com: [0.05, 0, 0.3], inertia: [4, 4, 3, 0, 0, 0]}}
+    link_2: {{mass: 40, com: [0, 0, 0.35], inertia: [2, 2, 0.3, 0, 0, 0]}}
+    link_3: {{mass: 40, com: [0.1, 0, 0.1], inertia: [0.6, 0.8, 0.6, 0, 0, 0]}}
+    link_4: {{mass: 15, com: [0.25, 0, 0], inertia: [0.05, 0.3, 0.3, 0, 0, 0]}}
+    link_5: {{mass: 5, com: [0.02, 0, 0], inertia: [0.01, 0.01, 0.01, 0, 0, 0]}}
+    link_6: {{mass: 1, com: [0.01, 0, 0], inertia: [0.001, 0.001, 0.001, 0, 0, 0]}}
+cell:
+  objects:
+    - {{name: stand, plane: true, role: mount, follows_base: true}}
+trajectories:
+  - {{name: A1, path: {1}, speed: 0.1}}
+search:
+  spacing: 0.1
+  region: {{min: [-0.3, -0.8, -1.8], max: [0.3, -0.2, -1.3]}}
+)",
+                                       source_path("tests/data/robots"), source_path("examples/paths/A.yaml"));
+  const StudySpec s = parse_study(text, "study.yaml", source_path("."));
+  std::unique_ptr<PreparedProblem> closed = prepare_problem(s), numeric = prepare_problem(s);
+  ASSERT_TRUE(closed->wrist.has_value());
+  numeric->wrist.reset();
+  const SearchResults a = run_search(std::move(closed), {}), b = run_search(std::move(numeric), {});
+  long valid = 0;
+  double worst = 0.0;
+  for (long c = 0; c < static_cast<long>(a.problem->candidate_count()); ++c) {
+    const Record &x = a.record(c, 0), &y = b.record(c, 0);
+    EXPECT_EQ(x.status, y.status) << c << ": " << x.detail << " / " << y.detail;
+    if (x.status != Rejection::kValid || y.status != Rejection::kValid) continue;
+    ++valid;
+    worst = std::max(worst, std::abs(x.wear.ff - y.wear.ff) / x.wear.ff);
+  }
+  std::printf("[ figures  ] %ld valid locations, worst relative ff difference closed form / numeric %.2g\n", valid, worst);
+  EXPECT_GT(valid, 20);
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_EQ(a.trajectories[0].best->branch.size(), 3u);  // a closed-form name (F/B, U/D, P/N)
+}
+
+}  // namespace
+}  // namespace wearplace
