@@ -109,17 +109,29 @@ IkSolution make_ik_solution(std::string branch, const JointVector& q) {
   return s;
 }
 
-std::optional<UrGeometry> detect_ur_geometry(const RobotModel& model) {
+std::optional<ZeroAxes> six_revolute_axes_at_zero(const RobotModel& model) {
   if (model.dof() != 6) return std::nullopt;
   for (const Joint& j : model.joints)
     if (!j.is_revolute()) return std::nullopt;
   KinematicsData data(model);
   calc_forward_kinematics(model, VectorX::Zero(6), data);
+  ZeroAxes z;
+  z.X_RTip = data.X_RTip;
+  for (int i = 0; i < model.dof(); ++i) {
+    const Pose& X = data.X_RB[static_cast<std::size_t>(i) + 1];  // joint i's frame at q = 0
+    z.axis.push_back(X.linear() * model.joints[static_cast<std::size_t>(i)].axis_J);
+    z.point.push_back(X.translation());
+  }
+  return z;
+}
+
+std::optional<UrGeometry> detect_ur_geometry(const RobotModel& model) {
+  const std::optional<ZeroAxes> zero = six_revolute_axes_at_zero(model);
+  if (!zero) return std::nullopt;
   UrGeometry g;
-  for (int i = 0; i < 6; ++i) {
-    const Pose& X = data.X_RB[static_cast<std::size_t>(i) + 1];
-    g.w[static_cast<std::size_t>(i)] = X.linear() * model.joints[static_cast<std::size_t>(i)].axis_J;
-    g.o[static_cast<std::size_t>(i)] = X.translation();
+  for (std::size_t i = 0; i < 6; ++i) {
+    g.w[i] = zero->axis[i];
+    g.o[i] = zero->point[i];
   }
   // axes 2, 3, 4 parallel (the same sense or opposite); axis 1 and axis 5 perpendicular to them
   auto parallel_error = [](const Vector3& a, const Vector3& b) { return a.cross(b).norm(); };
@@ -139,9 +151,9 @@ std::optional<UrGeometry> detect_ur_geometry(const RobotModel& model) {
   if (d56 > kUrDistanceTolerance || d12 > kUrDistanceTolerance) return std::nullopt;
   deviation = std::max({deviation, d56, d12});
   g.n0 = n0;
-  g.X_RTip0 = data.X_RTip;
-  g.p_TipW = data.X_RTip.inverse() * W;
-  g.w6_Tip = data.X_RTip.linear().transpose() * g.w[5];
+  g.X_RTip0 = zero->X_RTip;
+  g.p_TipW = zero->X_RTip.inverse() * W;
+  g.w6_Tip = zero->X_RTip.linear().transpose() * g.w[5];
   g.c = n0.dot(W - g.o[0]);
   g.deviation = deviation;
   g.exact = deviation < 1e-9;

@@ -50,6 +50,14 @@ int ur_branch_index(const std::string& name);
 int ur_branch_index(char shoulder, char elbow, char wrist);  // the same from the three letters
 inline constexpr unsigned kAllUrBranches = 0xFFu;
 
+// Every joint's axis (unit) and a point on it, and the tip's pose, root frame, at q = 0: what the
+// closed forms are detected from. Empty unless the arm has 6 revolute joints.
+struct ZeroAxes {
+  std::vector<Vector3> axis, point;
+  Pose X_RTip = Pose::Identity();
+};
+std::optional<ZeroAxes> six_revolute_axes_at_zero(const RobotModel& model);
+
 struct IkSolution {
   std::string branch;      // "LUF", ... or "n0", ...
   JointVector q;           // joint angles, each in (-pi, pi]

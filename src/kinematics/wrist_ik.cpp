@@ -25,17 +25,13 @@ double line_distance(const Vector3& p, const Vector3& u, const Vector3& q, const
 }  // namespace
 
 std::optional<WristGeometry> detect_wrist_geometry(const RobotModel& model) {
-  if (model.dof() != 6) return std::nullopt;
-  for (const Joint& j : model.joints)
-    if (!j.is_revolute()) return std::nullopt;
-  KinematicsData fk(model);
-  calc_forward_kinematics(model, VectorX::Zero(6), fk);
+  const std::optional<ZeroAxes> zero = six_revolute_axes_at_zero(model);
+  if (!zero) return std::nullopt;
   WristGeometry g;
   std::array<Vector3, 6> o;
-  for (int i = 0; i < 6; ++i) {
-    const Pose& X = fk.X_RB[static_cast<std::size_t>(i) + 1];  // joint i's frame at q = 0
-    g.a[static_cast<std::size_t>(i)] = (X.linear() * model.joints[static_cast<std::size_t>(i)].axis_J).normalized();
-    o[static_cast<std::size_t>(i)] = X.translation();
+  for (std::size_t i = 0; i < 6; ++i) {
+    g.a[i] = zero->axis[i].normalized();
+    o[i] = zero->point[i];
   }
   const auto& a = g.a;
   double dev = std::abs(a[0].dot(a[1]));                   // 1 perpendicular to 2
@@ -53,8 +49,8 @@ std::optional<WristGeometry> detect_wrist_geometry(const RobotModel& model) {
   g.o2 = o[1];
   g.o3 = o[2];
   g.c0 = c;
-  g.R_Tip0 = fk.X_RTip.linear();
-  g.d_Tip = g.R_Tip0.transpose() * (c - fk.X_RTip.translation());
+  g.R_Tip0 = zero->X_RTip.linear();
+  g.d_Tip = g.R_Tip0.transpose() * (c - zero->X_RTip.translation());
   g.b = a[1].dot(c - g.o1);
   g.s3 = a[2].dot(a[1]) > 0 ? 1.0 : -1.0;
   g.s6 = a[5].dot(a[3]) > 0 ? 1.0 : -1.0;
