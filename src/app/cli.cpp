@@ -45,6 +45,15 @@ const CLI::Validator kNonNegative(
     },
     "");
 
+// positive numbers: a grid step, a sample step or a speed (0, negatives, inf and nan refused)
+const CLI::Validator kPositive(
+    [](std::string& text) {
+      double v = 0.0;
+      if (parse_decimal(text, v) != DecimalParse::kOk || !(v > 0) || !std::isfinite(v)) return "'" + text + "' is not a positive number";
+      return std::string();
+    },
+    "");
+
 // the report's options, for `run` and `report` alike
 void add_report_flags(CLI::App* cmd, ReportFlags& flags, const std::string& prefix) {
   cmd->add_flag("--views-per-trajectory", flags.views_per_trajectory, prefix + "a 3-D view per trajectory too");
@@ -151,7 +160,7 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
       "A .csv input (t,x,y,z,qx,qy,qz,qw or t,x,y,z,roll_deg,pitch_deg,yaw_deg) is imported as a timed pose list.");
   path_cmd->add_option("file", path.file, "Path file (.yaml) or timed pose list (.csv)")->required()->type_name("PATH");
   CLI::Option* dt_option = path_cmd->add_option("--dt", path.dt, "Sample step, s (default 0.008)")->type_name("S");
-  CLI::Option* speed_option = path_cmd->add_option("--speed", speed, "Nominal TCP speed, m/s (replaces the file's)")->type_name("M_S");
+  CLI::Option* speed_option = path_cmd->add_option("--speed", speed, "Nominal TCP speed, m/s (replaces the file's)")->check(kPositive)->type_name("M_S");
 
   // cell
   CellRequest cell;
@@ -179,10 +188,10 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
       "Exit code 3 when a trajectory has no valid location (the results are still written).");
   run_cmd->add_option("study", run.study, "Study file (.yaml, docs/study-format.md); none: the embedded paper study")->type_name("STUDY");
   run_cmd->add_option("--out", run.out, "Output folder (default reports/<slug of the study name>)")->type_name("DIR");
-  run_cmd->add_option("--threads", run.threads, "Worker threads (default: all cores)")->type_name("N");
+  run_cmd->add_option("--threads", run.threads, "Worker threads (default: all cores)")->check(kNonNegative)->type_name("N");
   run_cmd->add_flag("--force", run.force, "Accept more candidates than search.max_candidates");
   run_cmd->add_flag("-q,--quiet", run.quiet, "No progress lines");
-  run_cmd->add_option("--spacing", run.spacing, "Grid spacing, m: replaces search.spacing (e.g. 0.1 for a quick look)")->type_name("M");
+  run_cmd->add_option("--spacing", run.spacing, "Grid spacing, m: replaces search.spacing (e.g. 0.1 for a quick look)")->check(kPositive)->type_name("M");
   bool no_report = false;
   run_cmd->add_flag("--no-report", no_report, "Write the results only, no index.html");
   run_cmd->add_flag("--timestamped", run.timestamped, "Write to <out>/<UTC timestamp>/ and point <out>/latest at it (nightly runs)");

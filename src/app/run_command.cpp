@@ -38,7 +38,11 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
   const std::string started = utc_now();
   const HostCpu cpu = read_host_cpu();  // before the run loads the machine
   StudySpec study = load_study_file(request.study);
-  if (request.spacing > 0) study.search.spacing = request.spacing;
+  if (request.spacing > 0) {
+    if (request.spacing < 0.001)
+      throw InputError(Problem{{"", 0, 0, "--spacing"}, fmt::format("spacing {} m is below 1 mm", request.spacing), "the paper uses 0.03 m"});
+    study.search.spacing = request.spacing;
+  }
   const std::string base = request.out.empty() ? (std::filesystem::path("reports") / slug(study.name)).string() : request.out;
   std::string stamp = utc_stamp();
   // two runs in one second: the second gets a suffix rather than replacing the first

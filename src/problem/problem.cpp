@@ -1,6 +1,10 @@
 #include "problem/problem.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
+
+#include "core/text.hpp"
 
 namespace wearplace {
 
@@ -66,6 +70,25 @@ void set_limits(const StudySpec& study, PreparedProblem& p) {
   if (!problems.empty()) throw InputError(std::move(problems));
 }
 
+// search.branches as a list names branches this robot's solver makes: a misspelt name would leave every
+// location unreachable
+void check_branch_names(const PreparedProblem& p) {
+  const SearchSpec& search = p.study.search;
+  if (search.branches != SearchSpec::Branches::kList) return;
+  std::vector<std::string> names;
+  const char* letters = p.ur ? "LRUDFN" : p.wrist ? "FBUDPN" : nullptr;
+  if (letters)
+    for (int i = 0; i < 8; ++i) names.push_back({letters[i & 1], letters[2 + ((i >> 1) & 1)], letters[4 + ((i >> 2) & 1)]});
+  std::vector<Problem> problems;
+  for (const std::string& name : search.branch_list) {
+    const bool numeric = !letters && name.size() > 1 && name[0] == 'n' && name.find_first_not_of("0123456789", 1) == std::string::npos;
+    if (numeric || std::find(names.begin(), names.end(), name) != names.end()) continue;
+    problems.push_back({search.where, fmt::format("search.branches: no branch '{}' for this robot{}", name, did_you_mean(name, names)),
+                        letters ? "its branches: " + quoted_list(names) : std::string("its numeric solver names branches n0, n1, ...")});
+  }
+  if (!problems.empty()) throw InputError(std::move(problems));
+}
+
 }  // namespace
 
 std::unique_ptr<PreparedProblem> prepare_problem(const StudySpec& study) {
@@ -101,6 +124,7 @@ std::unique_ptr<PreparedProblem> prepare_problem(const StudySpec& study) {
   gather([&] { set_limits(study, p); });
   p.ur = detect_ur_geometry(p.model);
   if (!p.ur) p.wrist = detect_wrist_geometry(p.model);
+  gather([&] { check_branch_names(p); });
   p.screen = make_reach_screen(p.model);
   const ToolFrames tool = tool_frames(p.model);
   p.X_TipTcp = tool.X_TipTool0 * study.tool.X_Tool0Tcp;

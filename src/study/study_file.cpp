@@ -255,19 +255,28 @@ void read_search(const YamlNode& node, StudySpec& s) {
   }
   g.anchor = node.get_vector3("anchor", Vector3::Zero());
   if (const auto h = node.find("height")) g.height = h->as_double();
+  // (an empty list where a value is needed is an error, not the default)
   if (const auto m = node.find("mounting")) {
     if (m->is_sequence()) {
+      if (m->size() == 0) m->fail("an empty list of mountings", "give at least one, e.g. [floor], or leave the key out for floor");
       for (std::size_t i = 0; i < m->size(); ++i) g.mountings.push_back(read_mounting(m->at(i)));
     } else {
       g.mountings.push_back(read_mounting(*m));
     }
   }
   if (g.mountings.empty()) g.mountings.push_back(Mounting{"floor", Matrix3::Identity()});
-  if (const auto y = node.find("yaw_deg")) g.yaw = y->is_sequence() ? y->as_doubles() : std::vector<double>{y->as_double()};
+  if (const auto y = node.find("yaw_deg")) {
+    g.yaw = y->is_sequence() ? y->as_doubles() : std::vector<double>{y->as_double()};
+    if (g.yaw.empty()) y->fail("an empty list of yaws", "give at least one, e.g. [0], or leave the key out for 0");
+    for (const double yaw : g.yaw)
+      if (!std::isfinite(yaw) || std::abs(yaw) > 4 * M_PI)
+        y->fail(fmt::format("yaw {} deg is not an angle within one turn either way", yaw * 180 / M_PI), "give yaws in degrees, -360 to 360");
+  }
   if (g.yaw.empty()) g.yaw.push_back(0.0);
   if (const auto b = node.find("branches")) {
     if (b->is_sequence()) {
       g.branches = SearchSpec::Branches::kList;
+      if (b->size() == 0) b->fail("an empty list of branches", "give branch names (docs/kinematics.md), or best or all");
       for (std::size_t i = 0; i < b->size(); ++i) g.branch_list.push_back(b->at(i).as_string());
     } else {
       const std::string v = b->as_string();
@@ -284,7 +293,10 @@ void read_search(const YamlNode& node, StudySpec& s) {
     ref.yaw = r->get_double("yaw_deg", 0.0);
     g.reference = ref;
   }
-  if (const auto mc = node.find("max_candidates")) g.max_candidates = mc->as_int();
+  if (const auto mc = node.find("max_candidates")) {
+    g.max_candidates = mc->as_int();
+    if (g.max_candidates < 1) mc->fail(fmt::format("max_candidates {} is not a positive count", g.max_candidates), "e.g. 5000000");
+  }
 }
 
 void read_simulation(const YamlNode& node, StudySpec& s) {

@@ -117,6 +117,12 @@ TEST(Usage, OptionErrorsStartWithErrorAndSuggestTheNearestOption) {
   const testing::CommandResult keep = run("run --keep -1");
   EXPECT_EQ(keep.exit_code, 2);
   EXPECT_EQ(keep.err.rfind("error: --keep: '-1' is not a number of 0 or more", 0), 0u) << keep.err;
+  for (const char* spacing : {"0", "-0.1", "nan", "0.0001"}) {
+    const testing::CommandResult bad = run("run " + source_path("tests/data/small_study.yaml") + " --spacing " + spacing + " -q --no-report");
+    EXPECT_EQ(bad.exit_code, 2) << spacing;
+    EXPECT_EQ(bad.err.rfind("error: ", 0), 0u) << bad.err;
+    EXPECT_NE(bad.err.find("spacing"), std::string::npos) << bad.err;
+  }
   const testing::CommandResult missing = run("inspect " + source_path("tests/data/small_study.yaml"));
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_EQ(missing.err.rfind("error: ", 0), 0u) << missing.err;

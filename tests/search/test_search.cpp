@@ -585,3 +585,29 @@ search:
 
 }  // namespace
 }  // namespace wearplace
+
+namespace wearplace {
+namespace {
+
+// an empty list where a value is needed, an absurd value, a branch the robot has not: errors that name
+// the key, never a silent default
+TEST(StudyFile, EmptyListsAbsurdValuesAndUnknownBranchesAreErrors) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"  mounting: []", "'search.mounting': an empty list of mountings"},
+      {"  yaw_deg: []", "'search.yaw_deg': an empty list of yaws"},
+      {"  yaw_deg: [1e308]", "'search.yaw_deg': yaw "},
+      {"  branches: []", "'search.branches': an empty list of branches"},
+      {"  max_candidates: -5", "'search.max_candidates': max_candidates -5 is not a positive count"},
+  };
+  for (const auto& [search, expected] : cases) {
+    const std::string m = testing::input_error_message([&] { study(kSmallGrid + "\n" + search); });
+    EXPECT_NE(m.find(expected), std::string::npos) << search << ": " << m;
+  }
+  const std::string m = testing::input_error_message([] { prepare_problem(study(kSmallGrid + "\n  branches: [LUF, XYZ, LDF]")); });
+  EXPECT_NE(m.find("search.branches: no branch 'XYZ' for this robot"), std::string::npos) << m;
+  EXPECT_EQ(m.find("'LUF'\n"), std::string::npos) << m;
+  EXPECT_NO_THROW(prepare_problem(study(kSmallGrid + "\n  branches: [LUF, RDN]")));
+}
+
+}  // namespace
+}  // namespace wearplace
