@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+
 namespace wearplace {
 
 namespace {
@@ -40,11 +44,25 @@ Grid make_grid(const SearchSpec& search, const Eigen::AlignedBox3d& path_bounds,
     g.region.max = path_bounds.max().array() + reach;
   }
   if (search.height) g.region.min.z() = g.region.max.z() = *search.height;
-  // integer index ranges (a tolerance keeps a boundary point that rounding would drop)
+  // integer index ranges (a tolerance keeps a boundary point that rounding would drop), counted in
+  // floating point first: the work is bounded before the grid is made (a region of 1e7 m would not
+  // fit in memory, one of 1e300 m not in a long)
+  std::array<double, 3> lo_d{}, hi_d{};
+  double count = 1.0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    lo_d[k] = std::ceil((g.region.min[static_cast<int>(k)] - g.anchor[static_cast<int>(k)]) / g.spacing - 1e-9);
+    hi_d[k] = std::floor((g.region.max[static_cast<int>(k)] - g.anchor[static_cast<int>(k)]) / g.spacing + 1e-9);
+    if (!(k == 2 && search.height)) count *= std::max(0.0, hi_d[k] - lo_d[k] + 1.0);
+  }
+  if (!(count <= kMaxGridPoints))
+    throw InputError(Problem{search.where,
+                             fmt::format("the region holds {:.3g} grid points at a spacing of {} m, more than wearplace makes ({:.3g})", count,
+                                         g.spacing, kMaxGridPoints),
+                             "shrink search.region or raise search.spacing"});
   std::array<long, 3> lo{}, hi{};
-  for (int k = 0; k < 3; ++k) {
-    lo[static_cast<std::size_t>(k)] = static_cast<long>(std::ceil((g.region.min[k] - g.anchor[k]) / g.spacing - 1e-9));
-    hi[static_cast<std::size_t>(k)] = static_cast<long>(std::floor((g.region.max[k] - g.anchor[k]) / g.spacing + 1e-9));
+  for (std::size_t k = 0; k < 3; ++k) {
+    lo[k] = static_cast<long>(lo_d[k]);
+    hi[k] = static_cast<long>(hi_d[k]);
   }
   if (search.height) {
     // a 2-D search at exactly the given height, which need not be on the grid

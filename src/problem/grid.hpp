@@ -27,8 +27,11 @@ struct Grid {
   long find(const std::array<long, 3>& index) const;
 };
 
+// A grid of more points than this is refused before it is made, whatever --force says.
+inline constexpr double kMaxGridPoints = 1e8;
+
 // The grid of a study: `reach` grows the paths' bounds (every TCP sample, cell frame) into the default
-// region.
+// region. InputError beyond kMaxGridPoints.
 Grid make_grid(const SearchSpec& search, const Eigen::AlignedBox3d& path_bounds, double reach);
 
 // X_CB = T(p) R_mount Rz(yaw)

@@ -78,6 +78,17 @@ TEST(Grid, KeepOutBoxesDropThePointsInsideThem) {
   EXPECT_EQ(g.excluded_keep_out, static_cast<long>(11 * 7 * 3 - expected.size()));
 }
 
+// a region of 1e7 m (or 1e300 m) is refused before any grid exists, with the count it would hold
+TEST(Grid, AHugeRegionIsRefusedBeforeTheGridIsMade) {
+  for (const double size : {1e7, 1e300}) {
+    SearchSpec s;
+    s.spacing = 0.01;
+    s.region = BoxRegion{Vector3(-size, -size, 0.0), Vector3(size, size, 0.0)};
+    const std::string m = testing::input_error_message([&] { make_grid(s, Eigen::AlignedBox3d(), 0.0); });
+    EXPECT_NE(m.find("grid points at a spacing of 0.01 m, more than wearplace makes"), std::string::npos) << m;
+  }
+}
+
 Matrix3 Rx(double a) { return Eigen::AngleAxisd(a, Vector3::UnitX()).toRotationMatrix(); }
 Matrix3 Ry(double a) { return Eigen::AngleAxisd(a, Vector3::UnitY()).toRotationMatrix(); }
 Matrix3 Rz(double a) { return Eigen::AngleAxisd(a, Vector3::UnitZ()).toRotationMatrix(); }
