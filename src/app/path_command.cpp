@@ -32,7 +32,14 @@ void run_path(const PathRequest& request, std::ostream& out, std::ostream& summa
     spec.timing.speed = *request.speed;
   }
   const TimedPath path = TimedPath::build(spec, &diagnostics);
-  const std::vector<PathSample> samples = path.sample(request.dt);
+  std::vector<PathSample> samples;
+  try {
+    samples = path.sample(request.dt);
+  } catch (const InputError& e) {  // (the sample count's limit): name the file
+    Problem p = e.problems().front();
+    p.where.file = request.file;
+    throw InputError(p);
+  }
   write_samples_csv(samples, csv);
   out << csv.str() << std::flush;
   const PathSummary& s = path.summary();

@@ -280,6 +280,13 @@ PathSample TimedPath::make_sample(double t, const SpeedProfile::State& st, const
 std::vector<PathSample> TimedPath::sample(double dt) const {
   if (!(dt > 0)) throw InputError(Problem{{}, fmt::format("time step {} s is not positive", dt), "give dt > 0"});
   const double T = duration();
+  // the work is bounded before it is done: a path of 1e5 m, a speed of 1e-6 m/s or a dt of 1e-9 s would
+  // make more samples than memory holds
+  const double count = T / dt;
+  if (!(count <= kMaxPathSamples))
+    throw InputError(Problem{{}, fmt::format("the path takes {:.4g} s and would make {:.3g} samples at dt {} s, more than wearplace makes ({:.0e})",
+                                             T, count, dt, kMaxPathSamples),
+                             "check the path's length, speed and acceleration (SI units: m, m/s, m/s^2) and dt"});
   std::vector<PathSample> out;
   const auto steps = static_cast<long>(std::floor(T / dt + 1e-9));
   out.reserve(static_cast<std::size_t>(steps) + 2);

@@ -43,6 +43,9 @@ struct GeometricPoint {
 // trajectories then share q(s), and the search follows them together (DESIGN.md, Numerics).
 bool same_geometry(const PathSpec& a, const PathSpec& b);
 
+// A path sampled into more samples than this is refused before the samples are made.
+inline constexpr double kMaxPathSamples = 2e6;
+
 class TimedPath {
  public:
   // Warnings (centripetal acceleration above the threshold) go to `diagnostics` when given.

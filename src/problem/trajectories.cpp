@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
 #include "problem/dynamics_layout.hpp"
 
 namespace wearplace {
@@ -30,7 +32,14 @@ void sample_group(const StudySpec& study, const std::vector<TimedPath>& paths, c
   std::vector<std::vector<PathSample>> own;
   std::size_t slowest = 0;
   for (std::size_t m = 0; m < group.trajectories.size(); ++m) {
-    own.push_back(paths[group.trajectories[m]].sample(dt));
+    try {
+      own.push_back(paths[group.trajectories[m]].sample(dt));
+    } catch (const InputError& e) {  // (the sample count's limit): where the trajectory is written
+      Problem problem = e.problems().front();
+      problem.where = study.trajectories[group.trajectories[m]].where;
+      problem.what = fmt::format("trajectory '{}': {}", study.trajectories[group.trajectories[m]].name, problem.what);
+      throw InputError(problem);
+    }
     if (paths[group.trajectories[m]].duration() > paths[group.trajectories[slowest]].duration()) slowest = m;
   }
   std::vector<std::pair<double, std::pair<std::size_t, std::size_t>>> at;  // s, (member, own index)

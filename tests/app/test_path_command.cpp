@@ -68,3 +68,26 @@ TEST(PathCommand, BadInputExitsTwoNamingFileLineAndKey) {
 
 }  // namespace
 }  // namespace wearplace
+
+namespace wearplace {
+namespace {
+
+// a path that would make more samples than memory holds (an acceleration of 1e-9, a speed of 1e-6, a dt
+// of 1e-9) is refused at once, naming the file and the count, instead of running out of memory or time
+TEST(PathCommand, APathOfTooManySamplesIsRefusedBeforeTheyAreMade) {
+  testing::TempDir dir("huge");
+  std::string slow = testing::read_text(testing::source_path("examples/paths/A.yaml"));
+  slow.replace(slow.find("accel: 1.0"), 10, "accel: 1e-09");
+  testing::write_text(dir.file("slow.yaml"), slow);
+  for (const std::string& args : {dir.file("slow.yaml"), testing::source_path("examples/paths/A.yaml") + " --speed 1e-6",
+                                  testing::source_path("examples/paths/A.yaml") + " --dt 1e-9"}) {
+    const testing::CommandResult r = testing::run("path " + args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_NE(r.err.find("samples at dt"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(".yaml"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty());
+  }
+}
+
+}  // namespace
+}  // namespace wearplace
