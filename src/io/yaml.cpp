@@ -156,12 +156,12 @@ YamlNode YamlNode::at(std::size_t index) const {
 double YamlNode::as_double() const {
   if (!impl_->node.IsScalar()) fail(fmt::format("expected a number, got {}", describe_value(impl_->node)));
   const std::string& text = impl_->node.Scalar();
-  // YAML spellings of infinity; NaN is never a valid input
+  // no input of wearplace is infinite or NaN: YAML's spellings of them (.inf, .nan) are refused here, where
+  // the number enters, with the key
   double value = 0.0;
-  if (text == ".inf" || text == ".Inf" || text == ".INF" || text == "+.inf") {
-    value = HUGE_VAL;
-  } else if (text == "-.inf" || text == "-.Inf" || text == "-.INF") {
-    value = -HUGE_VAL;
+  if (text.find("inf") != std::string::npos || text.find("Inf") != std::string::npos || text.find("INF") != std::string::npos ||
+      text.find("nan") != std::string::npos || text.find("NaN") != std::string::npos || text.find("NAN") != std::string::npos) {
+    fail(fmt::format("expected a finite number, got '{}'", text));
   } else {
     errno = 0;
     char* end = nullptr;

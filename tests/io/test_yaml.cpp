@@ -79,12 +79,13 @@ TEST(Yaml, SyntaxErrorsCarryLineAndColumn) {
 TEST(Yaml, NumbersAreStrict) {
   const YamlDocument doc = YamlDocument::parse("a: nan\nb: 0x10\nc: 1e-3\nd: [1, 2]\ne: .inf\nf: yes\n", "n.yaml");
   const YamlNode root = doc.root();
-  EXPECT_NE(message_of([&] { root.at("a").as_double(); }).find("expected a number, got 'nan'"), std::string::npos);
+  EXPECT_NE(message_of([&] { root.at("a").as_double(); }).find("expected a finite number, got 'nan'"), std::string::npos);
   EXPECT_NE(message_of([&] { root.at("b").as_double(); }).find("got '0x10'"), std::string::npos);
   EXPECT_DOUBLE_EQ(root.at("c").as_double(), 1e-3);
   EXPECT_NE(message_of([&] { root.at("d").as_vector3(); }).find("expected a list of 3 numbers, got 2 items"),
             std::string::npos);
-  EXPECT_TRUE(std::isinf(root.at("e").as_double()));
+  // no input is infinite: YAML's .inf is refused where it enters, with the file, line and key
+  EXPECT_NE(message_of([&] { root.at("e").as_double(); }).find("n.yaml:5:4: 'e': expected a finite number, got '.inf'"), std::string::npos);
   EXPECT_TRUE(root.at("f").as_bool());
   EXPECT_NE(message_of([&] { root.at("c").as_bool(); }).find("expected true or false"), std::string::npos);
 }

@@ -97,7 +97,7 @@ TEST(PathFile, ClosedPathThatIsNot) {
 }
 
 TEST(PathFile, NanAndTypos) {
-  EXPECT_NE(error_of(kHead + "segments:\n  - line: [0.1, .nan, 0]\n").find("'segments[0].line[1]': expected a number, got '.nan'"),
+  EXPECT_NE(error_of(kHead + "segments:\n  - line: [0.1, .nan, 0]\n").find("'segments[0].line[1]': expected a finite number, got '.nan'"),
             std::string::npos);
   EXPECT_NE(error_of(kHead + "segments:\n  - lien: [0.1, 0, 0]\n").find("unknown segment type 'lien' (did you mean 'line'?)"),
             std::string::npos);
@@ -109,6 +109,21 @@ TEST(PathFile, FollowTangentNeedsBlendedCorners) {
   const std::string msg = error_of("start: [0, 0, 0]\norientation: {follow_tangent: true}\n"
                                    "segments:\n  - line: [0.1, 0, 0]\n  - line: [0.1, 0.1, 0]\n");
   EXPECT_NE(msg.find("'segments[1].line': follow_tangent needs a tangent-continuous path"), std::string::npos) << msg;
+}
+
+}  // namespace
+}  // namespace wearplace
+
+namespace wearplace {
+namespace {
+
+// a path start at +.inf crashed PathGeometry::at; an infinite number is refused where it enters
+TEST(PathFile, AnInfiniteNumberIsRefusedWithItsKey) {
+  const std::string m = error_of("name: p\nstart: [+.inf, 0, 0]\norientation: {rpy_deg: [180, 0, 0]}\ntiming: {speed: 0.1, accel: 1.0}\n"
+                                 "segments:\n  - line: [0.1, 0, 0]\n");
+  EXPECT_NE(m.find("p.yaml:2:9: 'start[0]': expected a finite number, got '+.inf'"), std::string::npos) << m;
+  const std::string rpy = error_of("name: p\nstart: [0, 0, 0]\norientation: {rpy_deg: [.inf, 0, 0]}\nsegments:\n  - line: [0.1, 0, 0]\n");
+  EXPECT_NE(rpy.find("expected a finite number, got '.inf'"), std::string::npos) << rpy;
 }
 
 }  // namespace
