@@ -323,7 +323,12 @@ RobotModel load_robot_from_string(const std::string& xml, const std::string& sou
                              "frames in the model: " + quoted_list(names)});
   }
   std::vector<urdf::LinkConstSharedPtr> chain;  // root .. tip
-  for (urdf::LinkConstSharedPtr l = tip; l; l = l->getParent()) chain.insert(chain.begin(), l);
+  std::set<std::string> seen;
+  for (urdf::LinkConstSharedPtr l = tip; l; l = l->getParent()) {
+    if (!seen.insert(l->name).second)  // (a cycle of parents would never reach the root)
+      fail(fmt::format("the links form a cycle through '{}'", l->name), "every link has one parent; the root has none");
+    chain.insert(chain.begin(), l);
+  }
   std::set<std::string> on_chain;
   for (const auto& l : chain) on_chain.insert(l->name);
 
@@ -389,7 +394,12 @@ RobotModel load_robot_from_string(const std::string& xml, const std::string& sou
   };
 
   // depth-first over the whole tree, in the order urdfdom lists children
+  std::set<std::string> visited;
   std::function<void(const urdf::Link&, int, const Pose&)> visit = [&](const urdf::Link& link, int body, const Pose& X_BL) {
+    if (!visited.insert(link.name).second)  // (a link reached twice: a cycle, or two parents)
+      throw InputError(Problem{model.where("link", link.name, link.name),
+                               fmt::format("link '{}' is reached twice from the root: the links form a cycle or it has two parents", link.name),
+                               "every link has one parent joint; the root has none"});
     model.frames.push_back(Frame{link.name, body, X_BL});
     Body& b = model.bodies[static_cast<std::size_t>(body)];
     b.links.push_back(link.name);

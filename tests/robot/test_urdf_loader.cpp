@@ -424,3 +424,22 @@ TEST(RobotModel, ARobotWithoutMassesIsNamedLinkByLink) {
 
 }  // namespace
 }  // namespace wearplace
+
+namespace wearplace {
+namespace {
+
+// a link with two parents made the loader recurse without end; now it is refused with the link named
+TEST(UrdfLoader, ALinkReachedTwiceIsRefused) {
+  const std::string two_parents = R"(<robot name="bad">
+  <link name="base"/><link name="a"/><link name="b"/><link name="tool0"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="a"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="j3" type="revolute"><parent link="b"/><child link="a"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="j4" type="fixed"><parent link="b"/><child link="tool0"/></joint>
+</robot>)";
+  const std::string m = load_error(two_parents);
+  EXPECT_TRUE(m.find("cycle") != std::string::npos || m.find("two parents") != std::string::npos || m.find("not a valid URDF") != std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace wearplace
