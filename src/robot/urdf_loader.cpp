@@ -303,6 +303,17 @@ RobotModel load_robot_from_string(const std::string& xml, const std::string& sou
            "check that the file is a complete URDF (<robot> with <link> and <joint> elements)");
     }
   }
+  // urdfdom's links hold their children by shared pointers: a cycle of links (a URDF error we report)
+  // would keep them alive after the model goes, so the links are cut apart when the model is done with
+  struct CutLinks {
+    const urdf::ModelInterfaceSharedPtr& model;
+    ~CutLinks() {
+      for (auto& [name, link] : model->links_) {
+        link->child_links.clear();
+        link->child_joints.clear();
+      }
+    }
+  } cut_links{urdf_model};
   const urdf::LinkConstSharedPtr root = urdf_model->getRoot();
   if (!root) fail("the URDF has no root link", "a URDF needs one link that is nobody's child");
 
