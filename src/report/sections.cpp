@@ -387,10 +387,7 @@ void ReportSections::time_series(Data& d, const Level& level, std::vector<std::s
   for (const Json& t : trajectories_) {
     if (t["best"].is_null()) continue;
     const std::string name = t["name"].str();
-    const Json& b = t["best"];
-    const Json& w = t["worst"];
-    const std::vector<double> wb = b["w"].numbers();
-    (void)w;
+    const std::vector<double> wb = t["best"]["w"].numbers();
     // Figure 8: the most-worn joint at B, or every joint
     const Json& files = t["timeseries"];
     if (files.has("best") && files.has("worst")) {
