@@ -49,7 +49,14 @@ ReportSections::ReportSections(const Folder& f, const ReportOptions& o)
       candidates_(grid_["candidates"].integer()),
       task_grid_(make_task_grid(f)),
       rendered_(render_views(f, task_grid_, o)) {
-  for (const Json& t : trajectories_) names_.push_back(t["name"].str());
+  for (const Json& t : trajectories_) {
+    names_.push_back(t["name"].str());
+    // the time series of B and W, read once for every level of the size budget
+    const Json& files = t["timeseries"];
+    if (!t["best"].is_null() && files.has("best") && files.has("worst"))
+      series_.emplace(names_.back(), std::make_pair(io::read_numeric_csv((fs::path(f.dir) / files["best"].str()).string()),
+                                                    io::read_numeric_csv((fs::path(f.dir) / files["worst"].str()).string())));
+  }
 }
 
 Data ReportSections::fixed() const {
@@ -389,10 +396,9 @@ void ReportSections::time_series(Data& d, const Level& level, std::vector<std::s
     const std::string name = t["name"].str();
     const std::vector<double> wb = t["best"]["w"].numbers();
     // Figure 8: the most-worn joint at B, or every joint
-    const Json& files = t["timeseries"];
-    if (files.has("best") && files.has("worst")) {
-      const io::CsvTable sb = io::read_numeric_csv((fs::path(f_.dir) / files["best"].str()).string());
-      const io::CsvTable sw = io::read_numeric_csv((fs::path(f_.dir) / files["worst"].str()).string());
+    if (const auto found = series_.find(name); found != series_.end()) {
+      const io::CsvTable& sb = found->second.first;
+      const io::CsvTable& sw = found->second.second;
       const std::size_t worn = static_cast<std::size_t>(std::max_element(wb.begin(), wb.end()) - wb.begin());
       std::vector<std::size_t> js;
       if (level.all_joints)

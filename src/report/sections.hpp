@@ -4,6 +4,8 @@
 // sections are made, and only chosen per level.
 
 #include <cstddef>
+#include <map>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -54,6 +56,7 @@ class ReportSections {
   std::vector<std::string> names_;
   TaskGrid task_grid_;
   RenderedViews rendered_;
+  std::map<std::string, std::pair<io::CsvTable, io::CsvTable>> series_;  // per trajectory: B's and W's time series
 };
 
 }  // namespace wearplace::report
