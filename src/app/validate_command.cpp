@@ -9,6 +9,7 @@
 
 #include "app/progress.hpp"
 #include "core/text.hpp"
+#include "problem/arms.hpp"
 #include "problem/problem.hpp"
 #include "search/evaluate.hpp"
 
@@ -34,6 +35,15 @@ int run_validate(const ValidateRequest& request, std::ostream& out, Diagnostics&
                        std::isfinite(j.q_min) ? fmt::format("[{:.4g}, {:.4g}] rad", j.q_min, j.q_max) : std::string("continuous"));
   for (const auto& [name, value] : p.model.locked) {
     out << fmt::format("  {:<22} locked at {:.4g} (robot.locked_joints)\n", name, value);
+  }
+  for (const ArmVariant& arm : p.arms) {
+    const char* solver = arm.ur ? "closed form (UR family)" : arm.wrist ? "closed form (spherical wrist)" : "numeric";
+    if (arm.held < 0)
+      out << fmt::format("  inverse kinematics: {}\n", solver);
+    else
+      out << fmt::format("  {:<22} held at {}{} (branches {}...): inverse kinematics {}\n", p.model.joints[static_cast<std::size_t>(arm.held)].name,
+                         held_value(p.model.joints[static_cast<std::size_t>(arm.held)], arm.value),
+                         p.model.joints[static_cast<std::size_t>(arm.held)].is_revolute() ? " deg" : "", arm.prefix, solver);
   }
   out << fmt::format("tool: TCP {} m in tool0, mass {:.4g} kg, {} collision capsules\n", fvec(p.X_TipTcp.translation()), study.tool.mass,
                      study.tool.capsules.size());

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "core/text.hpp"
+#include "problem/arms.hpp"
 
 namespace wearplace {
 
@@ -70,21 +71,33 @@ void set_limits(const StudySpec& study, PreparedProblem& p) {
   if (!problems.empty()) throw InputError(std::move(problems));
 }
 
-// search.branches as a list names branches this robot's solver makes: a misspelt name would leave every
-// location unreachable
+// search.branches as a list names branches this robot's solver makes (after a 7-axis arm's held value,
+// "j3=+30/n2"): a misspelt name would leave every location unreachable
 void check_branch_names(const PreparedProblem& p) {
   const SearchSpec& search = p.study.search;
   if (search.branches != SearchSpec::Branches::kList) return;
-  std::vector<std::string> names;
-  const char* letters = p.ur ? "LRUDFN" : p.wrist ? "FBUDPN" : nullptr;
-  if (letters)
-    for (int i = 0; i < 8; ++i) names.push_back({letters[i & 1], letters[2 + ((i >> 1) & 1)], letters[4 + ((i >> 2) & 1)]});
   std::vector<Problem> problems;
   for (const std::string& name : search.branch_list) {
-    const bool numeric = !letters && name.size() > 1 && name[0] == 'n' && name.find_first_not_of("0123456789", 1) == std::string::npos;
+    const ArmVariant* arm = nullptr;
+    for (const ArmVariant& a : p.arms)
+      if (name.compare(0, a.prefix.size(), a.prefix) == 0 && (!arm || a.prefix.size() > arm->prefix.size())) arm = &a;
+    if (!arm) {
+      std::vector<std::string> prefixes;
+      for (const ArmVariant& a : p.arms) prefixes.push_back(a.prefix);
+      problems.push_back({search.where, fmt::format("search.branches: no branch '{}' for this robot: its names start with the held joint's value", name),
+                          "the prefixes: " + quoted_list(prefixes) + ", e.g. '" + p.arms.front().prefix + "n0'"});
+      continue;
+    }
+    const std::string own = name.substr(arm->prefix.size());
+    const char* letters = arm->ur ? "LRUDFN" : arm->wrist ? "FBUDPN" : nullptr;
+    std::vector<std::string> names;
+    if (letters)
+      for (int i = 0; i < 8; ++i) names.push_back(arm->prefix + std::string{letters[i & 1], letters[2 + ((i >> 1) & 1)], letters[4 + ((i >> 2) & 1)]});
+    const bool numeric = !letters && own.size() > 1 && own[0] == 'n' && own.find_first_not_of("0123456789", 1) == std::string::npos;
     if (numeric || std::find(names.begin(), names.end(), name) != names.end()) continue;
     problems.push_back({search.where, fmt::format("search.branches: no branch '{}' for this robot{}", name, did_you_mean(name, names)),
-                        letters ? "its branches: " + quoted_list(names) : std::string("its numeric solver names branches n0, n1, ...")});
+                        letters ? "its branches: " + quoted_list(names)
+                                : fmt::format("its numeric solver names branches {0}n0, {0}n1, ...", arm->prefix)});
   }
   if (!problems.empty()) throw InputError(std::move(problems));
 }
@@ -97,18 +110,17 @@ std::unique_ptr<PreparedProblem> prepare_problem(const StudySpec& study) {
   p.study = study;
   p.model = load_robot(study.robot_urdf, study.robot_options, &p.diagnostics);
   if (p.model.dof() < 1) throw InputError("the robot has no movable joint");
-  // the tool path fixes all 6 degrees of freedom of the TCP: a chain of another joint count cannot
-  // follow it as the search does (a 7-axis arm's redundancy is not searched yet)
-  if (p.model.dof() != 6) {
+  // the tool path fixes all 6 degrees of freedom of the TCP: a 7-axis arm is followed with one joint
+  // held (robot.redundancy); a chain of another joint count cannot follow it as the search does
+  if (p.model.dof() != 6 && p.model.dof() != 7) {
     std::string names;
     for (const Joint& j : p.model.joints) names += (names.empty() ? "'" : ", '") + j.name + "'";
     throw InputError(Problem{{study.file, 0, 0, "robot"},
-                             fmt::format("the chain from '{}' to '{}' has {} movable joints ({}); the search follows tool paths with 6",
+                             fmt::format("the chain from '{}' to '{}' has {} movable joints ({}); the search follows tool paths with 6, or 7 "
+                                         "with one held at a few values (robot.redundancy)",
                                          p.model.root_link, p.model.tip_frame, p.model.dof(), names),
-                             p.model.dof() > 6 ? fmt::format("lock the joints beyond 6 with robot.locked_joints (e.g. {}: {{value_deg: 0}}) "
-                                                             "to study the arm with them held; the search over a 7-axis arm's "
-                                                             "redundancy is not built yet",
-                                                             p.model.joints[2].name)
+                             p.model.dof() > 7 ? fmt::format("lock the joints beyond 7 with robot.locked_joints (e.g. {}: {{value_deg: 0}})",
+                                                             p.model.joints.back().name)
                                                : "a chain of fewer than 6 joints cannot hold every pose of a tool path"});
   }
   // a robot without masses or without limits gives no meaningful wear: refused, with every problem of
@@ -122,9 +134,10 @@ std::unique_ptr<PreparedProblem> prepare_problem(const StudySpec& study) {
     }
   };
   gather([&] { set_limits(study, p); });
-  p.ur = detect_ur_geometry(p.model);
-  if (!p.ur) p.wrist = detect_wrist_geometry(p.model);
-  gather([&] { check_branch_names(p); });
+  gather([&] {
+    p.arms = make_arm_variants(study, p.model, p.diagnostics);
+    check_branch_names(p);
+  });
   p.screen = make_reach_screen(p.model);
   const ToolFrames tool = tool_frames(p.model);
   p.X_TipTcp = tool.X_TipTool0 * study.tool.X_Tool0Tcp;

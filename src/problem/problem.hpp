@@ -17,12 +17,26 @@
 
 namespace wearplace {
 
-struct PreparedProblem {
-  StudySpec study;
-  RobotModel model;
+// The arm as inverse kinematics follows it: a 6-axis arm's whole chain, or a 7-axis arm with its free
+// joint held at one value (robot.redundancy), a 6-joint chain of its own. Its branches are named with
+// `prefix` ("j3=+30/") before its solver's names ("n2", "FUP"); the held joint's speed is 0.
+struct ArmVariant {
+  std::string prefix;
+  int held = -1;        // the held joint's index in PreparedProblem::model; -1: none
+  double value = 0.0;   // the held joint's value (rad or m)
+  RobotModel model;     // the 6-joint chain the solver follows
   std::optional<UrGeometry> ur;
   std::optional<WristGeometry> wrist;  // the spherical wrist's closed form, for an arm without the UR's
-  ReachScreen screen;
+  const WristGeometry* wrist_form() const { return wrist ? &*wrist : nullptr; }
+  // q of the 6-joint chain as the whole arm's: `fill` (the held value, or 0 for its derivatives) at `held`
+  void expand(const JointVector& q6, double fill, JointVector& q) const;
+};
+
+struct PreparedProblem {
+  StudySpec study;
+  RobotModel model;              // the whole arm: dynamics, limits, collisions and results have all its joints
+  std::vector<ArmVariant> arms;  // one per free value of a 7-axis arm; one for a 6-axis arm
+  ReachScreen screen;            // of the whole arm: it holds for every variant
   Pose X_TipTcp = Pose::Identity();
   std::vector<PreparedTrajectory> trajectories;
   std::vector<PreparedGroup> groups;

@@ -222,6 +222,11 @@ void apply_limit_overrides(RobotModel& model, const RobotLoadOptions& options, s
   auto joint_of = [&](const std::string& name, const std::string& key) -> Joint* {
     const auto it = std::find(names.begin(), names.end(), name);
     if (it != names.end()) return &model.joints[static_cast<std::size_t>(it - names.begin())];
+    if (options.locked_joints.count(name) != 0) {
+      problems.push_back({option_location(options, key), fmt::format("'{}' is locked (robot.locked_joints): a locked joint has no limits to set", name),
+                          "remove " + key + ", or unlock the joint"});
+      return nullptr;
+    }
     problems.push_back({option_location(options, key), fmt::format("no movable joint '{}' on the chain{}", name, did_you_mean(name, names)),
                         "joints: " + quoted_list(names)});
     return nullptr;
@@ -371,15 +376,26 @@ RobotModel load_robot_from_string(const std::string& xml, const std::string& sou
   for (const auto& [name, joint] : urdf_model->joints_)
     if (is_movable(joint->type)) movable_names.push_back(name);
   for (const auto& [name, link] : urdf_model->links_) link_names.push_back(name);
-  for (const auto& [name, value] : options.locked_joints) {
+  for (const auto& [name, held] : options.locked_joints) {
     const auto j = urdf_model->getJoint(name);
+    const std::string key = "robot.locked_joints." + name;
     if (!j || !is_movable(j->type)) {
-      problems.push_back({option_key("robot.locked_joints." + name), fmt::format("no movable joint '{}' in the URDF{}", name, did_you_mean(name, movable_names)),
+      problems.push_back({option_key(key), fmt::format("no movable joint '{}' in the URDF{}", name, did_you_mean(name, movable_names)),
                           "movable joints: " + quoted_list(movable_names)});
-    } else if (j->type != urdf::Joint::CONTINUOUS && j->limits && (value < j->limits->lower || value > j->limits->upper)) {
-      problems.push_back({option_key("robot.locked_joints." + name),
-                          fmt::format("{} is outside the joint's limits [{}, {}]", value, j->limits->lower, j->limits->upper),
-                          "lock it at a value inside its limits (radians, or metres for a prismatic joint)"});
+      continue;
+    }
+    const bool prismatic = j->type == urdf::Joint::PRISMATIC;
+    const double shown = held.degrees ? held.value * 180 / M_PI : held.value;  // as the study wrote it
+    const char* unit = held.degrees ? "deg" : "m";
+    if (prismatic == held.degrees) {
+      problems.push_back({option_key(key), fmt::format("value_{} for the {} joint '{}'", unit, type_name(j->type), name),
+                          prismatic ? "a prismatic joint is held at value_m (metres)" : "a revolute joint is held at value_deg (degrees)"});
+    } else if (j->type != urdf::Joint::CONTINUOUS && j->limits && (held.value < j->limits->lower || held.value > j->limits->upper)) {
+      const double scale = held.degrees ? 180 / M_PI : 1.0;
+      problems.push_back({option_key(key),
+                          fmt::format("{:.6g} {} is outside the joint's limits [{:.6g}, {:.6g}] {}", shown, unit, j->limits->lower * scale,
+                                      j->limits->upper * scale, unit),
+                          "lock it at a value inside its limits"});
     }
   }
   for (const auto& [name, inertia] : options.links)
@@ -447,8 +463,8 @@ RobotModel load_robot_from_string(const std::string& xml, const std::string& sou
       }
       if (const auto locked = options.locked_joints.find(j.name); locked != options.locked_joints.end()) {
         // held fixed at its value: a fixed joint there
-        model.locked.push_back({j.name, locked->second});
-        visit(*child, body, X_BL * X_LJ * joint_motion(axis.normalized(), j.type != urdf::Joint::PRISMATIC, locked->second));
+        model.locked.push_back({j.name, locked->second.value});
+        visit(*child, body, X_BL * X_LJ * joint_motion(axis.normalized(), j.type != urdf::Joint::PRISMATIC, locked->second.value));
         continue;
       }
       if (on_chain.count(child->name) == 0) {

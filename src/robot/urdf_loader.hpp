@@ -19,8 +19,13 @@ struct RobotLoadOptions {
   std::map<std::string, double> omega_max;
   // position limit overrides by joint name: [lower, upper] (rad or m); default: URDF lower, upper
   std::map<std::string, std::pair<double, double>> position;
-  // joints held at a value (rad or m) and so fixed: fingers, grippers, axes not searched
-  std::map<std::string, double> locked_joints;
+  // joints held at a value and so fixed: fingers, grippers, axes not searched; the value in SI (rad or
+  // m), and whether the study gave it in degrees (which a prismatic joint refuses, as metres a revolute one)
+  struct HeldValue {
+    double value = 0.0;
+    bool degrees = false;
+  };
+  std::map<std::string, HeldValue> locked_joints;
   // a link's mass properties, replacing its <inertial> (or standing for a missing one): mass (kg),
   // centre of mass in the link frame (m), inertia about the centre of mass in the link's axes (kg m^2)
   struct LinkInertia {

@@ -65,6 +65,7 @@ bool smooth_layout_fits(const PreparedProblem& problem, const PreparedGroup& gro
 EvaluationScratch::EvaluationScratch(const PreparedProblem& problem) {
   for (const auto& d : problem.dynamics) dynamics.push_back(std::make_unique<DynamicsData>(*d));
   if (problem.world) clearance = problem.world->make_data();
+  arm_fk.emplace(problem.model);
   lead.resize(problem.trajectories.size());
   points.resize(problem.groups.size());
   for (std::size_t g = 0; g < problem.groups.size(); ++g) points[g].resize(problem.groups[g].s.size());
@@ -322,6 +323,21 @@ void finish_outcome(const PreparedProblem& problem, const Candidate& candidate, 
   }
 }
 
+// A held arm variant's branch as the whole arm's: the held joint at its value, still (q' = q'' = 0); its
+// name with the variant's prefix.
+void expand_branch(const ArmVariant& arm, const SharedBranchResult& b, SharedBranchResult& out) {
+  out.name = arm.prefix + b.name;
+  out.newton_steps = b.newton_steps;
+  out.on = b.on;
+  auto expand_all = [&](const std::vector<JointVector>& from, double fill, std::vector<JointVector>& to) {
+    to.resize(from.size());
+    for (std::size_t k = 0; k < from.size(); ++k) arm.expand(from[k], fill, to[k]);
+  };
+  expand_all(b.q, arm.value, out.q);
+  expand_all(b.dq, 0.0, out.dq);
+  expand_all(b.ddq, 0.0, out.ddq);
+}
+
 // Evaluates the trajectories `members` (places in the group) of group `g` together; out[i] for members[i].
 void evaluate_members(const PreparedProblem& problem, const Candidate& candidate, std::size_t g,
                       const std::vector<std::size_t>& members, EvaluationScratch& scratch, Series* series,
@@ -369,8 +385,10 @@ void evaluate_members(const PreparedProblem& problem, const Candidate& candidate
   timer.emplace(scratch.seconds.kinematics);
   // most candidates that pass the screen have no solution at the first sample: the rest of the path is
   // not needed for them (the tracker would find no branch to follow)
-  if (!has_first_solution(problem.model, problem.ur, problem.X_TipTcp, points[0].X_BaseTcp, scratch.tracker,
-                          problem.wrist ? &*problem.wrist : nullptr)) {
+  const auto starts = [&](const ArmVariant& arm) {
+    return has_first_solution(arm.model, arm.ur, problem.X_TipTcp, points[0].X_BaseTcp, scratch.tracker, arm.wrist_form());
+  };
+  if (std::none_of(problem.arms.begin(), problem.arms.end(), starts)) {
     for (std::size_t i = 0; i < members.size(); ++i) {
       out[i].status = Rejection::kUnreachable;  // no IK solution at the first sample
       out[i].failed_sample = 0;
@@ -391,42 +409,71 @@ void evaluate_members(const PreparedProblem& problem, const Candidate& candidate
   } source(make_point, N);
 
   // kinematics with the clearance of every sample a branch passes: a branch that collides stops there
-  // (its later samples are never computed), and its first failure is the earliest of all the checks
+  // (its later samples are never computed), and its first failure is the earliest of all the checks.
+  // Branch i of arm variant v is tracked branch `offset + i`; a held joint is put back before the
+  // whole arm's clearance.
   struct Clearance final : SampleCheck {
-    const CollisionWorld& world;
+    const PreparedProblem& problem;
     const Pose& X_CB;
     EvaluationScratch& scratch;
-    Clearance(const CollisionWorld& w, const Pose& X, EvaluationScratch& s) : world(w), X_CB(X), scratch(s) {}
+    const ArmVariant* arm = nullptr;
+    std::size_t offset = 0;
+    Clearance(const PreparedProblem& p, const Pose& X, EvaluationScratch& s) : problem(p), X_CB(X), scratch(s) {}
     void begin(std::size_t branches) override {
-      if (scratch.tracks.size() < branches) scratch.tracks.resize(branches);
-      for (std::size_t i = 0; i < branches; ++i) world.reset(scratch.tracks[i]);
+      if (scratch.tracks.size() < offset + branches) scratch.tracks.resize(offset + branches);
+      for (std::size_t i = 0; i < branches; ++i) problem.world->reset(scratch.tracks[offset + i]);
     }
     bool accept(std::size_t i, std::size_t, const JointVector& q, const KinematicsData& fk, Rejection& reason, std::string& detail) override {
       // its CPU time from every 64th call, times 64 (clock reads at every call cost much of the check)
       const bool timed = (scratch.clearance_calls++ & 63u) == 0;
       const double t0 = timed ? seconds_now() : 0.0;
-      const bool clear = world.step(scratch.tracks[i], q, fk, X_CB, *scratch.clearance);
+      const JointVector* q_arm = &q;
+      const KinematicsData* fk_arm = &fk;
+      if (arm->held >= 0) {
+        arm->expand(q, arm->value, scratch.arm_q);
+        calc_forward_kinematics(problem.model, scratch.arm_q, *scratch.arm_fk);
+        q_arm = &scratch.arm_q;
+        fk_arm = &*scratch.arm_fk;
+      }
+      ClearanceTrack& track = scratch.tracks[offset + i];
+      const bool clear = problem.world->step(track, *q_arm, *fk_arm, X_CB, *scratch.clearance);
       if (timed) scratch.seconds.clearance += 64.0 * (seconds_now() - t0);
       if (!clear) {
         reason = Rejection::kCollision;
-        detail = scratch.tracks[i].result.what;
+        detail = track.result.what;
       }
       return clear;
     }
   };
   std::optional<Clearance> clearance;
-  if (problem.world) clearance.emplace(*problem.world, X_CB, scratch);
+  if (problem.world) clearance.emplace(problem, X_CB, scratch);
   const double clearance_before = scratch.seconds.clearance;
   timer.emplace(scratch.seconds.kinematics);
   std::vector<const PathTiming*> timings;
   for (const std::size_t m : members) timings.push_back(&problem.trajectories[group.trajectories[m]].timing);
-  // q'' is used only at the dynamics samples, but everywhere for a series (its dynamics at every sample)
-  TrackRequest request{problem.model, problem.ur, problem.X_TipTcp, points, timings, problem.checks};
-  request.extra = clearance ? &*clearance : nullptr;
-  request.source = &source;
-  request.solved_ddq = series ? nullptr : &group.at_dynamics_sample;
-  request.wrist = problem.wrist ? &*problem.wrist : nullptr;
-  track_branches_shared(request, scratch.tracker, scratch.tracked);
+  // every branch of every arm variant, tracked one variant after the other, into scratch.tracked
+  std::size_t tracked = 0;
+  for (const ArmVariant& arm : problem.arms) {
+    if (clearance) {
+      clearance->arm = &arm;
+      clearance->offset = tracked;
+    }
+    // q'' is used only at the dynamics samples, but everywhere for a series (its dynamics at every sample)
+    TrackRequest request{arm.model, arm.ur, problem.X_TipTcp, points, timings, problem.checks};
+    request.extra = clearance ? &*clearance : nullptr;
+    request.source = &source;
+    request.solved_ddq = series ? nullptr : &group.at_dynamics_sample;
+    request.wrist = arm.wrist_form();
+    if (arm.held < 0) {
+      track_branches_shared(request, scratch.tracker, scratch.tracked);
+      tracked = scratch.tracked.size();
+      continue;
+    }
+    track_branches_shared(request, scratch.tracker, scratch.arm_tracked);
+    if (scratch.tracked.size() < tracked + scratch.arm_tracked.size()) scratch.tracked.resize(tracked + scratch.arm_tracked.size());
+    for (const SharedBranchResult& b : scratch.arm_tracked) expand_branch(arm, b, scratch.tracked[tracked++]);
+  }
+  scratch.tracked.resize(tracked);
   timer.reset();
   scratch.seconds.kinematics -= scratch.seconds.clearance - clearance_before;  // the clearance inside it, counted apart
   // the dynamics terms of each branch, shared by the trajectories of the group

@@ -57,7 +57,10 @@ struct EvaluationScratch {
   std::unique_ptr<ClearanceData> clearance;
   TrackerData tracker;
   std::vector<std::vector<PathPoint>> points;  // per group: its samples in the candidate's base frame
-  std::vector<SharedBranchResult> tracked;
+  std::vector<SharedBranchResult> tracked;      // every arm variant's branches, as the whole arm's
+  std::vector<SharedBranchResult> arm_tracked;  // one held arm variant's, before they join `tracked`
+  JointVector arm_q;                            // the whole arm's q of a held variant's sample (its clearance)
+  std::optional<KinematicsData> arm_fk;         // and its forward kinematics
   std::vector<ClearanceTrack> tracks;  // per tracked branch
   std::vector<const SharedBranchResult*> kept;
   std::vector<JointVector> taus;              // one trajectory's torques at the dynamics samples of one branch

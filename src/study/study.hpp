@@ -80,12 +80,25 @@ struct SimulationSpec {
   bool simbody_dynamics = false;  // the search's torques by Simbody itself, not our checked Newton-Euler
 };
 
+// A 7-axis arm's redundancy (robot.redundancy): its free joint held along the path at each of a few
+// values, each value a 6-joint arm of its own (docs/robot-model.md, "7-axis arms").
+struct RedundancySpec {
+  std::string free_joint;      // empty: the chain's third joint
+  std::vector<double> values;  // SI (rad or m), as given; empty: `samples` over the joint's range
+  bool degrees = true;         // given as values_deg (else values_m)
+  int samples = 7;
+  bool given = false;          // robot.redundancy is in the study
+  SourceLocation where;
+};
+inline constexpr int kMaxRedundancySamples = 64;
+
 struct StudySpec {
   std::string name;
   std::string file;      // the study file ("" when parsed from text)
   std::string base_dir;  // relative paths resolve against it
   std::string robot_urdf = "ur3";
   RobotLoadOptions robot_options;
+  RedundancySpec redundancy;
   ToolSpec tool;
   Vector3 gravity = Vector3(0.0, 0.0, -9.81);  // cell frame
   CellSpec cell;

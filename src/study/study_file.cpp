@@ -44,8 +44,36 @@ double non_negative(const YamlNode& node, const std::string& unit) {
   return v;
 }
 
+// robot.redundancy: {free_joint: NAME, values_deg: [...] | values_m: [...] | samples: N}
+void read_redundancy(const YamlNode& node, RedundancySpec& r) {
+  if (!node.is_map()) node.fail("a map {free_joint, values_deg or samples}", "e.g. redundancy: {free_joint: panda_joint3, values_deg: [-30, 0, 30]}");
+  node.check_keys({"free_joint", "values_deg", "values_m", "samples"});
+  r.given = true;
+  r.where = node.location();
+  r.free_joint = node.get_string("free_joint", "");
+  const int given = node.has("values_deg") + node.has("values_m") + node.has("samples");
+  if (given > 1) node.fail("give one of values_deg, values_m (a prismatic free joint) or samples");
+  for (const char* key : {"values_deg", "values_m"}) {
+    const auto v = node.find(key);
+    if (!v) continue;
+    if (!v->is_sequence() || v->size() == 0) v->fail("a list of one or more values", "e.g. values_deg: [-30, 0, 30]");
+    if (v->size() > static_cast<std::size_t>(kMaxRedundancySamples))
+      v->fail(fmt::format("{} values: at most {} (each is a search of its own)", v->size(), kMaxRedundancySamples));
+    r.values = v->as_doubles();
+    r.degrees = std::string(key) == "values_deg";
+    for (std::size_t i = 0; i < r.values.size(); ++i)
+      for (std::size_t k = 0; k < i; ++k)
+        if (r.values[k] == r.values[i]) v->at(i).fail(fmt::format("{} is given twice", v->at(i).as_string()), "give each value once");
+  }
+  if (const auto n = node.find("samples")) {
+    const long v = n->as_int();
+    if (v < 1 || v > kMaxRedundancySamples) n->fail(fmt::format("must be 1 to {}, got {}", kMaxRedundancySamples, v));
+    r.samples = static_cast<int>(v);
+  }
+}
+
 void read_robot(const YamlNode& node, StudySpec& s) {
-  node.check_keys({"urdf", "tip", "package_paths", "limits", "locked_joints", "links", "tool"});
+  node.check_keys({"urdf", "tip", "package_paths", "limits", "locked_joints", "links", "redundancy", "tool"});
   s.robot_options.options_file = s.file;
   s.robot_urdf = node.get_string("urdf", "ur3");
   // a file path (not a built-in name) resolves against the study's folder
@@ -87,10 +115,12 @@ void read_robot(const YamlNode& node, StudySpec& s) {
       const YamlNode v = locked->at(joint);
       v.check_keys({"value_deg", "value_m"});
       if (v.has("value_deg") == v.has("value_m")) v.fail("give one of value_deg (a revolute joint) or value_m (a prismatic joint)");
-      s.robot_options.locked_joints[joint] = v.has("value_deg") ? v.at("value_deg").as_double() : v.at("value_m").as_double();
+      const bool degrees = v.has("value_deg");
+      s.robot_options.locked_joints[joint] = {v.at(degrees ? "value_deg" : "value_m").as_double(), degrees};  // (as_double: SI)
       s.robot_options.where["robot.locked_joints." + joint] = v.location();
     }
   }
+  if (const auto r = node.find("redundancy")) read_redundancy(*r, s.redundancy);
   // a link's mass properties, replacing or standing for its <inertial>
   if (const auto links = node.find("links")) {
     if (!links->is_map()) links->fail("a map of link name to {mass, com, inertia}", "e.g. links: {link_1: {mass: 4.2, com: [0, 0, 0.1], inertia: [0.02, 0.02, 0.01, 0, 0, 0]}}");

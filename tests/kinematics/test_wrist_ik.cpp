@@ -5,6 +5,7 @@
 #include "kinematics/wrist_ik.hpp"
 
 #include <cmath>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -16,9 +17,10 @@ namespace {
 
 using testing::source_path;
 
-RobotModel load_real(const std::string& file) {
+RobotModel load_real(const std::string& file, const std::map<std::string, RobotLoadOptions::HeldValue>& locked = {}) {
   RobotLoadOptions options;
   options.use_ros_package_path = false;
+  options.locked_joints = locked;
   return load_robot(source_path("tests/data/robots/" + file), options);
 }
 
@@ -33,11 +35,14 @@ double pose_error(const Pose& a, const Pose& b) {
   return std::max((a.translation() - b.translation()).norm(), std::abs(turn.angle()));
 }
 
+// (and a 7-axis arm held at one value of its free joint: the KUKA iiwa with joint 3 at 0 has the
+// structure, as a search over its redundancy holds it)
 TEST(WristIk, EveryBranchGivesThePoseBackOnRealIndustrialArms) {
-  for (const char* file : {"abb_irb2400_support/urdf/irb2400.urdf", "kuka_kr16_support/urdf/kr16_2.urdf",
-                           "fanuc_lrmate200id_support/urdf/lrmate200id.urdf"}) {
-    SCOPED_TRACE(file);
-    const RobotModel model = load_real(file);
+  const std::vector<RobotModel> models = {load_real("abb_irb2400_support/urdf/irb2400.urdf"), load_real("kuka_kr16_support/urdf/kr16_2.urdf"),
+                                          load_real("fanuc_lrmate200id_support/urdf/lrmate200id.urdf"),
+                                          load_real("kuka_lbr_iiwa_support/urdf/lbr_iiwa_14_r820.urdf", {{"joint_a3", {0.0, true}}})};
+  for (const RobotModel& model : models) {
+    SCOPED_TRACE(model.name);
     const std::optional<WristGeometry> g = detect_wrist_geometry(model);
     ASSERT_TRUE(g.has_value());
     EXPECT_LT(g->deviation, 1e-12);
@@ -88,6 +93,8 @@ TEST(WristIk, EveryBranchGivesThePoseBackOnRealIndustrialArms) {
 TEST(WristIk, ArmsWithoutASphericalWristAreNotTaken) {
   EXPECT_FALSE(detect_wrist_geometry(load_robot("ur3")).has_value());
   EXPECT_FALSE(detect_wrist_geometry(load_robot(source_path("tests/data/tilted_arm.urdf"))).has_value());
+  // the iiwa with joint 3 held off 0: axes 2 and 4 are no longer parallel
+  EXPECT_FALSE(detect_wrist_geometry(load_real("kuka_lbr_iiwa_support/urdf/lbr_iiwa_14_r820.urdf", {{"joint_a3", {0.5, true}}})).has_value());
 }
 
 }  // namespace

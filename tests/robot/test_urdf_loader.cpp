@@ -348,7 +348,7 @@ TEST(UrdfLoader, EveryProblemIsListedAtOnceWithItsLine) {
 // model puts it with that joint at that value
 TEST(UrdfLoader, ALockedJointIsFixedAtItsValue) {
   RobotLoadOptions locked;
-  locked.locked_joints = {{"elbow_joint", 0.7}};
+  locked.locked_joints = {{"elbow_joint", {0.7, true}}};
   const RobotModel full = load_robot("ur3");
   const RobotModel five = load_robot("ur3", locked);
   ASSERT_EQ(five.dof(), 5);
@@ -366,10 +366,11 @@ TEST(UrdfLoader, ALockedJointIsFixedAtItsValue) {
   // the masses of the bodies it joined go together
   EXPECT_NEAR(five.moving_mass(), full.moving_mass(), 1e-12);
   RobotLoadOptions bad;
-  bad.locked_joints = {{"elbow", 0.1}, {"shoulder_lift_joint", 9.0}};
+  bad.locked_joints = {{"elbow", {0.1, true}}, {"shoulder_lift_joint", {9.0, true}}, {"wrist_1_joint", {0.1, false}}};
   const std::string msg = message_of([&] { load_robot("ur3", bad); });
   EXPECT_NE(msg.find("'robot.locked_joints.elbow': no movable joint 'elbow' in the URDF (did you mean 'elbow_joint'?)"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("'robot.locked_joints.shoulder_lift_joint': 9 is outside the joint's limits"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'robot.locked_joints.shoulder_lift_joint': 515.662 deg is outside the joint's limits [-360, 360] deg"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'robot.locked_joints.wrist_1_joint': value_m for the revolute joint 'wrist_1_joint'"), std::string::npos) << msg;
 }
 
 // the Panda's fingers off the chain: locked, the arm loads
@@ -377,7 +378,7 @@ TEST(RealUrdfs, ThePandasFingersLockedTheArmLoads) {
   RobotLoadOptions options;
   options.tip = "panda_hand_tcp";
   EXPECT_THROW(load_real("example-robot-data/robots/panda_description/urdf/panda.urdf", options), InputError);
-  options.locked_joints = {{"panda_finger_joint1", 0.02}, {"panda_finger_joint2", 0.02}};
+  options.locked_joints = {{"panda_finger_joint1", {0.02, false}}, {"panda_finger_joint2", {0.02, false}}};
   const RobotModel panda = load_real("example-robot-data/robots/panda_description/urdf/panda.urdf", options);
   EXPECT_EQ(panda.dof(), 7);
 }

@@ -455,7 +455,7 @@ TEST(Search, ClearanceWhileTrackingEqualsTheWholeTrajectoryCheck) {
     if (o.screened || o.branches.empty()) continue;
     const Pose X_CB = candidate_pose(*p, cand);
     const std::vector<BranchResult> plain =
-        track_branches(p->model, p->ur, p->X_TipTcp, testing::in_base_frame(p->trajectories[0].samples, X_CB), p->checks);
+        track_branches(p->model, p->arms[0].ur, p->X_TipTcp, testing::in_base_frame(p->trajectories[0].samples, X_CB), p->checks);
     ASSERT_EQ(plain.size(), o.branches.size());
     for (std::size_t i = 0; i < plain.size(); ++i) {
       const BranchResult& k = plain[i];
@@ -565,8 +565,8 @@ search:
                                        source_path("tests/data/robots"), source_path("examples/paths/A.yaml"));
   const StudySpec s = parse_study(text, "study.yaml", source_path("."));
   std::unique_ptr<PreparedProblem> closed = prepare_problem(s), numeric = prepare_problem(s);
-  ASSERT_TRUE(closed->wrist.has_value());
-  numeric->wrist.reset();
+  ASSERT_TRUE(closed->arms[0].wrist.has_value());
+  numeric->arms[0].wrist.reset();
   const SearchResults a = run_search(std::move(closed), {}), b = run_search(std::move(numeric), {});
   long valid = 0;
   double worst = 0.0;
