@@ -89,7 +89,10 @@ Vector3 small_rotation_vector(const Matrix3& R) { return 0.5 * Vector3(R(2, 1) -
 
 // the 2 pi offsets (revolute joints with limits) that put the range swept by q[0..count) inside the
 // limits, into `shift`; the first failing sample when there is none
-std::optional<int> fit_position_limits(const RobotModel& model, const std::vector<JointVector>& qs, std::size_t count,
+// joint j's number in messages: its place in the whole arm, which counts a joint held out of the chain
+int joint_number(int j, int held) { return j + 1 + (held >= 0 && j >= held ? 1 : 0); }
+
+std::optional<int> fit_position_limits(const RobotModel& model, const std::vector<JointVector>& qs, std::size_t count, int held,
                                        JointVector& shift, std::string& detail) {
   const int n = model.dof();
   shift = JointVector::Zero(n);
@@ -120,7 +123,7 @@ std::optional<int> fit_position_limits(const RobotModel& model, const std::vecto
         if (!first_bad || static_cast<int>(k) < *first_bad) {
           first_bad = static_cast<int>(k);
           detail = fmt::format("joint {} ({}) sweeps [{:.4g}, {:.4g}] rad, more than its limits [{:.4g}, {:.4g}] allow",
-                               j + 1, joint.name, lo, hi, joint.q_min, joint.q_max);
+                               joint_number(j, held), joint.name, lo, hi, joint.q_min, joint.q_max);
         }
         break;
       }
@@ -620,7 +623,9 @@ class BranchTracker {
           int jumped = 0;
           while (!off[jumped]) ++jumped;
           stop(tr, i, Rejection::kJump,
-               fmt::format("joint {} steps {:.4g} rad where its speed gives {:.4g}", jumped + 1, step_[jumped], expected_[jumped]), false);
+               fmt::format("joint {} steps {:.4g} rad where its speed gives {:.4g}", joint_number(jumped, r_.held_joint), step_[jumped],
+                           expected_[jumped]),
+               false);
           continue;
         }
       }
@@ -631,7 +636,8 @@ class BranchTracker {
           int over = 0;
           while (!fast[over]) ++over;
           stop(tr, i, Rejection::kSpeedLimit,
-               fmt::format("joint {} speed {:.4g} > {:.4g}", over + 1, std::abs(qd_[over]), model_.joints[static_cast<std::size_t>(over)].omega_max),
+               fmt::format("joint {} speed {:.4g} > {:.4g}", joint_number(over, r_.held_joint), std::abs(qd_[over]),
+                           model_.joints[static_cast<std::size_t>(over)].omega_max),
                true);
           continue;
         }
@@ -781,7 +787,7 @@ class BranchTracker {
       if (checks_.position_limits) {
         if (fitted_count != tr.limits_count[i]) {
           fitted_detail.clear();
-          fitted_bad = fit_position_limits(model_, b.q, tr.limits_count[i], fitted_shift, fitted_detail);
+          fitted_bad = fit_position_limits(model_, b.q, tr.limits_count[i], r_.held_joint, fitted_shift, fitted_detail);
           fitted_count = tr.limits_count[i];
         }
         shift = fitted_shift;

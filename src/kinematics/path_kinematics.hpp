@@ -140,6 +140,7 @@ struct TrackRequest {
   // either side of every place where the third derivative may jump); elsewhere q'' may be extrapolated
   const std::vector<char>* solved_ddq = nullptr;
   const WristGeometry* wrist = nullptr;  // the spherical wrist's closed form, for an arm without the UR's
+  int held_joint = -1;  // a 7-axis arm's joint held out of `model` (its index in the whole arm): messages number joints as the arm does
 };
 
 // Follows every branch of the first point for every timing (docs/kinematics.md, "Along a path").

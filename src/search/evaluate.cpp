@@ -464,6 +464,7 @@ void evaluate_members(const PreparedProblem& problem, const Candidate& candidate
     request.source = &source;
     request.solved_ddq = series ? nullptr : &group.at_dynamics_sample;
     request.wrist = arm.wrist_form();
+    request.held_joint = arm.held;
     if (arm.held < 0) {
       track_branches_shared(request, scratch.tracker, scratch.tracked);
       tracked = scratch.tracked.size();

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/run_binary.hpp"
+#include "real_robots.hpp"
 
 namespace wearplace {
 namespace {
@@ -48,6 +49,13 @@ search:
 }
 
 std::string robots(const std::string& file) { return source_path("tests/data/robots/" + file); }
+
+// a robot section of tests/real_robots.hpp without its "robot:" line (study_of writes it)
+std::string without_header(const std::string& section) {
+  std::string body = section.substr(section.find('\n') + 1);
+  while (!body.empty() && body.back() == '\n') body.pop_back();
+  return body;
+}
 
 const std::vector<RobotCase>& cases() {
   static const std::vector<RobotCase> all = {
@@ -82,11 +90,10 @@ const std::vector<RobotCase>& cases() {
                    "    link_6: {{mass: 0.2, com: [0.01, 0, 0], inertia: [0.0002, 0.0002, 0.0002, 0, 0, 0]}}",
                    robots("fanuc_lrmate200id_support/urdf/lrmate200id.urdf")),
        "{min: [-0.2, 0.1, 0.0], max: [0.2, 0.5, 0.4]}", "simulation: {collisions: false}  # (no meshes kept for this arm)"},
-      {"panda",
-       fmt::format("  urdf: {}\n  tip: panda_hand_tcp\n  package_paths: [{}]\n"
-                   "  locked_joints: {{panda_joint3: {{value_deg: 0}}, panda_finger_joint1: {{value_m: 0.02}}, panda_finger_joint2: {{value_m: 0.02}}}}",
-                   robots("example-robot-data/robots/panda_description/urdf/panda.urdf"), robots("")),
-       "{min: [-0.2, -0.1, -1.0], max: [0.2, 0.3, -0.6]}"},
+      // 7-axis arms: the Panda with its redundancy's default (joint 3 at 7 values), the iiwa at given values
+      {"panda", without_header(testing::panda_robot()), "{min: [-0.2, -0.1, -1.0], max: [0.2, 0.3, -0.6]}"},
+      {"iiwa14", without_header(testing::iiwa14_robot("  redundancy: {free_joint: joint_a3, values_deg: [-30, 0, 30]}")),
+       "{min: [-0.3, -0.1, -1.0], max: [0.3, 0.5, -0.5]}"},
   };
   return all;
 }
@@ -139,8 +146,8 @@ TEST(RealRobots, TheMountCarriesTheLinksThatStandOnIt) {
 }
 
 // A robot file as ROS-Industrial ships it (no masses, effort="0", no meshes found): every problem in
-// one run, each with the URDF's line; a 7-axis chain is refused with the way to lock a joint
-TEST(RealRobots, WhatARobotLacksIsListedAtOnceAndASevenAxisChainIsRefusedCleanly) {
+// one run, each with the URDF's line; a chain of 8 joints is refused with the way to lock one
+TEST(RealRobots, WhatARobotLacksIsListedAtOnceAndAnEightAxisChainIsRefusedCleanly) {
   TempDir dir("lacks");
   RobotCase bare{"bare", fmt::format("  urdf: {}", robots("abb_irb2400_support/urdf/irb2400.urdf")), "{min: [0, 0, 0], max: [0, 0, 0]}"};
   write_text(dir.file("study.yaml"), study_of(bare));
@@ -153,13 +160,16 @@ TEST(RealRobots, WhatARobotLacksIsListedAtOnceAndASevenAxisChainIsRefusedCleanly
             std::string::npos)
       << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir.file("out")));
-  RobotCase iiwa{"iiwa", fmt::format("  urdf: {}\n  package_paths: [{}]", robots("kuka_lbr_iiwa_support/urdf/lbr_iiwa_14_r820.urdf"), robots("")),
-                 "{min: [0, 0, 0], max: [0, 0, 0]}"};
-  write_text(dir.file("iiwa.yaml"), study_of(iiwa));
-  const testing::CommandResult seven = run("run " + dir.file("iiwa.yaml") + " --out " + dir.file("out") + " -q");
-  EXPECT_EQ(seven.exit_code, 2) << seven.err;
-  EXPECT_NE(seven.err.find("has 7 movable joints"), std::string::npos) << seven.err;
-  EXPECT_NE(seven.err.find("robot.locked_joints"), std::string::npos) << seven.err;
+  // the Panda to a finger: 8 movable joints, one more than a held joint can make 6
+  RobotCase finger{"finger",
+                   fmt::format("  urdf: {}\n  tip: panda_leftfinger\n  locked_joints: {{panda_finger_joint2: {{value_m: 0.02}}}}",
+                               robots("example-robot-data/robots/panda_description/urdf/panda.urdf")),
+                   "{min: [0, 0, 0], max: [0, 0, 0]}"};
+  write_text(dir.file("finger.yaml"), study_of(finger));
+  const testing::CommandResult eight = run("run " + dir.file("finger.yaml") + " --out " + dir.file("out") + " -q");
+  EXPECT_EQ(eight.exit_code, 2) << eight.err;
+  EXPECT_NE(eight.err.find("has 8 movable joints"), std::string::npos) << eight.err;
+  EXPECT_NE(eight.err.find("lock the joints beyond 7 with robot.locked_joints"), std::string::npos) << eight.err;
   for (const auto& e : std::filesystem::directory_iterator(dir.path()))
     EXPECT_EQ(e.path().filename().string().find(".writing"), std::string::npos) << e.path();
 }

@@ -1,5 +1,6 @@
 #include "dynamics/inverse_dynamics.hpp"
 
+#include <filesystem>
 #include <map>
 
 #include <fmt/format.h>
@@ -386,6 +387,7 @@ TEST(InverseDynamics, RealRobotsAgreeWithKdl) {
   struct Case {
     std::string file, tip;
     std::map<std::string, RobotLoadOptions::LinkInertia> links;
+    std::vector<std::string> drop;  // elements taken out of the file for both (side branches KDL's chain leaves out)
   };
   auto inertia = [](double m, Vector3 com, Vector3 diagonal) {
     RobotLoadOptions::LinkInertia in;
@@ -398,14 +400,31 @@ TEST(InverseDynamics, RealRobotsAgreeWithKdl) {
       {"link_1", inertia(90, {0.05, 0, 0.3}, {4, 4, 3})},  {"link_2", inertia(40, {0, 0, 0.35}, {2, 2, 0.3})},
       {"link_3", inertia(40, {0.1, 0, 0.1}, {0.6, 0.8, 0.6})}, {"link_4", inertia(15, {0.25, 0, 0}, {0.05, 0.3, 0.3})},
       {"link_5", inertia(5, {0.02, 0, 0}, {0.01, 0.01, 0.01})}, {"link_6", inertia(1, {0.01, 0, 0}, {0.001, 0.001, 0.001})}};
+  const std::map<std::string, RobotLoadOptions::LinkInertia> iiwa = {  // (tests/real_robots.hpp's)
+      {"link_1", inertia(4, {0, -0.03, 0.12}, {0.1, 0.09, 0.02})},         {"link_2", inertia(4, {0.0003, 0.059, 0.042}, {0.05, 0.018, 0.044})},
+      {"link_3", inertia(3, {0, 0.03, 0.13}, {0.08, 0.075, 0.01})},        {"link_4", inertia(2.7, {0, 0.067, 0.034}, {0.03, 0.01, 0.029})},
+      {"link_5", inertia(1.7, {0.0001, 0.021, 0.076}, {0.02, 0.018, 0.005})}, {"link_6", inertia(1.8, {0, 0.0006, 0.0004}, {0.005, 0.0036, 0.0047})},
+      {"link_7", inertia(0.3, {0, 0, 0.02}, {0.001, 0.001, 0.001})}};
   const std::vector<Case> cases = {{"example-robot-data/robots/ur_description/urdf/ur5_robot.urdf", "tool0", {}},
                                    {"kuka_kr16_support/urdf/kr16_2.urdf", "tool0", {}},
                                    {"abb_irb2400_support/urdf/irb2400.urdf", "tool0", abb},
-                                   {"fanuc_lrmate200id_support/urdf/lrmate200id.urdf", "tool0", abb}};
+                                   {"fanuc_lrmate200id_support/urdf/lrmate200id.urdf", "tool0", abb},
+                                   // 7-axis arms: the Panda (masses in its file) without its fingers, the iiwa 14
+                                   {"example-robot-data/robots/panda_description/urdf/panda.urdf", "panda_hand_tcp", {},
+                                    {"<link name=\"panda_leftfinger\">", "<link name=\"panda_rightfinger\">",
+                                     "<joint name=\"panda_finger_joint1\"", "<joint name=\"panda_finger_joint2\""}},
+                                   {"kuka_lbr_iiwa_support/urdf/lbr_iiwa_14_r820.urdf", "tool0", iiwa}};
   for (const Case& c : cases) {
     SCOPED_TRACE(c.file);
     const std::string path = testing::source_path("tests/data/robots/" + c.file);
     std::string text = testing::read_text(path);
+    for (const std::string& element : c.drop) {
+      const std::size_t at = text.find(element);
+      ASSERT_NE(at, std::string::npos) << element;
+      const std::string close = element.compare(0, 5, "<link") == 0 ? "</link>" : "</joint>";
+      text.erase(at, text.find(close, at) + close.size() - at);
+    }
+    const std::string ours = text;  // (without the inertials written in below)
     for (const auto& [link, in] : c.links) {
       const std::string open = "<link name=\"" + link + "\">";
       const std::size_t at = text.find(open);
@@ -418,7 +437,7 @@ TEST(InverseDynamics, RealRobotsAgreeWithKdl) {
     options.tip = c.tip;
     options.links = c.links;
     options.use_ros_package_path = false;
-    const RobotModel model = load_robot(path, options);
+    const RobotModel model = load_robot_from_string(ours, path, std::filesystem::path(path).parent_path().string(), options);
     ASSERT_GT(model.moving_mass(), 1.0);
     const KdlOracle kdl(text, joint_names(model), c.tip);
     const Vector3 g(0.4, -1.3, -9.7);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "oracles/kdl_oracle.hpp"
+#include "real_robots.hpp"
 #include "search/results_writer.hpp"
 #include "test_arms.hpp"
 #include "test_paths.hpp"
@@ -607,6 +608,117 @@ TEST(StudyFile, EmptyListsAbsurdValuesAndUnknownBranchesAreErrors) {
   EXPECT_NE(m.find("search.branches: no branch 'XYZ' for this robot"), std::string::npos) << m;
   EXPECT_EQ(m.find("'LUF'\n"), std::string::npos) << m;
   EXPECT_NO_THROW(prepare_problem(study(kSmallGrid + "\n  branches: [LUF, RDN]")));
+}
+
+}  // namespace
+}  // namespace wearplace
+
+namespace wearplace {
+namespace {
+
+// (self-collision off: a locked joint merges the links either side of it into one body, and the
+// search checks no pair of adjacent bodies, so a locked arm checks fewer link pairs than the whole arm)
+std::string iiwa_study(const std::string& robot, bool self_collision = true) {
+  return fmt::format(R"(name: iiwa
+{}
+cell:
+  self_collision: {}
+  objects:
+    - {{name: stand, plane: true, role: mount, follows_base: true}}
+trajectories:
+  - {{name: A1, path: {}, speed: 0.1}}
+search:
+  spacing: 0.1
+  region: {{min: [-0.3, -0.1, -1.0], max: [0.3, 0.5, -0.5]}}
+)",
+                     robot, self_collision, source_path("examples/paths/A.yaml"));
+}
+
+SearchResults search_of(const std::string& text) { return run_search(parse_study(text, "study.yaml", source_path(".")), {}); }
+
+// A 7-axis arm over three values of its free joint is, at every candidate, the best of the three arms
+// with that joint locked at each value (KUKA iiwa 14, collisions on): valid where one of them is, the
+// moving joints' w the same, the held joint's 0, ff the lowest of theirs over 7 joints instead of 6
+// (ff is the RMS of the w), its branch the locked arm's with the value in front
+TEST(Search, ASevenAxisArmIsTheBestOfItsArmsWithTheFreeJointLocked) {
+  const std::vector<int> values = {-30, 0, 30};
+  const SearchResults whole =
+      search_of(iiwa_study(testing::iiwa14_robot("  redundancy: {free_joint: joint_a3, values_deg: [-30, 0, 30]}"), false));
+  std::vector<SearchResults> locked;
+  for (const int v : values)
+    locked.push_back(
+        search_of(iiwa_study(testing::iiwa14_robot(fmt::format("  locked_joints: {{joint_a3: {{value_deg: {}}}}}", v), "joint_a3"), false)));
+  const double scale = std::sqrt(6.0 / 7.0);
+  long valid = 0, from[3] = {0, 0, 0};
+  double worst = 0.0;
+  for (long c = 0; c < static_cast<long>(whole.problem->candidate_count()); ++c) {
+    SCOPED_TRACE(c);
+    const Record& r = whole.record(c, 0);
+    int best = -1;
+    for (int i = 0; i < 3; ++i) {
+      const Record& l = locked[static_cast<std::size_t>(i)].record(c, 0);
+      if (l.status == Rejection::kValid && (best < 0 || l.wear.ff < locked[static_cast<std::size_t>(best)].record(c, 0).wear.ff)) best = i;
+    }
+    ASSERT_EQ(r.status == Rejection::kValid, best >= 0) << r.detail;
+    if (best < 0) continue;
+    ++valid;
+    ++from[best];
+    const Record& l = locked[static_cast<std::size_t>(best)].record(c, 0);
+    EXPECT_EQ(r.branch, fmt::format("j3={}/", values[static_cast<std::size_t>(best)] == 0 ? std::string("0") : fmt::format("{:+d}", values[static_cast<std::size_t>(best)])) + l.branch);
+    ASSERT_EQ(r.wear.w.size(), 7);
+    EXPECT_EQ(r.wear.w[2], 0.0);
+    for (int j = 0; j < 6; ++j) worst = std::max(worst, std::abs(r.wear.w[j < 2 ? j : j + 1] - l.wear.w[j]) / l.wear.ff);
+    worst = std::max(worst, std::abs(r.wear.ff - scale * l.wear.ff) / r.wear.ff);
+    EXPECT_NEAR(r.min_clearance, l.min_clearance, 1e-9);
+  }
+  std::printf("[ figures  ] %ld valid locations (best at j3 = -30 / 0 / +30: %ld / %ld / %ld), worst relative difference %.2g\n", valid, from[0],
+              from[1], from[2], worst);
+  EXPECT_GT(valid, 20);
+  EXPECT_GT(std::min({from[0], from[1], from[2]}), 0);  // each value wins somewhere: the merge is exercised
+  EXPECT_LT(worst, 1e-9);
+}
+
+// The closed form of a held chain (the iiwa with joint 3 at 0 has the industrial structure) is a
+// speed-up: at every candidate the numeric solver with the free joint fixed gives the same status, and
+// each valid branch it finds is one of the closed form's with the same ff (its seeds may miss a branch
+// the closed form has: it finds a subset)
+TEST(Search, AHeldChainsClosedFormAgreesWithTheNumericSolver) {
+  std::string text = iiwa_study(testing::iiwa14_robot("  redundancy: {free_joint: joint_a3, values_deg: [0]}"));
+  text += "  branches: all\n";  // (every valid branch's ff computed to the end)
+  const StudySpec s = parse_study(text, "study.yaml", source_path("."));
+  std::unique_ptr<PreparedProblem> closed = prepare_problem(s), numeric = prepare_problem(s);
+  ASSERT_TRUE(closed->arms[0].wrist.has_value());
+  numeric->arms[0].wrist.reset();
+  EvaluationScratch closed_scratch(*closed), numeric_scratch(*numeric);
+  long valid = 0, branches = 0, missed = 0;
+  double worst = 0.0;
+  for (long c = 0; c < static_cast<long>(closed->candidate_count()); ++c) {
+    const Candidate cand = candidate_at(*closed, c);
+    const Outcome x = evaluate_candidate(*closed, cand, 0, closed_scratch), y = evaluate_candidate(*numeric, cand, 0, numeric_scratch);
+    EXPECT_EQ(x.status, y.status) << c;
+    if (x.status != Rejection::kValid) continue;
+    ++valid;
+    std::vector<double> closed_ff;
+    for (const BranchOutcome& b : x.branches)
+      if (b.status == Rejection::kValid) closed_ff.push_back(b.wear.ff);
+    long found = 0;
+    for (const BranchOutcome& b : y.branches) {
+      if (b.status != Rejection::kValid) continue;
+      ++found;
+      double nearest = INFINITY;
+      for (const double ff : closed_ff) nearest = std::min(nearest, std::abs(ff - b.wear.ff) / ff);
+      worst = std::max(worst, nearest);
+    }
+    branches += found;
+    missed += static_cast<long>(closed_ff.size()) - found;
+    EXPECT_LE(found, static_cast<long>(closed_ff.size())) << c;
+  }
+  std::printf("[ figures  ] %ld valid locations, %ld valid numeric branches, each a closed-form one's ff to %.2g; %ld closed-form branches the "
+              "numeric seeds missed\n",
+              valid, branches, worst, missed);
+  EXPECT_GT(valid, 20);
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(missed, branches / 10);
 }
 
 }  // namespace
