@@ -319,10 +319,17 @@ std::optional<VectorX> solve_numeric_ik(const RobotModel& model, const Pose& X_R
                                         const NumericIkOptions& options) {
   const int n = model.dof();
   KinematicsData data(model);
-  Jacobian J(6, n);
-  VectorX q = seed;
+  // (the normal equations in fixed-capacity storage: no allocation per iteration)
+  using Normal = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJointVector, kMaxJointVector>;
+  using Step = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxJointVector, 1>;
+  Jacobian J(6, n), J_try(6, n);
+  VectorX q = seed, q_try(n);
   Eigen::Matrix<double, 6, 1> e = newton_step_error(model, data, X_RTip, q, J);
   double lambda = 1e-3;
+  int stalled = 0;  // iterations in a row that cut |e|^2 by less than the stall factor
+  Normal JtJ(n, n), A(n, n);
+  Step g(n), dq(n);
+  Eigen::LDLT<Normal> ldlt(n);
   for (int it = 0; it < options.max_iterations; ++it) {
     if (converged(e, options)) {
       for (int i = 0; i < n; ++i)
@@ -330,23 +337,28 @@ std::optional<VectorX> solve_numeric_ik(const RobotModel& model, const Pose& X_R
       return q;
     }
     // Levenberg-Marquardt: (J^T J + lambda diag) dq = J^T e, lambda adapted to the progress
-    const Eigen::MatrixXd JtJ = J.transpose() * J;
-    const VectorX g = J.transpose() * e;
-    Eigen::MatrixXd A = JtJ;
+    JtJ.noalias() = J.transpose() * J;
+    g.noalias() = J.transpose() * e;
+    A = JtJ;
     A.diagonal().array() += lambda * (1.0 + JtJ.diagonal().array());
-    const VectorX dq = A.ldlt().solve(g);
-    VectorX q_try = q + dq;
-    Jacobian J_try(6, n);
+    ldlt.compute(A);
+    dq = ldlt.solve(g);
+    q_try = q + dq;
     const Eigen::Matrix<double, 6, 1> e_try = newton_step_error(model, data, X_RTip, q_try, J_try);
-    if (e_try.squaredNorm() < e.squaredNorm()) {
-      q = q_try;
+    const double before = e.squaredNorm(), after = e_try.squaredNorm();
+    stalled = after > options.stall_factor * before ? stalled + 1 : 0;
+    if (after < before) {
+      q.swap(q_try);
       e = e_try;
-      J = J_try;
+      J.swap(J_try);
       lambda = std::max(lambda * 0.1, 1e-12);
     } else {
       lambda *= 10.0;
       if (lambda > 1e8) break;
     }
+    // a seed stuck at a local minimum of |e| (a pose out of reach, or another basin) crawls on for all
+    // its iterations: given up
+    if (options.stop_when_stalled && stalled >= options.stall_iterations) break;
   }
   return std::nullopt;
 }

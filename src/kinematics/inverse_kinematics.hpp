@@ -81,6 +81,12 @@ struct NumericIkOptions {
   double position_tolerance = 1e-10;  // m
   double rotation_tolerance = 1e-9;   // rad
   int max_iterations = 200;
+  // give up once stall_iterations iterations in a row cut the squared pose error by less than
+  // stall_factor (a local minimum that is no solution); off, every seed runs to max_iterations (the
+  // reference the tests hold the stop to: the same solutions)
+  bool stop_when_stalled = true;
+  double stall_factor = 0.999;
+  int stall_iterations = 20;
 };
 
 // Levenberg-Marquardt from `seed`; nullopt when it does not converge to the tolerances.

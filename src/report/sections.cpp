@@ -473,6 +473,14 @@ void ReportSections::inputs(Data& d) const {
   d.set("tool", fmt::format("TCP {} m in tool0, mass {} kg, {} collision capsules", fvec(vec3(tool["tcp_xyz_m"])), fnum(tool["mass_kg"].number()),
                             tool["capsules"].integer()));
   d.set("gravity", fvec(vec3(R_["gravity"])));
+  if (robot_.has("redundancy")) {
+    const Json& r = robot_["redundancy"];
+    std::string values;
+    for (const Json& v : r["names"].elements()) values += (values.empty() ? "" : ", ") + v.str();
+    d.set("redundancy", fmt::format("a 7-axis arm: joint {} ({}) held along the whole path at each of {}{}, each value an arm of 6 joints; "
+                                    "branch names start with it (j{}=VALUE/); the held joint's w is 0",
+                                    r["joint"].integer(), r["free_joint"].str(), values, r["unit"].str() == "deg" ? " deg" : "", r["joint"].integer()));
+  }
   std::string mountings, yaws;
   for (const Json& m : grid_["mountings"].elements()) mountings += (mountings.empty() ? "" : ", ") + m.str();
   for (double y : grid_["yaw_rad"].numbers()) yaws += (yaws.empty() ? "" : ", ") + deg(y);

@@ -7,6 +7,7 @@
 #include "io/csv.hpp"
 #include "io/json_writer.hpp"
 #include "io/stl.hpp"
+#include "problem/arms.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "io/output_folder.hpp"
 
@@ -103,6 +104,19 @@ std::string results_json(const SearchResults& r) {
     j.end_object();
   }
   j.end_array();
+  if (p.arms.front().held >= 0) {
+    // a 7-axis arm's free joint and the values it is held at (rad or m, and as branch names show them)
+    const Joint& held = p.model.joints[static_cast<std::size_t>(p.arms.front().held)];
+    j.key("redundancy").begin_object();
+    j.field("free_joint", held.name).field("joint", p.arms.front().held + 1).field("unit", held.is_revolute() ? "deg" : "m");
+    std::vector<double> values;
+    for (const ArmVariant& arm : p.arms) values.push_back(arm.value);
+    j.key("values").values(values);
+    j.key("names").begin_array();
+    for (const ArmVariant& arm : p.arms) j.value(held_value(held, arm.value));
+    j.end_array();
+    j.end_object();
+  }
   j.key("tool").begin_object();
   const Vector3 tcp = study.tool.X_Tool0Tcp.translation();
   j.key("tcp_xyz_m").values({tcp.x(), tcp.y(), tcp.z()});

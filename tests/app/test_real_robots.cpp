@@ -108,6 +108,17 @@ TEST(RealRobots, EachFindsValidLocationsAndInspectReproducesTheBest) {
     const nlohmann::json results = nlohmann::json::parse(testing::read_text(dir.file("out/results.json")));
     const nlohmann::json& t = results["trajectories"][0];
     ASSERT_GT(t["valid"].get<long>(), 0) << r.out;
+    if (c.name == "iiwa14" || c.name == "panda") {
+      // a 7-axis arm: its free joint and values in results.json, its best branch named with the value held
+      const nlohmann::json& red = results["robot"]["redundancy"];
+      EXPECT_EQ(red["joint"].get<int>(), 3);
+      EXPECT_EQ(red["names"].size(), c.name == "iiwa14" ? 3u : 7u);
+      EXPECT_EQ(t["best"]["branch"].get<std::string>().substr(0, 3), "j3=");
+      EXPECT_EQ(t["best"]["w"].size(), 7u);
+      EXPECT_EQ(t["best"]["w"][2].get<double>(), 0.0);
+    } else {
+      EXPECT_FALSE(results["robot"].contains("redundancy"));
+    }
     const std::vector<double> p = t["best"]["position_m"].get<std::vector<double>>();
     const double ff = t["best"]["ff"].get<double>();
     const testing::CommandResult inspected =

@@ -87,6 +87,37 @@ void BM_NumericIk_FromNearbySeed(benchmark::State& state) {
 }
 BENCHMARK(BM_NumericIk_FromNearbySeed);
 
+// Every seed of the numeric solver at a path's first sample (as the tracker starts a numeric arm),
+// on a 7-axis arm held at one free value (the Panda, joint 3 at 0): poses it reaches (arg 1: from
+// random configurations) and poses out of its reach (arg 0: the same moved 2 m away), where every seed
+// fails, which is what most candidates of a search cost; arg stall 0: without the stop at a stalled seed
+void BM_NumericIk_AllSeeds(benchmark::State& state) {
+  RobotLoadOptions options;
+  options.use_ros_package_path = false;
+  options.tip = "panda_hand_tcp";
+  options.locked_joints = {{"panda_joint3", {0.0, true}}, {"panda_finger_joint1", {0.02, false}}, {"panda_finger_joint2", {0.02, false}}};
+  const RobotModel model = load_robot(testing::source_path("tests/data/robots/example-robot-data/robots/panda_description/urdf/panda.urdf"), options);
+  KinematicsData fk(model);
+  testing::RandomStates random(3);
+  std::vector<Pose> poses;
+  for (int s = 0; s < 64; ++s) {
+    calc_forward_kinematics(model, random.uniform(6, 1.5), fk);
+    poses.push_back(fk.X_RTip);
+    if (state.range(0) == 0) poses.back().translation() += Vector3(2.0, 0.0, 0.0);
+  }
+  NumericIkOptions ik;
+  ik.stop_when_stalled = state.range(1) != 0;
+  std::size_t i = 0;
+  double found = 0;
+  for (auto _ : state) {
+    const std::vector<IkSolution> solutions = solve_numeric_ik_all(model, poses[i++ % poses.size()], 32, ik);
+    found += static_cast<double>(solutions.size());
+    benchmark::DoNotOptimize(solutions.data());
+  }
+  state.counters["solutions"] = benchmark::Counter(found, benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_NumericIk_AllSeeds)->ArgNames({"reachable", "stall"})->Args({1, 1})->Args({1, 0})->Args({0, 1})->Args({0, 0})->Unit(benchmark::kMicrosecond);
+
 void BM_KdlLma_FromNearbySeed(benchmark::State& state) {
   const testing::Arm arm = testing::ur3_arm();
   const testing::KdlOracle oracle(arm.urdf_text, testing::joint_names(arm.model), "tool0");

@@ -241,5 +241,41 @@ TEST(NumericIk, FindsSeveralSolutionsOfAGenericArm) {
   for (const IkSolution& s : solutions) EXPECT_LT(pose_error(X, fk(model, s.q)).norm(), 1.1e-9);
 }
 
+// The stop at a stalled seed is a speed-up: on poses in reach and poses near or past its edge, of the
+// UR3, the tilted arm and the Panda held at two values of joint 3, every seed finds what it finds without
+// the stop (each run to its last iteration): the same solutions in the same order (to the solver's
+// tolerance: a solution a stalled seed would have crawled to is found by a later one)
+TEST(NumericIk, StoppingStalledSeedsFindsTheSameSolutions) {
+  RobotLoadOptions panda;
+  panda.use_ros_package_path = false;
+  panda.tip = "panda_hand_tcp";
+  panda.locked_joints = {{"panda_joint3", {0.0, true}}, {"panda_finger_joint1", {0.02, false}}, {"panda_finger_joint2", {0.02, false}}};
+  const std::string panda_urdf = testing::source_path("tests/data/robots/example-robot-data/robots/panda_description/urdf/panda.urdf");
+  std::vector<RobotModel> models = {load_robot("ur3"), load_robot(testing::source_path("tests/data/tilted_arm.urdf")), load_robot(panda_urdf, panda)};
+  panda.locked_joints["panda_joint3"] = {0.7, true};
+  models.push_back(load_robot(panda_urdf, panda));
+  NumericIkOptions crawl;
+  crawl.stop_when_stalled = false;
+  long solutions = 0, poses_without = 0;
+  for (const RobotModel& model : models) {
+    SCOPED_TRACE(model.name);
+    KinematicsData data(model);
+    testing::RandomStates random(11);
+    for (int s = 0; s < 150; ++s) {
+      calc_forward_kinematics(model, random.uniform(6, 2.5), data);
+      Pose X = data.X_RTip;
+      if (s % 2) X.translation() *= 1.8;  // near or past the edge of the reach
+      const std::vector<IkSolution> stopped = solve_numeric_ik_all(model, X), full = solve_numeric_ik_all(model, X, 32, crawl);
+      ASSERT_EQ(stopped.size(), full.size()) << s;
+      for (std::size_t i = 0; i < full.size(); ++i) EXPECT_LT((stopped[i].q - full[i].q).cwiseAbs().maxCoeff(), 1e-8) << s;
+      solutions += static_cast<long>(full.size());
+      poses_without += full.empty();
+    }
+  }
+  std::printf("[ figures  ] %ld solutions over %zu poses (%ld without any), the same with the stop\n", solutions, 150 * models.size(), poses_without);
+  EXPECT_GT(solutions, 2000);
+  EXPECT_GT(poses_without, 50);
+}
+
 }  // namespace
 }  // namespace wearplace
