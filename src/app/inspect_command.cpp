@@ -45,6 +45,8 @@ int run_inspect(const InspectRequest& request, std::ostream& out, std::ostream& 
   }
   const std::unique_ptr<PreparedProblem> problem = prepare_problem(study);
   diagnostics.append(problem->diagnostics);
+  if (!request.branch.empty())
+    if (std::optional<Problem> wrong = branch_name_problem(*problem, request.branch, {"", 0, 0, "--branch"})) throw InputError(std::move(*wrong));
   EvaluationScratch scratch(*problem);
   Series series;
   const Outcome o = evaluate_candidate(*problem, c, t, scratch, &series, request.branch);

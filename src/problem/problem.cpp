@@ -71,38 +71,40 @@ void set_limits(const StudySpec& study, PreparedProblem& p) {
   if (!problems.empty()) throw InputError(std::move(problems));
 }
 
-// search.branches as a list names branches this robot's solver makes (after a 7-axis arm's held value,
-// "j3=+30/n2"): a misspelt name would leave every location unreachable
+// search.branches as a list names branches this robot's solver makes: a misspelt name would leave every
+// location unreachable
 void check_branch_names(const PreparedProblem& p) {
   const SearchSpec& search = p.study.search;
   if (search.branches != SearchSpec::Branches::kList) return;
   std::vector<Problem> problems;
-  for (const std::string& name : search.branch_list) {
-    const ArmVariant* arm = nullptr;
-    for (const ArmVariant& a : p.arms)
-      if (name.compare(0, a.prefix.size(), a.prefix) == 0 && (!arm || a.prefix.size() > arm->prefix.size())) arm = &a;
-    if (!arm) {
-      std::vector<std::string> prefixes;
-      for (const ArmVariant& a : p.arms) prefixes.push_back(a.prefix);
-      problems.push_back({search.where, fmt::format("search.branches: no branch '{}' for this robot: its names start with the held joint's value", name),
-                          "the prefixes: " + quoted_list(prefixes) + ", e.g. '" + p.arms.front().prefix + "n0'"});
-      continue;
-    }
-    const std::string own = name.substr(arm->prefix.size());
-    const char* letters = arm->ur ? "LRUDFN" : arm->wrist ? "FBUDPN" : nullptr;
-    std::vector<std::string> names;
-    if (letters)
-      for (int i = 0; i < 8; ++i) names.push_back(arm->prefix + std::string{letters[i & 1], letters[2 + ((i >> 1) & 1)], letters[4 + ((i >> 2) & 1)]});
-    const bool numeric = !letters && own.size() > 1 && own[0] == 'n' && own.find_first_not_of("0123456789", 1) == std::string::npos;
-    if (numeric || std::find(names.begin(), names.end(), name) != names.end()) continue;
-    problems.push_back({search.where, fmt::format("search.branches: no branch '{}' for this robot{}", name, did_you_mean(name, names)),
-                        letters ? "its branches: " + quoted_list(names)
-                                : fmt::format("its numeric solver names branches {0}n0, {0}n1, ...", arm->prefix)});
-  }
+  for (const std::string& name : search.branch_list)
+    if (std::optional<Problem> problem = branch_name_problem(p, name, search.where, "search.branches: ")) problems.push_back(std::move(*problem));
   if (!problems.empty()) throw InputError(std::move(problems));
 }
 
 }  // namespace
+
+std::optional<Problem> branch_name_problem(const PreparedProblem& p, const std::string& name, const SourceLocation& where,
+                                           const std::string& what) {
+  const ArmVariant* arm = nullptr;  // the variant whose prefix the name starts with (the longest)
+  for (const ArmVariant& a : p.arms)
+    if (name.compare(0, a.prefix.size(), a.prefix) == 0 && (!arm || a.prefix.size() > arm->prefix.size())) arm = &a;
+  if (!arm) {
+    std::vector<std::string> prefixes;
+    for (const ArmVariant& a : p.arms) prefixes.push_back(a.prefix);
+    return Problem{where, fmt::format("{}no branch '{}' for this robot: its names start with the held joint's value", what, name),
+                   "the prefixes: " + quoted_list(prefixes) + ", e.g. '" + p.arms.front().prefix + "n0'"};
+  }
+  const std::string own = name.substr(arm->prefix.size());
+  const char* letters = arm->ur ? "LRUDFN" : arm->wrist ? "FBUDPN" : nullptr;
+  std::vector<std::string> names;
+  if (letters)
+    for (int i = 0; i < 8; ++i) names.push_back(arm->prefix + std::string{letters[i & 1], letters[2 + ((i >> 1) & 1)], letters[4 + ((i >> 2) & 1)]});
+  const bool numeric = !letters && own.size() > 1 && own[0] == 'n' && own.find_first_not_of("0123456789", 1) == std::string::npos;
+  if (numeric || std::find(names.begin(), names.end(), name) != names.end()) return std::nullopt;
+  return Problem{where, fmt::format("{}no branch '{}' for this robot{}", what, name, did_you_mean(name, names)),
+                 letters ? "its branches: " + quoted_list(names) : fmt::format("its numeric solver names branches {0}n0, {0}n1, ...", arm->prefix)};
+}
 
 std::unique_ptr<PreparedProblem> prepare_problem(const StudySpec& study) {
   auto problem = std::make_unique<PreparedProblem>();

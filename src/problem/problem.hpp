@@ -56,6 +56,11 @@ struct PreparedProblem {
 // Loads the robot, tool, cell and paths of `study` and makes its grid (InputError on bad input).
 std::unique_ptr<PreparedProblem> prepare_problem(const StudySpec& study);
 
+// Why `name` is no branch of this robot's solver (a closed form's eight, n0, n1, ... of the numeric one; a
+// 7-axis arm's with a held value in front), or nothing when it is one; `what` starts the message.
+std::optional<Problem> branch_name_problem(const PreparedProblem& problem, const std::string& name, const SourceLocation& where,
+                                           const std::string& what = {});
+
 // Refuses (InputError) a grid without candidates, and more than study.search.max_candidates unless `force`.
 void check_search_size(const PreparedProblem& problem, bool force);
 

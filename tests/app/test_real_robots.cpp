@@ -131,6 +131,35 @@ TEST(RealRobots, EachFindsValidLocationsAndInspectReproducesTheBest) {
   }
 }
 
+// A 7-axis arm under every branch policy: best, all, and a list of (held value, branch) names, each
+// exit 0 with the same best location where the list holds its branch; inspect refuses a branch name
+// that is none of the arm's, with the names it has
+TEST(RealRobots, ASevenAxisArmRunsUnderEveryBranchPolicy) {
+  const RobotCase& iiwa = cases()[5];
+  ASSERT_EQ(iiwa.name, "iiwa14");
+  TempDir dir("policies");
+  std::map<std::string, nlohmann::json> best;
+  for (const std::string policy : {"best", "all", "[j3=0/BDN, j3=+30/n0, j3=-30/n1]"}) {
+    SCOPED_TRACE(policy);
+    RobotCase c = iiwa;
+    c.simulation = "  branches: " + policy;  // (the last lines of the search section)
+    write_text(dir.file("study.yaml"), study_of(c));
+    const testing::CommandResult r = run("run " + dir.file("study.yaml") + " --out " + dir.file("out") + " -q --no-report --threads 2");
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    best[policy] = nlohmann::json::parse(testing::read_text(dir.file("out/results.json")))["trajectories"][0]["best"];
+  }
+  EXPECT_EQ(best["best"], best["all"]);
+  EXPECT_EQ(best["best"]["branch"], "j3=0/BDN");
+  EXPECT_EQ(best["[j3=0/BDN, j3=+30/n0, j3=-30/n1]"], best["best"]);
+  write_text(dir.file("study.yaml"), study_of(iiwa));
+  const testing::CommandResult wrong = run("inspect " + dir.file("study.yaml") + " --trajectory A1 --at 0,0.2,-0.8 --branch j3=+45/n0");
+  EXPECT_EQ(wrong.exit_code, 2);
+  EXPECT_NE(wrong.err.find("error: '--branch': no branch 'j3=+45/n0' for this robot: its names start with the held joint's value (the prefixes: "
+                           "'j3=-30/', 'j3=0/', 'j3=+30/'"),
+            std::string::npos)
+      << wrong.err;
+}
+
 // The UR5 on the paper's stand plane: its shoulder housing reaches below the base plane in every pose,
 // so it may touch the stand (sampled as the self-collision list is); given, touch_links replaces that
 TEST(RealRobots, TheMountCarriesTheLinksThatStandOnIt) {
