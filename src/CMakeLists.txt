@@ -14,7 +14,7 @@ wearplace_module(robot
   SOURCES robot/robot_model.cpp robot/urdf_loader.cpp robot/builtin_robots.cpp
           ${PROJECT_BINARY_DIR}/generated/builtin_ur3.cpp
   PUBLIC wearplace_core
-  PRIVATE wearplace_urdfdom)
+  PRIVATE wearplace_io wearplace_urdfdom)
 
 wearplace_module(kinematics
   SOURCES kinematics/forward_kinematics.cpp kinematics/inverse_kinematics.cpp kinematics/joint_rates.cpp kinematics/path_kinematics.cpp kinematics/branch_tracker.cpp kinematics/wrist_ik.cpp

@@ -72,13 +72,24 @@ void run_torques(const TorquesRequest& request, std::ostream& out, Diagnostics& 
   std::string text;
   for (int j = 1; j <= n; ++j) text += fmt::format("{}tau{}", j > 1 ? "," : "", j);
   text += '\n';
-  for (const std::vector<double>& row : table.rows) {
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    const std::vector<double>& row = table.rows[r];
     for (int j = 0; j < n; ++j) {
       q[j] = row[column[static_cast<std::size_t>(j)]];
       qd[j] = row[column[static_cast<std::size_t>(n + j)]];
       qdd[j] = row[column[static_cast<std::size_t>(2 * n + j)]];
     }
     calc_inverse_dynamics(dynamics, data, q, qd, qdd, tau);
+    // a finite state whose torques overflow (qd1 = 1e308) is no state of a robot
+    if (!tau.allFinite()) {
+      Eigen::Index worst = 0;
+      const VectorX state = (VectorX(3 * n) << q, qd, qdd).finished();
+      state.cwiseAbs().maxCoeff(&worst);
+      throw InputError(Problem{{table.file, table.lines[r], 0, expected[static_cast<std::size_t>(worst)]},
+                               fmt::format("{} = {:.6g} gives torques beyond any number (not finite)", expected[static_cast<std::size_t>(worst)],
+                                           state[worst]),
+                               "give joint positions (rad), speeds (rad/s) and accelerations (rad/s^2) a robot can have"});
+    }
     for (int j = 0; j < n; ++j) text += fmt::format("{}{:.17g}", j > 0 ? "," : "", tau[j]);
     text += '\n';
   }

@@ -4,7 +4,9 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <sstream>
 #include <tuple>
 
 #include <assimp/Importer.hpp>
@@ -14,6 +16,7 @@
 #include <fmt/format.h>
 
 #include "core/text.hpp"
+#include "io/read_file.hpp"
 
 namespace wearplace {
 
@@ -59,7 +62,56 @@ std::string lower_extension(const std::string& file) {
   throw InputError(Problem{import.where, fmt::format("mesh '{}': {}", import.file, what), hint});
 }
 
-void flatten(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, TriangleMesh& out, std::size_t& skipped) {
+// A PLY header's element counts against the bytes that follow it: assimp believes the counts (it
+// reserves and reads what they declare), so a header that promises more than the file holds is refused.
+// Each item takes at least 2 bytes per property in ASCII (a digit and a separator), its size in binary.
+void check_ply_header(const MeshImport& import) {
+  std::ifstream in(import.file, std::ios::binary);
+  std::string head(64 * 1024, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  const std::size_t end = head.find("end_header");
+  if (end == std::string::npos) fail(import, "PLY without end_header in its first 64 KiB", "re-export the mesh");
+  const std::size_t body_start = head.find('\n', end);
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(import.file, ec);
+  const double body = body_start == std::string::npos || ec ? 0.0 : static_cast<double>(size - (body_start + 1));
+  const std::map<std::string, int> sizes = {{"char", 1},   {"uchar", 1}, {"int8", 1},    {"uint8", 1},   {"short", 2},   {"ushort", 2},
+                                            {"int16", 2},  {"uint16", 2}, {"int", 4},    {"uint", 4},    {"int32", 4},   {"uint32", 4},
+                                            {"float", 4},  {"float32", 4}, {"double", 8}, {"float64", 8}};
+  std::istringstream lines(head.substr(0, end));
+  std::string line;
+  bool ascii = true;
+  double needed = 0.0, count = 0.0, per_item = 0.0;
+  std::string element;
+  auto close_element = [&] { needed += count * per_item; };
+  while (std::getline(lines, line)) {
+    std::istringstream words(line);
+    std::string word;
+    words >> word;
+    if (word == "format") {
+      words >> word;
+      ascii = word == "ascii";
+    } else if (word == "element") {
+      close_element();
+      words >> element >> count;
+      if (!words || !(count >= 0) || !std::isfinite(count)) fail(import, fmt::format("PLY header line '{}': not an element count", line), "re-export the mesh");
+      per_item = 0.0;
+    } else if (word == "property") {
+      std::string type;
+      words >> type;
+      if (type == "list") words >> type;  // (a list's count type: at least the count is there)
+      const auto it = sizes.find(type);
+      per_item += ascii ? 2.0 : (it == sizes.end() ? 1.0 : it->second);
+    }
+  }
+  close_element();
+  if (needed > body)
+    fail(import, fmt::format("its PLY header declares elements that need at least {:.4g} bytes, and the file has {:.4g} bytes after the header", needed, body),
+         "re-export the mesh (the header's counts do not match its data)");
+}
+
+void flatten(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, TriangleMesh& out, std::size_t& skipped, std::size_t& bad) {
   const aiMatrix4x4 X = parent * node->mTransformation;
   for (unsigned m = 0; m < node->mNumMeshes; ++m) {
     const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
@@ -74,11 +126,15 @@ void flatten(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
         ++skipped;  // points and lines have no surface
         continue;
       }
+      if (face.mIndices[0] >= mesh->mNumVertices || face.mIndices[1] >= mesh->mNumVertices || face.mIndices[2] >= mesh->mNumVertices) {
+        ++bad;  // refers to a vertex the file does not have
+        continue;
+      }
       out.triangles.push_back({offset + static_cast<int>(face.mIndices[0]), offset + static_cast<int>(face.mIndices[1]),
                                offset + static_cast<int>(face.mIndices[2])});
     }
   }
-  for (unsigned c = 0; c < node->mNumChildren; ++c) flatten(scene, node->mChildren[c], X, out, skipped);
+  for (unsigned c = 0; c < node->mNumChildren; ++c) flatten(scene, node->mChildren[c], X, out, skipped, bad);
 }
 
 }  // namespace
@@ -90,6 +146,11 @@ std::size_t clean_mesh(TriangleMesh& mesh, const std::string& name, const Source
                                                   mesh.vertices[i].y(), mesh.vertices[i].z()),
                                "repair or re-export the mesh"});
   }
+  const long vertices = static_cast<long>(mesh.vertices.size());
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+    for (const int v : mesh.triangles[f])
+      if (v < 0 || v >= vertices)
+        throw InputError(Problem{where, fmt::format("mesh '{}': triangle {} refers to vertex {} of {}", name, f, v, vertices), "repair or re-export the mesh"});
   const std::size_t before = mesh.triangles.size();
   mesh.triangles.erase(std::remove_if(mesh.triangles.begin(), mesh.triangles.end(),
                                       [&](const std::array<int, 3>& t) {
@@ -126,7 +187,15 @@ bool is_watertight(const TriangleMesh& mesh) {
 TriangleMesh load_mesh(const MeshImport& import, MeshInfo& info, Diagnostics& diagnostics) {
   const std::string ext = lower_extension(import.file);
   info.format = ext;
-  if (!std::filesystem::exists(import.file)) fail(import, "file not found", "check the path (relative paths start at the study file's folder)");
+  std::error_code ec;
+  if (!std::filesystem::exists(import.file, ec))
+    fail(import, ec && ec != std::errc::no_such_file_or_directory ? ec.message() : std::string("file not found"),
+         "check the path (relative paths start at the study file's folder)");
+  try {
+    io::check_input_file(import.file);  // (a FIFO or a device would hang the importer)
+  } catch (const InputError& e) {
+    fail(import, e.problems().front().what, e.problems().front().hint);
+  }
   if (ext == "step" || ext == "stp" || ext == "igs" || ext == "iges")
     fail(import, "STEP and IGES need the optional OpenCASCADE importer, which this build does not include",
          fmt::format("export the part as STL (in mm or m) or one of: {}", quoted_list(supported_mesh_formats())));
@@ -139,6 +208,8 @@ TriangleMesh load_mesh(const MeshImport& import, MeshInfo& info, Diagnostics& di
     fail(import, fmt::format("{} files carry no unit", ext == "stl" ? "STL" : ext == "obj" ? "OBJ" : "PLY"),
          "add `units: mm` (or m, cm, in) or an explicit `scale`");
 
+  if (ext == "ply") check_ply_header(import);
+
   Assimp::Importer importer;
   // the up axis of a DAE file is applied by assimp (to y up) unless the study gives its own
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, import.up_axis.has_value());
@@ -149,8 +220,9 @@ TriangleMesh load_mesh(const MeshImport& import, MeshInfo& info, Diagnostics& di
          "check that the file is complete and of the format its extension says");
   }
   TriangleMesh mesh;
-  std::size_t skipped = 0;
-  flatten(scene, scene->mRootNode, aiMatrix4x4(), mesh, skipped);
+  std::size_t skipped = 0, bad = 0;
+  flatten(scene, scene->mRootNode, aiMatrix4x4(), mesh, skipped, bad);
+  if (bad > 0) fail(import, fmt::format("{} face(s) refer to vertices the file does not have", bad), "repair or re-export the mesh");
   if (mesh.triangles.empty()) fail(import, "contains no triangles", "export the surfaces, not only curves or points");
 
   // units: the file's own for DAE (applied by assimp from <unit>), mm for 3MF, metres for glTF

@@ -12,12 +12,23 @@ std::string SourceLocation::position() const {
   return out;
 }
 
+namespace {
+// a part of a message longer than this (a 2 MB value echoed back, a file name of 5000 characters) shows
+// its start and end only
+constexpr std::size_t kMaxMessagePart = 400;
+std::string cut_long(const std::string& s) {
+  if (s.size() <= kMaxMessagePart) return s;
+  const std::size_t head = kMaxMessagePart - 100, tail = 60;
+  return fmt::format("{}...[{} characters cut]...{}", s.substr(0, head), s.size() - head - tail, s.substr(s.size() - tail));
+}
+}  // namespace
+
 std::string Problem::to_string() const {
-  std::string out = where.position();
+  std::string out = cut_long(where.position());
   if (!out.empty()) out += ": ";
-  if (!where.key.empty()) out += fmt::format("'{}': ", where.key);
-  out += what;
-  if (!hint.empty()) out += fmt::format(" ({})", hint);
+  if (!where.key.empty()) out += fmt::format("'{}': ", cut_long(where.key));
+  out += cut_long(what);
+  if (!hint.empty()) out += fmt::format(" ({})", cut_long(hint));
   return out;
 }
 

@@ -21,6 +21,15 @@ using Mask4 = std::int64_t __attribute__((vector_size(32)));
 using Lane2 = double __attribute__((vector_size(16)));  // SSE2 registers (every x86-64)
 using Mask2 = std::int64_t __attribute__((vector_size(16)));
 
+// lane shuffles: GCC's __builtin_shuffle, clang's __builtin_shufflevector (the fuzz build is clang's)
+#if defined(__clang__)
+#define WEARPLACE_SHUFFLE2(a, b, i, j) __builtin_shufflevector(a, b, i, j)
+#define WEARPLACE_SHUFFLE4(a, b, i, j, k, l) __builtin_shufflevector(a, b, i, j, k, l)
+#else
+#define WEARPLACE_SHUFFLE2(a, b, i, j) __builtin_shuffle(a, b, Mask2{i, j})
+#define WEARPLACE_SHUFFLE4(a, b, i, j, k, l) __builtin_shuffle(a, b, Mask4{i, j, k, l})
+#endif
+
 // the lane type of a width (GCC takes a vector size only where it is not a template's parameter)
 template <int W>
 struct Width;
@@ -73,10 +82,10 @@ struct Lanes<Lane4> {
   // p[l][offset + i] = v_i[l], i = 0..3: the 4 x 4 block transposed in registers, one store per lane
   // (data movement only: the values are the lanes' own)
   static void store4(Lane4 v0, Lane4 v1, Lane4 v2, Lane4 v3, double* const* p, int offset) {
-    const Lane4 t0 = __builtin_shuffle(v0, v1, Mask4{0, 4, 2, 6}), t1 = __builtin_shuffle(v0, v1, Mask4{1, 5, 3, 7});
-    const Lane4 t2 = __builtin_shuffle(v2, v3, Mask4{0, 4, 2, 6}), t3 = __builtin_shuffle(v2, v3, Mask4{1, 5, 3, 7});
-    const Lane4 l0 = __builtin_shuffle(t0, t2, Mask4{0, 1, 4, 5}), l1 = __builtin_shuffle(t1, t3, Mask4{0, 1, 4, 5});
-    const Lane4 l2 = __builtin_shuffle(t0, t2, Mask4{2, 3, 6, 7}), l3 = __builtin_shuffle(t1, t3, Mask4{2, 3, 6, 7});
+    const Lane4 t0 = WEARPLACE_SHUFFLE4(v0, v1, 0, 4, 2, 6), t1 = WEARPLACE_SHUFFLE4(v0, v1, 1, 5, 3, 7);
+    const Lane4 t2 = WEARPLACE_SHUFFLE4(v2, v3, 0, 4, 2, 6), t3 = WEARPLACE_SHUFFLE4(v2, v3, 1, 5, 3, 7);
+    const Lane4 l0 = WEARPLACE_SHUFFLE4(t0, t2, 0, 1, 4, 5), l1 = WEARPLACE_SHUFFLE4(t1, t3, 0, 1, 4, 5);
+    const Lane4 l2 = WEARPLACE_SHUFFLE4(t0, t2, 2, 3, 6, 7), l3 = WEARPLACE_SHUFFLE4(t1, t3, 2, 3, 6, 7);
     __builtin_memcpy(p[0] + offset, &l0, sizeof(Lane4));
     __builtin_memcpy(p[1] + offset, &l1, sizeof(Lane4));
     __builtin_memcpy(p[2] + offset, &l2, sizeof(Lane4));
@@ -102,8 +111,8 @@ struct Lanes<Lane2> {
   }
   // p[l][offset + i] = v_i[l], i = 0..3 (pairs transposed in registers)
   static void store4(Lane2 v0, Lane2 v1, Lane2 v2, Lane2 v3, double* const* p, int offset) {
-    const Lane2 a0 = __builtin_shuffle(v0, v1, Mask2{0, 2}), b0 = __builtin_shuffle(v2, v3, Mask2{0, 2});
-    const Lane2 a1 = __builtin_shuffle(v0, v1, Mask2{1, 3}), b1 = __builtin_shuffle(v2, v3, Mask2{1, 3});
+    const Lane2 a0 = WEARPLACE_SHUFFLE2(v0, v1, 0, 2), b0 = WEARPLACE_SHUFFLE2(v2, v3, 0, 2);
+    const Lane2 a1 = WEARPLACE_SHUFFLE2(v0, v1, 1, 3), b1 = WEARPLACE_SHUFFLE2(v2, v3, 1, 3);
     __builtin_memcpy(p[0] + offset, &a0, sizeof(Lane2));
     __builtin_memcpy(p[0] + offset + 2, &b0, sizeof(Lane2));
     __builtin_memcpy(p[1] + offset, &a1, sizeof(Lane2));

@@ -51,7 +51,7 @@ SimTK::MassProperties to_simtk(const MassProperties& mp) {
 }
 
 void check_payload(const Payload& p) {
-  const SourceLocation where{{}, 0, 0, "payload"};
+  const SourceLocation& where = p.where;
   if (!std::isfinite(p.mass) || p.mass < 0.0)
     throw InputError(Problem{where, fmt::format("payload mass {} kg is not a mass", p.mass), "give a mass >= 0"});
   if (!p.p_TipCom.allFinite() || !p.I_com.allFinite())

@@ -20,6 +20,7 @@ struct Payload {
   double mass = 0.0;                  // kg
   Vector3 p_TipCom = Vector3::Zero(); // centre of mass in the tip frame (m)
   Matrix3 I_com = Matrix3::Zero();    // inertia about the centre of mass, tip axes (kg m^2)
+  SourceLocation where{{}, 0, 0, "payload"};  // where it was given, for messages (a study's robot.tool)
 };
 
 // The engine of the search's path terms (calc_path_dynamics_terms, calc_wrench_term): our recursive

@@ -39,6 +39,7 @@ void make_dynamics_models(const StudySpec& study, const Pose& X_TipTool0, Prepar
   options.payload.mass = study.tool.mass;
   options.payload.p_TipCom = X_TipTool0 * study.tool.com;
   options.payload.I_com = X_TipTool0.linear() * study.tool.inertia * X_TipTool0.linear().transpose();
+  options.payload.where = study.tool.where;
   for (const Mounting& m : study.search.mountings)
     for (double yaw : study.search.yaw) {
       options.gravity_R = base_gravity(study.gravity, m, yaw);

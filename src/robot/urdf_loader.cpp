@@ -16,6 +16,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "core/text.hpp"
+#include "io/read_file.hpp"
 
 namespace wearplace {
 
@@ -111,12 +112,59 @@ MassProperties link_mass_properties(const urdf::Link& link) {
   return {in.mass, X_LI.translation(), R * I_inertial * R.transpose()};
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+// The deepest nesting of elements in an XML text and the line where it is first reached (a scan of tags,
+// comments, CDATA and quoted attribute values; no parse). The XML parser recurses per level: a text
+// nested 100 000 deep would overflow its stack.
+std::pair<int, int> xml_depth(const std::string& xml) {
+  int depth = 0, deepest = 0, line = 1, deepest_line = 0;
+  std::size_t i = 0;
+  const std::size_t n = xml.size();
+  auto skip_to = [&](const char* end) {
+    const std::size_t at = xml.find(end, i);
+    const std::size_t stop = at == std::string::npos ? n : at + std::char_traits<char>::length(end);
+    line += static_cast<int>(std::count(xml.begin() + static_cast<long>(i), xml.begin() + static_cast<long>(stop), '\n'));
+    i = stop;
+  };
+  while (i < n) {
+    const char c = xml[i];
+    if (c == '\n') ++line;
+    if (c != '<') {
+      ++i;
+      continue;
+    }
+    if (xml.compare(i, 4, "<!--") == 0) {
+      skip_to("-->");
+    } else if (xml.compare(i, 9, "<![CDATA[") == 0) {
+      skip_to("]]>");
+    } else if (i + 1 < n && (xml[i + 1] == '?' || xml[i + 1] == '!')) {
+      skip_to(">");
+    } else if (i + 1 < n && xml[i + 1] == '/') {
+      depth = std::max(0, depth - 1);
+      skip_to(">");
+    } else {
+      // an opening tag: to its '>' outside quotes; "/>" closes it at once
+      char quote = 0;
+      std::size_t k = i + 1;
+      for (; k < n; ++k) {
+        if (xml[k] == '\n') ++line;
+        if (quote) {
+          if (xml[k] == quote) quote = 0;
+        } else if (xml[k] == '"' || xml[k] == '\'') {
+          quote = xml[k];
+        } else if (xml[k] == '>') {
+          break;
+        }
+      }
+      if (k >= n || xml[k - 1] != '/') {
+        if (++depth > deepest) {
+          deepest = depth;
+          deepest_line = line;
+        }
+      }
+      i = k + 1;
+    }
+  }
+  return {deepest, deepest_line};
 }
 
 // xacro's output keeps xmlns:xacro on <robot>: only xacro elements or substitutions make a file xacro
@@ -262,7 +310,10 @@ void apply_limit_overrides(RobotModel& model, const RobotLoadOptions& options, s
 
 std::string resolve_mesh_uri(const std::string& uri, const std::string& base_dir,
                              const std::vector<std::string>& package_paths) {
-  auto existing = [](const fs::path& p) { return fs::is_regular_file(p) ? p.lexically_normal().string() : std::string(); };
+  auto existing = [](const fs::path& p) {
+    std::error_code ec;  // (a name too long for the file system is no file either)
+    return fs::is_regular_file(p, ec) ? p.lexically_normal().string() : std::string();
+  };
   const std::string package = "package://";
   const std::string file = "file://";
   if (uri.rfind(package, 0) == 0) {
@@ -297,6 +348,10 @@ RobotModel load_robot_from_string(const std::string& xml, const std::string& sou
          "expand it first: `xacro robot.urdf.xacro > robot.urdf` (ROS 2: `ros2 run xacro xacro ...`); Debian 12 ships "
          "no xacro, so expand it on a ROS machine or in a ROS container and pass the .urdf");
 
+  // a robot description is a few levels deep: far deeper is no URDF (and would overflow the parser)
+  if (const auto [depth, line] = xml_depth(xml); depth > kMaxUrdfDepth)
+    throw InputError(Problem{{source, line, 0, {}}, fmt::format("elements nested {} deep (reached here), more than the {} a URDF may be", depth, kMaxUrdfDepth),
+                             "check that the file is a URDF"});
   // parse; urdfdom's own messages explain what is malformed
   urdf::ModelInterfaceSharedPtr urdf_model;
   {
@@ -516,14 +571,17 @@ RobotModel load_robot(const std::string& urdf, const RobotLoadOptions& options, 
   const bool plain_name = urdf.find('/') == std::string::npos && fs::path(urdf).extension().empty();
   if (plain_name && is_builtin_robot(urdf))
     return load_robot_from_string(builtin_robot_urdf(urdf), "builtin:" + urdf, ".", options, diagnostics);
-  if (!fs::exists(urdf)) {
+  std::error_code ec;
+  if (!fs::exists(urdf, ec)) {
+    if (ec && ec != std::errc::no_such_file_or_directory)
+      throw InputError(Problem{{urdf, 0, 0, {}}, "cannot be read: " + ec.message(), "give the path of the .urdf file"});
     std::string hint = "give a path to a .urdf file, or a built-in robot: " + quoted_list(builtin_robot_names());
     if (plain_name) hint = fmt::format("no such file either{}; {}", did_you_mean(urdf, builtin_robot_names()), hint);
     throw InputError(Problem{{urdf, 0, 0, {}}, plain_name ? "is not a built-in robot" : "no such file", hint});
   }
-  if (fs::is_directory(urdf))
+  if (fs::is_directory(urdf, ec))
     throw InputError(Problem{{urdf, 0, 0, {}}, "is a directory, not a URDF file", "give the path of the .urdf file"});
-  const std::string text = read_file(urdf);
+  const std::string text = io::read_file(urdf).value_or(std::string());
   if (text.empty()) throw InputError(Problem{{urdf, 0, 0, {}}, "the file is empty or cannot be read", "check the file"});
   const std::string base_dir = fs::path(urdf).parent_path().string();
   return load_robot_from_string(text, urdf, base_dir.empty() ? "." : base_dir, options, diagnostics);

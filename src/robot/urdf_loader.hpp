@@ -40,6 +40,9 @@ struct RobotLoadOptions {
   std::map<std::string, SourceLocation> where;
 };
 
+// A URDF nested deeper than this is refused before it is parsed (the parser recurses per level).
+inline constexpr int kMaxUrdfDepth = 100;
+
 // Load a robot from `urdf`: a path to a .urdf file, or the name of a built-in robot ("ur3").
 // A name without a '/' and without a file extension that matches a built-in robot means the built-in,
 // even if a file of that name exists in the working directory.

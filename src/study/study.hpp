@@ -19,6 +19,7 @@ struct ToolSpec {
   Vector3 com = Vector3::Zero();       // in tool0 (m)
   Matrix3 inertia = Matrix3::Zero();   // about the COM, tool0 axes (kg m^2)
   std::vector<Capsule> capsules;       // in tool0
+  SourceLocation where;                // robot.tool (its inertia's key when given), for messages
 };
 
 struct ProcessWrench {

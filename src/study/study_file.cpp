@@ -145,9 +145,11 @@ void read_robot(const YamlNode& node, StudySpec& s) {
     if (const auto rpy = tool->find("tcp_rpy_deg")) t.X_Tool0Tcp.linear() = rotation_from_rpy(rpy->as_vector3());
     if (const auto m = tool->find("mass")) t.mass = non_negative(*m, "kg");
     t.com = tool->get_vector3("com", Vector3::Zero());
+    t.where = tool->location();
     if (const auto I = tool->find("inertia")) {
       const std::vector<double> v = I->as_doubles(6);  // ixx, iyy, izz, ixy, ixz, iyz
       t.inertia << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
+      t.where = I->location();
     }
     if (const auto caps = tool->find("capsules")) {
       if (!caps->is_sequence()) caps->fail("a list of {from, to, radius}", "e.g. - {from: [0, 0, 0], to: [0, 0, 0.1], radius: 0.02}");
@@ -184,9 +186,15 @@ TrajectorySpec read_trajectory(const YamlNode& node, const StudySpec& s, std::si
   t.name = node.get_string("name", fmt::format("T{}", index + 1));
   const YamlNode p = node.at("path");
   if (p.is_scalar()) {
+    if (p.as_string().empty()) p.fail("an empty file name", "give a path file (docs/path-format.md), or the path inline");
+    const std::string file = resolve(s.base_dir, p.as_string());
     try {
-      t.path = load_path_file(resolve(s.base_dir, p.as_string()));
+      t.path = load_path_file(file);
     } catch (const InputError& e) {
+      // a path file that cannot be read at all is named at the study's key that names it
+      const Problem& first = e.problems().front();
+      if (e.problems().size() == 1 && first.where.line == 0 && first.where.file == file)
+        p.fail(fmt::format("path file '{}': {}", file, first.what), first.hint);
       p.fail(e);  // the path's problems after those of the study found so far
     }
   } else {

@@ -405,15 +405,15 @@ TEST(InverseDynamics, RealRobotsAgreeWithKdl) {
       {"link_3", inertia(3, {0, 0.03, 0.13}, {0.08, 0.075, 0.01})},        {"link_4", inertia(2.7, {0, 0.067, 0.034}, {0.03, 0.01, 0.029})},
       {"link_5", inertia(1.7, {0.0001, 0.021, 0.076}, {0.02, 0.018, 0.005})}, {"link_6", inertia(1.8, {0, 0.0006, 0.0004}, {0.005, 0.0036, 0.0047})},
       {"link_7", inertia(0.3, {0, 0, 0.02}, {0.001, 0.001, 0.001})}};
-  const std::vector<Case> cases = {{"example-robot-data/robots/ur_description/urdf/ur5_robot.urdf", "tool0", {}},
-                                   {"kuka_kr16_support/urdf/kr16_2.urdf", "tool0", {}},
-                                   {"abb_irb2400_support/urdf/irb2400.urdf", "tool0", abb},
-                                   {"fanuc_lrmate200id_support/urdf/lrmate200id.urdf", "tool0", abb},
+  const std::vector<Case> cases = {{"example-robot-data/robots/ur_description/urdf/ur5_robot.urdf", "tool0", {}, {}},
+                                   {"kuka_kr16_support/urdf/kr16_2.urdf", "tool0", {}, {}},
+                                   {"abb_irb2400_support/urdf/irb2400.urdf", "tool0", abb, {}},
+                                   {"fanuc_lrmate200id_support/urdf/lrmate200id.urdf", "tool0", abb, {}},
                                    // 7-axis arms: the Panda (masses in its file) without its fingers, the iiwa 14
                                    {"example-robot-data/robots/panda_description/urdf/panda.urdf", "panda_hand_tcp", {},
                                     {"<link name=\"panda_leftfinger\">", "<link name=\"panda_rightfinger\">",
                                      "<joint name=\"panda_finger_joint1\"", "<joint name=\"panda_finger_joint2\""}},
-                                   {"kuka_lbr_iiwa_support/urdf/lbr_iiwa_14_r820.urdf", "tool0", iiwa}};
+                                   {"kuka_lbr_iiwa_support/urdf/lbr_iiwa_14_r820.urdf", "tool0", iiwa, {}}};
   for (const Case& c : cases) {
     SCOPED_TRACE(c.file);
     const std::string path = testing::source_path("tests/data/robots/" + c.file);

@@ -1,0 +1,19 @@
+// A mesh file loaded and cleaned as a cell object's is; the first byte chooses the format (and so the
+// file's extension, which picks assimp's importer).
+#include "cell/mesh.hpp"
+#include "fuzz_support.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace wearplace;
+  if (size == 0) return 0;
+  const std::vector<std::string>& formats = supported_mesh_formats();
+  const std::string& ext = formats[data[0] % formats.size()];
+  MeshImport import;
+  import.file = fuzz::write_input(data + 1, size - 1, "mesh." + ext);
+  fuzz::expect_only_input_errors([&] {
+    MeshInfo info;
+    Diagnostics diagnostics;
+    load_mesh(import, info, diagnostics);
+  });
+  return 0;
+}

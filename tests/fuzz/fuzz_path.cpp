@@ -1,0 +1,15 @@
+// A path file (docs/path-format.md) read and sampled at 8 ms, as `wearplace path` does.
+#include "fuzz_support.hpp"
+#include "path/path_file.hpp"
+#include "path/timed_path.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace wearplace;
+  const std::string file = fuzz::write_input(data, size, "path.yaml");
+  fuzz::expect_only_input_errors([&] {
+    const PathSpec spec = load_path_file(file);
+    const TimedPath path = TimedPath::build(spec, nullptr);
+    path.sample(0.008);
+  });
+  return 0;
+}
