@@ -3,7 +3,8 @@
 #
 #   scripts/install-deps.sh          build and run: compiler, CMake and the libraries
 #   scripts/install-deps.sh --test   the above plus test oracles and tools (KDL, MuJoCo,
-#                                    GoogleTest, Google Benchmark, Chromium, Selenium)
+#                                    GoogleTest, Google Benchmark, Chromium, Selenium, and
+#                                    clang with libFuzzer for tests/fuzz)
 #
 # Idempotent: when every package is present it prints nothing and changes nothing.
 # Needs root (or sudo) only when something is missing.
@@ -29,6 +30,7 @@ test_pkgs=(
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   liborocos-kdl-dev libmujoco-dev
   chromium chromium-driver python3-selenium
+  clang libclang-rt-14-dev
 )
 pkgs=("${run_pkgs[@]}")
 [ "$profile" = test ] && pkgs+=("${test_pkgs[@]}")

@@ -1,6 +1,8 @@
 #include "cell/mesh.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -14,6 +16,9 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <fmt/format.h>
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "core/text.hpp"
 #include "io/read_file.hpp"
@@ -137,6 +142,121 @@ void flatten(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
   for (unsigned c = 0; c < node->mNumChildren; ++c) flatten(scene, node->mChildren[c], X, out, skipped, bad);
 }
 
+// What the importer makes of a file: the triangles of every mesh of its scene (points and lines
+// skipped, faces that refer to missing vertices counted), or why it could not read it.
+struct Imported {
+  std::string error;  // empty: read
+  TriangleMesh mesh;
+  std::size_t skipped = 0, bad = 0;
+};
+
+Imported import_scene(const MeshImport& import) {
+  Imported r;
+  Assimp::Importer importer;
+  // the up axis of a DAE file is applied by assimp (to y up) unless the study gives its own
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, import.up_axis.has_value());
+  // no JoinIdenticalVertices: it dominates the load time (DESIGN.md, traps), and collision needs no shared vertices
+  const aiScene* scene = importer.ReadFile(import.file, aiProcess_Triangulate);
+  if (!scene || !scene->mRootNode) {
+    r.error = importer.GetErrorString();
+    if (r.error.empty()) r.error = "no scene";
+    return r;
+  }
+  flatten(scene, scene->mRootNode, aiMatrix4x4(), r.mesh, r.skipped, r.bad);
+  return r;
+}
+
+// The bytes of an Imported through a pipe: its error, counts, vertices and triangles.
+void write_all(int fd, const void* data, std::size_t size) {
+  const char* p = static_cast<const char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::write(fd, p, size);
+    if (n <= 0) {
+      if (n < 0 && errno == EINTR) continue;
+      ::_exit(3);
+    }
+    p += n;
+    size -= static_cast<std::size_t>(n);
+  }
+}
+template <class T>
+void write_vector(int fd, const std::vector<T>& v) {
+  const std::uint64_t n = v.size();
+  write_all(fd, &n, sizeof n);
+  write_all(fd, v.data(), n * sizeof(T));
+}
+template <class T>
+bool read_vector(const std::string& bytes, std::size_t& at, std::vector<T>& v) {
+  std::uint64_t n = 0;
+  if (bytes.size() - at < sizeof n) return false;
+  std::memcpy(&n, bytes.data() + at, sizeof n);
+  at += sizeof n;
+  if (n > (bytes.size() - at) / sizeof(T)) return false;
+  v.resize(n);
+  std::memcpy(static_cast<void*>(v.data()), bytes.data() + at, n * sizeof(T));
+  at += n * sizeof(T);
+  return true;
+}
+
+// assimp asserts (aborts the process) on some malformed files, such as a 3MF whose zip entry fails its
+// checksum: the import runs in a child process, and the child's death is an InputError, not ours
+Imported import_isolated(const MeshImport& import) {
+  int fds[2];
+  if (::pipe(fds) != 0) return import_scene(import);
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return import_scene(import);
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    // (assimp's assert messages are not ours to print: the parent says what happened)
+    if (const int null = ::open("/dev/null", O_WRONLY); null >= 0) ::dup2(null, 2);
+    Imported r;
+    try {
+      r = import_scene(import);
+    } catch (const std::exception& e) {
+      r.error = e.what();
+    }
+    const std::uint64_t counts[2] = {r.skipped, r.bad};
+    write_all(fds[1], counts, sizeof counts);
+    write_vector(fds[1], std::vector<char>(r.error.begin(), r.error.end()));
+    write_vector(fds[1], r.mesh.vertices);
+    write_vector(fds[1], r.mesh.triangles);
+    ::close(fds[1]);
+    ::_exit(0);  // (no destructors, no exit handlers: the parent's state is not the child's to tear down)
+  }
+  ::close(fds[1]);
+  std::string bytes;
+  char buffer[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    bytes.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFSIGNALED(status))
+    fail(import, fmt::format("the importer (assimp) crashed on it ({})", strsignal(WTERMSIG(status))),
+         "the file is malformed: repair or re-export it");
+  Imported r;
+  std::uint64_t counts[2] = {0, 0};
+  std::vector<char> error;
+  std::size_t at = sizeof counts;
+  const bool whole = WIFEXITED(status) && WEXITSTATUS(status) == 0 && bytes.size() >= sizeof counts &&
+                     (std::memcpy(counts, bytes.data(), sizeof counts), true) && read_vector(bytes, at, error) &&
+                     read_vector(bytes, at, r.mesh.vertices) && read_vector(bytes, at, r.mesh.triangles) && at == bytes.size();
+  if (!whole) fail(import, "the importer (assimp) ended without an answer", "the file may be malformed: repair or re-export it");
+  r.skipped = counts[0];
+  r.bad = counts[1];
+  r.error.assign(error.begin(), error.end());
+  return r;
+}
+
 }  // namespace
 
 std::size_t clean_mesh(TriangleMesh& mesh, const std::string& name, const SourceLocation& where) {
@@ -210,18 +330,11 @@ TriangleMesh load_mesh(const MeshImport& import, MeshInfo& info, Diagnostics& di
 
   if (ext == "ply") check_ply_header(import);
 
-  Assimp::Importer importer;
-  // the up axis of a DAE file is applied by assimp (to y up) unless the study gives its own
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, import.up_axis.has_value());
-  // no JoinIdenticalVertices: it dominates the load time (DESIGN.md, traps), and collision needs no shared vertices
-  const aiScene* scene = importer.ReadFile(import.file, aiProcess_Triangulate);
-  if (!scene || !scene->mRootNode) {
-    fail(import, fmt::format("assimp could not read it: {}", importer.GetErrorString()),
-         "check that the file is complete and of the format its extension says");
-  }
-  TriangleMesh mesh;
-  std::size_t skipped = 0, bad = 0;
-  flatten(scene, scene->mRootNode, aiMatrix4x4(), mesh, skipped, bad);
+  Imported imported = import_isolated(import);
+  if (!imported.error.empty())
+    fail(import, fmt::format("assimp could not read it: {}", imported.error), "check that the file is complete and of the format its extension says");
+  TriangleMesh mesh = std::move(imported.mesh);
+  const std::size_t skipped = imported.skipped, bad = imported.bad;
   if (bad > 0) fail(import, fmt::format("{} face(s) refer to vertices the file does not have", bad), "repair or re-export the mesh");
   if (mesh.triangles.empty()) fail(import, "contains no triangles", "export the surfaces, not only curves or points");
 

@@ -59,6 +59,14 @@ std::string describe_value(const YAML::Node& n) {
   return kind_name(n);
 }
 
+// a map's key as text: YAML allows a list or a map as a key ({[1, 2]: x}), which no key of ours is
+std::string key_text(const YAML::Node& key, const std::string& file, const std::string& key_path) {
+  if (key.IsScalar()) return key.Scalar();
+  if (key.IsNull()) return std::string();
+  throw InputError(Problem{location_of(key.Mark(), file, key_path), fmt::format("a key must be a name, got {}", kind_name(key)),
+                           "check the brackets and commas: a list or a map stands where a key should"});
+}
+
 // "add it", or, when an existing key looks like a typo of the missing one, say so
 std::string misspelling_hint(const std::string& missing, const std::vector<std::string>& present) {
   const std::string near = closest_match(missing, present);
@@ -133,7 +141,7 @@ YamlNode YamlNode::at(const std::string& key) const {
 std::vector<std::string> YamlNode::keys() const {
   std::vector<std::string> out;
   if (!impl_->node.IsMap()) return out;
-  for (const auto& kv : impl_->node) out.push_back(kv.first.as<std::string>());
+  for (const auto& kv : impl_->node) out.push_back(key_text(kv.first, impl_->context->file, impl_->key_path));
   return out;
 }
 
@@ -250,7 +258,7 @@ void YamlNode::check_keys(const std::vector<std::string>& allowed) const {
   const std::set<std::string> known(allowed.begin(), allowed.end());
   std::set<std::string> seen;
   for (const auto& kv : impl_->node) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = key_text(kv.first, impl_->context->file, impl_->key_path);
     const SourceLocation where = location_of(kv.first.Mark(), impl_->context->file, child_path(impl_->key_path, key));
     if (!seen.insert(key).second) {
       impl_->context->problems.push_back({where, fmt::format("key '{}' is given twice", key), "keep one of them"});

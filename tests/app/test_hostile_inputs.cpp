@@ -78,6 +78,16 @@ TEST(HostileInputs, BrokenPlyFilesAreRefused) {
   expect_refused(bounded("cell " + dir.file("cell.yaml")), "need at least 1.2e+04 bytes, and the file has 100 bytes");
 }
 
+// a 3MF whose zip entry fails its checksum (tests/data/meshes/broken_zip.3mf, found by tests/fuzz from
+// box_mm.3mf): assimp asserts and aborts; its import runs in a child process, so the study is refused
+TEST(HostileInputs, AMeshThatCrashesTheImporterIsRefused) {
+  TempDir dir("3mf");
+  write_text(dir.file("cell.yaml"), fmt::format("objects:\n  - {{name: x, mesh: {}}}\n", source_path("tests/data/meshes/broken_zip.3mf")));
+  const testing::CommandResult r = bounded("cell " + dir.file("cell.yaml"));
+  expect_refused(r, "broken_zip.3mf': the importer (assimp) crashed on it (Aborted) (the file is malformed: repair or re-export it)");
+  EXPECT_EQ(r.err.find("ai_assert"), std::string::npos) << r.err;
+}
+
 // names and values far longer than any real one: refused, and cut in the message
 TEST(HostileInputs, VeryLongNamesAndValuesAreRefusedAndCutInTheMessage) {
   TempDir dir("long");

@@ -70,6 +70,16 @@ TEST(Yaml, DuplicateKeysAreProblems) {
   EXPECT_NE(msg.find("d.yaml:3:1: 'a': key 'a' is given twice"), std::string::npos) << msg;
 }
 
+// (found by tests/fuzz: a list where a key should be threw yaml-cpp's own exception, exit 1)
+TEST(Yaml, AListOrAMapAsAKeyIsAProblemWithItsPlace) {
+  const YamlDocument doc = YamlDocument::parse("objects:\n  - {name: stand, [-0 0.0]}\n", "k.yaml");
+  const YamlNode item = doc.root().at("objects").at(0);
+  std::string msg = message_of([&] { item.check_keys({"name"}); });
+  EXPECT_NE(msg.find("k.yaml:2:19: 'objects[0]': a key must be a name, got a sequence"), std::string::npos) << msg;
+  msg = message_of([&] { item.keys(); });
+  EXPECT_NE(msg.find("a key must be a name, got a sequence"), std::string::npos) << msg;
+}
+
 TEST(Yaml, SyntaxErrorsCarryLineAndColumn) {
   const std::string msg = message_of([] { YamlDocument::parse("a: [1, 2\nb: 3\n", "bad.yaml"); });
   EXPECT_NE(msg.find("bad.yaml:"), std::string::npos) << msg;

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Writes the test meshes of tests/cell: one box, 0.4 x 0.3 x 0.2 m from (0.1, 0.2, 0.3) m in the cell
-frame (z up), in several formats, units and up axes. Rerun to regenerate; the outputs are committed."""
+frame (z up), in several formats, units and up axes. Rerun to regenerate; the outputs are committed. (broken_zip.3mf
+is not made here: tests/fuzz made it from box_mm.3mf, a zip entry that fails its checksum.)"""
 import base64, struct, zipfile
 
 LO = (0.1, 0.2, 0.3)
