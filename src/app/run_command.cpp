@@ -19,6 +19,7 @@
 #include "core/text.hpp"
 #include "io/output_folder.hpp"
 #include "io/output_series.hpp"
+#include "pdf/print_pdf.hpp"
 #include "report/changes.hpp"
 #include "search/results_writer.hpp"
 #include "wearplace_version.hpp"
@@ -26,6 +27,27 @@
 namespace wearplace::app {
 
 namespace {
+
+// report.pdf of a committed folder, printed under a temporary name and renamed into place; false (with
+// a warning) when Chromium is missing or fails: the results and index.html stay as committed
+bool print_committed_pdf(const std::string& target, Diagnostics& diagnostics) {
+  namespace fs = std::filesystem;
+  const fs::path dir(target), partial = dir / ".report.pdf.partial";
+  std::string why;
+  try {
+    pdf::print_pdf((dir / "index.html").string(), partial.string());
+    fs::rename(partial, dir / "report.pdf");
+    return true;
+  } catch (const Error& e) {
+    why = e.what();
+  } catch (const fs::filesystem_error& e) {
+    why = e.what();
+  }
+  std::error_code ec;
+  fs::remove(partial, ec);
+  diagnostics.warn({"", 0, 0, "--pdf"}, fmt::format("no report.pdf: {}; the results and index.html are written (exit code 6)", why));
+  return false;
+}
 
 std::string location_text(const LocationSummary& l) {
   return fmt::format("({:.3f}, {:.3f}, {:.3f}) m, {}, yaw {:.3g} deg", l.p.x(), l.p.y(), l.p.z(), l.mounting, l.yaw * 180 / M_PI);
@@ -106,12 +128,16 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
     }
   }
   if (request.report) {
-    // the report reads the staged folder, as `wearplace report` reads a saved one
-    info.report_seconds = write_report(folder.staging(), folder.staging(), request.report_flags, nullptr);
+    // the report reads the staged folder, as `wearplace report` reads a saved one; its PDF is made
+    // from the committed folder, so that a failing Chromium loses no result
+    ReportFlags flags = request.report_flags;
+    flags.pdf = false;
+    info.report_seconds = write_report(folder.staging(), folder.staging(), flags, nullptr);
     info.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     folder.write("run.json", run_json(results, info));
   }
   folder.commit();
+  const bool pdf_failed = request.report && request.report_flags.pdf && !print_committed_pdf(folder.target(), diagnostics);
   if (request.timestamped) {
     io::point_latest(base, stamp);
     for (const std::string& gone : io::prune_stamped(base, request.keep))
@@ -160,7 +186,8 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
     err << fmt::format("error: the results changed beyond --fail-on-change {} % since the previous run (marked * above)\n", request.fail_on_change);
     return static_cast<int>(ExitCode::kChangeDetected);
   }
-  return all_valid ? 0 : static_cast<int>(ExitCode::kNoValidLocation);
+  if (!all_valid) return static_cast<int>(ExitCode::kNoValidLocation);
+  return pdf_failed ? static_cast<int>(ExitCode::kPdfFailed) : 0;
 }
 
 }  // namespace wearplace::app

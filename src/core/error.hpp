@@ -18,6 +18,7 @@ enum class ExitCode : int {
   kNoValidLocation = 3,  // a trajectory has no valid location (results are still written)
   kOutputFailed = 4,     // output could not be written
   kChangeDetected = 5,   // a change beyond --fail-on-change
+  kPdfFailed = 6,        // run --pdf: results and index.html written, report.pdf could not be made
   kInterrupted = 130,
 };
 

@@ -25,7 +25,21 @@ namespace wearplace::io {
 
 namespace fs = std::filesystem;
 
-OutputFolder::OutputFolder(const std::string& target) : target_(fs::path(target).lexically_normal().string()) {
+namespace {
+// One spelling per folder, for the lock, the staging folder and the commit: "out/", "out/." and
+// "./out" are "out"; ".", ".." and "a/.." name the folder they stand for by its absolute path.
+std::string folder_name(const std::string& target) {
+  fs::path p = fs::path(target).lexically_normal();
+  if (!p.has_filename() && p.has_parent_path() && p != p.root_path()) p = p.parent_path();
+  if (p.empty() || p == "." || p == ".." || p.filename() == "..") {
+    p = fs::absolute(p).lexically_normal();
+    if (!p.has_filename() && p != p.root_path()) p = p.parent_path();
+  }
+  return p.string();
+}
+}  // namespace
+
+OutputFolder::OutputFolder(const std::string& target) : target_(folder_name(target)) {
   std::error_code ec;
   if (fs::exists(target_, ec)) {
     if (!fs::is_directory(target_, ec))

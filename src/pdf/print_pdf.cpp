@@ -1,5 +1,7 @@
 #include "pdf/print_pdf.hpp"
 
+#include <cstdlib>
+
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -18,6 +20,12 @@ namespace fs = std::filesystem;
 
 void print_pdf(const std::string& html_file, const std::string& pdf_file) {
   std::string browser;
+  // WEARPLACE_CHROMIUM names the browser to use; else the first Chromium found
+  if (const char* chosen = std::getenv("WEARPLACE_CHROMIUM"); chosen && *chosen) {
+    if (access(chosen, X_OK) != 0)
+      throw InputError(fmt::format("WEARPLACE_CHROMIUM={} is not an executable", chosen), "give the path of a Chromium binary, or unset it");
+    browser = chosen;
+  }
   for (const char* name : {"chromium", "chromium-browser", "google-chrome"})
     for (const char* dir : {"/usr/bin", "/usr/local/bin", "/snap/bin"})
       if (browser.empty() && access((fs::path(dir) / name).c_str(), X_OK) == 0) browser = (fs::path(dir) / name).string();

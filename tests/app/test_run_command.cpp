@@ -1,6 +1,7 @@
 // `wearplace run` through the real binary: outputs, exit codes and the output folder's rules.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -166,6 +167,50 @@ TEST(InspectCommand, ItsColumnsReproduceTheSearchsFf) {
   const testing::CommandResult typo = run(fmt::format("inspect {} --trajectory A2 --at 0,0,0", dir.file("study.yaml")));
   EXPECT_EQ(typo.exit_code, 2);
   EXPECT_NE(typo.err.find("did you mean 'A1'"), std::string::npos) << typo.err;
+}
+
+}  // namespace
+}  // namespace wearplace
+
+namespace wearplace {
+namespace {
+
+// `--out out/`, `--out out/.` and `--out ./out` are one folder: one lock beside it, one commit into it
+TEST(RunCommand, EverySpellingOfTheOutputFolderIsTheSameFolder) {
+  TempDir dir("spelling");
+  testing::write_text(dir.file("study.yaml"), study("{min: [-0.1, 0.2, -0.4], max: [0.1, 0.4, -0.2]}"));
+  for (const std::string out : {"out/", "out/.", "./out", "sub/../out"}) {
+    SCOPED_TRACE(out);
+    const testing::CommandResult r = testing::run_in(dir.path().string(), "run study.yaml --out " + out + " --threads 2 -q --no-report");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(std::filesystem::exists(dir.file("out/results.json")));
+    std::vector<std::string> names;
+    for (const auto& e : std::filesystem::directory_iterator(dir.path())) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(names, (std::vector<std::string>{".out.lock", "out", "study.yaml"}));
+  }
+  // "." is the folder it stands for, by its name: refused here, since it holds files wearplace did not write
+  const testing::CommandResult dot = testing::run_in(dir.path().string(), "run study.yaml --out . --threads 2 -q --no-report");
+  EXPECT_EQ(dot.exit_code, 2) << dot.err;
+  EXPECT_NE(dot.err.find("'" + dir.path().string() + "' is not empty and was not written by wearplace"), std::string::npos) << dot.err;
+}
+
+// run --pdf where Chromium fails: the results and index.html are committed, the PDF's failure is a
+// warning with exit code 6, and no partial PDF is left
+TEST(RunCommand, APdfThatCannotBeMadeLosesNoResult) {
+  TempDir dir("pdf");
+  testing::write_text(dir.file("study.yaml"), study("{min: [-0.1, 0.2, -0.4], max: [0.1, 0.4, -0.2]}"));
+  const testing::CommandResult r =
+      testing::run("run " + dir.file("study.yaml") + " --out " + dir.file("out") + " --threads 2 -q --pdf", "WEARPLACE_CHROMIUM=/bin/false");
+  EXPECT_EQ(r.exit_code, 6) << r.err;
+  EXPECT_NE(r.err.find("'--pdf': no report.pdf: Chromium (/bin/false) could not print"), std::string::npos) << r.err;
+  for (const char* f : {"results.json", "candidates.csv", "index.html"}) EXPECT_TRUE(std::filesystem::exists(dir.file(std::string("out/") + f))) << f;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out/report.pdf")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out/.report.pdf.partial")));
+  const testing::CommandResult missing =
+      testing::run("run " + dir.file("study.yaml") + " --out " + dir.file("out") + " --threads 2 -q --pdf", "WEARPLACE_CHROMIUM=/nowhere/chromium");
+  EXPECT_EQ(missing.exit_code, 6) << missing.err;
+  EXPECT_NE(missing.err.find("WEARPLACE_CHROMIUM=/nowhere/chromium is not an executable"), std::string::npos) << missing.err;
 }
 
 }  // namespace
