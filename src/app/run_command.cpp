@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <csignal>
 #include <cctype>
 #include <chrono>
 #include <ctime>
@@ -15,6 +16,7 @@
 #include <fmt/format.h>
 
 #include "app/progress.hpp"
+#include "core/fault.hpp"
 #include "core/host.hpp"
 #include "core/text.hpp"
 #include "io/output_folder.hpp"
@@ -75,6 +77,12 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
     std::filesystem::create_directories(base, ec);
     if (ec) throw OutputError(fmt::format("cannot make '{}': {}", base, ec.message()));
   }
+  // Ctrl-C or SIGTERM from here to the commit (loading, search, outputs, report): the work stops at its
+  // next step, the staging folder goes, the previous output stays (exit code 130)
+  InterruptGuard interrupt;
+  const auto check_stop = [] {
+    if (InterruptGuard::stop_flag().load()) throw InterruptedError();
+  };
   io::OutputFolder folder(target);  // refuses a foreign folder before any work
   for (const std::string& note : folder.notes()) diagnostics.note({}, note);
 
@@ -82,8 +90,6 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
   options.threads = request.threads;
   ProgressReporter progress(err, isatty(STDERR_FILENO) != 0, "search");
   if (!request.quiet) options.progress = [&](long done, long total) { progress.update(done, total); };
-  // Ctrl-C: the search stops, the staging folder goes, the previous output stays (exit code 130)
-  InterruptGuard interrupt;
   options.stop = &InterruptGuard::stop_flag();
   struct FinishLine {
     ProgressReporter& p;
@@ -127,6 +133,8 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
       diagnostics.warn({}, fmt::format("no comparison with the previous run in '{}': {}", previous.string(), e.what()));
     }
   }
+  check_stop();
+  if (fault_injected("interrupt-before-report")) std::raise(SIGINT);
   if (request.report) {
     // the report reads the staged folder, as `wearplace report` reads a saved one; its PDF is made
     // from the committed folder, so that a failing Chromium loses no result
@@ -136,6 +144,7 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
     info.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     folder.write("run.json", run_json(results, info));
   }
+  check_stop();
   folder.commit();
   const bool pdf_failed = request.report && request.report_flags.pdf && !print_committed_pdf(folder.target(), diagnostics);
   if (request.timestamped) {

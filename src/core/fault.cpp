@@ -1,5 +1,6 @@
 #include "core/fault.hpp"
 
+#include <csignal>
 #include <cstdlib>
 
 namespace wearplace {
@@ -15,6 +16,10 @@ bool fault_injected(std::string_view name) {
     rest.remove_prefix(comma + 1);
   }
   return false;
+}
+
+void kill_if_injected(std::string_view name) {
+  if (fault_injected(name)) std::raise(SIGKILL);
 }
 
 }  // namespace wearplace

@@ -8,5 +8,8 @@
 namespace wearplace {
 
 bool fault_injected(std::string_view name);
+// Kills this process at once (SIGKILL: no handler, no clean-up) where the fault `name` is injected: a
+// test of what a kill at that instant leaves behind.
+void kill_if_injected(std::string_view name);
 
 }  // namespace wearplace

@@ -1,5 +1,7 @@
 #include "io/output_folder.hpp"
 
+#include <cstdio>
+
 #include <fcntl.h>
 #include <sys/file.h>
 #include <unistd.h>
@@ -19,6 +21,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/fault.hpp"
 #include "io/read_file.hpp"
 
 namespace wearplace::io {
@@ -130,20 +133,41 @@ void OutputFolder::write(const std::string& name, const std::string& content) co
 void OutputFolder::commit() {
   std::error_code ec;
   const fs::path target(target_);
-  fs::path old;
-  if (fs::exists(target, ec)) {
-    old = fs::path(staging_ + ".old");
-    fs::rename(target, old, ec);
-    if (ec) throw OutputError(fmt::format("cannot move the previous output '{}' aside: {}", target_, ec.message()));
+  kill_if_injected("kill-before-commit");
+  if (!fs::exists(target, ec)) {
+    fs::rename(staging_, target, ec);
+    if (ec) throw OutputError(fmt::format("cannot move the new output into '{}': {}", target_, ec.message()));
+    committed_ = true;
+    return;
   }
+  // the previous output and the new one trade names in one step: at every instant the folder's name
+  // holds one of them, whole (a kill leaves the previous output under the staging name: the next run
+  // removes it as a dead run's)
+  if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) == 0) {
+    committed_ = true;
+    kill_if_injected("kill-after-swap");
+    if (fault_injected("kill-while-removing-the-previous")) {
+      fs::remove(fs::path(staging_) / "results.json", ec);
+      kill_if_injected("kill-while-removing-the-previous");
+    }
+    fs::remove_all(staging_, ec);
+    return;
+  }
+  if (errno != EINVAL && errno != ENOSYS && errno != ENOTSUP)
+    throw OutputError(fmt::format("cannot swap the new output into '{}': {}", target_, std::strerror(errno)));
+  // a file system without the exchange: the previous output moves aside first (a kill between the two
+  // renames leaves it under its aside name, which the next run restores)
+  const fs::path old(staging_ + ".old");
+  fs::rename(target, old, ec);
+  if (ec) throw OutputError(fmt::format("cannot move the previous output '{}' aside: {}", target_, ec.message()));
   fs::rename(staging_, target, ec);
   if (ec) {
     std::error_code back;
-    if (!old.empty()) fs::rename(old, target, back);
+    fs::rename(old, target, back);
     throw OutputError(fmt::format("cannot move the new output into '{}': {}", target_, ec.message()));
   }
   committed_ = true;
-  if (!old.empty()) fs::remove_all(old, ec);
+  fs::remove_all(old, ec);
 }
 
 std::string text_hash(const std::string& text) {

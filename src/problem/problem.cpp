@@ -107,11 +107,15 @@ std::optional<Problem> branch_name_problem(const PreparedProblem& p, const std::
                  letters ? "its branches: " + quoted_list(names) : fmt::format("its numeric solver names branches {0}n0, {0}n1, ...", arm->prefix)};
 }
 
-std::unique_ptr<PreparedProblem> prepare_problem(const StudySpec& study) {
+std::unique_ptr<PreparedProblem> prepare_problem(const StudySpec& study, const std::atomic<bool>* stop) {
+  const auto check_stop = [stop] {
+    if (stop && stop->load()) throw InterruptedError();
+  };
   auto problem = std::make_unique<PreparedProblem>();
   PreparedProblem& p = *problem;
   p.study = study;
   p.model = load_robot(study.robot_urdf, study.robot_options, &p.diagnostics);
+  check_stop();
   if (p.model.dof() < 1) throw InputError("the robot has no movable joint");
   // the tool path fixes all 6 degrees of freedom of the TCP: a 7-axis arm is followed with one joint
   // held (robot.redundancy); a chain of another joint count cannot follow it as the search does
@@ -145,7 +149,9 @@ std::unique_ptr<PreparedProblem> prepare_problem(const StudySpec& study) {
   const ToolFrames tool = tool_frames(p.model);
   p.X_TipTcp = tool.X_TipTool0 * study.tool.X_Tool0Tcp;
 
+  check_stop();
   PreparedTrajectories prepared = prepare_trajectories(study, p.X_TipTcp, p.diagnostics);
+  check_stop();
   p.trajectories = std::move(prepared.trajectories);
   p.groups = std::move(prepared.groups);
   if (study.simulation.collisions)
@@ -155,6 +161,7 @@ std::unique_ptr<PreparedProblem> prepare_problem(const StudySpec& study) {
       p.world = std::make_unique<CollisionWorld>(p.model, cell, std::move(shapes));
     });
   if (!problems.empty()) throw InputError(std::move(problems));
+  check_stop();
   make_dynamics_models(study, tool.X_TipTool0, p);
 
   // the default region: every base origin from which the TCP could reach the paths

@@ -4,6 +4,7 @@
 // limits and the grid of candidates. Built once, then read by every thread (the model of the model/data
 // split; each thread's data is the search's EvaluationScratch).
 
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -54,7 +55,8 @@ struct PreparedProblem {
 };
 
 // Loads the robot, tool, cell and paths of `study` and makes its grid (InputError on bad input).
-std::unique_ptr<PreparedProblem> prepare_problem(const StudySpec& study);
+// `stop` set (Ctrl-C) between two of its steps: InterruptedError.
+std::unique_ptr<PreparedProblem> prepare_problem(const StudySpec& study, const std::atomic<bool>* stop = nullptr);
 
 // Why `name` is no branch of this robot's solver (a closed form's eight, n0, n1, ... of the numeric one; a
 // 7-axis arm's with a held value in front), or nothing when it is one; `what` starts the message.

@@ -133,7 +133,7 @@ long ChunkOrder::first(long i) const {
 
 SearchResults run_search(const StudySpec& study, const SearchOptions& options, bool force) {
   const auto t0 = std::chrono::steady_clock::now();
-  std::unique_ptr<PreparedProblem> problem = prepare_problem(study);
+  std::unique_ptr<PreparedProblem> problem = prepare_problem(study, options.stop);
   check_search_size(*problem, force);
   const double setup = seconds_since(t0);
   SearchResults r = run_search(std::move(problem), options);

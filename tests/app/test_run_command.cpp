@@ -215,3 +215,58 @@ TEST(RunCommand, APdfThatCannotBeMadeLosesNoResult) {
 
 }  // namespace
 }  // namespace wearplace
+
+namespace wearplace {
+namespace {
+
+std::vector<std::string> folder_names(const std::filesystem::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// A kill at each step of the commit (WEARPLACE_FAULT, core/fault.hpp) leaves the folder's name holding
+// the previous output or the new one, whole; the next run cleans up what the killed one left
+TEST(RunCommand, AKillAtAnyStepOfTheCommitLeavesTheOldOrTheNewOutput) {
+  TempDir dir("kill");
+  testing::write_text(dir.file("study.yaml"), study("{min: [-0.1, 0.2, -0.4], max: [0.1, 0.4, -0.2]}"));
+  const std::string base = "run " + dir.file("study.yaml") + " --threads 2 -q --no-report --out ";
+  ASSERT_EQ(testing::run(base + dir.file("old") + " --spacing 0.2").exit_code, 0);
+  ASSERT_EQ(testing::run(base + dir.file("new")).exit_code, 0);
+  const std::string old_results = testing::read_text(dir.file("old/results.json")), new_results = testing::read_text(dir.file("new/results.json"));
+  ASSERT_NE(old_results, new_results);
+  const std::vector<std::pair<std::string, std::string>> steps = {
+      {"kill-before-commit", old_results}, {"kill-after-swap", new_results}, {"kill-while-removing-the-previous", new_results}};
+  for (const auto& [fault, expected] : steps) {
+    SCOPED_TRACE(fault);
+    std::filesystem::remove_all(dir.file("out"));
+    ASSERT_EQ(testing::run(base + dir.file("out") + " --spacing 0.2").exit_code, 0);
+    const testing::CommandResult killed = testing::run(base + dir.file("out"), "WEARPLACE_FAULT=" + fault);
+    EXPECT_TRUE(killed.exit_code == -1 || killed.exit_code == 137) << killed.exit_code << killed.err;
+    EXPECT_EQ(testing::read_text(dir.file("out/results.json")), expected);
+    EXPECT_TRUE(std::filesystem::exists(dir.file("out/candidates.csv")));
+    // the next run: the dead run's staging folder (the previous output, after the swap) is removed
+    const testing::CommandResult next = testing::run(base + dir.file("out"));
+    ASSERT_EQ(next.exit_code, 0) << next.err;
+    EXPECT_EQ(testing::read_text(dir.file("out/results.json")), new_results);
+    for (const std::string& name : folder_names(dir.path())) EXPECT_EQ(name.find(".writing"), std::string::npos) << name;
+  }
+}
+
+// Ctrl-C after the search, before the report and the commit: exit 130, the previous output as it was
+TEST(RunCommand, AnInterruptAfterTheSearchKeepsThePreviousOutput) {
+  TempDir dir("interrupt");
+  testing::write_text(dir.file("study.yaml"), study("{min: [-0.1, 0.2, -0.4], max: [0.1, 0.4, -0.2]}"));
+  const std::string base = "run " + dir.file("study.yaml") + " --threads 2 -q --out " + dir.file("out");
+  ASSERT_EQ(testing::run(base + " --spacing 0.2").exit_code, 0);
+  const std::string before = testing::read_text(dir.file("out/results.json"));
+  const testing::CommandResult r = testing::run(base, "WEARPLACE_FAULT=interrupt-before-report");
+  EXPECT_EQ(r.exit_code, 130) << r.err;
+  EXPECT_NE(r.err.find("interrupted: nothing was written"), std::string::npos) << r.err;
+  EXPECT_EQ(testing::read_text(dir.file("out/results.json")), before);
+  EXPECT_EQ(folder_names(dir.path()), (std::vector<std::string>{".out.lock", "out", "study.yaml"}));
+}
+
+}  // namespace
+}  // namespace wearplace
