@@ -1,5 +1,7 @@
 #include "io/json_reader.hpp"
 
+#include <stdexcept>
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -151,8 +153,21 @@ std::vector<double> Json::numbers() const {
 
 Json parse_json(const std::string& text, const std::string& name) {
   nlohmann::ordered_json j;
+  // no file wearplace writes nests deeper than a few levels; a hostile one 100 000 deep would overflow
+  // the stack when the value is destroyed: the parse stops at this depth
+  constexpr int kMaxDepth = 64;
+  bool too_deep = false;
+  const auto depth_limit = [&too_deep](int depth, nlohmann::ordered_json::parse_event_t, nlohmann::ordered_json&) {
+    if (depth > kMaxDepth) {
+      too_deep = true;
+      throw std::length_error("too deep");  // (stops the parse; reported below)
+    }
+    return true;
+  };
   try {
-    j = nlohmann::ordered_json::parse(text);
+    j = nlohmann::ordered_json::parse(text, depth_limit);
+  } catch (const std::length_error&) {
+    if (!too_deep) throw;
   } catch (const nlohmann::ordered_json::parse_error& e) {
     // the byte offset to a line and column
     const std::size_t at = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
@@ -168,6 +183,9 @@ Json parse_json(const std::string& text, const std::string& name) {
     throw InputError(Problem{{name, line, column, {}}, "not valid JSON: " + std::string(e.what()),
                              "the file may be truncated or edited by hand: rerun the study"});
   }
+  if (too_deep)
+    throw InputError(Problem{SourceLocation{name, 0, 0, std::string()}, fmt::format("values nested more than {} deep", kMaxDepth),
+                             "this is not a file wearplace wrote: rerun the study"});
   return convert(j, name + ": ");
 }
 

@@ -4,6 +4,7 @@
 
 #include <sys/stat.h>
 
+#include <filesystem>
 #include <string>
 
 #include <fmt/format.h>
@@ -35,6 +36,18 @@ TEST(HostileInputs, AUrdfNested100000DeepIsRefusedBeforeItIsParsed) {
   write_text(dir.file("deep.urdf"), text + "</robot>");
   expect_refused(bounded("torques --robot " + dir.file("deep.urdf") + " --states " + kStates),
                  "deep.urdf:1: elements nested 100001 deep (reached here), more than the 100 a URDF may be");
+}
+
+// a study or a results.json nested 100 000 deep: refused (the JSON parse stops at a depth, as
+// yaml-cpp's does), never a stack overflow
+TEST(HostileInputs, DeeplyNestedYamlAndJsonAreRefused) {
+  TempDir dir("nested");
+  write_text(dir.file("study.yaml"), "name: x\ntrajectories: " + std::string(100000, '[') + std::string(100000, ']') + "\n");
+  expect_refused(bounded("validate " + dir.file("study.yaml") + " --no-estimate"), "study.yaml:2:");
+  std::filesystem::create_directories(dir.file("out"));
+  write_text(dir.file("out/.wearplace-output"), "");
+  write_text(dir.file("out/results.json"), std::string(200000, '[') + std::string(200000, ']'));
+  expect_refused(bounded("report " + dir.file("out")), "results.json: values nested more than 64 deep");
 }
 
 TEST(HostileInputs, FifosAndDevicesGivenAsFilesAreRefusedAtOnce) {
