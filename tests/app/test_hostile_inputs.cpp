@@ -118,6 +118,27 @@ TEST(HostileInputs, VeryLongNamesAndValuesAreRefusedAndCutInTheMessage) {
   EXPECT_LT(r.err.size(), 1500u);
 }
 
+// lines to 1e5 and 1e308 m (their samples beyond any memory), a tangent ramp of 3e-11 s: refused with
+// the count, before a sample is made; non-finite numbers in a URDF are the parser's errors
+TEST(HostileInputs, AbsurdPathsAndUrdfNumbersAreRefused) {
+  TempDir dir("absurd");
+  for (const char* far : {"1e5", "1e308"}) {
+    write_text(dir.file("far.yaml"), fmt::format("name: x\nstart: [0, 0, 0]\norientation: {{rpy_deg: [180, 0, 0]}}\n"
+                                                 "timing: {{speed: 0.1, accel: 1}}\nsegments:\n  - line: [{}, 0, 0]\n",
+                                                 far));
+    expect_refused(bounded("path " + dir.file("far.yaml")), "samples at dt 0.008 s, more than wearplace makes");
+  }
+  const std::string ur3 = testing::read_text(source_path("assets/robots/ur3/ur3.urdf"));
+  for (const char* value : {"1e400", "nan", "inf"}) {
+    std::string text = ur3;
+    const std::size_t at = text.find("xyz=\"0 0 0.1519\"");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, 17, fmt::format("xyz=\"{} 0 0.1519\"", value));
+    write_text(dir.file("robot.urdf"), text);
+    expect_refused(bounded("torques --robot " + dir.file("robot.urdf") + " --states " + kStates), "robot.urdf");
+  }
+}
+
 // a finite state whose torques overflow: the row and the column named, no inf in the output
 TEST(HostileInputs, AStateWhoseTorquesOverflowIsRefusedNamingTheRow) {
   TempDir dir("states");
