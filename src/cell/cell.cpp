@@ -164,6 +164,7 @@ CellSpec read_cell(const io::YamlNode& node, const std::string& base_dir) {
       const io::YamlNode p = pairs->at(i);
       if (!p.is_sequence() || p.size() != 2) p.fail("each allowed pair is [link_a, link_b]");
       c.allowed_pairs->emplace_back(p.at(std::size_t{0}).as_string(), p.at(std::size_t{1}).as_string());
+      c.allowed_pairs_where.push_back(p.location());
     }
   }
   if (const auto objects = node.find("objects")) {

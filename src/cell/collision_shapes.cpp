@@ -149,10 +149,13 @@ RobotShapes make_robot_shapes(const RobotModel& model, const std::vector<Capsule
       for (const std::string& l : model.bodies[static_cast<std::size_t>(i)].links) index.emplace(l, i);
     std::vector<std::string> names;
     for (const auto& [name, g] : index) names.push_back(name);
-    for (const auto& [x, y] : *settings.allowed_pairs) {
+    for (std::size_t k = 0; k < settings.allowed_pairs->size(); ++k) {
+      const auto& [x, y] = (*settings.allowed_pairs)[k];
+      const SourceLocation where =
+          k < settings.allowed_pairs_where.size() ? settings.allowed_pairs_where[k] : SourceLocation{"", 0, 0, "cell.allowed_self_collisions"};
       for (const std::string& name : {x, y})
         if (!index.count(name))
-          throw InputError(Problem{{"", 0, 0, "cell.allowed_self_collisions"},
+          throw InputError(Problem{where,
                                    fmt::format("unknown link '{}'{}", name, did_you_mean(name, names)),
                                    fmt::format("links: {}", quoted_list(names))});
       const int g = index[x], h = index[y];

@@ -116,7 +116,9 @@ std::unique_ptr<PreparedProblem> prepare_problem(const StudySpec& study, const s
   p.study = study;
   p.model = load_robot(study.robot_urdf, study.robot_options, &p.diagnostics);
   check_stop();
-  if (p.model.dof() < 1) throw InputError("the robot has no movable joint");
+  if (p.model.dof() < 1)
+    throw InputError(Problem{{study.file, 0, 0, "robot"}, fmt::format("the chain from '{}' to '{}' has no movable joint", p.model.root_link, p.model.tip_frame),
+                             "choose a tip past the arm's joints (robot.tip)"});
   // the tool path fixes all 6 degrees of freedom of the TCP: a 7-axis arm is followed with one joint
   // held (robot.redundancy); a chain of another joint count cannot follow it as the search does
   if (p.model.dof() != 6 && p.model.dof() != 7) {

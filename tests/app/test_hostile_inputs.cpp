@@ -139,6 +139,14 @@ TEST(HostileInputs, AbsurdPathsAndUrdfNumbersAreRefused) {
   }
 }
 
+// an allowed self-collision pair with an unknown link: named at its line in the cell file
+TEST(HostileInputs, AnUnknownLinkOfAnAllowedPairIsNamedAtItsLine) {
+  TempDir dir("pairs");
+  write_text(dir.file("cell.yaml"), "allowed_self_collisions:\n  - [base_link, shoulder]\nobjects:\n  - {name: t, box: [0.1, 0.1, 0.1], xyz: [1, 1, 1]}\n");
+  expect_refused(bounded("cell " + dir.file("cell.yaml") + " --q 0,-1.5708,0,-1.5708,0,0"),
+                 "cell.yaml:2:5: 'allowed_self_collisions[0]': unknown link 'shoulder' (did you mean 'shoulder_link'?)");
+}
+
 // a finite state whose torques overflow: the row and the column named, no inf in the output
 TEST(HostileInputs, AStateWhoseTorquesOverflowIsRefusedNamingTheRow) {
   TempDir dir("states");
