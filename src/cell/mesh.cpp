@@ -193,7 +193,7 @@ bool read_vector(const std::string& bytes, std::size_t& at, std::vector<T>& v) {
   at += sizeof n;
   if (n > (bytes.size() - at) / sizeof(T)) return false;
   v.resize(n);
-  std::memcpy(static_cast<void*>(v.data()), bytes.data() + at, n * sizeof(T));
+  if (n > 0) std::memcpy(static_cast<void*>(v.data()), bytes.data() + at, n * sizeof(T));  // (an empty vector's data() may be null)
   at += n * sizeof(T);
   return true;
 }
