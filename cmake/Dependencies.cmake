@@ -13,6 +13,8 @@ find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PNG REQUIRED)
+# NLopt (libnlopt-dev): the refinement past the grid (search/refine.cpp), through its C interface
+find_package(NLopt 2.7 CONFIG REQUIRED)
 # OSMesa through pkg-config only: never libGL/libOpenGL beside it (DESIGN.md, traps: every GL call
 # would become a no-op)
 find_package(PkgConfig REQUIRED)

@@ -24,7 +24,7 @@ run_pkgs=(
   libeigen3-dev libsimbody-dev liburdfdom-dev libconsole-bridge-dev
   libassimp-dev libembree-dev libosmesa6-dev libpng-dev
   libyaml-cpp-dev nlohmann-json3-dev libkainjow-mustache-dev libcli11-dev
-  libfmt-dev libspdlog-dev libtbb-dev
+  libfmt-dev libspdlog-dev libtbb-dev libnlopt-dev
 )
 test_pkgs=(
   googletest libgtest-dev libgmock-dev libbenchmark-dev

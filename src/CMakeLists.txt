@@ -58,11 +58,12 @@ wearplace_module(problem
   SOURCES problem/grid.cpp problem/dynamics_layout.cpp problem/trajectories.cpp problem/arms.cpp problem/problem.cpp
   PUBLIC wearplace_core wearplace_study wearplace_kinematics wearplace_cell wearplace_dynamics wearplace_path)
 
-# the placement search: candidate evaluation, wear criterion, ranking
+# the placement search: candidate evaluation, wear criterion, ranking, refinement past the grid (NLopt,
+# in refine.cpp only)
 wearplace_module(search
-  SOURCES search/wear.cpp search/evaluate.cpp search/search.cpp search/results_writer.cpp
+  SOURCES search/wear.cpp search/evaluate.cpp search/search.cpp search/refine.cpp search/results_writer.cpp
   PUBLIC wearplace_problem
-  PRIVATE TBB::tbb)
+  PRIVATE TBB::tbb NLopt::nlopt)
 
 # the report: charts (SVG), renders (OSMesa, libpng) and the HTML (kainjow mustache); templates embedded
 embed_text_file(${PROJECT_BINARY_DIR}/generated/report_template.cpp report_template ${PROJECT_SOURCE_DIR}/templates/report.html.mustache)

@@ -55,6 +55,15 @@ std::string location_text(const LocationSummary& l) {
   return fmt::format("({:.3f}, {:.3f}, {:.3f}) m, {}, yaw {:.3g} deg", l.p.x(), l.p.y(), l.p.z(), l.mounting, l.yaw * 180 / M_PI);
 }
 
+// the line under a best location that says where the refinement took it
+std::string refined_text(const Statistics& s) {
+  if (!s.refined) return {};
+  const RefinedStart& b = s.refined->refined();
+  return fmt::format("    refined past the grid: ff {:.4g} ({:.1f} % below the grid's best) at ({:.4f}, {:.4f}, {:.4f}) m{}{}\n", b.wear.ff,
+                     improvement_pct(b.wear.ff, s.refined->grid_ff()), b.at.p.x(), b.at.p.y(), b.at.p.z(), b.branch.empty() ? "" : " " + b.branch,
+                     b.budget_spent ? ", stopped on its evaluation budget" : "");
+}
+
 }  // namespace
 
 int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, Diagnostics& diagnostics) {
@@ -155,8 +164,9 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
 
   if (request.verbose) {
     const StageSeconds& c = results.times.cpu;
-    err << fmt::format("debug: wall clock: set-up {:.2f} s, search {:.2f} s, statistics {:.2f} s, report {:.2f} s, total {:.2f} s\n", results.times.setup,
-                       results.times.search, results.times.statistics, std::max(0.0, info.report_seconds), info.total_seconds);
+    err << fmt::format("debug: wall clock: set-up {:.2f} s, search {:.2f} s, statistics {:.2f} s, refinement {:.2f} s, report {:.2f} s, total {:.2f} s\n",
+                       results.times.setup, results.times.search, results.times.statistics, results.times.refine, std::max(0.0, info.report_seconds),
+                       info.total_seconds);
     err << fmt::format("debug: CPU of the search: reach screen {:.2f} s, kinematics {:.2f} s, clearance {:.2f} s, dynamics {:.2f} s on {}\n",
                        c.screen, c.kinematics, c.clearance, c.dynamics, count_of(results.threads, "thread"));
   }
@@ -176,6 +186,7 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
     }
     out << fmt::format("  {}: {} valid, best ff {:.4g} at {} {}, imp_WB {:.1f} %, imp_AB {:.1f} %\n", s.name, s.valid,
                        s.best->record->wear.ff, location_text(*s.best), s.best->branch, s.imp_WB_pct, s.imp_AB_pct);
+    out << refined_text(s);
     if (s.reference_record) {
       if (s.imp_reference_pct)
         out << fmt::format("    reference {}: ff {:.4g}; the best location improves on it by {:.1f} %\n", location_text(*s.reference),
@@ -188,6 +199,7 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
   if (results.task.best)
     out << fmt::format("  task: {} locations valid for every trajectory, best ff {:.4g} at {}\n", results.task.valid,
                        results.task.best->wear.ff, location_text(*results.task.best));
+  out << refined_text(results.task);
   out << "  imp_WB: how much less the best location B wears the joints than the worst valid one W, 100 (1 - ff_B / ff_W)\n"
          "  imp_AB: the same against the average valid location of the searched region (so it grows with the region)\n";
   out << fmt::format("results: {}{}\n", folder.target(), request.report ? fmt::format(" (report: {})", (std::filesystem::path(folder.target()) / "index.html").string()) : "");

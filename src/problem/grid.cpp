@@ -32,6 +32,15 @@ long Grid::find(const std::array<long, 3>& index) const {
   return static_cast<long>(it - points.begin());
 }
 
+bool admits(const SearchSpec& search, const Grid& grid, const Vector3& p) {
+  if (search.height && p.z() != *search.height) return false;
+  if (!grid.region.contains(p)) return false;
+  if (!search.polygon.empty() && !inside_polygon(search.polygon, p.head<2>())) return false;
+  for (const BoxRegion& k : search.keep_out)
+    if (k.contains(p)) return false;
+  return true;
+}
+
 Grid make_grid(const SearchSpec& search, const Eigen::AlignedBox3d& path_bounds, double reach) {
   Grid g;
   g.spacing = search.spacing;

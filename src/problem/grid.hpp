@@ -34,6 +34,10 @@ inline constexpr double kMaxGridPoints = 1e8;
 // region. InputError beyond kMaxGridPoints.
 Grid make_grid(const SearchSpec& search, const Eigen::AlignedBox3d& path_bounds, double reach);
 
+// Whether an off-grid point is one the grid could hold: inside the grid's region (at the search's height
+// when it has one) and polygon, outside every keep-out box.
+bool admits(const SearchSpec& search, const Grid& grid, const Vector3& p);
+
 // X_CB = T(p) R_mount Rz(yaw)
 Pose base_pose(const Vector3& p, const Mounting& mounting, double yaw);
 

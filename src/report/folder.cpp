@@ -62,6 +62,7 @@ std::string fnum(double v, int digits) {
 }
 std::string fpct(double v) { return std::isfinite(v) ? fmt::format("{:.1f}", v) : "n/a"; }
 std::string fpos(double v) { return fmt::format("{:.3f}", std::abs(v) < 5e-10 ? 0.0 : v); }
+std::string fpos4(double v) { return fmt::format("{:.4f}", std::abs(v) < 5e-10 ? 0.0 : v); }
 std::string fvec(const Vector3& v, int digits) { return fmt::format("({}, {}, {})", fnum(v.x(), digits), fnum(v.y(), digits), fnum(v.z(), digits)); }
 std::string deg(double rad) { return fnum(rad * 180.0 / M_PI, 4); }
 
@@ -83,6 +84,31 @@ std::string robustness_text(const Json& stats) {
   if (n == 0) return "no grid neighbour (a one-point grid)";
   return fmt::format("{} grid neighbours, {} invalid; ff over B and its valid neighbours {} to {} s (up to +{:.0f} %)", n, bad,
                      fnum(r["ff_min"].number()), fnum(r["ff_max"].number()), 100.0 * (r["ff_max"].number() / ff - 1.0));
+}
+
+std::string refined_text(const Json& r) {
+  const Vector3 p = vec3(r["position_m"]);
+  const Json& t = r["tolerance"];
+  const double ff = r["ff"].number();
+  const Vector3 start = vec3(r["start_position_m"]);
+  std::string s = fmt::format(
+      "Refined past the grid ({} from the grid location ({}, {}, {}) m, the best of {} starts in distinct basins, {} evaluations{}): ({}, {}, {}) m, "
+      "ff = {} s, {} % below the grid's best. ",
+      r["optimiser"].str(), fpos(start.x()), fpos(start.y()), fpos(start.z()), r["starts"].size(), r["evaluations"].integer(),
+      r["budget_spent"].boolean() ? "; it stopped on its evaluation budget, and its best valid point is the one given" : "", fpos4(p.x()),
+      fpos4(p.y()), fpos4(p.z()), fnum(ff), fpct(r["improvement_over_grid_pct"].number()));
+  s += fmt::format("Misplaced by up to one grid step ({} m), {} of {} sampled points are not valid and ff ranges from {} to {} s (up to +{:.0f} %). ",
+                   fnum(t["radius_m"].number()), t["invalid_points"].integer(), t["points"].integer(), fnum(t["ff_min"].number()),
+                   fnum(t["ff_max"].number()), 100.0 * (t["ff_max"].number() / ff - 1.0));
+  const std::string against = t["gain_against"].str() == "reference" ? "the reference location" : "the mean valid location";
+  const double keeps = t["keeps_gain_within_m"].number();
+  if (keeps <= 0.0)
+    s += fmt::format("Already a quarter step away some point is invalid or wears more than {} (ff {} s): place it with care.", against,
+                     fnum(t["ff_gain_lost"].number()));
+  else
+    s += fmt::format("Within {} m of it every sampled point stays valid and below {} (ff {} s){}.", fnum(keeps), against,
+                     fnum(t["ff_gain_lost"].number()), keeps >= t["radius_m"].number() ? ", as far as the ball was sampled" : "");
+  return s;
 }
 
 std::vector<Location> valid_locations(const Folder& f, const std::string& trajectory) {

@@ -56,9 +56,12 @@ std::vector<RejectedPoint> task_rejections(const Folder& f, const std::vector<st
 std::string fnum(double v, int digits = 4);
 std::string fpct(double v);
 std::string fpos(double v);
+std::string fpos4(double v);  // refined positions, to 0.1 mm
 std::string fvec(const Vector3& v, int digits = 4);
 std::string deg(double rad);
 std::string rejection_text(const Json& rejections);
 std::string robustness_text(const Json& stats);
+// a best location's refinement past the grid (results.json best.refined), in a few sentences
+std::string refined_text(const Json& refined);
 
 }  // namespace wearplace::report

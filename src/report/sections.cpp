@@ -31,6 +31,7 @@ TaskGrid make_task_grid(const Folder& f) {
   const Json& task = f.results["task"];
   if (!task["best"].is_null()) g.best = vec3(task["best"]["position_m"]);
   if (!task["best"].is_null() && !task["worst"].is_null()) g.worst = vec3(task["worst"]["position_m"]);
+  if (!task["best"].is_null() && task["best"].has("refined")) g.refined = vec3(task["best"]["refined"]["position_m"]);
   return g;
 }
 
@@ -159,6 +160,7 @@ void ReportSections::summary(Data& d) const {
     }
     tb.set("branches", branches.empty() ? std::string("n/a") : branches);
     tb.set("robustness", robustness_text(task_));
+    if (b.has("refined")) tb.set("refined", refined_text(b["refined"]));
     d.set("task_best", tb);
   } else {
     d.set("task_best", false);
@@ -252,12 +254,22 @@ void ReportSections::trajectory_table(Data& d) const {
       row.set("byaw", deg(b["yaw_rad"].number()));
       row.set("bbranch", b["branch"].str());
       row.set("ff_best", fnum(b["ff"].number()));
+      if (b.has("refined")) {
+        const Json& r = b["refined"];
+        const Vector3 rp = vec3(r["position_m"]);
+        row.set("refined", fmt::format("({}, {}, {})", fpos4(rp.x()), fpos4(rp.y()), fpos4(rp.z())));
+        row.set("ff_refined", fmt::format("{} ({} %{})", fnum(r["ff"].number()), fpct(-r["improvement_over_grid_pct"].number()),
+                                          r["budget_spent"].boolean() ? ", budget spent" : ""));
+      } else {
+        row.set("refined", "not refined");
+        row.set("ff_refined", "n/a");
+      }
       row.set("ff_worst", fnum(t["worst"]["ff"].number()));
       row.set("ff_mean", fnum(t["ff_mean"].number()));
       row.set("imp_AB", fpct(t["imp_AB_pct"].number()));
       row.set("imp_WB", fpct(t["imp_WB_pct"].number()));
     } else {
-      for (const char* k : {"ff_best", "ff_worst", "ff_mean", "imp_AB", "imp_WB"}) row.set(k, "n/a");
+      for (const char* k : {"ff_best", "ff_worst", "ff_mean", "imp_AB", "imp_WB", "refined", "ff_refined"}) row.set(k, "n/a");
     }
     std::string ref = "none given";
     if (const Json* r = t.find("reference"); r && !r->is_null()) {
@@ -292,9 +304,10 @@ void ReportSections::trajectory_table(Data& d) const {
 void ReportSections::views(Data& d, const Level& level, std::vector<std::string>& left_out, std::size_t& images) const {
   const ColourScale& scale = task_grid_.scale;
   d.set("ff_legend", colour_legend_svg(scale.lo, scale.hi, "task ff (s) of a valid location", scale.top_open));
-  d.set("marker_legend", category_legend_svg({{"best location B (task)", "#2166ac", 1}, {"worst location W (task)", "#1e1e1e", 1},
-                                              {"tool path", "#08306b", static_cast<long>(trajectories_.size())}},
-                                             "markers (count)"));
+  std::vector<LegendItem> markers{{"best location B (task)", "#2166ac", 1}, {"worst location W (task)", "#1e1e1e", 1}};
+  if (task_grid_.refined) markers.push_back({"B refined past the grid, R (task)", "#e66101", 1});
+  markers.push_back({"tool path", "#08306b", static_cast<long>(trajectories_.size())});
+  d.set("marker_legend", category_legend_svg(markers, "markers (count)"));
   if (!f_.has_scene) {
     d.set("no_views", "scene.json is missing from the folder: rerun the study to get the 3-D views.");
   } else if (task_grid_.locations.empty()) {
@@ -352,6 +365,8 @@ void ReportSections::heat_maps(Data& d, const Level& level, std::vector<std::str
     std::vector<HeatMark> marks;
     if (task_b && task_b->z() == z) marks.push_back({task_b->x(), task_b->y(), "B", "#2166ac"});
     if (task_w && task_w->z() == z) marks.push_back({task_w->x(), task_w->y(), "W", "#1e1e1e"});
+    const std::optional<Vector3>& task_r = task_grid_.refined;  // on the slice it is nearest to
+    if (task_r && std::abs(task_r->z() - z) <= 0.5 * spacing_) marks.push_back({task_r->x(), task_r->y(), "R", "#e66101"});
     Data m;
     m.set("svg", heatmap_svg(cells, spacing_, x0, x1, y0, y1, scale.lo, scale.hi,
                              fmt::format("z = {} m: {} valid", fpos(z), cells.size()), marks));

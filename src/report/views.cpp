@@ -115,9 +115,9 @@ Data view_data(const Scene3d& scene, const ViewSpec& v, const Eigen::AlignedBox3
   return d;
 }
 
-// cubes of the valid locations coloured by ff, B and W marked
+// cubes of the valid locations coloured by ff, B and W marked, and B refined past the grid (R)
 Eigen::AlignedBox3d add_grid(const std::vector<Location>& locations, const ColourScale& scale, double spacing, const std::optional<Vector3>& best,
-                             const std::optional<Vector3>& worst, Scene3d& scene) {
+                             const std::optional<Vector3>& worst, const std::optional<Vector3>& refined, Scene3d& scene) {
   Eigen::AlignedBox3d box;
   // the lowest ff per point when several mountings or yaws share it
   std::map<std::array<double, 3>, double> best_per_point;
@@ -134,6 +134,7 @@ Eigen::AlignedBox3d add_grid(const std::vector<Location>& locations, const Colou
   // B and W as outlines seen through the robot and the cell
   if (best) add_box_outline(scene, *best, 0.5 * spacing, Rgba{33, 102, 172, 255}, 3.0f);
   if (worst) add_box_outline(scene, *worst, 0.5 * spacing, Rgba{30, 30, 30, 255}, 3.0f);
+  if (refined) add_box_outline(scene, *refined, 0.3 * spacing, Rgba{230, 97, 1, 255}, 3.0f);
   return box;
 }
 
@@ -142,7 +143,7 @@ void add_task_views(const Folder& f, const TaskGrid& grid, const ReportOptions& 
   const double spacing = f.results["grid"]["spacing_m"].number();
   const RobotPose task_robot = robot_pose(f, "task best");
   Scene3d scene;
-  const Eigen::AlignedBox3d grid_box = add_grid(grid.locations, grid.scale, spacing, grid.best, grid.worst, scene);
+  const Eigen::AlignedBox3d grid_box = add_grid(grid.locations, grid.scale, spacing, grid.best, grid.worst, grid.refined, scene);
   add_cell(f, task_robot, grid_box, scene);
   add_paths(f, scene);
   add_robot(task_robot, scene);
@@ -156,7 +157,8 @@ void add_task_views(const Folder& f, const TaskGrid& grid, const ReportOptions& 
   fit.extend(fit.min() - Vector3::Constant(spacing));
   fit.extend(fit.max() + Vector3::Constant(spacing));
   if (grid.locations.empty()) return;
-  out.task.push_back(view_data(scene, kIsometric, fit, o, "Isometric view: valid locations by task ff, the robot at B, the paths in dark blue."));
+  out.task.push_back(view_data(scene, kIsometric, fit, o, grid.refined ? "Isometric view: valid locations by task ff, the robot at B, B refined past the grid (R) in orange, the paths in dark blue."
+                                                                    : "Isometric view: valid locations by task ff, the robot at B, the paths in dark blue."));
   out.task.push_back(view_data(scene, kTop, fit, o, "Top view (x to the right, y up)."));
   out.task.push_back(view_data(scene, kFront, fit, o, "Front view (from -y: x to the right, z up)."));
 }
@@ -207,7 +209,9 @@ void add_trajectory_views(const Folder& f, const ReportOptions& o, RenderedViews
     for (const Location& l : locs) ff.push_back(l.ff);
     const RobotPose rp = robot_pose(f, "best of " + t["name"].str());
     Scene3d ts;
-    const Eigen::AlignedBox3d box = add_grid(locs, colour_scale(ff), spacing, vec3(t["best"]["position_m"]), vec3(t["worst"]["position_m"]), ts);
+    const Json& b = t["best"];
+    const std::optional<Vector3> refined = b.has("refined") ? std::optional<Vector3>(vec3(b["refined"]["position_m"])) : std::nullopt;
+    const Eigen::AlignedBox3d box = add_grid(locs, colour_scale(ff), spacing, vec3(b["position_m"]), vec3(t["worst"]["position_m"]), refined, ts);
     add_cell(f, rp, box, ts);
     add_paths(f, ts);
     add_robot(rp, ts);

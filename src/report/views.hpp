@@ -29,6 +29,7 @@ struct TaskGrid {
   std::vector<Location> locations;
   ColourScale scale;
   std::optional<Vector3> best, worst;
+  std::optional<Vector3> refined;  // the task's best refined past the grid
 };
 
 // each view as the template takes it: png, width, height, alt, caption (and reason_legend)

@@ -28,7 +28,44 @@ void write_wear(io::JsonWriter& j, const WearMetrics& w, bool full) {
   j.key("peak_omega_ratio").values(to_vector(w.peak_omega_ratio));
 }
 
-void write_location(io::JsonWriter& j, const LocationSummary& l, bool task) {
+// best.refined: the best refined start, each start, and the ff around the refined point
+void write_refinement(io::JsonWriter& j, const PreparedProblem& p, const Refinement& ref, bool task) {
+  const RefinedStart& b = ref.refined();
+  j.key("refined").begin_object();
+  j.field("optimiser", "COBYLA");
+  j.key("position_m").values({b.at.p.x(), b.at.p.y(), b.at.p.z()});
+  j.field("mounting", p.study.search.mountings[static_cast<std::size_t>(b.at.mounting)].name);
+  j.field("yaw_rad", p.study.search.yaw[static_cast<std::size_t>(b.at.yaw)]);
+  if (!task) j.field("branch", b.branch);
+  write_wear(j, b.wear, !task);
+  if (ref.record) j.field("min_clearance_m", ref.record->min_clearance).field("min_singularity", ref.record->min_singularity);
+  j.field("improvement_over_grid_pct", improvement_pct(b.wear.ff, ref.grid_ff()));
+  j.field("evaluations", b.evaluations).field("budget_spent", b.budget_spent).field("start_candidate", b.start_candidate);
+  const Vector3 start = candidate_at(p, b.start_candidate).p;
+  j.key("start_position_m").values({start.x(), start.y(), start.z()});
+  j.key("starts").begin_array();
+  for (const RefinedStart& s : ref.starts) {
+    j.begin_object();
+    j.field("start_candidate", s.start_candidate).field("start_ff", s.start_ff);
+    const Vector3 from = candidate_at(p, s.start_candidate).p;
+    j.key("start_position_m").values({from.x(), from.y(), from.z()});
+    j.key("position_m").values({s.at.p.x(), s.at.p.y(), s.at.p.z()});
+    j.field("ff", s.wear.ff).field("evaluations", s.evaluations).field("budget_spent", s.budget_spent);
+    j.end_object();
+  }
+  j.end_array();
+  const PlacementTolerance& t = ref.tolerance;
+  j.key("tolerance").begin_object();
+  j.field("radius_m", t.radius).field("points", t.points).field("invalid_points", t.invalid);
+  j.field("ff_min", t.ff_min).field("ff_max", t.ff_max);
+  j.field("gain_against", t.against_reference ? "reference" : "mean").field("ff_gain_lost", t.ff_lost);
+  j.field("keeps_gain_within_m", t.keeps_gain);
+  j.end_object();
+  j.end_object();
+}
+
+void write_location(io::JsonWriter& j, const LocationSummary& l, bool task, const PreparedProblem* p = nullptr,
+                    const Refinement* refined = nullptr) {
   j.begin_object();
   if (l.candidate >= 0) j.field("candidate", l.candidate);
   j.key("position_m").values({l.p.x(), l.p.y(), l.p.z()});
@@ -42,13 +79,14 @@ void write_location(io::JsonWriter& j, const LocationSummary& l, bool task) {
     write_wear(j, l.record->wear, true);
     j.field("min_clearance_m", l.record->min_clearance).field("min_singularity", l.record->min_singularity);
   }
+  if (p && refined) write_refinement(j, *p, *refined, task);
   j.end_object();
 }
 
-void write_statistics(io::JsonWriter& j, const Statistics& s, bool task) {
+void write_statistics(io::JsonWriter& j, const PreparedProblem& p, const Statistics& s, bool task) {
   j.field("candidates", s.candidates).field("screened_out", s.screened).field("valid", s.valid);
   j.key("best");
-  if (s.best) write_location(j, *s.best, task);
+  if (s.best) write_location(j, *s.best, task, &p, s.refined ? &*s.refined : nullptr);
   else j.null();
   j.key("worst");
   if (s.worst) write_location(j, *s.worst, task);
@@ -161,6 +199,15 @@ std::string results_json(const SearchResults& r) {
   j.field("branches", study.search.branches == SearchSpec::Branches::kBest ? "best"
                       : study.search.branches == SearchSpec::Branches::kAll ? "all"
                                                                             : "list");
+  const SearchSpec::Refine& refine = study.search.refine;
+  j.key("refine");
+  if (refine.enabled) {
+    j.begin_object();
+    j.field("starts", refine.starts).field("max_evaluations", refine.max_evaluations).field("tolerance_m", refine.tolerance_m);
+    j.end_object();
+  } else {
+    j.value(false);
+  }
   j.end_object();
 
   j.key("simulation").begin_object();
@@ -187,7 +234,7 @@ std::string results_json(const SearchResults& r) {
     if (s.best) j.field("best", timeseries_file(pt.name, "best"));
     if (s.worst) j.field("worst", timeseries_file(pt.name, "worst"));
     j.end_object();
-    write_statistics(j, s, false);
+    write_statistics(j, p, s, false);
     j.key("reference");
     if (s.reference && s.reference_record) {
       j.begin_object();
@@ -214,7 +261,7 @@ std::string results_json(const SearchResults& r) {
   j.key("task").begin_object();
   j.field("note", "locations valid for every trajectory; each trajectory uses its own policy branch; W_j weighted by the "
                   "trajectories' weights");
-  write_statistics(j, r.task, true);
+  write_statistics(j, p, r.task, true);
   j.end_object();
   j.end_object();
   return j.str();
@@ -278,7 +325,7 @@ std::string run_json(const SearchResults& r, const RunInfo& info) {
   j.end_object();
   j.field("threads", r.threads);
   j.key("seconds").begin_object();
-  j.field("setup", r.times.setup).field("search", r.times.search).field("statistics", r.times.statistics);
+  j.field("setup", r.times.setup).field("search", r.times.search).field("statistics", r.times.statistics).field("refine", r.times.refine);
   if (info.report_seconds >= 0) j.field("report", info.report_seconds);
   j.field("total", info.total_seconds);
   j.end_object();

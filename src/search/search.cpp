@@ -254,6 +254,10 @@ SearchResults run_search(std::unique_ptr<PreparedProblem> problem, const SearchO
     if (*l) (*l)->wear = r.task_wear[static_cast<std::size_t>((*l)->candidate)];
   for (LocationSummary& q : r.task.quantiles) q.wear = r.task_wear[static_cast<std::size_t>(q.candidate)];
   r.times.statistics = seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  refine_results(r, options);
+  r.times.refine = seconds_since(t0);
   return r;
 }
 

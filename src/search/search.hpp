@@ -50,7 +50,7 @@ ChunkOrder make_chunk_order(long candidates, long size);
 constexpr long kSearchChunk = 32;
 
 struct StageTimes {
-  double setup = 0.0, search = 0.0, statistics = 0.0;  // s, wall clock
+  double setup = 0.0, search = 0.0, statistics = 0.0, refine = 0.0;  // s, wall clock
   StageSeconds cpu;  // CPU seconds of the search's stages, summed over threads
   LayoutCounts layouts;  // the valid branches' dynamics layouts, summed over threads
 };
@@ -72,6 +72,37 @@ struct Robustness {
   double ff_min = 0.0, ff_max = 0.0;  // over B and its valid neighbours
 };
 
+// One start of the refinement past the grid: a grid location and where the local optimiser took it.
+struct RefinedStart {
+  long start_candidate = -1;
+  double start_ff = 0.0;
+  Candidate at;                 // off the grid (point -1), the start's mounting and yaw
+  WearMetrics wear;             // at `at`: the trajectory's, or the task's combined
+  std::string branch;           // the trajectory's policy branch (the task: empty)
+  int evaluations = 0;
+  bool budget_spent = false;    // stopped on search.refine.max_evaluations
+};
+
+// The ff around the refined point: how far the robot may be misplaced. The ball of one grid step is
+// sampled on 26 directions (8 in a 2-D search) at a quarter, a half, three quarters and all of the step.
+struct PlacementTolerance {
+  double radius = 0.0;               // m, one grid step
+  int points = 0, invalid = 0;       // sampled, and invalid among them
+  double ff_min = 0.0, ff_max = 0.0; // over the refined point and the valid points of the ball
+  bool against_reference = false;    // the gain is the one over the reference (else over the mean location)
+  double ff_lost = 0.0;              // the ff at which the gain is lost: the reference's or the mean
+  double keeps_gain = 0.0;           // m: the largest sampled radius within which every point is valid below ff_lost
+};
+
+struct Refinement {
+  std::vector<RefinedStart> starts;  // by the grid ff of their start
+  std::size_t best = 0;              // the start whose refined ff is lowest (ties: the first)
+  std::optional<Record> record;      // the trajectory's record at the best refined point
+  PlacementTolerance tolerance;
+  const RefinedStart& refined() const { return starts[best]; }
+  double grid_ff() const { return starts.front().start_ff; }  // the grid's best
+};
+
 struct Statistics {
   std::string name;
   long candidates = 0, screened = 0, valid = 0;
@@ -85,6 +116,7 @@ struct Statistics {
   Robustness robustness;
   std::map<Rejection, long> rejections;
   std::vector<double> valid_ff;  // ff of each valid location, in candidate order (box plots)
+  std::optional<Refinement> refined;  // past the grid (search.refine), when a location is valid
 };
 
 struct SearchResults {
@@ -107,6 +139,10 @@ struct SearchResults {
 SearchResults run_search(const StudySpec& study, const SearchOptions& options, bool force = false);
 // The same on a problem prepared already (prepare_problem, check_search_size).
 SearchResults run_search(std::unique_ptr<PreparedProblem> problem, const SearchOptions& options);
+
+// The refinement past the grid (search/refine.cpp) of every trajectory's and the task's best basins, into
+// their Statistics::refined; on results.threads threads, the same bytes at any count.
+void refine_results(SearchResults& results, const SearchOptions& options);
 
 // The time series (`inspect`'s exact dynamics at every sample) of each trajectory's best and worst
 // location, those that have one, on results.threads threads: per trajectory, its best then its worst.

@@ -64,8 +64,18 @@ struct SearchSpec {
   };
   std::optional<Reference> reference;
   long max_candidates = 5000000;                  // refused beyond, unless forced
+  // past the grid (search.refine): a local optimiser from the best grid locations of distinct basins
+  struct Refine {
+    bool enabled = true;
+    int starts = 5;             // per trajectory and for the task
+    int max_evaluations = 200;  // per start
+    double tolerance_m = 0.0005;
+    SourceLocation where;
+  } refine;
   SourceLocation where;
 };
+inline constexpr int kMaxRefineStarts = 100;
+inline constexpr int kMaxRefineEvaluations = 100000;
 
 struct SimulationSpec {
   double dt = 0.008;             // kinematic sample step (s)

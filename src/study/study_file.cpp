@@ -259,9 +259,33 @@ BoxRegion read_box(const YamlNode& node) {
   return b;
 }
 
+// search.refine: false, true, or {starts, max_evaluations, tolerance_m}
+void read_refine(const YamlNode& node, SearchSpec::Refine& r) {
+  r.where = node.location();
+  if (!node.is_map()) {
+    r.enabled = node.as_bool();
+    return;
+  }
+  node.check_keys({"starts", "max_evaluations", "tolerance_m"});
+  auto count = [&](const char* key, int fallback, int most, const char* example) {
+    const auto n = node.find(key);
+    if (!n) return fallback;
+    const long v = n->as_int();
+    if (v < 1 || v > most) n->fail(fmt::format("{} {} is not a count from 1 to {}", key, v, most), fmt::format("e.g. {}", example));
+    return static_cast<int>(v);
+  };
+  r.starts = count("starts", r.starts, kMaxRefineStarts, "5");
+  r.max_evaluations = count("max_evaluations", r.max_evaluations, kMaxRefineEvaluations, "200");
+  if (const auto t = node.find("tolerance_m")) {
+    r.tolerance_m = positive(*t, "metres");
+    if (r.tolerance_m < 1e-6 || r.tolerance_m > 0.1)
+      t->fail(fmt::format("tolerance_m {} m is not between 1 um and 0.1 m", r.tolerance_m), "e.g. 0.0005 (half a millimetre)");
+  }
+}
+
 void read_search(const YamlNode& node, StudySpec& s) {
   node.check_keys({"region", "keep_out", "spacing", "anchor", "height", "mounting", "yaw_deg", "branches", "reference",
-                   "max_candidates"});
+                   "max_candidates", "refine"});
   SearchSpec& g = s.search;
   g.where = node.location();
   if (const auto r = node.find("region")) {
@@ -335,6 +359,7 @@ void read_search(const YamlNode& node, StudySpec& s) {
     g.max_candidates = mc->as_int();
     if (g.max_candidates < 1) mc->fail(fmt::format("max_candidates {} is not a positive count", g.max_candidates), "e.g. 5000000");
   }
+  if (const auto r = node.find("refine")) read_refine(*r, g.refine);
 }
 
 void read_simulation(const YamlNode& node, StudySpec& s) {
