@@ -150,6 +150,8 @@ TEST(RealRobots, ASevenAxisArmRunsUnderEveryBranchPolicy) {
   }
   EXPECT_EQ(best["best"], best["all"]);
   EXPECT_EQ(best["best"]["branch"], "j3=0/BDN");
+  // (off the grid the list leaves out branches that win there: the refined points differ)
+  for (auto* b : {&best["[j3=0/BDN, j3=+30/n0, j3=-30/n1]"], &best["best"]}) b->erase("refined");
   EXPECT_EQ(best["[j3=0/BDN, j3=+30/n0, j3=-30/n1]"], best["best"]);
   write_text(dir.file("study.yaml"), study_of(iiwa));
   const testing::CommandResult wrong = run("inspect " + dir.file("study.yaml") + " --trajectory A1 --at 0,0.2,-0.8 --branch j3=+45/n0");

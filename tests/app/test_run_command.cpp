@@ -169,6 +169,25 @@ TEST(InspectCommand, ItsColumnsReproduceTheSearchsFf) {
   EXPECT_NE(typo.err.find("did you mean 'A1'"), std::string::npos) << typo.err;
 }
 
+// best.refined is a point `inspect --at` takes: its exact dynamics at every sample give the refined ff
+// back within the search's interpolation error (docs/PERFORMANCE.md, dynamics_every)
+TEST(InspectCommand, AtTheRefinedPointItGivesTheRefinedFf) {
+  TempDir dir("inspect-refined");
+  write_text(dir.file("study.yaml"), study("{min: [-0.1, 0.2, -0.4], max: [0.1, 0.4, -0.2]}"));
+  ASSERT_EQ(run("run " + dir.file("study.yaml") + " --out " + dir.file("out") + " --quiet --no-report").exit_code, 0);
+  const nlohmann::json results = nlohmann::json::parse(testing::read_text(dir.file("out/results.json")));
+  const nlohmann::json& refined = results["trajectories"][0]["best"]["refined"];
+  const std::vector<double> p = refined["position_m"];
+  const double ff = refined["ff"];
+  EXPECT_LT(ff, results["trajectories"][0]["best"]["ff"].get<double>());
+  const testing::CommandResult r = run(fmt::format("inspect {} --trajectory A1 --at {},{},{}", dir.file("study.yaml"), p[0], p[1], p[2]));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("branch " + refined["branch"].get<std::string>()), std::string::npos) << r.err;
+  const std::size_t at = r.err.find(", ff ");
+  ASSERT_NE(at, std::string::npos) << r.err;
+  EXPECT_NEAR(std::stod(r.err.substr(at + 5)), ff, 0.002 * ff) << r.err;
+}
+
 }  // namespace
 }  // namespace wearplace
 
