@@ -38,3 +38,9 @@ add_executable(dynamics_convergence dynamics_convergence.cpp)
 target_link_libraries(dynamics_convergence PRIVATE wearplace_search wearplace_study wearplace_options)
 target_include_directories(dynamics_convergence PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(dynamics_convergence PRIVATE WEARPLACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# not a Google Benchmark: the refinement past the grid against a finer grid over the same basins
+add_executable(refine_value refine_value.cpp)
+target_link_libraries(refine_value PRIVATE wearplace_search wearplace_study wearplace_options)
+target_include_directories(refine_value PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(refine_value PRIVATE WEARPLACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
