@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <sstream>
 #include <tuple>
 
@@ -17,11 +18,25 @@
 #include <assimp/scene.h>
 #include <fmt/format.h>
 #include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include "core/text.hpp"
 #include "io/read_file.hpp"
+
+// AddressSanitizer's shadow memory needs the whole address space: no RLIMIT_AS under it
+#if defined(__SANITIZE_ADDRESS__)
+#define WEARPLACE_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define WEARPLACE_ADDRESS_SANITIZER 1
+#endif
+#endif
+#ifndef WEARPLACE_ADDRESS_SANITIZER
+#define WEARPLACE_ADDRESS_SANITIZER 0
+#endif
 
 namespace wearplace {
 
@@ -148,6 +163,7 @@ struct Imported {
   std::string error;  // empty: read
   TriangleMesh mesh;
   std::size_t skipped = 0, bad = 0;
+  bool out_of_memory = false;  // past ImportLimits' memory
 };
 
 Imported import_scene(const MeshImport& import) {
@@ -166,24 +182,34 @@ Imported import_scene(const MeshImport& import) {
   return r;
 }
 
-// The bytes of an Imported through a pipe: its error, counts, vertices and triangles.
-void write_all(int fd, const void* data, std::size_t size) {
+// The bytes of an Imported, and of a request for one, through a socket.
+bool send_all(int fd, const void* data, std::size_t size) {
   const char* p = static_cast<const char*>(data);
   while (size > 0) {
-    const ssize_t n = ::write(fd, p, size);
-    if (n <= 0) {
-      if (n < 0 && errno == EINTR) continue;
-      ::_exit(3);
-    }
+    const ssize_t n = ::send(fd, p, size, MSG_NOSIGNAL);  // (a dead peer is an error here, not a SIGPIPE)
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
     p += n;
     size -= static_cast<std::size_t>(n);
   }
+  return true;
+}
+bool receive_all(int fd, void* data, std::size_t size) {
+  char* p = static_cast<char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::read(fd, p, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    p += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
 }
 template <class T>
-void write_vector(int fd, const std::vector<T>& v) {
+void put_vector(std::string& out, const std::vector<T>& v) {
   const std::uint64_t n = v.size();
-  write_all(fd, &n, sizeof n);
-  write_all(fd, v.data(), n * sizeof(T));
+  out.append(reinterpret_cast<const char*>(&n), sizeof n);
+  if (n > 0) out.append(reinterpret_cast<const char*>(v.data()), n * sizeof(T));
 }
 template <class T>
 bool read_vector(const std::string& bytes, std::size_t& at, std::vector<T>& v) {
@@ -197,65 +223,179 @@ bool read_vector(const std::string& bytes, std::size_t& at, std::vector<T>& v) {
   at += n * sizeof(T);
   return true;
 }
+bool send_message(int fd, const std::string& bytes) {
+  const std::uint64_t n = bytes.size();
+  return send_all(fd, &n, sizeof n) && send_all(fd, bytes.data(), bytes.size());
+}
+bool receive_message(int fd, std::string& bytes, std::uint64_t most) {
+  std::uint64_t n = 0;
+  if (!receive_all(fd, &n, sizeof n) || n > most) return false;
+  bytes.resize(n);
+  return receive_all(fd, bytes.data(), n);
+}
 
 // assimp asserts (aborts the process) on some malformed files, such as a 3MF whose zip entry fails its
-// checksum: the import runs in a child process, and the child's death is an InputError, not ours
-Imported import_isolated(const MeshImport& import) {
-  int fds[2];
-  if (::pipe(fds) != 0) return import_scene(import);
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    return import_scene(import);
+// checksum: imports run in a child process, forked at the first import and serving every later one, and
+// the child's death is an InputError of the file it was reading, not ours; the next import forks anew.
+// The child holds only its socket and stderr (sent to /dev/null: assimp's messages are not ours to
+// print), so that it keeps no lock or file of the parent's open.
+class ImporterProcess {
+ public:
+  static ImporterProcess& instance() {
+    static ImporterProcess process;
+    return process;
   }
-  if (pid == 0) {
-    ::close(fds[0]);
-    // (assimp's assert messages are not ours to print: the parent says what happened)
-    if (const int null = ::open("/dev/null", O_WRONLY); null >= 0) ::dup2(null, 2);
-    Imported r;
-    try {
-      r = import_scene(import);
-    } catch (const std::exception& e) {
-      r.error = e.what();
+  Imported import(const MeshImport& import) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (pid_ < 0 && !start()) return import_scene(import);  // (no fork: in this process)
+    Request head;
+    head.up_axis_given = import.up_axis.has_value();
+    head.cpu_seconds = limits_.cpu_seconds;
+    std::error_code ec;
+    const double size = static_cast<double>(std::filesystem::file_size(import.file, ec));
+    head.memory_bytes = limits_.memory_bytes + limits_.memory_per_file_byte * (ec ? 0.0 : size);
+    std::string request(reinterpret_cast<const char*>(&head), sizeof head);
+    request += import.file;
+    std::string answer;
+    if (!send_message(fd_, request) || !receive_message(fd_, answer, std::uint64_t(1) << 40)) {
+      const int status = reap();
+      if (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU)
+        fail(import, fmt::format("the importer (assimp) took more than {:.0f} s of CPU time on it", head.cpu_seconds),
+             "the file may be malformed, or far larger than a cell part needs: repair, re-export or simplify it");
+      if (WIFSIGNALED(status))
+        fail(import, fmt::format("the importer (assimp) crashed on it ({})", strsignal(WTERMSIG(status))),
+             "the file is malformed: repair or re-export it");
+      fail(import, "the importer (assimp) ended without an answer", "the file may be malformed: repair or re-export it");
     }
-    const std::uint64_t counts[2] = {r.skipped, r.bad};
-    write_all(fds[1], counts, sizeof counts);
-    write_vector(fds[1], std::vector<char>(r.error.begin(), r.error.end()));
-    write_vector(fds[1], r.mesh.vertices);
-    write_vector(fds[1], r.mesh.triangles);
+    Imported r;
+    std::uint64_t counts[3] = {0, 0, 0};
+    std::vector<char> error;
+    std::size_t at = sizeof counts;
+    const bool whole = answer.size() >= sizeof counts && (std::memcpy(counts, answer.data(), sizeof counts), true) &&
+                       read_vector(answer, at, error) && read_vector(answer, at, r.mesh.vertices) &&
+                       read_vector(answer, at, r.mesh.triangles) && at == answer.size();
+    if (!whole) fail(import, "the importer (assimp) answered in pieces", "the file may be malformed: repair or re-export it");
+    r.skipped = counts[0];
+    r.bad = counts[1];
+    if (counts[2] != 0)
+      fail(import, fmt::format("the importer (assimp) needed more than {:.3g} GB of memory for it", head.memory_bytes / 1e9),
+           "the file may be malformed (a count far beyond its contents), or far larger than a cell part needs: repair, re-export or simplify it");
+    r.error.assign(error.begin(), error.end());
+    return r;
+  }
+
+  void set_limits(const ImportLimits& limits) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    limits_ = limits;
+  }
+
+ private:
+  struct Request {
+    double cpu_seconds = 0.0, memory_bytes = 0.0;
+    bool up_axis_given = false;
+  };
+  ImporterProcess() = default;
+  ~ImporterProcess() {
+    if (pid_ >= 0) reap();  // (closing the socket ends the child's requests: it exits)
+  }
+
+  bool start() {
+    int fds[2];
+    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0) return false;
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+      ::close(fds[0]);
+      ::close(fds[1]);
+      return false;
+    }
+    if (pid == 0) serve(fds[1]);
     ::close(fds[1]);
+    pid_ = pid;
+    fd_ = fds[0];
+    return true;
+  }
+
+  [[noreturn]] static void serve(int fd) {
+    if (const int null = ::open("/dev/null", O_WRONLY); null >= 0) ::dup2(null, 2);
+    if (fd != 3) {
+      ::dup2(fd, 3);
+      fd = 3;
+    }
+    ::close_range(4, ~0U, 0);
+    std::string request;
+    while (receive_message(fd, request, 1 << 16) && request.size() >= sizeof(Request)) {
+      Request head;
+      std::memcpy(&head, request.data(), sizeof head);
+      MeshImport import;
+      if (head.up_axis_given) import.up_axis = UpAxis::kZ;  // (only whether it is given matters to import_scene)
+      import.file = request.substr(sizeof head);
+      limit(head);
+      Imported r;
+      try {
+        r = import_scene(import);
+      } catch (const std::bad_alloc&) {
+        r = Imported{};
+        r.out_of_memory = true;
+      } catch (const std::exception& e) {
+        r.error = e.what();
+      }
+      if (r.error.find("bad_alloc") != std::string::npos) r.out_of_memory = true;  // (assimp catches it and says so)
+      unlimit();
+      std::string answer;
+      const std::uint64_t counts[3] = {r.skipped, r.bad, r.out_of_memory ? 1u : 0u};
+      answer.append(reinterpret_cast<const char*>(counts), sizeof counts);
+      put_vector(answer, std::vector<char>(r.error.begin(), r.error.end()));
+      put_vector(answer, r.mesh.vertices);
+      put_vector(answer, r.mesh.triangles);
+      if (!send_message(fd, answer)) break;
+    }
     ::_exit(0);  // (no destructors, no exit handlers: the parent's state is not the child's to tear down)
   }
-  ::close(fds[1]);
-  std::string bytes;
-  char buffer[1 << 16];
-  for (;;) {
-    const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    bytes.append(buffer, static_cast<std::size_t>(n));
+
+  // the child's limits for one import: its CPU time so far plus the budget, its address space now plus
+  // the budget (not under AddressSanitizer)
+  static void limit(const Request& head) {
+    rusage used{};
+    ::getrusage(RUSAGE_SELF, &used);
+    const double cpu = static_cast<double>(used.ru_utime.tv_sec + used.ru_stime.tv_sec) + 1e-6 * static_cast<double>(used.ru_utime.tv_usec + used.ru_stime.tv_usec);
+    rlimit r{};
+    ::getrlimit(RLIMIT_CPU, &r);
+    r.rlim_cur = std::min<rlim_t>(r.rlim_max, static_cast<rlim_t>(std::ceil(cpu + head.cpu_seconds)));
+    ::setrlimit(RLIMIT_CPU, &r);
+#if !WEARPLACE_ADDRESS_SANITIZER
+    std::ifstream statm("/proc/self/statm");
+    double pages = 0.0;
+    if (statm >> pages) {
+      ::getrlimit(RLIMIT_AS, &r);
+      r.rlim_cur = std::min<rlim_t>(r.rlim_max, static_cast<rlim_t>(pages * static_cast<double>(::sysconf(_SC_PAGESIZE)) + head.memory_bytes));
+      ::setrlimit(RLIMIT_AS, &r);
+    }
+#endif
   }
-  ::close(fds[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  static void unlimit() {
+#if !WEARPLACE_ADDRESS_SANITIZER
+    rlimit r{};
+    ::getrlimit(RLIMIT_AS, &r);
+    r.rlim_cur = r.rlim_max;
+    ::setrlimit(RLIMIT_AS, &r);
+#endif
   }
-  if (WIFSIGNALED(status))
-    fail(import, fmt::format("the importer (assimp) crashed on it ({})", strsignal(WTERMSIG(status))),
-         "the file is malformed: repair or re-export it");
-  Imported r;
-  std::uint64_t counts[2] = {0, 0};
-  std::vector<char> error;
-  std::size_t at = sizeof counts;
-  const bool whole = WIFEXITED(status) && WEXITSTATUS(status) == 0 && bytes.size() >= sizeof counts &&
-                     (std::memcpy(counts, bytes.data(), sizeof counts), true) && read_vector(bytes, at, error) &&
-                     read_vector(bytes, at, r.mesh.vertices) && read_vector(bytes, at, r.mesh.triangles) && at == bytes.size();
-  if (!whole) fail(import, "the importer (assimp) ended without an answer", "the file may be malformed: repair or re-export it");
-  r.skipped = counts[0];
-  r.bad = counts[1];
-  r.error.assign(error.begin(), error.end());
-  return r;
-}
+
+  int reap() {
+    ::close(fd_);
+    int status = 0;
+    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
+    pid_ = -1;
+    fd_ = -1;
+    return status;
+  }
+
+  std::mutex mutex_;
+  ImportLimits limits_;
+  pid_t pid_ = -1;
+  int fd_ = -1;
+};
 
 }  // namespace
 
@@ -304,6 +444,8 @@ bool is_watertight(const TriangleMesh& mesh) {
   return true;
 }
 
+void set_import_limits(const ImportLimits& limits) { ImporterProcess::instance().set_limits(limits); }
+
 TriangleMesh load_mesh(const MeshImport& import, MeshInfo& info, Diagnostics& diagnostics) {
   const std::string ext = lower_extension(import.file);
   info.format = ext;
@@ -330,7 +472,7 @@ TriangleMesh load_mesh(const MeshImport& import, MeshInfo& info, Diagnostics& di
 
   if (ext == "ply") check_ply_header(import);
 
-  Imported imported = import_isolated(import);
+  Imported imported = ImporterProcess::instance().import(import);
   if (!imported.error.empty())
     fail(import, fmt::format("assimp could not read it: {}", imported.error), "check that the file is complete and of the format its extension says");
   TriangleMesh mesh = std::move(imported.mesh);

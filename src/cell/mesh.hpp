@@ -43,6 +43,16 @@ struct MeshInfo {
                                // direction (after merging equal vertices), so ray parity is sound
 };
 
+// What one import may take: assimp believes the counts a corrupt file declares and may allocate and loop
+// without end, so its child process runs under a CPU time and an address space limit (the latter not
+// under AddressSanitizer, whose shadow memory needs the address space). Past either, the file is refused.
+struct ImportLimits {
+  double cpu_seconds = 120.0;
+  double memory_bytes = 1.0 * (1ull << 30);  // beyond the child's size at the import's start ...
+  double memory_per_file_byte = 200.0;       // ... plus this much per byte of the file
+};
+void set_import_limits(const ImportLimits& limits);  // for every later import (tests and fuzzing take smaller ones)
+
 // Metres per unit for a `units` value ("m", "mm", "cm", "in"); nullopt for anything else.
 std::optional<double> parse_length_unit(const std::string& unit);
 

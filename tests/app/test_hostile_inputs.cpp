@@ -101,6 +101,16 @@ TEST(HostileInputs, AMeshThatCrashesTheImporterIsRefused) {
   EXPECT_EQ(r.err.find("ai_assert"), std::string::npos) << r.err;
 }
 
+// a DAE two bytes away from a good one (tests/data/meshes/count_bomb.dae, found by tests/fuzz) on which
+// assimp allocates without bound: the importer's memory limit refuses it in seconds (it took 2 minutes
+// and all the memory it could get)
+TEST(HostileInputs, AMeshThatWouldTakeAllTheMemoryIsRefused) {
+  TempDir dir("bomb");
+  write_text(dir.file("cell.yaml"), fmt::format("objects:\n  - {{name: x, mesh: {}}}\n", source_path("tests/data/meshes/count_bomb.dae")));
+  const testing::CommandResult r = bounded("cell " + dir.file("cell.yaml"));
+  expect_refused(r, "count_bomb.dae': the importer (assimp) needed more than 1.07 GB of memory for it");
+}
+
 // names and values far longer than any real one: refused, and cut in the message
 TEST(HostileInputs, VeryLongNamesAndValuesAreRefusedAndCutInTheMessage) {
   TempDir dir("long");

@@ -112,6 +112,45 @@ TEST(Mesh, BadFilesAreClearErrors) {
   EXPECT_NE(tiny.find("too small"), std::string::npos) << tiny;
 }
 
+// The importer's child process serves every import; when a file kills it (assimp aborts on a broken
+// 3MF zip), that file is refused and the next import forks a new child.
+TEST(Mesh, TheImporterOutlivesAFileThatKillsIt) {
+  MeshInfo info;
+  Diagnostics d;
+  const Eigen::AlignedBox3d before = load("box_m.obj", 1.0, std::nullopt, info, d).bounds();
+  for (int round = 0; round < 3; ++round) {
+    MeshImport broken;
+    broken.file = source_path("tests/data/meshes/broken_zip.3mf");
+    const std::string m = input_error_message([&] { load_mesh(broken, info, d); });
+    EXPECT_NE(m.find("the importer (assimp) crashed on it (Aborted)"), std::string::npos) << m;
+    const Eigen::AlignedBox3d after = load("box_m.obj", 1.0, std::nullopt, info, d).bounds();
+    EXPECT_TRUE(after.isApprox(before)) << round;
+    EXPECT_EQ(load("box_mm.stl", 0.001, std::nullopt, info, d).triangles.size(), 12u) << round;
+  }
+}
+
+// the importer's CPU limit: a file that keeps assimp busy is refused once its budget is spent (here 1 s,
+// with the memory limit out of the way)
+TEST(Mesh, AnImportPastItsCpuTimeIsRefused) {
+  ImportLimits limits;
+  limits.cpu_seconds = 1.0;
+  limits.memory_bytes = 64e9;
+  set_import_limits(limits);
+  MeshImport bomb;
+  bomb.file = source_path("tests/data/meshes/count_bomb.dae");
+  MeshInfo info;
+  Diagnostics d;
+  const std::string m = input_error_message([&] { load_mesh(bomb, info, d); });
+  set_import_limits(ImportLimits{});
+#if defined(__SANITIZE_ADDRESS__)
+  // (under AddressSanitizer there is no address space limit, and its allocator may abort the child first)
+  EXPECT_TRUE(m.find("took more than 1 s of CPU time on it") != std::string::npos || m.find("crashed on it") != std::string::npos) << m;
+#else
+  EXPECT_NE(m.find("the importer (assimp) took more than 1 s of CPU time on it"), std::string::npos) << m;
+#endif
+  EXPECT_EQ(load("box_m.obj", 1.0, std::nullopt, info, d).triangles.size(), 12u);
+}
+
 TEST(Mesh, DegenerateTrianglesAreDroppedAndCounted) {
   TempDir dir("mesh");
   write_text(dir.file("deg.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nf 1 2 3\nf 1 2 4\nf 1 1 3\n");

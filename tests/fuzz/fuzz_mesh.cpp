@@ -3,6 +3,15 @@
 #include "cell/mesh.hpp"
 #include "fuzz_support.hpp"
 
+// a file that keeps the importer busy is refused after 2 s of its CPU time (the default, 120 s, would make
+// every such input a hang of the harness's 10 s)
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  wearplace::ImportLimits limits;
+  limits.cpu_seconds = 2.0;
+  wearplace::set_import_limits(limits);
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace wearplace;
   if (size == 0) return 0;

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Writes the test meshes of tests/cell: one box, 0.4 x 0.3 x 0.2 m from (0.1, 0.2, 0.3) m in the cell
 frame (z up), in several formats, units and up axes. Rerun to regenerate; the outputs are committed. (broken_zip.3mf
-is not made here: tests/fuzz made it from box_mm.3mf, a zip entry that fails its checksum.)"""
+is not made here: tests/fuzz made it from box_mm.3mf, a zip entry that fails its checksum; nor is
+count_bomb.dae, which tests/fuzz made from box_m_yup.dae: two bytes changed, and assimp allocates
+without bound on it.)"""
 import base64, struct, zipfile
 
 LO = (0.1, 0.2, 0.3)
