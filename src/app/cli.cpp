@@ -255,6 +255,9 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   inspect_cmd->add_option("--mounting", inspect.mounting, "One of the study's mountings (default its first)")->type_name("NAME");
   CLI::Option* yaw_option = inspect_cmd->add_option("--yaw", inspect_yaw, "One of the study's yaws, degrees (default its first)")->type_name("DEG");
   inspect_cmd->add_option("--branch", inspect.branch, "IK branch (LUF ...; default: the best valid one)")->type_name("BRANCH");
+  double inspect_roll = 0.0;
+  CLI::Option* roll_option =
+      inspect_cmd->add_option("--roll", inspect_roll, "A free tool roll's angle, degrees (default: its best sample)")->type_name("DEG");
 
   Diagnostics diagnostics;
   try {
@@ -326,6 +329,7 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
     if (inspect_cmd->parsed()) {
       inspect.at = parse_vector3(at_text, "--at");
       if (yaw_option->count() > 0) inspect.yaw_deg = inspect_yaw;
+      if (roll_option->count() > 0) inspect.roll_deg = inspect_roll;
       const int code = run_inspect(inspect, out, err, diagnostics);
       print_diagnostics(diagnostics, err);
       return code;

@@ -45,6 +45,13 @@ int run_inspect(const InspectRequest& request, std::ostream& out, std::ostream& 
   }
   const std::unique_ptr<PreparedProblem> problem = prepare_problem(study);
   diagnostics.append(problem->diagnostics);
+  if (request.roll_deg) {
+    if (!problem->rolls.free)
+      throw InputError(Problem{{"", 0, 0, "--roll"}, "the study's tool has no free roll", "give robot.tool.roll: {free: true} in the study, or leave --roll out"});
+    if (!std::isfinite(*request.roll_deg) || std::abs(*request.roll_deg) > 720)
+      throw InputError(Problem{{"", 0, 0, "--roll"}, fmt::format("roll {} deg is not an angle within two turns", *request.roll_deg), "e.g. --roll 30"});
+    c.roll = *request.roll_deg * M_PI / 180.0;
+  }
   if (!request.branch.empty())
     if (std::optional<Problem> wrong = branch_name_problem(*problem, request.branch, {"", 0, 0, "--branch"})) throw InputError(std::move(*wrong));
   EvaluationScratch scratch(*problem);
@@ -55,9 +62,11 @@ int run_inspect(const InspectRequest& request, std::ostream& out, std::ostream& 
     out << series_csv(series, problem->model.dof()) << std::flush;
     std::string w;
     for (int j = 0; j < b.wear.w.size(); ++j) w += fmt::format("{}{:.4g}", j ? ", " : "", b.wear.w[j]);
-    summary << fmt::format("{} at ({:.4f}, {:.4f}, {:.4f}) m: valid, branch {}, ff {:.6g}, A {:.6g}, sigma {:.6g}, w = ({}) s, "
+    summary << fmt::format("{} at ({:.4f}, {:.4f}, {:.4f}) m: valid, branch {}{}, ff {:.6g}, A {:.6g}, sigma {:.6g}, w = ({}) s, "
                            "energy {:.4g} J (dynamics at every sample)\n",
-                           request.trajectory, c.p.x(), c.p.y(), c.p.z(), b.name, b.wear.ff, b.wear.A, b.wear.sigma, w, b.wear.energy);
+                           request.trajectory, c.p.x(), c.p.y(), c.p.z(), b.name,
+                           problem->rolls.free ? fmt::format(", tool roll {:.4g} deg", o.roll * 180 / M_PI) : std::string(), b.wear.ff, b.wear.A,
+                           b.wear.sigma, w, b.wear.energy);
     return 0;
   }
   const BranchOutcome* b = o.chosen();

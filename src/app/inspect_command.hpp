@@ -18,6 +18,7 @@ struct InspectRequest {
   std::string mounting;           // a name from the study's mountings; default its first
   std::optional<double> yaw_deg;  // one of the study's yaws; default its first
   std::string branch;             // default: the policy branch
+  std::optional<double> roll_deg; // a free tool roll's angle; default its best sample
 };
 
 // Returns the exit code: 0 when the candidate is valid, 3 when it is rejected (the summary says why).

@@ -59,8 +59,9 @@ std::string location_text(const LocationSummary& l) {
 std::string refined_text(const Statistics& s) {
   if (!s.refined) return {};
   const RefinedStart& b = s.refined->refined();
-  return fmt::format("    refined past the grid: ff {:.4g} ({:.1f} % below the grid's best) at ({:.4f}, {:.4f}, {:.4f}) m{}{}\n", b.wear.ff,
+  return fmt::format("    refined past the grid: ff {:.4g} ({:.1f} % below the grid's best) at ({:.4f}, {:.4f}, {:.4f}) m{}{}{}\n", b.wear.ff,
                      improvement_pct(b.wear.ff, s.refined->grid_ff()), b.at.p.x(), b.at.p.y(), b.at.p.z(), b.branch.empty() ? "" : " " + b.branch,
+                     std::isfinite(b.at.roll) ? fmt::format(", tool roll {:.4g} deg", b.at.roll * 180 / M_PI) : std::string(),
                      b.budget_spent ? ", stopped on its evaluation budget" : "");
 }
 
@@ -184,8 +185,9 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
       out << fmt::format("  {}: no valid location ({} screened out by reach)\n", s.name, s.screened);
       continue;
     }
-    out << fmt::format("  {}: {} valid, best ff {:.4g} at {} {}, imp_WB {:.1f} %, imp_AB {:.1f} %\n", s.name, s.valid,
-                       s.best->record->wear.ff, location_text(*s.best), s.best->branch, s.imp_WB_pct, s.imp_AB_pct);
+    out << fmt::format("  {}: {} valid, best ff {:.4g} at {} {}{}, imp_WB {:.1f} %, imp_AB {:.1f} %\n", s.name, s.valid,
+                       s.best->record->wear.ff, location_text(*s.best), s.best->branch,
+                       p.rolls.free ? fmt::format(", tool roll {:.4g} deg", s.best->record->roll * 180 / M_PI) : std::string(), s.imp_WB_pct, s.imp_AB_pct);
     out << refined_text(s);
     if (s.reference_record) {
       if (s.imp_reference_pct)

@@ -150,6 +150,12 @@ std::unique_ptr<PreparedProblem> prepare_problem(const StudySpec& study, const s
   p.screen = make_reach_screen(p.model);
   const ToolFrames tool = tool_frames(p.model);
   p.X_TipTcp = tool.X_TipTool0 * study.tool.X_Tool0Tcp;
+  if (study.tool.roll.free) {
+    p.rolls.free = true;
+    p.rolls.angles.clear();
+    for (int k = 0; k < study.tool.roll.samples; ++k) p.rolls.angles.push_back(2.0 * M_PI * k / study.tool.roll.samples);
+    p.rolls.tip_on_axis = p.X_TipTcp.inverse().translation().head<2>().norm() < 1e-12;
+  }
 
   check_stop();
   PreparedTrajectories prepared = prepare_trajectories(study, p.X_TipTcp, p.diagnostics);
@@ -182,6 +188,13 @@ void check_search_size(const PreparedProblem& p, bool force) {
                              fmt::format("{} candidates ({} grid points x {} mountings x {} yaws) is more than the limit of {}", n,
                                          p.grid.points.size(), search.mountings.size(), search.yaw.size(), search.max_candidates),
                              "raise search.spacing, shrink search.region, or pass --force to run"});
+}
+
+Pose rolled_tcp(const PreparedProblem& problem, double angle) {
+  if (angle == 0.0) return problem.X_TipTcp;
+  Pose X = problem.X_TipTcp;
+  X.linear() = X.linear() * Eigen::AngleAxisd(-angle, Vector3::UnitZ()).toRotationMatrix();
+  return X;
 }
 
 Pose candidate_pose(const PreparedProblem& problem, const Candidate& c) {

@@ -5,6 +5,7 @@
 // split; each thread's data is the search's EvaluationScratch).
 
 #include <atomic>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -33,12 +34,23 @@ struct ArmVariant {
   void expand(const JointVector& q6, double fill, JointVector& q) const;
 };
 
+// A round tool's free roll (robot.tool.roll): the sampled angles, each a tool offset of its own,
+// X_TipTcp Rz(-angle) (its TCP frame turned by the angle about the path's z axis). The path's samples
+// are every roll's; so is the reach screen when the tip lies on the TCP's z axis. A process wrench stays
+// in the path's frame: it does not turn with the tool.
+struct ToolRolls {
+  std::vector<double> angles{0.0};  // rad, from 0 over a turn; {0} when the roll is not free
+  bool free = false;
+  bool tip_on_axis = true;
+};
+
 struct PreparedProblem {
   StudySpec study;
   RobotModel model;              // the whole arm: dynamics, limits, collisions and results have all its joints
   std::vector<ArmVariant> arms;  // one per free value of a 7-axis arm; one for a 6-axis arm
   ReachScreen screen;            // of the whole arm: it holds for every variant
   Pose X_TipTcp = Pose::Identity();
+  ToolRolls rolls;
   std::vector<PreparedTrajectory> trajectories;
   std::vector<PreparedGroup> groups;
   std::vector<std::unique_ptr<DynamicsModel>> dynamics;  // per (mounting, yaw): gravity in the base frame
@@ -72,7 +84,15 @@ struct Candidate {
   Vector3 p = Vector3::Zero();
   int mounting = 0;
   int yaw = 0;      // index into study.search.yaw
+  double roll = NAN;  // a free roll's angle (rad); NaN: every sampled angle, the best kept (ignored without a free roll)
 };
+
+// The roll of a candidate's evaluation at one angle: 0 without a free roll.
+inline double roll_angle(const PreparedProblem& problem, const Candidate& c) {
+  return problem.rolls.free && std::isfinite(c.roll) ? c.roll : 0.0;
+}
+// The tool offset at a roll angle: X_TipTcp Rz(-angle).
+Pose rolled_tcp(const PreparedProblem& problem, double angle);
 
 // The base pose of a candidate.
 Pose candidate_pose(const PreparedProblem& problem, const Candidate& candidate);

@@ -97,6 +97,7 @@ std::string refined_text(const Json& r) {
       r["optimiser"].str(), fpos(start.x()), fpos(start.y()), fpos(start.z()), r["starts"].size(), r["evaluations"].integer(),
       r["budget_spent"].boolean() ? "; it stopped on its evaluation budget, and its best valid point is the one given" : "", fpos4(p.x()),
       fpos4(p.y()), fpos4(p.z()), fnum(ff), fpct(r["improvement_over_grid_pct"].number()));
+  if (r.has("roll_rad")) s += fmt::format("The tool's roll there: {} deg. ", deg(r["roll_rad"].number()));
   s += fmt::format("Misplaced by up to one grid step ({} m), {} of {} sampled points are not valid and ff ranges from {} to {} s (up to +{:.0f} %). ",
                    fnum(t["radius_m"].number()), t["invalid_points"].integer(), t["points"].integer(), fnum(t["ff_min"].number()),
                    fnum(t["ff_max"].number()), 100.0 * (t["ff_max"].number() / ff - 1.0));

@@ -252,7 +252,7 @@ void ReportSections::trajectory_table(Data& d) const {
       row.set("bz", fpos(p.z()));
       row.set("bmounting", b["mounting"].str());
       row.set("byaw", deg(b["yaw_rad"].number()));
-      row.set("bbranch", b["branch"].str());
+      row.set("bbranch", b.has("roll_rad") ? fmt::format("{}, tool roll {} deg", b["branch"].str(), deg(b["roll_rad"].number())) : b["branch"].str());
       row.set("ff_best", fnum(b["ff"].number()));
       if (b.has("refined")) {
         const Json& r = b["refined"];

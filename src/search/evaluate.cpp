@@ -97,12 +97,17 @@ void evaluate_branch_dynamics(const PreparedProblem& problem, const PreparedTraj
     return false;
   };
 
+  // a process wrench stays in the path's frame: in the rolled tool's TCP frame it turns by -roll
+  const double roll = roll_angle(problem, candidate);
+  const Matrix3 R_roll = Eigen::AngleAxisd(-roll, Vector3::UnitZ()).toRotationMatrix();
+  auto wrench_at = [&](const Wrench& w) { return roll == 0.0 ? w : Wrench{R_roll * w.force, R_roll * w.torque}; };
+
   if (series) {
     // exact dynamics at every sample
     VectorX tau(n);
     for (std::size_t d = 0; d < b.q.size(); ++d) {
       const JointVector qd = b.qd(d, timing), qdd = b.qdd(d, timing);
-      calc_inverse_dynamics(model, data, b.q[d], qd, qdd, tau, traj.wrench[d]);
+      calc_inverse_dynamics(model, data, b.q[d], qd, qdd, tau, wrench_at(traj.wrench[d]));
       if (!within_limits(tau, d)) return;
       series->t.push_back(timing.t[d]);
       series->q.push_back(b.q[d]);
@@ -159,7 +164,7 @@ void evaluate_branch_dynamics(const PreparedProblem& problem, const PreparedTraj
         if (gw.size() < M) gw.resize(M, JointVector::Zero(n));
         gw[c] = terms.g[c];
         if (!other.wrench[d].is_zero()) {
-          calc_wrench_term(model, data, other.wrench[d], w);
+          calc_wrench_term(model, data, wrench_at(other.wrench[d]), w);
           gw[c] += w;
         }
       }
@@ -338,11 +343,18 @@ void expand_branch(const ArmVariant& arm, const SharedBranchResult& b, SharedBra
   expand_all(b.ddq, 0.0, out.ddq);
 }
 
-// Evaluates the trajectories `members` (places in the group) of group `g` together; out[i] for members[i].
-void evaluate_members(const PreparedProblem& problem, const Candidate& candidate, std::size_t g,
+// Evaluates the trajectories `members` (places in the group) of group `g` together at the roll of
+// `candidate` (roll_angle); out[i] for members[i].
+void evaluate_at_roll(const PreparedProblem& problem, const Candidate& candidate, std::size_t g,
                       const std::vector<std::size_t>& members, EvaluationScratch& scratch, Series* series,
                       const std::string& branch_name, std::vector<Outcome>& out) {
   const PreparedGroup& group = problem.groups[g];
+  const double roll = roll_angle(problem, candidate);
+  const Pose X_TipTcp = rolled_tcp(problem, roll);
+  // the reach screen's point: the tip's origin, the same for every roll when it lies on the TCP's z axis
+  const bool own_tip_points = roll != 0.0 && !problem.rolls.tip_on_axis;
+  const Vector3 p_TcpTip = X_TipTcp.inverse().translation();
+  auto p_CTip = [&](std::size_t k) { return own_tip_points ? Vector3(group.X_CT[k] * p_TcpTip) : group.p_CTip[k]; };
   const Pose X_CB = candidate_pose(problem, candidate);
   const Pose X_BC = X_CB.inverse();
   const Matrix3 R_BC = X_BC.linear();
@@ -359,7 +371,7 @@ void evaluate_members(const PreparedProblem& problem, const Candidate& candidate
   // reach screen: the bounding sphere of the path decides most candidates at once
   std::optional<StageTimer> timer(std::in_place, scratch.seconds.screen);
   const Vector3 p_O1 = problem.screen.p_BaseO1;
-  const double tcp_offset = problem.X_TipTcp.translation().norm();
+  const double tcp_offset = X_TipTcp.translation().norm();
   const double centre_distance = (X_BC * group.centre - p_O1).norm();
   if (centre_distance - group.radius - tcp_offset > problem.screen.reach) {
     screened(0);
@@ -369,7 +381,7 @@ void evaluate_members(const PreparedProblem& problem, const Candidate& candidate
   const std::size_t N = group.s.size();
   if (!surely_inside)
     for (std::size_t k = 0; k < N; ++k)
-      if (!problem.screen.passes(Vector3(X_BC * group.p_CTip[k]))) {
+      if (!problem.screen.passes(Vector3(X_BC * p_CTip(k)))) {
         screened(k);
         return;
       }
@@ -386,7 +398,7 @@ void evaluate_members(const PreparedProblem& problem, const Candidate& candidate
   // most candidates that pass the screen have no solution at the first sample: the rest of the path is
   // not needed for them (the tracker would find no branch to follow)
   const auto starts = [&](const ArmVariant& arm) {
-    return has_first_solution(arm.model, arm.ur, problem.X_TipTcp, points[0].X_BaseTcp, scratch.tracker, arm.wrist_form());
+    return has_first_solution(arm.model, arm.ur, X_TipTcp, points[0].X_BaseTcp, scratch.tracker, arm.wrist_form());
   };
   if (std::none_of(problem.arms.begin(), problem.arms.end(), starts)) {
     for (std::size_t i = 0; i < members.size(); ++i) {
@@ -459,7 +471,7 @@ void evaluate_members(const PreparedProblem& problem, const Candidate& candidate
       clearance->offset = tracked;
     }
     // q'' is used only at the dynamics samples, but everywhere for a series (its dynamics at every sample)
-    TrackRequest request{arm.model, arm.ur, problem.X_TipTcp, points, timings, problem.checks};
+    TrackRequest request{arm.model, arm.ur, X_TipTcp, points, timings, problem.checks};
     request.extra = clearance ? &*clearance : nullptr;
     request.source = &source;
     request.solved_ddq = series ? nullptr : &group.at_dynamics_sample;
@@ -482,17 +494,54 @@ void evaluate_members(const PreparedProblem& problem, const Candidate& candidate
   for (BranchDynamicsTerms& terms : scratch.terms) terms.reset();
   for (std::size_t i = 0; i < members.size(); ++i)
     finish_outcome(problem, candidate, group.trajectories[members[i]], i, scratch, series, branch_name, out[i]);
+  for (Outcome& o : out) o.roll = roll;
+}
+
+// a's outcome beats b's: valid against invalid, a lower ff, or further along the path (ties: b, the earlier roll)
+bool better_roll(const Outcome& a, const Outcome& b) {
+  const bool va = a.status == Rejection::kValid, vb = b.status == Rejection::kValid;
+  if (va != vb) return va;
+  if (va) return a.chosen()->wear.ff < b.chosen()->wear.ff;
+  return a.failed_sample > b.failed_sample;
+}
+
+// The members at the candidate's roll, or with a free roll and none given, at every sampled roll, each
+// member keeping its best (a trajectory picks its own roll as it picks its branch).
+void evaluate_members(const PreparedProblem& problem, const Candidate& candidate, std::size_t g,
+                      const std::vector<std::size_t>& members, EvaluationScratch& scratch, Series* series,
+                      const std::string& branch_name, std::vector<Outcome>& out) {
+  if (!problem.rolls.free || std::isfinite(candidate.roll)) {
+    evaluate_at_roll(problem, candidate, g, members, scratch, series, branch_name, out);
+    return;
+  }
+  Candidate at = candidate;
+  std::vector<Outcome> rolled;
+  for (std::size_t k = 0; k < problem.rolls.angles.size(); ++k) {
+    at.roll = problem.rolls.angles[k];
+    evaluate_at_roll(problem, at, g, members, scratch, series, branch_name, k == 0 ? out : rolled);
+    if (k == 0) {
+      // screened out at one roll, screened out at all when the screen's point does not turn
+      if (problem.rolls.tip_on_axis && std::all_of(out.begin(), out.end(), [](const Outcome& o) { return o.screened; })) return;
+      continue;
+    }
+    for (std::size_t i = 0; i < out.size(); ++i)
+      if (better_roll(rolled[i], out[i])) out[i] = std::move(rolled[i]);
+  }
 }
 
 }  // namespace
 
 Outcome evaluate_candidate(const PreparedProblem& problem, const Candidate& candidate, std::size_t trajectory,
                            EvaluationScratch& scratch, Series* series, const std::string& branch_name) {
-  if (series && branch_name.empty()) {
-    // the series of the policy branch: find it first, then follow only that branch with the series
-    const Outcome first = evaluate_candidate(problem, candidate, trajectory, scratch);
+  const bool roll_open = problem.rolls.free && !std::isfinite(candidate.roll);
+  if (series && (branch_name.empty() || roll_open)) {
+    // the series of the policy branch (at its best roll): find it first, then follow only that branch
+    // at that roll with the series
+    const Outcome first = evaluate_candidate(problem, candidate, trajectory, scratch, nullptr, branch_name);
     if (first.status != Rejection::kValid) return first;
-    return evaluate_candidate(problem, candidate, trajectory, scratch, series, first.chosen()->name);
+    Candidate at = candidate;
+    at.roll = first.roll;
+    return evaluate_candidate(problem, at, trajectory, scratch, series, first.chosen()->name);
   }
   // the trajectory alone in its group: the same result as with the others (each timing's result is
   // what following it alone gives)

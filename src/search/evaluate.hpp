@@ -100,6 +100,7 @@ struct Outcome {
   int failed_sample = -1;
   double failed_time = 0.0;
   bool screened = false;                 // rejected by the reach screen (no IK tried)
+  double roll = 0.0;                     // the tool's roll (rad) of this outcome: the best of a free roll's samples
   std::vector<BranchOutcome> branches;
   const BranchOutcome* chosen() const { return branch >= 0 ? &branches[static_cast<std::size_t>(branch)] : nullptr; }
 };

@@ -85,14 +85,22 @@ class Objective {
   std::vector<double> weights_;
 };
 
-// Where one start may move: the cell of grid points around it within the region, in grid steps.
+// Where one start may move: the cell of grid points around it within the region, in grid steps, and a
+// free roll's angle (axis 3) within a roll sample either way, in roll samples.
 struct StartBox {
   std::vector<int> axes;          // the axes the optimiser moves (not z in a 2-D search)
-  std::vector<double> lo, hi;     // per moved axis, in grid steps from the start
+  std::vector<double> lo, hi;     // per moved axis, in grid steps (roll samples) from the start
 };
+constexpr int kRollAxis = 3;
 
-StartBox start_box(const PreparedProblem& p, const Vector3& start) {
+StartBox start_box(const PreparedProblem& p, const Candidate& start_candidate) {
+  const Vector3& start = start_candidate.p;
   StartBox b;
+  if (std::isfinite(start_candidate.roll) && p.rolls.free) {
+    b.axes.push_back(kRollAxis);
+    b.lo.push_back(-1.0);
+    b.hi.push_back(1.0);
+  }
   const double h = p.grid.spacing;
   for (int k = 0; k < 3; ++k) {
     if (k == 2 && p.study.search.height) continue;
@@ -113,7 +121,7 @@ class LocalSearch {
  public:
   LocalSearch(const PreparedProblem& p, const Objective& objective, const Candidate& start, EvaluationScratch& scratch,
               const std::atomic<bool>* stop)
-      : p_(p), objective_(objective), start_(start), scratch_(scratch), stop_(stop), box_(start_box(p, start.p)) {}
+      : p_(p), objective_(objective), start_(start), scratch_(scratch), stop_(stop), box_(start_box(p, start)) {}
 
   RefinedStart run(RefinedStart best, std::optional<Record>& record) {
     best_ = std::move(best);
@@ -150,7 +158,10 @@ class LocalSearch {
     has_last_ = true;
     Candidate c = start_;
     c.point = -1;
-    for (std::size_t i = 0; i < box_.axes.size(); ++i) c.p[box_.axes[i]] = start_.p[box_.axes[i]] + x[i] * p_.grid.spacing;
+    for (std::size_t i = 0; i < box_.axes.size(); ++i) {
+      if (box_.axes[i] == kRollAxis) c.roll = start_.roll + x[i] * roll_step();
+      else c.p[box_.axes[i]] = start_.p[box_.axes[i]] + x[i] * p_.grid.spacing;
+    }
     ++best_.evaluations;
     last_ = PointValue{};
     if (!admits(p_.study.search, p_.grid, c.p)) return last_;  // (a keep-out box or outside the polygon: nothing followed)
@@ -186,6 +197,7 @@ class LocalSearch {
     return guarded(self, [&](LocalSearch& s) { return s.value(x).path_left; });
   }
   double start_ff_() const { return best_.start_ff; }
+  double roll_step() const { return 2.0 * M_PI / static_cast<double>(p_.rolls.angles.size()); }
 
   const PreparedProblem& p_;
   const Objective& objective_;
@@ -308,7 +320,11 @@ void refine_results(SearchResults& r, const SearchOptions& options) {
             s.record = rec;
           }
           first.start_ff = first.wear.ff;
-          LocalSearch search(p, job.objective, r.candidate(s.start), *scratch.local(), options.stop);
+          // a trajectory's start at its best sampled roll, refined with the position; the task's trajectories
+          // each take their best sample at every point
+          Candidate start = r.candidate(s.start);
+          if (job.trajectory && p.rolls.free) start.roll = r.record(s.start, *job.trajectory).roll;
+          LocalSearch search(p, job.objective, start, *scratch.local(), options.stop);
           std::optional<Record> refined_record;
           s.out = search.run(first, refined_record);
           if (refined_record) s.record = refined_record;

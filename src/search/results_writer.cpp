@@ -37,6 +37,7 @@ void write_refinement(io::JsonWriter& j, const PreparedProblem& p, const Refinem
   j.field("mounting", p.study.search.mountings[static_cast<std::size_t>(b.at.mounting)].name);
   j.field("yaw_rad", p.study.search.yaw[static_cast<std::size_t>(b.at.yaw)]);
   if (!task) j.field("branch", b.branch);
+  if (!task && p.rolls.free) j.field("roll_rad", b.at.roll);
   write_wear(j, b.wear, !task);
   if (ref.record) j.field("min_clearance_m", ref.record->min_clearance).field("min_singularity", ref.record->min_singularity);
   j.field("improvement_over_grid_pct", improvement_pct(b.wear.ff, ref.grid_ff()));
@@ -76,6 +77,7 @@ void write_location(io::JsonWriter& j, const LocationSummary& l, bool task, cons
     write_wear(j, l.wear, false);
   } else if (l.record) {
     j.field("branch", l.record->branch);
+    if (p && p->rolls.free) j.field("roll_rad", l.record->roll);
     write_wear(j, l.record->wear, true);
     j.field("min_clearance_m", l.record->min_clearance).field("min_singularity", l.record->min_singularity);
   }
@@ -89,7 +91,7 @@ void write_statistics(io::JsonWriter& j, const PreparedProblem& p, const Statist
   if (s.best) write_location(j, *s.best, task, &p, s.refined ? &*s.refined : nullptr);
   else j.null();
   j.key("worst");
-  if (s.worst) write_location(j, *s.worst, task);
+  if (s.worst) write_location(j, *s.worst, task, &p);
   else j.null();
   if (s.valid > 0) {
     j.field("ff_mean", s.ff_mean).field("imp_WB_pct", s.imp_WB_pct).field("imp_AB_pct", s.imp_AB_pct);
@@ -97,7 +99,7 @@ void write_statistics(io::JsonWriter& j, const PreparedProblem& p, const Statist
     j.key("ff_mean").null().key("imp_WB_pct").null().key("imp_AB_pct").null();
   }
   j.key("quantile_locations").begin_array();
-  for (const LocationSummary& q : s.quantiles) write_location(j, q, task);
+  for (const LocationSummary& q : s.quantiles) write_location(j, q, task, &p);
   j.end_array();
   j.key("robustness").begin_object();
   j.field("neighbours", s.robustness.neighbours).field("invalid_neighbours", s.robustness.invalid);
@@ -160,6 +162,10 @@ std::string results_json(const SearchResults& r) {
   j.key("tcp_xyz_m").values({tcp.x(), tcp.y(), tcp.z()});
   j.field("mass_kg", study.tool.mass);
   j.field("capsules", study.tool.capsules.size());
+  if (p.rolls.free) {
+    j.key("roll").begin_object().field("free", true).field("samples", static_cast<long>(p.rolls.angles.size()));
+    j.field("tip_on_axis", p.rolls.tip_on_axis).end_object();
+  }
   j.end_object();
   j.end_object();
 
@@ -243,6 +249,7 @@ std::string results_json(const SearchResults& r) {
       j.field("status", to_string(s.reference_record->status));
       if (s.reference_record->status == Rejection::kValid) {
         j.field("branch", s.reference_record->branch);
+        if (p.rolls.free) j.field("roll_rad", s.reference_record->roll);
         write_wear(j, s.reference_record->wear, true);
       } else {
         j.field("first_failing_time_s", s.reference_record->failed_time).field("detail", s.reference_record->detail);
@@ -272,7 +279,9 @@ std::string candidates_csv(const SearchResults& r) {
   const int n = p.model.dof();
   std::string out = "trajectory,candidate,x,y,z,mounting,yaw_rad,branch,status,first_failing_time_s,ff,A,sigma";
   for (int j = 1; j <= n; ++j) out += fmt::format(",w{}", j);
-  out += ",energy_J,peak_tau_ratio,peak_omega_ratio,min_clearance_m,min_singularity,valid_branches\n";
+  out += ",energy_J,peak_tau_ratio,peak_omega_ratio,min_clearance_m,min_singularity,valid_branches";
+  out += p.rolls.free ? ",roll_rad\n" : "\n";  // (a free roll's: its best sample, or the furthest one's)
+  const std::string end_of_row = "\n";
   const long N = static_cast<long>(p.candidate_count());
   for (std::size_t t = 0; t < p.trajectories.size(); ++t)
     for (long c = 0; c < N; ++c) {
@@ -285,14 +294,16 @@ std::string candidates_csv(const SearchResults& r) {
       if (rec.status == Rejection::kValid) {
         out += fmt::format(",{},{},{}", rec.wear.ff, rec.wear.A, rec.wear.sigma);
         for (int j = 0; j < n; ++j) out += fmt::format(",{}", rec.wear.w[j]);
-        out += fmt::format(",{},{},{},{},{},{}\n", rec.wear.energy, rec.wear.peak_tau_ratio.maxCoeff(), rec.wear.peak_omega_ratio.maxCoeff(),
+        out += fmt::format(",{},{},{},{},{},{}", rec.wear.energy, rec.wear.peak_tau_ratio.maxCoeff(), rec.wear.peak_omega_ratio.maxCoeff(),
                            std::isfinite(rec.min_clearance) ? fmt::format("{}", rec.min_clearance) : std::string(),
                            rec.min_singularity, rec.valid_branches);
       } else {
         out += fmt::format("{},,,,", rec.failed_time);
         for (int j = 0; j < n; ++j) out += ",";
-        out += fmt::format(",,,,{},{}\n", rec.min_singularity, rec.valid_branches);
+        out += fmt::format(",,,,{},{}", rec.min_singularity, rec.valid_branches);
       }
+      if (p.rolls.free) out += fmt::format(",{}", rec.roll);
+      out += end_of_row;
     }
   return out;
 }

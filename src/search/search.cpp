@@ -104,6 +104,7 @@ Record make_record(const Outcome& o) {
   r.screened = o.screened;
   r.failed_sample = o.failed_sample;
   r.failed_time = o.failed_time;
+  r.roll = o.roll;
   for (const BranchOutcome& b : o.branches) r.valid_branches += b.status == Rejection::kValid;
   if (const BranchOutcome* b = o.chosen()) {
     r.branch = b->name;

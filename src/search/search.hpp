@@ -28,6 +28,7 @@ struct Record {
   double min_clearance = 0.0;
   double min_singularity = 0.0;
   int valid_branches = 0;
+  double roll = 0.0;          // the tool's roll (rad): a free roll's best sample (valid) or the furthest
 };
 
 struct SearchOptions {

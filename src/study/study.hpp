@@ -20,7 +20,15 @@ struct ToolSpec {
   Matrix3 inertia = Matrix3::Zero();   // about the COM, tool0 axes (kg m^2)
   std::vector<Capsule> capsules;       // in tool0
   SourceLocation where;                // robot.tool (its inertia's key when given), for messages
+  // a round tool's free roll (robot.tool.roll): the TCP frame may turn about its z axis by a constant
+  // angle per trajectory and location, sampled at `samples` angles over a turn
+  struct Roll {
+    bool free = false;
+    int samples = 12;
+    SourceLocation where;
+  } roll;
 };
+inline constexpr int kMaxRollSamples = 72;
 
 struct ProcessWrench {
   std::vector<int> segments;  // 0-based segment indices of the path it acts on; empty: the whole path

@@ -139,7 +139,7 @@ void read_robot(const YamlNode& node, StudySpec& s) {
     }
   }
   if (const auto tool = node.find("tool")) {
-    tool->check_keys({"tcp_xyz", "tcp_rpy_deg", "mass", "com", "inertia", "capsules"});
+    tool->check_keys({"tcp_xyz", "tcp_rpy_deg", "mass", "com", "inertia", "capsules", "roll"});
     ToolSpec& t = s.tool;
     t.X_Tool0Tcp.translation() = tool->get_vector3("tcp_xyz", Vector3::Zero());
     if (const auto rpy = tool->find("tcp_rpy_deg")) t.X_Tool0Tcp.linear() = rotation_from_rpy(rpy->as_vector3());
@@ -163,6 +163,17 @@ void read_robot(const YamlNode& node, StudySpec& s) {
         cap.b = c.get_vector3("to", cap.a);
         cap.radius = positive(c.at("radius"), "metres");
         t.capsules.push_back(cap);
+      }
+    }
+    if (const auto roll = tool->find("roll")) {
+      roll->check_keys({"free", "samples"});
+      t.roll.where = roll->location();
+      t.roll.free = roll->get_bool("free", false);
+      if (const auto n = roll->find("samples")) {
+        const long v = n->as_int();
+        if (v < 2 || v > kMaxRollSamples)
+          n->fail(fmt::format("samples {} is not a count from 2 to {}", v, kMaxRollSamples), "e.g. 12 (every 30 degrees)");
+        t.roll.samples = static_cast<int>(v);
       }
     }
   }

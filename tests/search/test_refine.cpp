@@ -261,3 +261,89 @@ TEST(StudyFile, RefineKeysAreCheckedAtTheirLine) {
 
 }  // namespace
 }  // namespace wearplace
+
+namespace wearplace {
+namespace {
+
+// path A with a tool whose mass sits off its axis, so that its roll matters; `tool_extra` adds keys
+StudySpec roll_study(const std::string& tool_extra) {
+  return parse_study(fmt::format(R"(name: roll test
+robot:
+  urdf: ur3
+  tool: {{tcp_xyz: [0, 0, 0.12], mass: 1.5, com: [0.04, 0, 0.05], capsules: [{{from: [0, 0, 0], to: [0, 0, 0.12], radius: 0.02}}]{}}}
+cell:
+  objects:
+    - {{name: stand, plane: true, role: mount, follows_base: true}}
+trajectories:
+  - {{name: A1, path: {}, speed: 0.1}}
+search:
+  spacing: 0.1
+  region: {{min: [-0.2, 0.1, -0.4], max: [0.2, 0.4, -0.2]}}
+)",
+                                 tool_extra, source_path("examples/paths/A.yaml")),
+                     "study.yaml", source_path("."));
+}
+
+// The oracle: a fixed roll by an angle is the same tool with its TCP frame turned by minus that angle
+// about its z axis (tcp_rpy_deg), searched on its own. A free roll's record is, at every candidate, the
+// best of those searches (its angle the first of the best), and its refined point gives its ff back.
+TEST(ToolRoll, EachLocationTakesTheBestOfTheFixedRollsSearchedAlone) {
+  SearchOptions o;
+  o.threads = 2;
+  const SearchResults free_roll = run_search(roll_study(", roll: {free: true, samples: 4}"), o);
+  std::vector<SearchResults> fixed;
+  for (int k = 0; k < 4; ++k) fixed.push_back(run_search(roll_study(fmt::format(", tcp_rpy_deg: [0, 0, {}]", -90 * k)), o));
+  const long n = static_cast<long>(free_roll.problem->candidate_count());
+  int valid = 0, roll_matters = 0;
+  for (long c = 0; c < n; ++c) {
+    const Record& r = free_roll.record(c, 0);
+    int best = -1;
+    double ff_lo = INFINITY, ff_hi = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      const Record& f = fixed[static_cast<std::size_t>(k)].record(c, 0);
+      if (f.status != Rejection::kValid) continue;
+      ff_hi = std::max(ff_hi, f.wear.ff);
+      if (f.wear.ff < ff_lo * (1 - 1e-9)) ff_lo = f.wear.ff, best = k;
+    }
+    ASSERT_EQ(r.status == Rejection::kValid, best >= 0) << "candidate " << c;
+    if (best < 0) continue;
+    ++valid;
+    roll_matters += ff_hi > 1.01 * ff_lo;
+    EXPECT_NEAR(r.wear.ff, ff_lo, 1e-9 * ff_lo) << "candidate " << c;
+    EXPECT_NEAR(r.roll, best * M_PI / 2, 1e-12) << "candidate " << c;
+    EXPECT_EQ(r.branch, fixed[static_cast<std::size_t>(best)].record(c, 0).branch) << "candidate " << c;
+  }
+  EXPECT_GT(valid, 10);
+  EXPECT_GT(roll_matters, 0) << "the tool's roll changes no location's ff by 1 %: the test shows nothing";
+  // the refinement moves the roll with the position; its point, roll included, gives its ff back
+  const RefinedStart& b = free_roll.trajectories[0].refined->refined();
+  EXPECT_LE(b.wear.ff, free_roll.trajectories[0].refined->grid_ff());
+  ASSERT_TRUE(std::isfinite(b.at.roll));
+  EvaluationScratch scratch(*free_roll.problem);
+  const Outcome again = evaluate_candidate(*free_roll.problem, b.at, 0, scratch);
+  ASSERT_EQ(again.status, Rejection::kValid);
+  EXPECT_EQ(again.chosen()->wear.ff, b.wear.ff);
+  EXPECT_EQ(again.roll, b.at.roll);
+  // results say the roll
+  const std::string json = results_json(free_roll), csv = candidates_csv(free_roll);
+  EXPECT_NE(json.find("\"roll_rad\""), std::string::npos);
+  EXPECT_NE(csv.substr(0, csv.find('\n')).find(",roll_rad"), std::string::npos);
+}
+
+TEST(ToolRoll, ItsKeysAreChecked) {
+  for (const auto& [extra, expect] : std::vector<std::pair<std::string, std::string>>{
+           {", roll: {free: true, samples: 1}", "samples 1 is not a count from 2 to 72"},
+           {", roll: {free: true, samples: 100}", "samples 100 is not a count"},
+           {", roll: {free: maybe}", "maybe"},
+           {", roll: {fre: true}", "fre"}}) {
+    try {
+      roll_study(extra);
+      ADD_FAILURE() << extra << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(expect), std::string::npos) << extra << ": " << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace wearplace
