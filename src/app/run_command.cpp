@@ -61,7 +61,10 @@ std::string refined_text(const Statistics& s) {
   const RefinedStart& b = s.refined->refined();
   return fmt::format("    refined past the grid: ff {:.4g} ({:.1f} % below the grid's best) at ({:.4f}, {:.4f}, {:.4f}) m{}{}{}\n", b.wear.ff,
                      improvement_pct(b.wear.ff, s.refined->grid_ff()), b.at.p.x(), b.at.p.y(), b.at.p.z(), b.branch.empty() ? "" : " " + b.branch,
-                     std::isfinite(b.at.roll) ? fmt::format(", tool roll {:.4g} deg", b.at.roll * 180 / M_PI) : std::string(),
+                     (std::isfinite(b.at.roll) ? fmt::format(", tool roll {:.4g} deg", b.at.roll * 180 / M_PI) : std::string()) +
+                         (b.base ? fmt::format(", tilted {:.3g} deg about x and {:.3g} deg about y, yaw {:+.3g} deg", b.turn[0] * 180 / M_PI,
+                                               b.turn[1] * 180 / M_PI, b.turn[2] * 180 / M_PI)
+                                 : std::string()),
                      b.budget_spent ? ", stopped on its evaluation budget" : "");
 }
 

@@ -33,7 +33,7 @@ ToolFrames tool_frames(const RobotModel& model) {
 
 // one dynamics model per (mounting, yaw), with the tool's payload in the tip frame
 void make_dynamics_models(const StudySpec& study, const Pose& X_TipTool0, PreparedProblem& p) {
-  DynamicsOptions options;
+  DynamicsOptions& options = p.dynamics_options;
   options.engine = study.simulation.simbody_dynamics ? DynamicsEngine::kSimbody : DynamicsEngine::kNewtonEuler;
   options.X_TipTcp = p.X_TipTcp;
   options.payload.mass = study.tool.mass;
@@ -190,6 +190,20 @@ void check_search_size(const PreparedProblem& p, bool force) {
                              "raise search.spacing, shrink search.region, or pass --force to run"});
 }
 
+BaseOrientation::BaseOrientation(const PreparedProblem& problem, const Matrix3& R) : R_CB(R) {
+  DynamicsOptions options = problem.dynamics_options;
+  options.gravity_R = R.transpose() * problem.study.gravity;
+  dynamics = std::make_unique<DynamicsModel>(problem.model, options);
+  data = std::make_unique<DynamicsData>(*dynamics);
+}
+
+bool yaw_is_q1_offset(const RobotModel& model) {
+  if (model.joints.empty() || !model.joints[0].is_revolute()) return false;
+  const Joint& j = model.joints[0];
+  const Vector3 axis = j.X_PJ.linear() * j.axis_J;
+  return axis.head<2>().norm() < 1e-12 && j.X_PJ.translation().head<2>().norm() < 1e-12;
+}
+
 Pose rolled_tcp(const PreparedProblem& problem, double angle) {
   if (angle == 0.0) return problem.X_TipTcp;
   Pose X = problem.X_TipTcp;
@@ -198,6 +212,12 @@ Pose rolled_tcp(const PreparedProblem& problem, double angle) {
 }
 
 Pose candidate_pose(const PreparedProblem& problem, const Candidate& c) {
+  if (c.base) {
+    Pose X = Pose::Identity();
+    X.translation() = c.p;
+    X.linear() = c.base->R_CB;
+    return X;
+  }
   return base_pose(c.p, problem.study.search.mountings[static_cast<std::size_t>(c.mounting)],
                    problem.study.search.yaw[static_cast<std::size_t>(c.yaw)]);
 }

@@ -54,6 +54,7 @@ struct PreparedProblem {
   std::vector<PreparedTrajectory> trajectories;
   std::vector<PreparedGroup> groups;
   std::vector<std::unique_ptr<DynamicsModel>> dynamics;  // per (mounting, yaw): gravity in the base frame
+  DynamicsOptions dynamics_options;                      // theirs, but for gravity
   std::unique_ptr<CollisionWorld> world;                 // null when collisions are off
   KinematicChecks checks;
   VectorX tau_max, omega_max;
@@ -79,12 +80,26 @@ std::optional<Problem> branch_name_problem(const PreparedProblem& problem, const
 void check_search_size(const PreparedProblem& problem, bool force);
 
 // A candidate: a grid point (or any point, for the reference), a mounting and a yaw.
+// A base orientation off the study's mountings and yaws (the refinement's tilt and yaw): X_CB's rotation,
+// and the dynamics under the gravity it gives. Made and owned by its user, for one thread.
+struct BaseOrientation {
+  BaseOrientation(const PreparedProblem& problem, const Matrix3& R_CB);
+  Matrix3 R_CB;
+  std::unique_ptr<DynamicsModel> dynamics;
+  std::unique_ptr<DynamicsData> data;
+};
+
+// Whether a base yaw is an offset of joint 1 for this arm: its first joint turns about the base's z
+// axis through the base origin (DESIGN.md, Conventions).
+bool yaw_is_q1_offset(const RobotModel& model);
+
 struct Candidate {
   long point = -1;  // grid index, -1 for an off-grid location
   Vector3 p = Vector3::Zero();
   int mounting = 0;
   int yaw = 0;      // index into study.search.yaw
   double roll = NAN;  // a free roll's angle (rad); NaN: every sampled angle, the best kept (ignored without a free roll)
+  const BaseOrientation* base = nullptr;  // an orientation of its own, replacing mounting and yaw's (not owned)
 };
 
 // The roll of a candidate's evaluation at one angle: 0 without a free roll.

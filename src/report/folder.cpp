@@ -98,6 +98,11 @@ std::string refined_text(const Json& r) {
       r["budget_spent"].boolean() ? "; it stopped on its evaluation budget, and its best valid point is the one given" : "", fpos4(p.x()),
       fpos4(p.y()), fpos4(p.z()), fnum(ff), fpct(r["improvement_over_grid_pct"].number()));
   if (r.has("roll_rad")) s += fmt::format("The tool's roll there: {} deg. ", deg(r["roll_rad"].number()));
+  if (r.has("tilt_rad")) {
+    const std::vector<double> tilt = r["tilt_rad"].numbers();
+    s += fmt::format("Its {} mounting is tilted {} deg about x and {} deg about y, at a yaw of {} deg. ", r["mounting"].str(), deg(tilt[0]),
+                     deg(tilt[1]), deg(r["yaw_rad"].number()));
+  }
   s += fmt::format("Misplaced by up to one grid step ({} m), {} of {} sampled points are not valid and ff ranges from {} to {} s (up to +{:.0f} %). ",
                    fnum(t["radius_m"].number()), t["invalid_points"].integer(), t["points"].integer(), fnum(t["ff_min"].number()),
                    fnum(t["ff_max"].number()), 100.0 * (t["ff_max"].number() / ff - 1.0));

@@ -76,8 +76,8 @@ void evaluate_branch_dynamics(const PreparedProblem& problem, const PreparedTraj
                               BranchDynamicsTerms* shared) {
   StageTimer timer(scratch.seconds.dynamics);
   const std::size_t slot = problem.dynamics_slot(candidate.mounting, candidate.yaw);
-  const DynamicsModel& model = *problem.dynamics[slot];
-  DynamicsData& data = *scratch.dynamics[slot];
+  const DynamicsModel& model = candidate.base ? *candidate.base->dynamics : *problem.dynamics[slot];
+  DynamicsData& data = candidate.base ? *candidate.base->data : *scratch.dynamics[slot];
   const int n = problem.model.dof();
   const bool check_torque = problem.study.simulation.torque_limits;
   const PathTiming& timing = traj.timing;

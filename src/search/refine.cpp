@@ -85,21 +85,54 @@ class Objective {
   std::vector<double> weights_;
 };
 
-// Where one start may move: the cell of grid points around it within the region, in grid steps, and a
-// free roll's angle (axis 3) within a roll sample either way, in roll samples.
+// Where one start may move: the cell of grid points around it within the region (axes 0 to 2, in grid
+// steps), a free roll's angle within a roll sample either way (axis 3, in roll samples), and where the
+// study searches them, the base's tilt about the cell's x and y (axes 4, 5) and, unless it is a q1
+// offset, its yaw (axis 6), each within half the gap to the nearest other searched value, at most
+// kMaxTilt and kMaxYaw (in units of that bound).
 struct StartBox {
   std::vector<int> axes;          // the axes the optimiser moves (not z in a 2-D search)
-  std::vector<double> lo, hi;     // per moved axis, in grid steps (roll samples) from the start
+  std::vector<double> lo, hi;     // per moved axis, in its units from the start
+  double tilt = 0.0, yaw = 0.0;   // rad: the bounds of axes 4, 5 and 6
 };
-constexpr int kRollAxis = 3;
+constexpr int kRollAxis = 3, kTiltX = 4, kTiltY = 5, kYawAxis = 6;
+constexpr double kMaxTilt = 10.0 * M_PI / 180.0, kMaxYaw = 15.0 * M_PI / 180.0;
+
+// half the smallest angle between two of the study's mountings (the angle of R_a^T R_b), at most kMaxTilt
+double tilt_bound(const std::vector<Mounting>& mountings) {
+  double least = 2.0 * kMaxTilt;
+  for (std::size_t a = 0; a < mountings.size(); ++a)
+    for (std::size_t b = a + 1; b < mountings.size(); ++b)
+      least = std::min(least, Eigen::AngleAxisd(mountings[a].R.transpose() * mountings[b].R).angle());
+  return 0.5 * least;
+}
+// half the smallest gap between two of the study's yaws (over the circle), at most kMaxYaw
+double yaw_bound(const std::vector<double>& yaws) {
+  double least = 2.0 * kMaxYaw;
+  for (std::size_t a = 0; a < yaws.size(); ++a)
+    for (std::size_t b = a + 1; b < yaws.size(); ++b) {
+      const double d = std::abs(std::remainder(yaws[a] - yaws[b], 2.0 * M_PI));
+      if (d > 1e-12) least = std::min(least, d);
+    }
+  return 0.5 * least;
+}
 
 StartBox start_box(const PreparedProblem& p, const Candidate& start_candidate) {
   const Vector3& start = start_candidate.p;
   StartBox b;
-  if (std::isfinite(start_candidate.roll) && p.rolls.free) {
-    b.axes.push_back(kRollAxis);
+  auto add = [&](int axis) {
+    b.axes.push_back(axis);
     b.lo.push_back(-1.0);
     b.hi.push_back(1.0);
+  };
+  if (std::isfinite(start_candidate.roll) && p.rolls.free) add(kRollAxis);
+  if (p.study.search.mountings.size() > 1) {
+    b.tilt = tilt_bound(p.study.search.mountings);
+    if (b.tilt > 1e-9) add(kTiltX), add(kTiltY);
+  }
+  if (p.study.search.yaw.size() > 1 && !yaw_is_q1_offset(p.model)) {
+    b.yaw = yaw_bound(p.study.search.yaw);
+    if (b.yaw > 1e-9) add(kYawAxis);
   }
   const double h = p.grid.spacing;
   for (int k = 0; k < 3; ++k) {
@@ -112,6 +145,13 @@ StartBox start_box(const PreparedProblem& p, const Candidate& start_candidate) {
     b.hi.push_back(hi);
   }
   return b;
+}
+
+// X_CB's rotation of a start turned by `turn`: Rx(tilt x) Ry(tilt y) R_mount Rz(yaw + yaw offset)
+Matrix3 turned_base(const PreparedProblem& p, const Candidate& start, const Vector3& turn) {
+  const Matrix3 R0 = candidate_pose(p, start).linear();
+  return (Eigen::AngleAxisd(turn[0], Vector3::UnitX()) * Eigen::AngleAxisd(turn[1], Vector3::UnitY())).toRotationMatrix() * R0 *
+         Eigen::AngleAxisd(turn[2], Vector3::UnitZ()).toRotationMatrix();
 }
 
 // One start's local search: NLopt asks for the objective and then the constraint at each point, so a
@@ -158,16 +198,27 @@ class LocalSearch {
     has_last_ = true;
     Candidate c = start_;
     c.point = -1;
+    Vector3 turn = Vector3::Zero();  // tilt about x, y and yaw (rad)
     for (std::size_t i = 0; i < box_.axes.size(); ++i) {
-      if (box_.axes[i] == kRollAxis) c.roll = start_.roll + x[i] * roll_step();
-      else c.p[box_.axes[i]] = start_.p[box_.axes[i]] + x[i] * p_.grid.spacing;
+      const int axis = box_.axes[i];
+      if (axis == kRollAxis) c.roll = start_.roll + x[i] * roll_step();
+      else if (axis == kTiltX || axis == kTiltY) turn[axis - kTiltX] = x[i] * box_.tilt;
+      else if (axis == kYawAxis) turn[2] = x[i] * box_.yaw;
+      else c.p[axis] = start_.p[axis] + x[i] * p_.grid.spacing;
     }
     ++best_.evaluations;
     last_ = PointValue{};
     if (!admits(p_.study.search, p_.grid, c.p)) return last_;  // (a keep-out box or outside the polygon: nothing followed)
+    std::shared_ptr<const BaseOrientation> base;
+    if (!turn.isZero(0.0)) {
+      base = std::make_shared<const BaseOrientation>(p_, turned_base(p_, start_, turn));
+      c.base = base.get();
+    }
     last_ = objective_.at(c, scratch_);
     if (last_.valid && last_.wear.ff < best_.wear.ff) {
       best_.at = c;
+      best_.turn = turn;
+      best_.base = base;
       best_.wear = last_.wear;
       best_.branch = last_.record ? last_.record->branch : std::string();
       best_record_ = last_.record;
@@ -359,8 +410,12 @@ void refine_results(SearchResults& r, const SearchOptions& options) {
           const Job& job = jobs[i / ball.size()];
           if (!job.statistics->refined) continue;
           if (options.stop && options.stop->load()) return;
-          Candidate c = job.statistics->refined->refined().at;
+          const RefinedStart& best = job.statistics->refined->refined();
+          Candidate c = best.at;
           c.p += ball[i % ball.size()];
+          // (a turned base's dynamics data is one thread's: each point makes its own)
+          std::optional<BaseOrientation> base;
+          if (best.base) c.base = &base.emplace(p, best.base->R_CB);
           values[i] = job.objective.at(c, *scratch.local());
         }
       },

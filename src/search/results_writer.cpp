@@ -35,7 +35,13 @@ void write_refinement(io::JsonWriter& j, const PreparedProblem& p, const Refinem
   j.field("optimiser", "COBYLA");
   j.key("position_m").values({b.at.p.x(), b.at.p.y(), b.at.p.z()});
   j.field("mounting", p.study.search.mountings[static_cast<std::size_t>(b.at.mounting)].name);
-  j.field("yaw_rad", p.study.search.yaw[static_cast<std::size_t>(b.at.yaw)]);
+  j.field("yaw_rad", p.study.search.yaw[static_cast<std::size_t>(b.at.yaw)] + b.turn[2]);
+  if (b.base) {
+    // the mounting turned: its tilt about the cell's x and y, and the base's rotation X_CB (row by row)
+    j.key("tilt_rad").values({b.turn[0], b.turn[1]});
+    const Matrix3& R = b.base->R_CB;
+    j.key("base_rotation").values({R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)});
+  }
   if (!task) j.field("branch", b.branch);
   if (!task && p.rolls.free) j.field("roll_rad", b.at.roll);
   write_wear(j, b.wear, !task);

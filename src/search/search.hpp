@@ -77,7 +77,9 @@ struct Robustness {
 struct RefinedStart {
   long start_candidate = -1;
   double start_ff = 0.0;
-  Candidate at;                 // off the grid (point -1), the start's mounting and yaw
+  Candidate at;                 // off the grid (point -1), the start's mounting and yaw, or `base`
+  Vector3 turn = Vector3::Zero();  // the base turned from the start's: tilt about the cell's x and y, yaw (rad)
+  std::shared_ptr<const BaseOrientation> base;  // that orientation, when turned (at.base points to it)
   WearMetrics wear;             // at `at`: the trajectory's, or the task's combined
   std::string branch;           // the trajectory's policy branch (the task: empty)
   int evaluations = 0;

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "search/results_writer.hpp"
+#include "robot/urdf_loader.hpp"
 #include "search/search.hpp"
 #include "test_support.hpp"
 
@@ -16,6 +17,8 @@ namespace wearplace {
 namespace {
 
 using testing::source_path;
+using testing::TempDir;
+using testing::write_text;
 
 // path A at 0.1 m/s (and B at 0.2 m/s when asked) on a stand, with the search and refine keys given
 StudySpec refine_study(const std::string& search, bool second_path = false) {
@@ -275,7 +278,7 @@ cell:
   objects:
     - {{name: stand, plane: true, role: mount, follows_base: true}}
 trajectories:
-  - {{name: A1, path: {}, speed: 0.1}}
+  - {{name: A1, path: {}, speed: 0.1, process_wrench: [{{force: [12, -4, -6], torque: [0.3, 0, 0.2]}}]}}
 search:
   spacing: 0.1
   region: {{min: [-0.2, 0.1, -0.4], max: [0.2, 0.4, -0.2]}}
@@ -285,7 +288,8 @@ search:
 }
 
 // The oracle: a fixed roll by an angle is the same tool with its TCP frame turned by minus that angle
-// about its z axis (tcp_rpy_deg), searched on its own. A free roll's record is, at every candidate, the
+// about its z axis (tcp_rpy_deg), searched on its own; its TCP frame is then the path's, in which the
+// process wrench (off the tool's axis here) is given, as it stays in the path's frame under a free roll. A free roll's record is, at every candidate, the
 // best of those searches (its angle the first of the best), and its refined point gives its ff back.
 TEST(ToolRoll, EachLocationTakesTheBestOfTheFixedRollsSearchedAlone) {
   SearchOptions o;
@@ -342,6 +346,86 @@ TEST(ToolRoll, ItsKeysAreChecked) {
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(expect), std::string::npos) << extra << ": " << e.what();
     }
+  }
+}
+
+}  // namespace
+}  // namespace wearplace
+
+namespace wearplace {
+namespace {
+
+// An orientation off the study's lists that equals a listed mounting gives that mounting's ff: the
+// turned base's own dynamics (its gravity) are the listed ones'.
+TEST(RefineTurn, ABaseTurnedOntoAListedMountingGivesItsFf) {
+  const SearchResults r =
+      search_of(refine_study("  spacing: 0.1\n  region: {min: [-0.2, 0.1, -0.45], max: [0.2, 0.4, -0.2]}\n  mounting: [floor, {rpy_deg: [12, -7, 0]}]"));
+  const PreparedProblem& p = *r.problem;
+  EvaluationScratch scratch(p);
+  int compared = 0;
+  for (long c = 0; c < static_cast<long>(p.candidate_count()); ++c) {
+    const Record& rec = r.record(c, 0);
+    if (rec.status != Rejection::kValid) continue;
+    Candidate cand = r.candidate(c);
+    const BaseOrientation base(p, candidate_pose(p, cand).linear());
+    cand.base = &base;
+    cand.mounting = 0;  // (the turned base's orientation, not the mounting's, is what counts)
+    const Outcome o = evaluate_candidate(p, cand, 0, scratch);
+    ASSERT_EQ(o.status, Rejection::kValid) << c;
+    EXPECT_NEAR(o.chosen()->wear.ff, rec.wear.ff, 1e-12 * rec.wear.ff) << c;
+    ++compared;
+  }
+  EXPECT_GT(compared, 20);
+}
+
+// With tilted mountings searched, the refinement tilts the base too, within half the gap to the next
+// mounting; its point, orientation included, gives its ff back
+TEST(RefineTurn, TiltedMountingsAreRefinedInTilt) {
+  const SearchResults r = search_of(refine_study(
+      "  spacing: 0.1\n  region: {min: [-0.2, 0.1, -0.45], max: [0.2, 0.4, -0.2]}\n  mounting: [floor, {rpy_deg: [10, 0, 0]}, {rpy_deg: [0, 10, 0]}]"));
+  const PreparedProblem& p = *r.problem;
+  const RefinedStart& b = r.trajectories[0].refined->refined();
+  EXPECT_LE(b.wear.ff, r.trajectories[0].refined->grid_ff());
+  ASSERT_TRUE(b.base) << "the refinement did not tilt the base";
+  const double bound = 0.5 * 10.0 * M_PI / 180;  // half the 10 degrees between floor and each tilt
+  EXPECT_LE(std::abs(b.turn[0]), bound + 1e-12);
+  EXPECT_LE(std::abs(b.turn[1]), bound + 1e-12);
+  EXPECT_EQ(b.turn[2], 0.0);  // the UR3's yaw is a q1 offset (and one yaw is searched)
+  EvaluationScratch scratch(p);
+  const Outcome again = evaluate_candidate(p, b.at, 0, scratch);
+  ASSERT_EQ(again.status, Rejection::kValid);
+  EXPECT_EQ(again.chosen()->wear.ff, b.wear.ff);
+  EXPECT_NE(results_json(r).find("\"tilt_rad\""), std::string::npos);
+}
+
+// A yaw is a q1 offset for the UR3 (its first joint about the base's z through its origin), not for the
+// same arm with that joint moved 5 cm off the axis; only there the refinement turns the yaw
+TEST(RefineTurn, TheYawIsRefinedWhereItIsNoOffsetOfJointOne) {
+  TempDir dir("yaw");
+  std::string urdf = testing::read_text(source_path("assets/robots/ur3/ur3.urdf"));
+  const std::string pan = "<origin xyz=\"0 0 0.1519\" rpy=\"0 0 0\"/>";
+  ASSERT_NE(urdf.find(pan), std::string::npos);
+  urdf.replace(urdf.find(pan), pan.size(), "<origin xyz=\"0.05 0 0.1519\" rpy=\"0 0 0\"/>");
+  write_text(dir.file("offset.urdf"), urdf);
+  EXPECT_TRUE(yaw_is_q1_offset(load_robot("ur3")));
+  EXPECT_FALSE(yaw_is_q1_offset(load_robot(dir.file("offset.urdf"))));
+  const std::string search = "  spacing: 0.1\n  region: {min: [-0.2, 0.1, -0.45], max: [0.2, 0.4, -0.2]}\n  yaw_deg: [0, 20]";
+  const SearchResults ur3 = search_of(refine_study(search));
+  EXPECT_EQ(ur3.trajectories[0].refined->refined().turn[2], 0.0);
+  StudySpec offset = refine_study(search);
+  offset.robot_urdf = dir.file("offset.urdf");
+  const SearchResults r = search_of(offset);
+  ASSERT_TRUE(r.trajectories[0].refined);
+  const RefinedStart& b = r.trajectories[0].refined->refined();
+  EXPECT_LE(std::abs(b.turn[2]), 10.0 * M_PI / 180 + 1e-12);
+  EXPECT_NE(b.turn[2], 0.0) << "the refinement left the offset arm's yaw as it was";
+  EXPECT_LE(b.wear.ff, r.trajectories[0].refined->grid_ff());
+  {
+    ASSERT_TRUE(b.base);
+    EvaluationScratch scratch(*r.problem);
+    const Outcome again = evaluate_candidate(*r.problem, b.at, 0, scratch);
+    ASSERT_EQ(again.status, Rejection::kValid);
+    EXPECT_EQ(again.chosen()->wear.ff, b.wear.ff);
   }
 }
 
