@@ -15,6 +15,7 @@ robot:
     com: [0, 0, 0.06]         # m, in tool0
     capsules:                 # collision shapes of the tool, in tool0 (m)
       - {from: [0, 0, 0], to: [0, 0, 0.10], radius: 0.025}
+    # roll: {free: true, samples: 12}   # a round tool (nozzle, torch): its turn about the TCP's z is free
 cell: cell.yaml               # or the objects inline
 trajectories:
   - name: seam
@@ -30,5 +31,6 @@ search:
   height: 0.8                 # a 2-D search on the table top
   spacing: 0.05               # m (the paper: 0.03)
   reference: {xyz: [-0.1, 0.0, 0.8]}   # your own proposal: the report says how much better B is
+  # refine: false             # the best locations are refined past the grid (default on)
 simulation:
   dt: 0.008                   # s
