@@ -102,7 +102,13 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
   SearchOptions options;
   options.threads = request.threads;
   ProgressReporter progress(err, isatty(STDERR_FILENO) != 0, "search");
-  if (!request.quiet) options.progress = [&](long done, long total) { progress.update(done, total); };
+  if (!request.quiet) {
+    options.progress = [&](long done, long total) { progress.update(done, total); };
+    options.refining = [&](long starts) {
+      progress.finish();
+      err << fmt::format("refining the best locations past the grid: {} ...\n", count_of(starts, "start"));
+    };
+  }
   options.stop = &InterruptGuard::stop_flag();
   struct FinishLine {
     ProgressReporter& p;

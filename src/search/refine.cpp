@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <memory>
@@ -352,6 +353,7 @@ void refine_results(SearchResults& r, const SearchOptions& options) {
   std::vector<Slot> slots;
   for (std::size_t j = 0; j < jobs.size(); ++j)
     for (long c : jobs[j].starts) slots.push_back({j, c, {}, {}});
+  if (options.refining) options.refining(static_cast<long>(slots.size()));
   tbb::global_control control(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(std::max(1, r.threads)));
   tbb::enumerable_thread_specific<std::shared_ptr<EvaluationScratch>> scratch([&] { return std::make_shared<EvaluationScratch>(p); });
   tbb::parallel_for(
@@ -401,6 +403,7 @@ void refine_results(SearchResults& r, const SearchOptions& options) {
   }
 
   // the placement tolerance of each job's refined point: the ball's points, each in its own slot
+  const auto ball_start = std::chrono::steady_clock::now();
   const std::vector<Vector3> ball = ball_offsets(p.grid.spacing, p.study.search.height.has_value());
   std::vector<PointValue> values(jobs.size() * ball.size());
   tbb::parallel_for(
@@ -421,6 +424,7 @@ void refine_results(SearchResults& r, const SearchOptions& options) {
       },
       tbb::simple_partitioner());
   if (options.stop && options.stop->load()) throw InterruptedError();
+  r.times.tolerance = std::chrono::duration<double>(std::chrono::steady_clock::now() - ball_start).count();
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     if (!jobs[j].statistics->refined) continue;
     Refinement& ref = *jobs[j].statistics->refined;

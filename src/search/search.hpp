@@ -34,6 +34,7 @@ struct Record {
 struct SearchOptions {
   int threads = 0;                          // 0: all cores
   std::function<void(long done, long total)> progress;  // called from worker threads, serialised
+  std::function<void(long starts)> refining;            // called once, on the calling thread, as the refinement begins
   const std::atomic<bool>* stop = nullptr;  // set to stop early (InterruptedError)
 };
 
@@ -52,6 +53,7 @@ constexpr long kSearchChunk = 32;
 
 struct StageTimes {
   double setup = 0.0, search = 0.0, statistics = 0.0, refine = 0.0;  // s, wall clock
+  double tolerance = 0.0;  // s, wall clock, of the refinement: its placement-tolerance balls
   StageSeconds cpu;  // CPU seconds of the search's stages, summed over threads
   LayoutCounts layouts;  // the valid branches' dynamics layouts, summed over threads
 };

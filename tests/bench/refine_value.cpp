@@ -11,7 +11,10 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "search/search.hpp"
 #include "study/study.hpp"
@@ -49,6 +52,7 @@ int main(int argc, char** argv) {
   std::printf("%-6s %11s %11s %6s %6s %11s %7s %9s %9s\n", "", "grid ff", "refined ff", "evals", "(1st)", "fine ff", "fine n", "gap %",
               "fine s");
   double fine_seconds = 0.0;
+  std::vector<std::pair<std::size_t, double>> fine_best;  // (statistics index, the fine grid's best ff)
   long refine_evaluations = 0, fine_candidates = 0;
   const std::size_t T = coarse.trajectories.size();
   for (std::size_t t = 0; t <= T; ++t) {
@@ -70,10 +74,26 @@ int main(int argc, char** argv) {
     refine_evaluations += evals;
     fine_candidates += static_cast<long>(r.problem->candidate_count());
     const double refined = s.refined->refined().wear.ff;
+    fine_best.emplace_back(t, fine_ff);
     std::printf("%-6s %11.6g %11.6g %6d %6d %11.6g %7zu %9.2f %9.1f\n", s.name.c_str(), s.refined->grid_ff(), refined, evals,
                 s.refined->starts.front().evaluations, fine_ff, r.problem->candidate_count(), 100.0 * (refined / fine_ff - 1.0), sec);
   }
-  std::printf("refinement: %ld evaluations in %.1f s; fine grids over the basins: %ld candidates in %.1f s (ratio of time %.2f)\n",
-              refine_evaluations, coarse.times.refine, fine_candidates, fine_seconds, coarse.times.refine / fine_seconds);
+  std::printf("refinement: %ld evaluations in %.1f s (%.1f s of them the placement-tolerance balls); fine grids over the basins: %ld "
+              "candidates in %.1f s (ratio of time %.2f, without the balls %.2f)\n",
+              refine_evaluations, coarse.times.refine, coarse.times.tolerance, fine_candidates, fine_seconds, coarse.times.refine / fine_seconds,
+              (coarse.times.refine - coarse.times.tolerance) / fine_seconds);
+  // the best basin alone: the refinement from one start per trajectory against the same fine grids
+  StudySpec one = study;
+  one.search.refine.starts = 1;
+  const SearchResults single = run_search(one, options, true);
+  double worst_gap = -INFINITY;
+  for (const auto& [t, fine_ff] : fine_best) {
+    const Statistics& s = t < T ? single.trajectories[t] : single.task;
+    worst_gap = std::max(worst_gap, 100.0 * (s.refined->refined().wear.ff / fine_ff - 1.0));
+  }
+  std::printf("one start each: refinement %.1f s, %.1f s without the balls (ratio of time to the fine grids %.2f); the refined ff at most "
+              "%.2f %% above the fine grids' best\n",
+              single.times.refine, single.times.refine - single.times.tolerance, (single.times.refine - single.times.tolerance) / fine_seconds,
+              worst_gap);
   return 0;
 }
