@@ -134,7 +134,7 @@ Eigen::AlignedBox3d add_grid(const std::vector<Location>& locations, const Colou
   // B and W as outlines seen through the robot and the cell
   if (best) add_box_outline(scene, *best, 0.5 * spacing, Rgba{33, 102, 172, 255}, 3.0f);
   if (worst) add_box_outline(scene, *worst, 0.5 * spacing, Rgba{30, 30, 30, 255}, 3.0f);
-  if (refined) add_box_outline(scene, *refined, 0.3 * spacing, Rgba{230, 97, 1, 255}, 3.0f);
+  if (refined) add_box_outline(scene, *refined, 0.4 * spacing, Rgba{230, 97, 1, 255}, 4.0f);
   return box;
 }
 

@@ -1,5 +1,6 @@
 #include "cell/cell.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "test_support.hpp"
@@ -32,6 +33,34 @@ TEST(CellFile, TheSampleCellLoadsInMillimetresWithItsBoundsAndRoles) {
   for (const Diagnostic& x : d.items())
     if (x.severity == Severity::kNote && x.message.find("triangles, scale units (0.001 m per unit)") != std::string::npos) ++notes;
   EXPECT_EQ(notes, 4u);
+}
+
+// Units that make no sense: a part read at the wrong scale is 50 to 100 m across (refused beyond), or
+// lands more than 20 m from the cell origin; a warning names the likely unit. Read right, no warning.
+TEST(CellFile, AMeshAtAnUnlikelyScaleOrPlaceIsWarnedOf) {
+  TempDir dir("units");
+  auto warnings = [&](const std::string& object) {
+    write_text(dir.file("cell.yaml"), fmt::format("objects:\n  - {{name: part, mesh: {}, {}}}\n", source_path("tests/data/meshes/box_mm.stl"), object));
+    Diagnostics d;
+    build_cell(load_cell_file(dir.file("cell.yaml")), d);
+    std::string all;
+    for (const Diagnostic& x : d.items())
+      if (x.severity == Severity::kWarning) all += x.message + "\n";
+    return all;
+  };
+  EXPECT_EQ(warnings("units: mm"), "");
+  EXPECT_EQ(warnings("units: mm, xyz: [5, 0, 0]"), "");
+  // (the box spans 100 to 500 mm: scaled by 0.05 it reaches 25 m out, by 0.15 it is 81 m across)
+  const std::string far = warnings("scale: [0.05, 0.05, 0.05]");
+  EXPECT_NE(far.find("object 'part' reaches 25 m from the cell origin"), std::string::npos) << far;
+  EXPECT_NE(far.find("`units: mm`"), std::string::npos) << far;
+  EXPECT_EQ(far.find("across"), std::string::npos) << far;
+  const std::string big = warnings("scale: [0.15, 0.15, 0.15]");
+  EXPECT_NE(big.find("80.78 m across"), std::string::npos) << big;
+  EXPECT_NE(big.find("reaches 75 m"), std::string::npos) << big;
+  const std::string placed = warnings("units: mm, xyz: [30, 0, 0]");
+  EXPECT_NE(placed.find("reaches 30.5 m from the cell origin"), std::string::npos) << placed;
+  EXPECT_NE(placed.find("placement (`xyz`) in millimetres"), std::string::npos) << placed;
 }
 
 TEST(CellFile, PrimitivesPosesAndSettings) {
