@@ -191,8 +191,8 @@ CellSpec load_cell_file(const std::string& file) {
 namespace {
 
 // A mesh whose size or place in the cell makes no sense in the units it was read with: a cell part is
-// 5 mm to 50 m across and within 20 m of the cell origin. A warning that names the likely unit (the
-// outright impossible sizes are refused by load_mesh).
+// at most 50 m across and within 20 m of the cell origin. A warning that names the likely unit (sizes
+// under 1 cm or over 100 m are refused by load_mesh).
 void warn_unlikely_units(const CellObject& o, Diagnostics& diagnostics) {
   const CellObjectSpec& s = o.spec;
   const double diagonal = o.bounds.diagonal().norm();
@@ -201,9 +201,6 @@ void warn_unlikely_units(const CellObject& o, Diagnostics& diagnostics) {
   if (diagonal > 50.0)
     diagnostics.warn(s.where, fmt::format("object '{}': {:.4g} m across ({}), more than a cell holds: is the file in millimetres? "
                                           "(`units: mm`)", s.name, diagonal, read));
-  else if (diagonal < 0.005)
-    diagnostics.warn(s.where, fmt::format("object '{}': {:.3g} mm across ({}), less than a cell part: is the file in metres? (`units: m`)",
-                                          s.name, diagonal * 1e3, read));
   if (far > 20.0)
     diagnostics.warn(s.where, fmt::format("object '{}' reaches {:.4g} m from the cell origin ({}): is the file in millimetres (`units: mm`), "
                                           "or is its placement (`xyz`) in millimetres?", s.name, far, read));
