@@ -207,13 +207,22 @@ TimedPath TimedPath::build(const PathSpec& spec, Diagnostics* diagnostics) {
     }
     ProfileInterval iv;
     iv.length = piece.length;
-    iv.max_speed = timing.speed * fraction;
+    const double asked = timing.speed * fraction;
+    iv.max_speed = asked;
     iv.max_accel = timing.accel;
+    const char* binds = nullptr;
     if (w1 > 0) {
-      iv.max_speed = std::min(iv.max_speed, timing.angular_speed / w1);
+      if (timing.angular_speed / w1 < iv.max_speed) iv.max_speed = timing.angular_speed / w1, binds = "angular_speed_deg";
       iv.max_accel = std::min(iv.max_accel, 0.5 * timing.angular_accel / w1);
     }
-    if (w2 > 0) iv.max_speed = std::min(iv.max_speed, std::sqrt(0.5 * timing.angular_accel / w2));
+    if (w2 > 0 && std::sqrt(0.5 * timing.angular_accel / w2) < iv.max_speed)
+      iv.max_speed = std::sqrt(0.5 * timing.angular_accel / w2), binds = "angular_accel_deg";
+    if (binds && iv.max_speed / asked < path.summary_.speed_ratio) {
+      path.summary_.speed_ratio = iv.max_speed / asked;
+      path.summary_.limited_speed = iv.max_speed;
+      path.summary_.binding_limit = binds;
+      path.summary_.limited_segment = piece.segment;
+    }
     iv.stop_after = k + 1 == g.pieces.size() || !g.smooth_join[k];
     intervals.push_back(iv);
   }
@@ -226,6 +235,18 @@ TimedPath TimedPath::build(const PathSpec& spec, Diagnostics* diagnostics) {
   for (const ProfilePhase& p : path.profile_.phases) {
     sum.max_speed = std::max({sum.max_speed, p.v0, p.v0 + p.a * p.duration});
     sum.max_tangential_accel = std::max(sum.max_tangential_accel, std::abs(p.a));
+  }
+  if (diagnostics && sum.speed_ratio < kSpeedWarningRatio) {
+    const bool turn = sum.binding_limit == "angular_speed_deg";
+    diagnostics->warn(spec.segments[static_cast<std::size_t>(sum.limited_segment)].where,
+                      fmt::format("the path cannot run at the speed asked: on segment {} the tool's reorientation holds it to {:.3g} m/s, "
+                                  "{:.0f} % of the {:.3g} m/s asked (the {} limit, {:.4g} deg/s{} in timing, binds)",
+                                  sum.limited_segment + 1, sum.limited_speed, 100.0 * sum.speed_ratio,
+                                  sum.limited_speed / sum.speed_ratio, turn ? "turn rate" : "angular acceleration",
+                                  (turn ? timing.angular_speed : timing.angular_accel) * 180.0 / M_PI, turn ? "" : "^2") +
+                          fmt::format("; raise timing.{} if the robot allows it, or turn the tool over a longer stretch "
+                                      "(orientation windows, or a longer tangent_ramp)",
+                                      sum.binding_limit));
   }
   for (std::size_t k = 0; k < g.pieces.size(); ++k) {
     const PathPiece& piece = g.pieces[k];

@@ -5,6 +5,7 @@
 // Orientation is a function of arc length s, so everything geometric is shared by every speed of a path:
 //   v = p' sdot,  a = p'' sdot^2 + p' sddot,  w = w_s sdot,  alpha = w_s' sdot^2 + w_s sddot.
 
+#include <string>
 #include <vector>
 
 #include "core/diagnostics.hpp"
@@ -30,6 +31,12 @@ struct PathSummary {
   double max_tangential_accel = 0.0;   // m/s^2
   double max_centripetal_accel = 0.0;  // m/s^2 (v^2 / r at cruise speed over arcs and blends)
   double max_angular_speed = 0.0;      // rad/s
+  // the speed asked (the timing's, times a segment's fraction) against the most the reorientation limits
+  // allow, on the piece where that ratio is lowest: 1 when they bind nowhere
+  double speed_ratio = 1.0;
+  double limited_speed = 0.0;          // m/s, that piece's bound
+  std::string binding_limit;           // "angular_speed_deg" or "angular_accel_deg"; empty when none binds
+  int limited_segment = -1;            // 0-based
 };
 
 // The pose of the path at arc length s and its derivatives with respect to s.
@@ -42,6 +49,9 @@ struct GeometricPoint {
 // Whether two paths have the same geometry and orientation (everything but their timing): their
 // trajectories then share q(s), and the search follows them together (DESIGN.md, Numerics).
 bool same_geometry(const PathSpec& a, const PathSpec& b);
+
+// Below this share of the speed asked, a path whose reorientation limits hold it back is warned of.
+inline constexpr double kSpeedWarningRatio = 0.9;
 
 // A path sampled into more samples than this is refused before the samples are made.
 inline constexpr double kMaxPathSamples = 2e6;
