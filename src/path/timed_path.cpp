@@ -177,54 +177,60 @@ TimedPath TimedPath::build(const PathSpec& spec, Diagnostics* diagnostics) {
     double fraction = spec.segments[static_cast<std::size_t>(piece.segment)].speed_fraction;
     if (piece.is_blend)
       fraction = std::min(fraction, spec.segments[static_cast<std::size_t>(piece.segment) + 1].speed_fraction);
-    double w1 = 0.0, w2 = 0.0;  // bounds of |w_s| and |w_s'| over the piece
-    if (path.windows_.empty()) {
-      if (piece.kind == PathPiece::Kind::kArc) {
-        // dense in the two ramps, where the turn rate changes, and across the middle
-        const double l = ramp_length(piece, spec.orientation.tangent_ramp);
-        std::vector<double> at;
-        for (int i = 0; i <= 32; ++i) {
-          at.push_back(l * i / 32.0);
-          at.push_back(piece.length - l * i / 32.0);
-          at.push_back(l + (piece.length - 2 * l) * i / 32.0);
+    // stretches of the piece with their bounds of |w_s| and |w_s'|: a tangent-following arc's two
+    // turn-rate ramps and its middle apart (its ramps' |w_s'| would hold the whole arc back), else the piece
+    struct Stretch {
+      double length = 0.0, w1 = 0.0, w2 = 0.0;
+    };
+    std::vector<Stretch> stretches;
+    if (path.windows_.empty() && piece.kind == PathPiece::Kind::kArc) {
+      const double l = ramp_length(piece, spec.orientation.tangent_ramp);
+      for (const auto& [a, b] : {std::pair<double, double>{0.0, l}, {l, piece.length - l}, {piece.length - l, piece.length}}) {
+        if (!(b - a > 0.0)) continue;
+        Stretch st{b - a, 0.0, 0.0};
+        for (int i = 0; i <= 32; ++i) {  // (the stretch's ends included: where its bounds peak)
+          const GeometricPoint gp = path.at_s(piece.s0 + a + (b - a) * i / 32.0);
+          st.w1 = std::max(st.w1, gp.w_s.norm());
+          st.w2 = std::max(st.w2, gp.dw_s.norm());
         }
-        for (double s_local : at) {
-          const GeometricPoint gp = path.at_s(piece.s0 + s_local);
-          w1 = std::max(w1, gp.w_s.norm());
-          w2 = std::max(w2, gp.dw_s.norm());
-        }
-        w1 *= 1.05;
-        w2 *= 1.05;
+        st.w1 *= 1.05;
+        st.w2 *= 1.05;
+        stretches.push_back(st);
       }
     } else {
+      Stretch st{piece.length, 0.0, 0.0};
       for (const Window& w : path.windows_) {
         const double span = w.s_b - w.s_a;
         const bool overlaps = w.s_a < piece.s0 + piece.length && w.s_b > piece.s0;
         if (!overlaps || w.theta == 0.0 || span <= 0) continue;
-        w1 = std::max(w1, w.theta * kMaxDh / span);
-        w2 = std::max(w2, w.theta * kMaxDdh / (span * span));
+        st.w1 = std::max(st.w1, w.theta * kMaxDh / span);
+        st.w2 = std::max(st.w2, w.theta * kMaxDdh / (span * span));
       }
+      stretches.push_back(st);
     }
-    ProfileInterval iv;
-    iv.length = piece.length;
-    const double asked = timing.speed * fraction;
-    iv.max_speed = asked;
-    iv.max_accel = timing.accel;
-    const char* binds = nullptr;
-    if (w1 > 0) {
-      if (timing.angular_speed / w1 < iv.max_speed) iv.max_speed = timing.angular_speed / w1, binds = "angular_speed_deg";
-      iv.max_accel = std::min(iv.max_accel, 0.5 * timing.angular_accel / w1);
+    for (std::size_t i = 0; i < stretches.size(); ++i) {
+      const Stretch& st = stretches[i];
+      ProfileInterval iv;
+      iv.length = st.length;
+      const double asked = timing.speed * fraction;
+      iv.max_speed = asked;
+      iv.max_accel = timing.accel;
+      const char* binds = nullptr;
+      if (st.w1 > 0) {
+        if (timing.angular_speed / st.w1 < iv.max_speed) iv.max_speed = timing.angular_speed / st.w1, binds = "angular_speed_deg";
+        iv.max_accel = std::min(iv.max_accel, 0.5 * timing.angular_accel / st.w1);
+      }
+      if (st.w2 > 0 && std::sqrt(0.5 * timing.angular_accel / st.w2) < iv.max_speed)
+        iv.max_speed = std::sqrt(0.5 * timing.angular_accel / st.w2), binds = "angular_accel_deg";
+      if (binds && iv.max_speed / asked < path.summary_.speed_ratio) {
+        path.summary_.speed_ratio = iv.max_speed / asked;
+        path.summary_.limited_speed = iv.max_speed;
+        path.summary_.binding_limit = binds;
+        path.summary_.limited_segment = piece.segment;
+      }
+      iv.stop_after = i + 1 == stretches.size() && (k + 1 == g.pieces.size() || !g.smooth_join[k]);
+      intervals.push_back(iv);
     }
-    if (w2 > 0 && std::sqrt(0.5 * timing.angular_accel / w2) < iv.max_speed)
-      iv.max_speed = std::sqrt(0.5 * timing.angular_accel / w2), binds = "angular_accel_deg";
-    if (binds && iv.max_speed / asked < path.summary_.speed_ratio) {
-      path.summary_.speed_ratio = iv.max_speed / asked;
-      path.summary_.limited_speed = iv.max_speed;
-      path.summary_.binding_limit = binds;
-      path.summary_.limited_segment = piece.segment;
-    }
-    iv.stop_after = k + 1 == g.pieces.size() || !g.smooth_join[k];
-    intervals.push_back(iv);
   }
   path.profile_ = plan_profile(intervals);
 
@@ -239,11 +245,12 @@ TimedPath TimedPath::build(const PathSpec& spec, Diagnostics* diagnostics) {
   if (diagnostics && sum.speed_ratio < kSpeedWarningRatio) {
     const bool turn = sum.binding_limit == "angular_speed_deg";
     diagnostics->warn(spec.segments[static_cast<std::size_t>(sum.limited_segment)].where,
-                      fmt::format("the path cannot run at the speed asked: on segment {} the tool's reorientation holds it to {:.3g} m/s, "
-                                  "{:.0f} % of the {:.3g} m/s asked (the {} limit, {:.4g} deg/s{} in timing, binds)",
-                                  sum.limited_segment + 1, sum.limited_speed, 100.0 * sum.speed_ratio,
-                                  sum.limited_speed / sum.speed_ratio, turn ? "turn rate" : "angular acceleration",
-                                  (turn ? timing.angular_speed : timing.angular_accel) * 180.0 / M_PI, turn ? "" : "^2") +
+                      fmt::format("the path cannot run at the speed asked: the tool's reorientation holds it to {:.3g} m/s on part of "
+                                  "segment {}, {:.0f} % of the {:.3g} m/s asked (the {} limit, {:.4g} deg/s{} in timing, binds); its top "
+                                  "speed is {:.3g} m/s",
+                                  sum.limited_speed, sum.limited_segment + 1, 100.0 * sum.speed_ratio, sum.limited_speed / sum.speed_ratio,
+                                  turn ? "turn rate" : "angular acceleration", (turn ? timing.angular_speed : timing.angular_accel) * 180.0 / M_PI,
+                                  turn ? "" : "^2", sum.max_speed) +
                           fmt::format("; raise timing.{} if the robot allows it, or turn the tool over a longer stretch "
                                       "(orientation windows, or a longer tangent_ramp)",
                                       sum.binding_limit));

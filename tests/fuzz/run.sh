@@ -45,8 +45,12 @@ for t in "${targets[@]}"; do
   limit=(-max_total_time="$seconds")
   [ -n "${RUNS:-}" ] && limit=(-runs="$RUNS")
   log="$work/$t.log"
+  # (assimp allocates what a corrupt mesh declares: ASan's allocations are capped for the mesh target only,
+  # the others' readers allocate up to their own limits, a path's samples some 400 MB)
+  cap=""
+  [ "$t" = fuzz_mesh ] && cap=":max_allocation_size_mb=256:allocator_may_return_null=1"
   echo "fuzz: $t ($( [ -n "${RUNS:-}" ] && echo "$RUNS runs" || echo "$seconds s")) on $(ls "$corpus" | wc -l) inputs"
-  if (cd "$work" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:max_allocation_size_mb=256:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  if (cd "$work" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1$cap UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
         LSAN_OPTIONS=suppressions="$src/tests/fuzz/lsan.supp" \
         "$build/tests/fuzz/$t" "$corpus" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
         -artifact_prefix="$work/$t-" -print_final_stats=1) > "$log" 2>&1; then

@@ -133,28 +133,35 @@ namespace wearplace {
 namespace {
 
 // A path the reorientation limits hold back says so: the tool following the tangent round a circle
-// tilted 30 degrees about x, asked at 0.1 m/s, is held to 0.0195 m/s by the angular acceleration limit
-// (the bound that the turn-rate ramps' |w_s'| sets holds for the whole arc); the example paths at their
-// 0.1 m/s run at the speed asked, without a warning.
+// tilted 30 degrees about x, asked at 0.1 m/s, is held to 0.0195 m/s in the turn-rate ramps by the
+// angular acceleration limit, and reaches 0.065 m/s between them (each stretch of an arc has its own
+// bound). The samples stay within both limits, and the turn rate comes near its own: the bound is safe
+// and not far from tight. The example paths at their 0.1 m/s run at the speed asked, without a warning.
 TEST(PathFile, APathHeldBelowItsSpeedByTheToolsReorientationSaysSo) {
   testing::TempDir dir("held");
-  auto build = [&](const std::string& axis, const std::string& centre, Diagnostics& d) {
-    testing::write_text(dir.file("p.yaml"), "start: [0.3, 0.0, 0.2]\norientation: {follow_tangent: true, down: [0, 0, -1]}\ntiming: {speed: 0.1}\n"
-                                            "segments:\n  - circle: {center: " + centre + ", axis: " + axis + "}\n");
-    return TimedPath::build(load_path_file(dir.file("p.yaml")), &d);
-  };
-  Diagnostics tilted_d;
-  const TimedPath tilted = build("[0, 0.5, 0.8660254037844386]", "[0.3, 0.04330127018922193, 0.175]", tilted_d);
-  EXPECT_NEAR(tilted.summary().max_speed, 0.0195, 0.0001);
+  testing::write_text(dir.file("p.yaml"), "start: [0.3, 0.0, 0.2]\norientation: {follow_tangent: true, down: [0, 0, -1]}\ntiming: {speed: 0.1}\n"
+                                          "segments:\n  - circle: {center: [0.3, 0.04330127018922193, 0.175], axis: [0, 0.5, 0.8660254037844386]}\n");
+  Diagnostics d;
+  const TimedPath tilted = TimedPath::build(load_path_file(dir.file("p.yaml")), &d);
+  EXPECT_NEAR(tilted.summary().limited_speed, 0.0195, 0.0001);
+  EXPECT_NEAR(tilted.summary().max_speed, 0.0649, 0.0001);
   EXPECT_EQ(tilted.summary().binding_limit, "angular_accel_deg");
   EXPECT_NEAR(tilted.summary().speed_ratio, 0.195, 0.001);
-  ASSERT_EQ(tilted_d.warning_count(), 1u);
-  const std::string w = tilted_d.items().front().message;
-  EXPECT_NE(w.find("the path cannot run at the speed asked: on segment 1 the tool's reorientation holds it to 0.0195 m/s, 19 % of the 0.1 m/s "
-                   "asked (the angular acceleration limit, 360 deg/s^2 in timing, binds)"),
+  ASSERT_EQ(d.warning_count(), 1u);
+  const std::string w = d.items().front().message;
+  EXPECT_NE(w.find("the path cannot run at the speed asked: the tool's reorientation holds it to 0.0195 m/s on part of segment 1, 19 % of the "
+                   "0.1 m/s asked (the angular acceleration limit, 360 deg/s^2 in timing, binds); its top speed is 0.0649 m/s"),
             std::string::npos)
       << w;
   EXPECT_NE(w.find("raise timing.angular_accel_deg"), std::string::npos) << w;
+  double w_max = 0.0, alpha_max = 0.0;
+  for (const PathSample& s : tilted.sample(0.001)) {
+    w_max = std::max(w_max, s.w.norm());
+    alpha_max = std::max(alpha_max, s.alpha.norm());
+  }
+  EXPECT_LE(w_max, M_PI / 2);         // 90 deg/s
+  EXPECT_LE(alpha_max, 2 * M_PI);     // 360 deg/s^2
+  EXPECT_GE(w_max, 0.9 * M_PI / 2);   // the turn rate bound is within 10 % of tight
   for (const std::string letter : {"A", "B", "C", "D", "E"}) {
     Diagnostics d;
     TimedPath::build(load_path_file(testing::source_path("examples/paths/" + letter + ".yaml")), &d);
