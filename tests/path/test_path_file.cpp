@@ -163,9 +163,9 @@ TEST(PathFile, APathHeldBelowItsSpeedByTheToolsReorientationSaysSo) {
   EXPECT_LE(alpha_max, 2 * M_PI);     // 360 deg/s^2
   EXPECT_GE(w_max, 0.9 * M_PI / 2);   // the turn rate bound is within 10 % of tight
   for (const std::string letter : {"A", "B", "C", "D", "E"}) {
-    Diagnostics d;
-    TimedPath::build(load_path_file(testing::source_path("examples/paths/" + letter + ".yaml")), &d);
-    EXPECT_EQ(d.warning_count(), 0u) << letter;
+    Diagnostics example;
+    TimedPath::build(load_path_file(testing::source_path("examples/paths/" + letter + ".yaml")), &example);
+    EXPECT_EQ(example.warning_count(), 0u) << letter;
   }
 }
 
