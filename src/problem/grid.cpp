@@ -22,6 +22,14 @@ bool inside_polygon(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vecto
   return in;
 }
 
+// outside the search's polygon, or inside one of its keep-out boxes: no grid point, on or off the grid
+bool shaped_out(const SearchSpec& search, const Vector3& p) {
+  if (!search.polygon.empty() && !inside_polygon(search.polygon, p.head<2>())) return true;
+  for (const BoxRegion& k : search.keep_out)
+    if (k.contains(p)) return true;
+  return false;
+}
+
 }  // namespace
 
 long Grid::find(const std::array<long, 3>& index) const {
@@ -34,11 +42,7 @@ long Grid::find(const std::array<long, 3>& index) const {
 
 bool admits(const SearchSpec& search, const Grid& grid, const Vector3& p) {
   if (search.height && p.z() != *search.height) return false;
-  if (!grid.region.contains(p)) return false;
-  if (!search.polygon.empty() && !inside_polygon(search.polygon, p.head<2>())) return false;
-  for (const BoxRegion& k : search.keep_out)
-    if (k.contains(p)) return false;
-  return true;
+  return grid.region.contains(p) && !shaped_out(search, p);
 }
 
 Grid make_grid(const SearchSpec& search, const Eigen::AlignedBox3d& path_bounds, double reach) {
@@ -84,9 +88,7 @@ Grid make_grid(const SearchSpec& search, const Eigen::AlignedBox3d& path_bounds,
         gp.index = {ix, iy, iz};
         gp.p = g.anchor + g.spacing * Vector3(static_cast<double>(ix), static_cast<double>(iy), static_cast<double>(iz));
         if (search.height) gp.p.z() = *search.height;
-        bool excluded = !search.polygon.empty() && !inside_polygon(search.polygon, gp.p.head<2>());
-        for (const BoxRegion& k : search.keep_out) excluded = excluded || k.contains(gp.p);
-        if (excluded) {
+        if (shaped_out(search, gp.p)) {
           ++g.excluded_keep_out;
           continue;
         }

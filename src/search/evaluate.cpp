@@ -99,7 +99,7 @@ void evaluate_branch_dynamics(const PreparedProblem& problem, const PreparedTraj
 
   // a process wrench stays in the path's frame: in the rolled tool's TCP frame it turns by -roll
   const double roll = roll_angle(problem, candidate);
-  const Matrix3 R_roll = Eigen::AngleAxisd(-roll, Vector3::UnitZ()).toRotationMatrix();
+  const Matrix3 R_roll = roll == 0.0 ? Matrix3::Identity() : Matrix3(Eigen::AngleAxisd(-roll, Vector3::UnitZ()).toRotationMatrix());
   auto wrench_at = [&](const Wrench& w) { return roll == 0.0 ? w : Wrench{R_roll * w.force, R_roll * w.torque}; };
 
   if (series) {
@@ -353,7 +353,7 @@ void evaluate_at_roll(const PreparedProblem& problem, const Candidate& candidate
   const Pose X_TipTcp = rolled_tcp(problem, roll);
   // the reach screen's point: the tip's origin, the same for every roll when it lies on the TCP's z axis
   const bool own_tip_points = roll != 0.0 && !problem.rolls.tip_on_axis;
-  const Vector3 p_TcpTip = X_TipTcp.inverse().translation();
+  const Vector3 p_TcpTip = own_tip_points ? Vector3(X_TipTcp.inverse().translation()) : Vector3::Zero();
   auto p_CTip = [&](std::size_t k) { return own_tip_points ? Vector3(group.X_CT[k] * p_TcpTip) : group.p_CTip[k]; };
   const Pose X_CB = candidate_pose(problem, candidate);
   const Pose X_BC = X_CB.inverse();
