@@ -65,6 +65,12 @@ wearplace_module(search
   PUBLIC wearplace_problem
   PRIVATE TBB::tbb NLopt::nlopt)
 
+# recordings of the real robot (UR RTDE logs) and their comparison with the simulation of a run's locations
+wearplace_module(measure
+  SOURCES measure/rtde_log.cpp measure/comparison.cpp measure/comparison_file.cpp measure/folder_comparison.cpp
+  PUBLIC wearplace_search
+  PRIVATE wearplace_io)
+
 # the report: charts (SVG), renders (OSMesa, libpng) and the HTML (kainjow mustache); templates embedded
 embed_text_file(${PROJECT_BINARY_DIR}/generated/report_template.cpp report_template ${PROJECT_SOURCE_DIR}/templates/report.html.mustache)
 embed_text_file(${PROJECT_BINARY_DIR}/generated/report_css.cpp report_css ${PROJECT_SOURCE_DIR}/templates/report.css)
@@ -92,9 +98,9 @@ foreach(_f study path cell)
   list(APPEND _default_sources ${PROJECT_BINARY_DIR}/generated/init_${_f}.cpp)
 endforeach()
 wearplace_module(app
-  SOURCES app/cli.cpp app/default_study.cpp app/init_command.cpp ${_default_sources} app/torques_command.cpp app/path_command.cpp app/cell_command.cpp app/run_command.cpp app/inspect_command.cpp app/report_command.cpp app/progress.cpp app/validate_command.cpp
+  SOURCES app/cli.cpp app/default_study.cpp app/init_command.cpp ${_default_sources} app/torques_command.cpp app/path_command.cpp app/cell_command.cpp app/run_command.cpp app/inspect_command.cpp app/report_command.cpp app/progress.cpp app/validate_command.cpp app/compare_command.cpp
   PUBLIC wearplace_core
-  PRIVATE wearplace_io wearplace_path wearplace_robot wearplace_kinematics wearplace_cell wearplace_dynamics wearplace_study wearplace_problem wearplace_search wearplace_report wearplace_pdf CLI11::CLI11 spdlog::spdlog)
+  PRIVATE wearplace_io wearplace_path wearplace_robot wearplace_kinematics wearplace_cell wearplace_dynamics wearplace_study wearplace_problem wearplace_search wearplace_measure wearplace_report wearplace_pdf CLI11::CLI11 spdlog::spdlog)
 
 add_dependencies(wearplace_app wearplace_version)  # cli.cpp and run_command.cpp include the version header
 

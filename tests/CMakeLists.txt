@@ -50,6 +50,7 @@ if(WEARPLACE_BUILD_TESTS)
   wearplace_test(test_search LABEL integration SOURCES search/test_search.cpp
     LIBS wearplace_search wearplace_oracles)
   wearplace_test(test_refine LABEL integration SOURCES search/test_refine.cpp LIBS wearplace_search)
+  wearplace_test(test_measure LABEL unit SOURCES measure/test_compare.cpp LIBS wearplace_measure)
   wearplace_test(test_report LABEL unit SOURCES report/test_report.cpp LIBS wearplace_report wearplace_io)
   wearplace_test(test_dynamics LABEL unit SOURCES dynamics/test_inverse_dynamics.cpp support/allocation_counter.cpp
     LIBS wearplace_dynamics wearplace_kinematics wearplace_oracles)

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "app/cell_command.hpp"
+#include "app/compare_command.hpp"
 #include "app/default_study.hpp"
 #include "app/init_command.hpp"
 #include "app/inspect_command.hpp"
@@ -259,6 +260,30 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   CLI::Option* roll_option =
       inspect_cmd->add_option("--roll", inspect_roll, "A free tool roll's angle, degrees (default: its best sample)")->type_name("DEG");
 
+  // compare
+  FolderCompareRequest compare;
+  std::vector<std::string> compare_locations, compare_at;
+  std::string torque_text = "target_moment", window_text;
+  CLI::App* compare_cmd = cli.add_subcommand("compare", "Recordings of the real robot (UR RTDE logs) against a run's simulation: the paper's Tables 4 and 5.");
+  compare_cmd->footer(
+      "Example: wearplace compare reports/ur3-paper-study --trajectory B1 --log b1-best.csv --location B --log b1-worst.csv --location W\n"
+      "Writes comparison.json and comparison/ into the folder and rebuilds its report (docs/measurement.md).\n"
+      "One --location (or --at) for every log, or one for all of them.");
+  compare_cmd->add_option("folder", compare.folder, "Output folder of `wearplace run`")->required()->type_name("DIR");
+  compare_cmd->add_option("--trajectory", compare.trajectory, "Trajectory the logs recorded")->required()->type_name("NAME");
+  std::vector<std::string> compare_logs;
+  compare_cmd->add_option("--log", compare_logs, "RTDE recording: record example (spaces) or ur_rtde (commas); repeatable")->required()->type_name("FILE");
+  compare_cmd->add_option("--location", compare_locations, "B, W, 1, 2 or 3: the run's location the log was recorded at; repeatable")->type_name("L");
+  compare_cmd->add_option("--at", compare_at, "Base origin in the cell frame instead, m (the study's first mounting and yaw); repeatable")->type_name("X,Y,Z");
+  compare_cmd->add_option("--torque", torque_text, "target_moment (the controller's model torque) or current (currents times measurement.torque_constants_Nm_per_A)")
+      ->capture_default_str()
+      ->type_name("SOURCE");
+  compare_cmd->add_option("--repetitions", compare.options.repetitions, "Runs of the trajectory in each log (default: every run found)")
+      ->check(kPositive)
+      ->type_name("N");
+  compare_cmd->add_option("--window", window_text, "Only this span of the log's clock, s")->type_name("T0,T1");
+  compare_cmd->add_option("--study", compare.study, "The study of the run (default: the one run.json names)")->type_name("STUDY");
+
   Diagnostics diagnostics;
   try {
     std::vector<std::string> names;
@@ -304,6 +329,7 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
       if (run.study.empty()) {
         embedded.emplace();
         run.study = embedded->study_file();
+        run.embedded = true;
         err << "wearplace: no study given: running the embedded default, the paper's UR3 study (examples/ur3-paper/study.yaml;\n"
                "  under a minute on 2 cores; `wearplace run STUDY.yaml` runs yours, `wearplace help` lists the commands)\n";
       }
@@ -331,6 +357,39 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
       if (yaw_option->count() > 0) inspect.yaw_deg = inspect_yaw;
       if (roll_option->count() > 0) inspect.roll_deg = inspect_roll;
       const int code = run_inspect(inspect, out, err, diagnostics);
+      print_diagnostics(diagnostics, err);
+      return code;
+    }
+    if (compare_cmd->parsed()) {
+      if (torque_text != "target_moment" && torque_text != "current")
+        throw InputError(Problem{{"", 0, 0, "--torque"}, fmt::format("unknown torque source '{}'", torque_text), "target_moment or current"});
+      compare.torque = torque_text == "current" ? TorqueSource::kCurrent : TorqueSource::kTargetMoment;
+      if (!window_text.empty()) {
+        const std::size_t comma = window_text.find(',');
+        double from = NAN, to = NAN;
+        if (comma == std::string::npos || parse_decimal(window_text.substr(0, comma), from) != DecimalParse::kOk ||
+            parse_decimal(window_text.substr(comma + 1), to) != DecimalParse::kOk || !std::isfinite(from) || !std::isfinite(to) || !(to > from))
+          throw InputError(Problem{{"", 0, 0, "--window"}, fmt::format("'{}' is not a span T0,T1 of seconds with T1 > T0", window_text),
+                                   "e.g. --window 120.5,180"});
+        compare.options.window_from = from;
+        compare.options.window_to = to;
+      }
+      if (!compare_locations.empty() && !compare_at.empty())
+        throw InputError(Problem{{"", 0, 0, "--at"}, "both --location and --at", "give one of them (once, or once per --log)"});
+      const std::size_t given = compare_locations.size() + compare_at.size();
+      if (given != 1 && given != compare_logs.size())
+        throw InputError(Problem{{"", 0, 0, compare_at.empty() ? "--location" : "--at"},
+                                 fmt::format("{} for {}", count_of(static_cast<long>(given), "location"), count_of(static_cast<long>(compare_logs.size()), "log")),
+                                 "give one --location (or --at) for all the logs, or one per --log, in the same order"});
+      for (std::size_t i = 0; i < compare_logs.size(); ++i) {
+        LogToCompare l;
+        l.file = compare_logs[i];
+        const std::size_t k = given == 1 ? 0 : i;
+        if (compare_at.empty()) l.location = compare_locations[k];
+        else l.at = parse_vector3(compare_at[k], "--at");
+        compare.logs.push_back(std::move(l));
+      }
+      const int code = run_compare(compare, out, diagnostics);
       print_diagnostics(diagnostics, err);
       return code;
     }

@@ -133,6 +133,7 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
   info.version = WEARPLACE_VERSION;
   info.git_revision = WEARPLACE_GIT_REVISION;
   info.command_line = request.command_line;
+  info.study_file = request.embedded ? "embedded" : std::filesystem::absolute(request.study).lexically_normal().string();
   info.host = host_name();
   info.cpu = cpu;
   info.started_utc = started;

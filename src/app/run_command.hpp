@@ -12,6 +12,7 @@ namespace wearplace::app {
 
 struct RunRequest {
   std::string study;         // study file
+  bool embedded = false;     // the study is the embedded paper study (written to a temporary folder)
   std::string out;           // output folder; default reports/<slug of the study's name>
   int threads = 0;           // 0: all cores
   bool force = false;        // accept more candidates than search.max_candidates

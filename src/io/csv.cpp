@@ -21,10 +21,21 @@ std::string trim(const std::string& s) {
   return s.substr(first, last - first + 1);
 }
 
-// split on commas; `columns` gets the 1-based character column where each cell starts
-std::vector<std::string> split(const std::string& line, std::vector<int>& columns) {
+// split on commas, or on runs of spaces and tabs; `columns` gets the 1-based character column where each
+// cell starts
+std::vector<std::string> split(const std::string& line, std::vector<int>& columns, bool whitespace = false) {
   std::vector<std::string> cells;
   columns.clear();
+  if (whitespace) {
+    std::size_t start = line.find_first_not_of(" \t\r");
+    while (start != std::string::npos) {
+      const std::size_t end = line.find_first_of(" \t\r", start);
+      columns.push_back(static_cast<int>(start) + 1);
+      cells.push_back(line.substr(start, end == std::string::npos ? std::string::npos : end - start));
+      start = end == std::string::npos ? end : line.find_first_not_of(" \t\r", end);
+    }
+    return cells;
+  }
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = line.find(',', start);
@@ -60,8 +71,9 @@ std::size_t column_or_throw(const std::string& file, const std::vector<std::stri
 int CsvTable::column(const std::string& name) const { return find_column(header, name); }
 std::size_t CsvTable::require_column(const std::string& name) const { return column_or_throw(file, header, name); }
 
-CsvTable parse_numeric_csv(const std::string& text, const std::string& name) {
+CsvTable parse_numeric_csv(const std::string& text, const std::string& name, CsvDelimiter delimiter) {
   CsvTable table;
+  bool whitespace = delimiter == CsvDelimiter::kWhitespace;
   table.file = name;
   std::istringstream in(text);
   std::string line;
@@ -72,7 +84,9 @@ CsvTable parse_numeric_csv(const std::string& text, const std::string& name) {
     ++line_number;
     const std::string content = trim(line);
     if (content.empty() || content.front() == '#') continue;
-    std::vector<std::string> cells = split(line, columns);
+    // a header without a comma: the columns are separated by spaces (UR's RTDE record example)
+    if (!have_header && delimiter == CsvDelimiter::kCommaOrWhitespace) whitespace = content.find(',') == std::string::npos;
+    std::vector<std::string> cells = split(line, columns, whitespace);
     if (!have_header) {
       for (std::size_t c = 0; c < cells.size(); ++c) {
         std::string cell = unquote(cells[c]);
@@ -110,10 +124,10 @@ CsvTable parse_numeric_csv(const std::string& text, const std::string& name) {
   return table;
 }
 
-CsvTable read_numeric_csv(const std::string& path) {
+CsvTable read_numeric_csv(const std::string& path, CsvDelimiter delimiter) {
   const std::optional<std::string> text = read_file(path);
   if (!text) throw InputError(Problem{{path, 0, 0, {}}, "cannot open the file", "check the path and its permissions"});
-  return parse_numeric_csv(*text, path);
+  return parse_numeric_csv(*text, path, delimiter);
 }
 
 }  // namespace wearplace::io

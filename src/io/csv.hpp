@@ -1,7 +1,7 @@
 #pragma once
 // Reading numeric CSV tables with errors that name the file, line and column.
 //
-// Format: a header row of column names, then rows of numbers separated by commas. Blank lines and
+// Format: a header row of column names, then rows of numbers separated by commas (or whitespace). Blank lines and
 // lines starting with '#' are skipped; spaces around cells are ignored; CRLF line ends are accepted.
 // Every cell must be a finite decimal number: text, NaN or infinity is an error naming row and column.
 
@@ -25,9 +25,11 @@ struct CsvTable {
   std::size_t require_column(const std::string& name) const;
 };
 
-CsvTable read_numeric_csv(const std::string& path);
+// kCommaOrWhitespace: cells separated by commas when the header has one, else by spaces or tabs
+enum class CsvDelimiter { kComma, kWhitespace, kCommaOrWhitespace };
+CsvTable read_numeric_csv(const std::string& path, CsvDelimiter delimiter = CsvDelimiter::kComma);
 // `name` stands for the file name in messages
-CsvTable parse_numeric_csv(const std::string& text, const std::string& name);
+CsvTable parse_numeric_csv(const std::string& text, const std::string& name, CsvDelimiter delimiter = CsvDelimiter::kComma);
 
 // A CSV table of text cells (RFC 4180 quoting: "a,b" and "say ""hi"""), for files with names in them,
 // such as candidates.csv.

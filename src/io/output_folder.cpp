@@ -130,6 +130,24 @@ void OutputFolder::write(const std::string& name, const std::string& content) co
   if (!out) throw OutputError(fmt::format("cannot write '{}' (disk full or no permission?)", file.string()));
 }
 
+void OutputFolder::carry_over() const {
+  std::error_code ec;
+  if (!fs::is_directory(target_, ec)) return;
+  for (auto it = fs::recursive_directory_iterator(target_, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    const fs::path relative = fs::relative(it->path(), target_, ec);
+    const fs::path to = fs::path(staging_) / relative;
+    if (it->is_directory()) fs::create_directories(to, ec);
+    else if (it->is_regular_file() && relative != kOutputMarker) fs::copy_file(it->path(), to, fs::copy_options::overwrite_existing, ec);
+    if (ec) break;
+  }
+  if (ec) throw OutputError(fmt::format("cannot copy '{}' into '{}': {}", target_, staging_, ec.message()));
+}
+
+void OutputFolder::remove(const std::string& name) const {
+  std::error_code ec;
+  fs::remove(fs::path(staging_) / name, ec);
+}
+
 void OutputFolder::commit() {
   std::error_code ec;
   const fs::path target(target_);

@@ -26,6 +26,11 @@ class OutputFolder {
   const std::string& staging() const { return staging_; }
   // writes staging/name (subfolders made as needed); OutputError on failure
   void write(const std::string& name, const std::string& content) const;
+  // copies the target's files into the staging folder, for a command that adds to a committed folder
+  // (`compare`): the commit then swaps in the old files with the new ones
+  void carry_over() const;
+  // removes staging/name, if there
+  void remove(const std::string& name) const;
   // swaps the staging folder in place of the target
   void commit();
   // what opening the folder cleaned up (staging folders of dead runs), for the run's notes

@@ -140,7 +140,7 @@ std::string results_json(const SearchResults& r) {
   j.field("name", p.model.name);
   const bool builtin = is_builtin_robot(study.robot_urdf);
   j.field("urdf", builtin ? "builtin:" + study.robot_urdf : display_path(study.robot_urdf, study.base_dir));
-  j.field("urdf_hash", builtin ? io::text_hash(builtin_robot_urdf(study.robot_urdf)) : io::file_hash(study.robot_urdf));
+  j.field("urdf_hash", urdf_hash(study));
   j.field("tip", p.model.tip_frame);
   j.key("joints").begin_array();
   for (const Joint& joint : p.model.joints) {
@@ -329,11 +329,15 @@ std::string series_csv(const Series& s, int n) {
   return out;
 }
 
+std::string urdf_hash(const StudySpec& study) {
+  return is_builtin_robot(study.robot_urdf) ? io::text_hash(builtin_robot_urdf(study.robot_urdf)) : io::file_hash(study.robot_urdf);
+}
+
 std::string run_json(const SearchResults& r, const RunInfo& info) {
   io::JsonWriter j;
   j.begin_object();
   j.field("version", info.version).field("git_revision", info.git_revision);
-  j.field("command_line", info.command_line).field("host", info.host).field("started_utc", info.started_utc);
+  j.field("command_line", info.command_line).field("study_file", info.study_file).field("host", info.host).field("started_utc", info.started_utc);
   j.key("cpu").begin_object().field("model", info.cpu.model).field("logical_cpus", info.cpu.logical_cpus);
   j.key("vector_extensions").begin_array();
   for (const std::string& e : info.cpu.vector_extensions) j.value(e);

@@ -35,12 +35,16 @@ std::string series_csv(const Series& series, int dof);
 // kind of CPU, nor idle): empty or negative where the system does not say.
 struct RunInfo {
   std::string version, git_revision, command_line, host, started_utc;
+  std::string study_file;  // absolute, or "embedded" for the built-in paper study: `compare` simulates with it
   HostCpu cpu;
   double total_seconds = 0.0;
   double report_seconds = -1.0;        // < 0: no report (yet)
   std::vector<Diagnostic> diagnostics;  // warnings and notes of loading, for the report
 };
 std::string run_json(const SearchResults& results, const RunInfo& info);
+
+// results.json's robot.urdf_hash of a study: FNV-1a 64 of its URDF's text
+std::string urdf_hash(const StudySpec& study);
 
 // A path as shown in outputs: relative to the study's folder when inside it, else the file name.
 std::string display_path(const std::string& path, const std::string& base_dir);

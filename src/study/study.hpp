@@ -2,6 +2,7 @@
 // A study (docs/study-format.md): the robot and its tool, gravity, the cell, the trajectories and how to
 // search. Plain data read from YAML by study_file.cpp; the search stage takes it from here.
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -111,6 +112,17 @@ struct RedundancySpec {
 };
 inline constexpr int kMaxRedundancySamples = 64;
 
+// How recordings of the real robot are read (docs/measurement.md): other recorders' column names for
+// RTDE's fields, and the motor torque constants for torques from currents.
+struct MeasurementSpec {
+  // an RTDE field (rtde_fields()) -> the recorder's column name; {j} / {J}: the joint's 0- / 1-based index
+  std::map<std::string, std::string> rtde_columns;
+  std::vector<double> torque_constants;  // N m per A, one per joint; empty: not given
+  SourceLocation where;                  // the measurement key
+};
+// The RTDE output fields the log reader takes: timestamp, actual_q, actual_qd, target_q, ...
+const std::vector<std::string>& rtde_fields();
+
 struct StudySpec {
   std::string name;
   std::string file;      // the study file ("" when parsed from text)
@@ -124,6 +136,7 @@ struct StudySpec {
   std::vector<TrajectorySpec> trajectories;
   SearchSpec search;
   SimulationSpec simulation;
+  MeasurementSpec measurement;
 };
 
 // The folder-safe form of a study name: lower case letters, digits and dashes.

@@ -23,6 +23,12 @@ std::string slug(const std::string& name) {
   return out.empty() ? "study" : out;
 }
 
+const std::vector<std::string>& rtde_fields() {
+  static const std::vector<std::string> fields{"timestamp", "actual_q", "actual_qd", "target_q", "target_qd", "target_moment", "actual_current",
+                                               "actual_TCP_pose"};
+  return fields;
+}
+
 namespace {
 
 using io::YamlNode;
@@ -403,10 +409,38 @@ void read_simulation(const YamlNode& node, StudySpec& s) {
   }
 }
 
+// measurement: {rtde_columns: {FIELD: COLUMN, ...}, torque_constants_Nm_per_A: [k1, ..., kN]}
+void read_measurement(const YamlNode& node, MeasurementSpec& m) {
+  if (!node.is_map()) node.fail("measurement is a mapping", "e.g. measurement: {rtde_columns: {timestamp: time, actual_q: \"q{J}\"}}");
+  node.check_keys({"rtde_columns", "torque_constants_Nm_per_A"});
+  m.where = node.location();
+  if (const auto c = node.find("rtde_columns")) {
+    if (!c->is_map()) c->fail("rtde_columns maps RTDE fields to the recorder's column names", "e.g. {timestamp: time, actual_q: \"q{J}\"}");
+    c->check_keys(rtde_fields());
+    for (const std::string& field : c->keys()) {
+      const YamlNode name = c->at(field);
+      const std::string column = name.as_string();
+      if (column.empty()) name.fail("an empty column name", "give the recorder's name of the column");
+      const bool vector = field != "timestamp";
+      if (vector && column.find("{j}") == std::string::npos && column.find("{J}") == std::string::npos)
+        name.fail(fmt::format("'{}' names one column, {} has one per joint", column, field),
+                  "put {j} (0-based) or {J} (1-based) where the joint's number goes, e.g. \"q{J}\"");
+      m.rtde_columns[field] = column;
+    }
+  }
+  if (const auto k = node.find("torque_constants_Nm_per_A")) {
+    m.torque_constants = k->as_doubles();
+    if (m.torque_constants.empty()) k->fail("an empty list", "give one torque constant per joint (N m per A)");
+    for (std::size_t j = 0; j < m.torque_constants.size(); ++j)
+      if (!(m.torque_constants[j] > 0) || !std::isfinite(m.torque_constants[j]))
+        k->at(j).fail(fmt::format("torque constant {} is not a positive number of N m per A", k->at(j).as_string()));
+  }
+}
+
 StudySpec read_study(const io::YamlDocument& doc, const std::string& base_dir) {
   const YamlNode root = doc.root();
   if (!root.is_map()) root.fail("a study is a mapping of keys", "start from `wearplace init DIR` or examples/ur3-paper/study.yaml");
-  root.check_keys({"name", "robot", "gravity", "cell", "trajectories", "search", "simulation"});
+  root.check_keys({"name", "robot", "gravity", "cell", "trajectories", "search", "simulation", "measurement"});
   StudySpec s;
   s.file = doc.file();
   s.base_dir = base_dir;
@@ -430,6 +464,7 @@ StudySpec read_study(const io::YamlDocument& doc, const std::string& base_dir) {
   if (s.search.mountings.empty()) s.search.mountings.push_back(Mounting{"floor", Matrix3::Identity()});
   if (s.search.yaw.empty()) s.search.yaw.push_back(0.0);
   if (const auto sim = root.find("simulation")) read_simulation(*sim, s);
+  if (const auto m = root.find("measurement")) read_measurement(*m, s.measurement);
   doc.finish();
   return s;
 }
