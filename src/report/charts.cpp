@@ -129,6 +129,62 @@ std::string bar_chart_svg(const std::vector<BarGroup>& groups, const std::vector
   return s;
 }
 
+std::string measured_bars_svg(const std::vector<MeasuredBar>& bars, const std::string& title) {
+  Axes a;
+  a.width = std::max(560.0, 100.0 + 56.0 * static_cast<double>(bars.size()));
+  a.top = 40;
+  a.right = 56;
+  a.x0 = 0;
+  a.x1 = static_cast<double>(std::max<std::size_t>(bars.size(), 1));
+  double hi = 0, r_hi = 1.2;
+  for (const MeasuredBar& b : bars) {
+    if (std::isfinite(b.sim)) hi = std::max(hi, b.sim);
+    if (std::isfinite(b.real)) hi = std::max(hi, b.real);
+    if (b.sim > 0 && std::isfinite(b.real / b.sim)) r_hi = std::max(r_hi, 1.1 * b.real / b.sim);
+  }
+  a.y0 = 0;
+  a.y1 = hi > 0 ? hi * 1.08 : 1.0;
+  std::string s = svg_open(a.width, a.height, title);
+  s += axes_svg(a, "", "ff (s)", false);
+  // the ratio's axis on the right: 0 to r_hi, with the ideal r = 1 dashed
+  const auto pr = [&](double r) { return a.py(r / r_hi * a.y1); };
+  for (double r : nice_ticks(0, r_hi, 4))
+    s += svg_text(a.width - a.right + 6, pr(r) + 4, num(r, 3));
+  s += svg_text(a.width - a.right + 6, a.top - 6, "r");
+  s += fmt::format("<line x1=\"{0}\" y1=\"{2}\" x2=\"{1}\" y2=\"{2}\" stroke=\"#000\" stroke-dasharray=\"4 3\"/>\n", num(a.left, 6),
+                   num(a.width - a.right, 6), num(pr(1.0), 6));
+  const double slot = a.px(1) - a.px(0), bar = 0.36 * slot;
+  std::string ratio_line;
+  for (std::size_t i = 0; i < bars.size(); ++i) {
+    const MeasuredBar& b = bars[i];
+    const double x = a.px(static_cast<double>(i)) + 0.14 * slot;
+    s += svg_text(a.px(static_cast<double>(i) + 0.5), a.height - a.bottom + 16, b.label, "text-anchor=\"middle\"");
+    const std::pair<double, const char*> parts[] = {{b.sim, "simulation"}, {b.real, "real robot"}};
+    for (std::size_t k = 0; k < 2; ++k) {
+      const double v = std::isfinite(parts[k].first) ? parts[k].first : 0.0;
+      s += fmt::format("<rect class=\"bar\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"><title>{} {}: ff {}</title></rect>\n",
+                       num(x + bar * static_cast<double>(k), 6), num(a.py(v), 6), num(bar * 0.95, 6), num(a.py(0) - a.py(v), 6), kSeriesColours[k],
+                       xml_escape(b.label), parts[k].second, num(v));
+    }
+    const double r = b.sim > 0 ? b.real / b.sim : NAN;
+    if (std::isfinite(r)) {
+      const double cx = a.px(static_cast<double>(i) + 0.5);
+      ratio_line += fmt::format("{}{},{}", ratio_line.empty() ? "" : " ", num(cx, 6), num(pr(r), 6));
+      s += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"3.5\" fill=\"#000\"><title>{}: r = {}</title></circle>\n", num(cx, 6), num(pr(r), 6),
+                       xml_escape(b.label), num(r, 3));
+    }
+  }
+  if (!ratio_line.empty()) s += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"#000\" stroke-width=\"1.2\"/>\n", ratio_line);
+  const char* names[] = {"ff simulated", "ff measured", "r = ff_real / ff_sim"};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double x = a.left + 8 + 130 * static_cast<double>(k);
+    s += fmt::format("<rect x=\"{}\" y=\"12\" width=\"12\" height=\"12\" fill=\"{}\"/>\n", num(x, 6), k < 2 ? kSeriesColours[k] : "#000");
+    s += svg_text(x + 16, 22, names[k]);
+  }
+  s += "</svg>\n";
+  return s;
+}
+
 std::string line_chart_svg(const std::vector<Line>& lines, const std::string& x_label, const std::string& y_label, const std::string& title,
                            std::size_t max_points) {
   Axes a;

@@ -30,6 +30,14 @@ struct BarGroup {
 std::string bar_chart_svg(const std::vector<BarGroup>& groups, const std::vector<std::string>& series_names, const std::string& y_label,
                           const std::string& title);
 
+// The paper's Figure 9: per compared location, ff from the simulation and from the real robot side by
+// side, and r = ff_real / ff_sim as black marks on a right-hand axis
+struct MeasuredBar {
+  std::string label;  // "A1 B"
+  double sim = 0, real = 0;
+};
+std::string measured_bars_svg(const std::vector<MeasuredBar>& bars, const std::string& title);
+
 struct Line {
   std::string name;
   std::vector<double> x, y;

@@ -28,6 +28,10 @@ Folder load_folder(const std::string& dir) {
     f.run = io::read_json_file((fs::path(dir) / "run.json").string());
     f.has_run = true;
   }
+  if (fs::exists(fs::path(dir) / "comparison.json")) {
+    f.comparison = io::read_json_file((fs::path(dir) / "comparison.json").string());
+    f.has_comparison = true;
+  }
   if (fs::exists(fs::path(dir) / "scene.json")) {
     f.scene = io::read_json_file((fs::path(dir) / "scene.json").string());
     f.has_scene = true;

@@ -25,8 +25,8 @@ struct Location {
 
 struct Folder {
   std::string dir;
-  Json results, run, scene;
-  bool has_run = false, has_scene = false;
+  Json results, run, scene, comparison;
+  bool has_run = false, has_scene = false, has_comparison = false;  // comparison.json: `wearplace compare`
   io::TextCsvTable candidates;
   std::optional<io::TextCsvTable> task;
   std::map<std::string, std::vector<Vector3>> meshes;  // scene/*.stl by name, read once for every view

@@ -70,6 +70,7 @@ Data ReportSections::fixed() const {
   trajectory_table(d);
   wear_bars(d);
   five_locations(d);
+  measured(d);
   inputs(d);
   return d;
 }
@@ -449,6 +450,129 @@ void ReportSections::time_series(Data& d, const Level& level, std::vector<std::s
 }
 
 // Table 3: ff at B, the locations 1, 2, 3 and W
+// The paper's section 4 from comparison.json: Tables 4 and 5 (ff measured, and r = ff_real / ff_sim, per
+// trajectory and location), Figure 9, every log's details and its torques against the simulated ones.
+void ReportSections::measured(Data& d) const {
+  d.set("measured", f_.has_comparison);
+  d.set("inputs_number", f_.has_comparison ? "10" : "9");
+  if (!f_.has_comparison) return;
+  const Json& c = f_.comparison;
+  const std::vector<Json>& entries = c["comparisons"].elements();
+  const Json& s = c["summary"];
+  std::string intro = fmt::format("{} compared with the simulation of their locations (comparison.json). r = ff_real / ff_sim: mean {}, "
+                                  "standard deviation {} (the paper's UR3: 0.745 and 0.126).",
+                                  count_of(static_cast<long>(entries.size()), "recording"), fnum(s["ratio_mean"].number_or(NAN), 3),
+                                  fnum(s["ratio_std"].number_or(NAN), 3));
+  for (const Json& r : s["rankings"].elements())
+    if (r["locations"].integer() >= 2)
+      intro += fmt::format(" {}: {} locations, rank correlation {}, {} best, {} worst.", r["trajectory"].str(), r["locations"].integer(),
+                           fnum(r["rank_correlation"].number_or(NAN), 3), r["same_best"].boolean() ? "the same" : "another",
+                           r["same_worst"].boolean() ? "the same" : "another");
+  d.set("measured_intro", intro);
+  // the columns: the paper's five locations, then positions given with --at
+  std::vector<std::string> columns{"B", "1", "2", "3", "W"};
+  const auto label = [](const Json& e) {
+    return e["location"].str() == "at" ? fmt::format("({})", fvec(vec3(e["position_m"]), 3)) : e["location"].str();
+  };
+  for (const Json& e : entries)
+    if (std::find(columns.begin(), columns.end(), label(e)) == columns.end()) columns.push_back(label(e));
+  Data header = make_list();
+  for (const std::string& col : columns) {
+    Data h;
+    h.set("label", col);
+    header.push_back(h);
+  }
+  d.set("measured_columns", header);
+  Data table4 = make_list(), table5 = make_list();
+  std::vector<std::string> seen;
+  for (const Json& e : entries) {
+    const std::string name = e["trajectory"].str();
+    if (std::find(seen.begin(), seen.end(), name) != seen.end()) continue;
+    seen.push_back(name);
+    Data row4, row5, cells4 = make_list(), cells5 = make_list();
+    row4.set("name", name);
+    row5.set("name", name);
+    for (const std::string& col : columns) {
+      double real = 0, ratio = 0;
+      int n = 0;
+      for (const Json& x : entries)
+        if (x["trajectory"].str() == name && label(x) == col) real += x["ff_real"].number(), ratio += x["ratio"].number(), ++n;
+      Data c4, c5;
+      c4.set("value", n ? fnum(real / n) : "");
+      c5.set("value", n ? fnum(ratio / n, 3) : "");
+      c4.set("title", n > 1 ? fmt::format("the mean of {} logs", n) : "");
+      c5.set("title", n > 1 ? fmt::format("the mean of {} logs", n) : "");
+      // Table 5's shading: white at the ideal r = 1 to red at 0.5 (or 1.5) and beyond
+      const double t = n ? std::min(1.0, std::abs(ratio / n - 1) / 0.5) : 0.0;
+      const auto fade = [t](int to) { return static_cast<unsigned char>(255 + (to - 255) * t); };
+      c5.set("colour", Rgb{255, fade(120), fade(120)}.hex());
+      cells4.push_back(c4);
+      cells5.push_back(c5);
+    }
+    row4.set("cells", cells4);
+    row5.set("cells", cells5);
+    table4.push_back(row4);
+    table5.push_back(row5);
+  }
+  d.set("table4", table4);
+  d.set("table5", table5);
+  std::vector<MeasuredBar> bars;
+  Data rows = make_list(), torque = make_list();
+  const std::size_t kMaxTorquePlots = 10;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const Json& e = entries[i];
+    bars.push_back({e["trajectory"].str() + " " + label(e), e["ff_sim"].number(), e["ff_real"].number()});
+    Data row;
+    row.set("trajectory", e["trajectory"].str());
+    row.set("location", label(e));
+    row.set("position", fvec(vec3(e["position_m"]), 4));
+    row.set("branch", e["branch"].str());
+    row.set("log", e["log"].str());
+    row.set("runs", fmt::format("{}{}", e["runs"].size(), e["runs_detected"].boolean() ? "" : " (given)"));
+    row.set("shift", fmt::format("{:.3f}", e["time_shift_s"].number()));
+    row.set("ff_sim", fnum(e["ff_sim"].number()));
+    row.set("ff_real", fnum(e["ff_real"].number()));
+    row.set("ratio", fnum(e["ratio"].number(), 3));
+    const std::vector<double> err = e["rms_tau_error_Nm"].numbers();
+    row.set("tau_error", err.empty() ? "" : fnum(*std::max_element(err.begin(), err.end()), 3));
+    row.set("q_rms", fnum(e["q_rms_rad"].number(), 3));
+    const Json& st = e["settings"];
+    row.set("settings", fmt::format("{}; g {} m/s² (the controller's {}); payload {} kg", st["log_columns"].str(),
+                                    fnum(vec3(st["simulation_gravity_m_s2"]).norm()), fnum(st["controller_gravity_m_s2"].number()),
+                                    fnum(st["payload_mass_kg"].number())));
+    std::string warnings;
+    for (const Json& w : e["warnings"].elements()) warnings += (warnings.empty() ? "" : "; ") + w.str();
+    row.set("warnings", warnings);
+    row.set("bad", !e["same_location"].boolean());
+    rows.push_back(row);
+    const std::string file = (std::filesystem::path(f_.dir) / e["series"].str()).string();
+    if (i >= kMaxTorquePlots || !std::filesystem::exists(file)) continue;
+    const io::CsvTable series = io::read_numeric_csv(file);
+    const auto column = [&](const std::string& name) {
+      std::vector<double> v;
+      const std::size_t k = series.require_column(name);
+      for (const auto& r : series.rows) v.push_back(r[k]);
+      return v;
+    };
+    const std::vector<double> t = column("t");
+    Data group, charts = make_list();
+    group.set("title", fmt::format("{} at {}: torques of the first run, simulated and measured ({})", e["trajectory"].str(), label(e), e["log"].str()));
+    for (std::size_t j = 1; series.column(fmt::format("tau_sim{}", j)) >= 0; ++j) {
+      Data chart;
+      chart.set("svg", line_chart_svg({{"simulated", t, column(fmt::format("tau_sim{}", j)), "#2c7fb8"},
+                                       {"measured", t, column(fmt::format("tau_real{}", j)), "#d95f0e"}},
+                                      "t (s)", "tau (N m)", fmt::format("{} {}: joint {} torque", e["trajectory"].str(), label(e), j), 400));
+      charts.push_back(chart);
+    }
+    group.set("charts", charts);
+    torque.push_back(group);
+  }
+  d.set("measured_rows", rows);
+  d.set("figure9", measured_bars_svg(bars, "ff simulated and measured, and their ratio r (Figure 9)"));
+  d.set("measured_torques", torque);
+  d.set("measured_torques_cut", entries.size() > kMaxTorquePlots ? fmt::format("Torque plots of the first {} recordings only.", kMaxTorquePlots) : "");
+}
+
 void ReportSections::five_locations(Data& d) const {
   Data five = make_list();
   for (const Json& t : trajectories_) {

@@ -41,6 +41,7 @@ class ReportSections {
   void wear_bars(Data& d) const;
   void time_series(Data& d, const Level& level, std::vector<std::string>& left_out) const;
   void five_locations(Data& d) const;
+  void measured(Data& d) const;
   void inputs(Data& d) const;
 
   const Folder& f_;
