@@ -58,6 +58,8 @@ if(WEARPLACE_BUILD_TESTS)
     app/test_report_command.cpp app/test_command_ux.cpp app/test_real_robots.cpp app/test_hostile_inputs.cpp
     LIBS wearplace_io wearplace_robot wearplace_dynamics wearplace_path wearplace_report)
   add_dependencies(test_app wearplace)
+  wearplace_test(test_compare_command LABEL integration SOURCES app/test_compare_command.cpp LIBS wearplace_measure wearplace_io)
+  add_dependencies(test_compare_command wearplace)
 
   # the README's quick start, its commands taken literally from the README
   add_test(NAME readme_quick_start
