@@ -8,22 +8,13 @@
 #include "core/text.hpp"
 #include "io/csv.hpp"
 #include "io/read_file.hpp"
+#include "path/pose_csv.hpp"
 
 namespace wearplace {
 
 namespace {
 
-// the recorder's column of RTDE field `field` for joint j (-1: a scalar field)
-std::string column_name(const RtdeReadOptions& o, const std::string& field, int j) {
-  const auto it = o.columns.find(field);
-  if (it == o.columns.end()) return j < 0 ? field : fmt::format("{}_{}", field, j);
-  std::string name = it->second;
-  if (j >= 0) {
-    for (const auto& [token, value] : {std::pair<const char*, int>{"{j}", j}, {"{J}", j + 1}})
-      for (std::size_t at = name.find(token); at != std::string::npos; at = name.find(token)) name.replace(at, 3, std::to_string(value));
-  }
-  return name;
-}
+std::string column_name(const RtdeReadOptions& o, const std::string& field, int j) { return rtde_column_name(o.columns, field, j); }
 
 // every joint's column of a vector field, or an empty list when its first joint's is missing
 std::vector<std::size_t> vector_columns(const io::CsvTable& t, const RtdeReadOptions& o, const std::string& field, int n) {

@@ -1,5 +1,6 @@
 #include "path/pose_csv.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <ostream>
 
@@ -41,34 +42,77 @@ std::vector<PathSample> import_pose_csv(const std::string& file) {
                  : std::vector<std::string>{"t", "x", "y", "z", "roll_deg", "pitch_deg", "yaw_deg"};
   std::vector<std::size_t> col;
   for (const std::string& name : needed) col.push_back(table.require_column(name));
-  if (table.rows.size() < 3)
-    throw InputError(Problem{{file, 0, 0, {}}, fmt::format("{} poses: at least 3 are needed", table.rows.size()),
-                             "a timed pose list has one row per sample"});
-
-  const std::size_t n = table.rows.size();
-  std::vector<PathSample> out(n);
-  std::vector<Matrix3> R(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  TimedPoses poses;
+  poses.file = file;
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
     const std::vector<double>& row = table.rows[i];
-    PathSample& s = out[i];
-    s.t = row[col[0]];
-    s.p = Vector3(row[col[1]], row[col[2]], row[col[3]]);
-    if (i > 0 && !(s.t > out[i - 1].t))
-      throw InputError(Problem{{file, table.lines[i], 0, "t"},
-                               fmt::format("time {} does not increase (the row before has {})", s.t, out[i - 1].t),
-                               "times must be strictly increasing"});
+    Matrix3 R;
     if (quaternion) {
       Eigen::Quaterniond q(row[col[7]], row[col[4]], row[col[5]], row[col[6]]);
       if (std::abs(q.norm() - 1.0) > 1e-3)
         throw InputError(Problem{{file, table.lines[i], 0, "qx..qw"},
                                  fmt::format("quaternion norm {:.6g}, not 1", q.norm()), "normalise the quaternions"});
-      R[i] = q.normalized().toRotationMatrix();
+      R = q.normalized().toRotationMatrix();
     } else {
       const double k = M_PI / 180.0;
-      R[i] = rotation_from_rpy(row[col[4]] * k, row[col[5]] * k, row[col[6]] * k);
+      R = rotation_from_rpy(row[col[4]] * k, row[col[5]] * k, row[col[6]] * k);
     }
-    s.q = Eigen::Quaterniond(R[i]);
-    if (i > 0 && s.q.coeffs().dot(out[i - 1].q.coeffs()) < 0) s.q.coeffs() *= -1.0;
+    poses.add(row[col[0]], Vector3(row[col[1]], row[col[2]], row[col[3]]), R, table.lines[i]);
+  }
+  return timed_samples(poses);
+}
+
+std::string rtde_column_name(const std::map<std::string, std::string>& columns, const std::string& field, int j) {
+  const auto it = columns.find(field);
+  if (it == columns.end()) return j < 0 ? field : fmt::format("{}_{}", field, j);
+  std::string name = it->second;
+  if (j >= 0) {
+    for (const auto& [token, value] : {std::pair<const char*, int>{"{j}", j}, {"{J}", j + 1}})
+      for (std::size_t at = name.find(token); at != std::string::npos; at = name.find(token)) name.replace(at, 3, std::to_string(value));
+  }
+  return name;
+}
+
+std::vector<PathSample> import_rtde_tcp_poses(const std::string& file, const std::map<std::string, std::string>& columns) {
+  const io::CsvTable table = io::read_numeric_csv(file, io::CsvDelimiter::kCommaOrWhitespace);
+  std::vector<std::size_t> col{table.require_column(rtde_column_name(columns, "timestamp", -1))};
+  for (int j = 0; j < 6; ++j) col.push_back(table.require_column(rtde_column_name(columns, "actual_TCP_pose", j)));
+  TimedPoses poses;
+  poses.file = file;
+  poses.time_key = rtde_column_name(columns, "timestamp", -1);
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    const std::vector<double>& row = table.rows[i];
+    const Vector3 rv(row[col[4]], row[col[5]], row[col[6]]);
+    const double angle = rv.norm();
+    const Matrix3 R = angle > 0 ? Matrix3(Eigen::AngleAxisd(angle, rv / angle)) : Matrix3::Identity();
+    poses.add(row[col[0]], Vector3(row[col[1]], row[col[2]], row[col[3]]), R, table.lines[i]);
+  }
+  return timed_samples(poses);
+}
+
+void TimedPoses::add(double time, const Vector3& position, const Matrix3& rotation, int line) {
+  if (!t.empty() && !(time > t.back()))
+    throw InputError(Problem{{file, line, 0, time_key}, fmt::format("time {} does not increase (the row before has {})", time, t.back()),
+                             "times must be strictly increasing"});
+  t.push_back(time);
+  p.push_back(position);
+  R.push_back(rotation);
+}
+
+std::vector<PathSample> timed_samples(const TimedPoses& poses) {
+  const std::size_t n = poses.t.size();
+  if (n < 3)
+    throw InputError(Problem{{poses.file, 0, 0, {}}, fmt::format("{} poses: at least 3 are needed", n), "a timed pose list has one row per sample"});
+  if (static_cast<double>(n) > kMaxPathSamples)
+    throw InputError(Problem{{poses.file, 0, 0, {}}, fmt::format("{} poses, over the {:g} samples a path may have", n, kMaxPathSamples),
+                             "record or export the path at a coarser step"});
+  std::vector<PathSample> out(n);
+  const std::vector<Matrix3>& R = poses.R;
+  for (std::size_t i = 0; i < n; ++i) {
+    out[i].t = poses.t[i];
+    out[i].p = poses.p[i];
+    out[i].q = Eigen::Quaterniond(R[i]);
+    if (i > 0 && out[i].q.coeffs().dot(out[i - 1].q.coeffs()) < 0) out[i].q.coeffs() *= -1.0;
   }
 
   // centred differences (one-sided at the ends) on positions and on rotation vectors about sample i

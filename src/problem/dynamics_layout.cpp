@@ -91,29 +91,29 @@ std::vector<int> dynamics_samples(std::size_t N, const std::vector<const std::ve
   return D;
 }
 
-void lay_out_dynamics_samples(PreparedGroup& group, std::vector<PreparedTrajectory>& trajectories, const std::vector<TimedPath>& paths,
-                              int every) {
-  std::vector<const std::vector<double>*> times;
-  std::vector<std::vector<double>> breaks;
+GroupBreakpoints group_breakpoints(const PreparedGroup& group, const std::vector<const TimedPath*>& paths) {
+  GroupBreakpoints b;
+  b.geometric = paths[group.trajectories[0]]->geometric_breakpoints();
   for (const std::size_t i : group.trajectories) {
-    times.push_back(&trajectories[i].timing.t);
-    breaks.push_back(paths[i].breakpoints());
+    b.times.push_back(paths[i]->breakpoints());
+    std::vector<double> at;
+    for (const double s_b : b.geometric) at.push_back(paths[i]->profile().time_at(s_b));
+    b.geometric_times.push_back(std::move(at));
   }
+  return b;
+}
+
+void lay_out_dynamics_samples(PreparedGroup& group, std::vector<PreparedTrajectory>& trajectories, const GroupBreakpoints& breaks, int every) {
+  std::vector<const std::vector<double>*> times;
+  for (const std::size_t i : group.trajectories) times.push_back(&trajectories[i].timing.t);
   const std::size_t N = group.s.size();
-  group.dynamics_samples = dynamics_samples(N, times, breaks, every);
+  group.dynamics_samples = dynamics_samples(N, times, breaks.times, every);
   for (std::size_t m = 0; m < group.trajectories.size(); ++m)
-    interpolation_weights(*times[m], group.dynamics_samples, breaks[m], trajectories[group.trajectories[m]].torques);
+    interpolation_weights(*times[m], group.dynamics_samples, breaks.times[m], trajectories[group.trajectories[m]].torques);
   // the smooth layout: the geometry's breakpoints only (the same for every trajectory of the path),
   // each in every trajectory's time for the layout's rules, the cubic in s
-  const std::vector<double> geometric = paths[group.trajectories[0]].geometric_breakpoints();
-  std::vector<std::vector<double>> geometric_times;
-  for (const std::size_t i : group.trajectories) {
-    std::vector<double> at;
-    for (const double s_b : geometric) at.push_back(paths[i].profile().time_at(s_b));
-    geometric_times.push_back(std::move(at));
-  }
-  group.smooth_samples = dynamics_samples(N, times, geometric_times, every);
-  interpolation_weights(group.s, group.smooth_samples, geometric, group.smooth_terms);
+  group.smooth_samples = dynamics_samples(N, times, breaks.geometric_times, every);
+  interpolation_weights(group.s, group.smooth_samples, breaks.geometric, group.smooth_terms);
   const std::vector<int>& G = group.smooth_samples;
   // a = M q' where a trajectory's s_ddot is not 0 in an interval that reads the sample
   group.smooth_needs_a.assign(G.size(), 0);

@@ -20,9 +20,17 @@ std::vector<int> dynamics_samples(std::size_t N, const std::vector<const std::ve
 void interpolation_weights(const std::vector<double>& x, const std::vector<int>& D, const std::vector<double>& breaks,
                            DynamicsInterpolation& out);
 
-// Both layouts of `group` (its trajectories in `trajectories`, their timed paths in `paths`), and each
-// trajectory's torque weights.
-void lay_out_dynamics_samples(PreparedGroup& group, std::vector<PreparedTrajectory>& trajectories, const std::vector<TimedPath>& paths,
-                              int every);
+// Where a group's accelerations (or their rates) jump: per member in its own time, and those of the
+// geometry alone in s and in each member's time.
+struct GroupBreakpoints {
+  std::vector<std::vector<double>> times;            // per member
+  std::vector<double> geometric;                     // in s
+  std::vector<std::vector<double>> geometric_times;  // per member: `geometric` in its time
+};
+// A group's breakpoints from its members' timed paths.
+GroupBreakpoints group_breakpoints(const PreparedGroup& group, const std::vector<const TimedPath*>& paths);
+
+// Both layouts of `group` (its trajectories in `trajectories`), and each trajectory's torque weights.
+void lay_out_dynamics_samples(PreparedGroup& group, std::vector<PreparedTrajectory>& trajectories, const GroupBreakpoints& breaks, int every);
 
 }  // namespace wearplace

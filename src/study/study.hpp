@@ -10,6 +10,7 @@
 #include "cell/cell.hpp"
 #include "cell/collision_shapes.hpp"
 #include "path/path_spec.hpp"
+#include "path/timed_path.hpp"
 #include "robot/urdf_loader.hpp"
 
 namespace wearplace {
@@ -36,10 +37,21 @@ struct ProcessWrench {
   Wrench W_Tcp;               // in the TCP frame, acting on the tool (N, N m)
 };
 
+// A path given as timed poses (docs/study-format.md, "Recorded paths"): a timed CSV (`wearplace path`'s
+// import) or the TCP poses of a UR robot's RTDE log. Its samples are used as they are, in the cell frame
+// from t = 0, with no speed of their own: time_scale multiplies the file's times.
+struct RecordedPath {
+  std::string kind;                 // "timed CSV" or "RTDE log"
+  std::vector<PathSample> samples;  // cell frame, t from 0, time_scale applied
+  double time_scale = 1.0;
+  Pose placement = Pose::Identity();  // the file's frame in the cell (an RTDE log's: the recording robot's base)
+};
+
 struct TrajectorySpec {
   std::string name;
-  PathSpec path;
-  double speed = 0.1;   // m/s, replaces the path file's nominal speed
+  PathSpec path;                        // path.file: where it came from (also for a recorded path)
+  std::optional<RecordedPath> recorded;  // a path of timed poses
+  double speed = 0.1;   // m/s, replaces the path file's nominal speed (a recorded path: its mean speed)
   double weight = 1.0;  // relative frequency of use
   std::vector<ProcessWrench> wrenches;
   SourceLocation where;

@@ -9,6 +9,7 @@
 #include "core/text.hpp"
 #include "io/pose_keys.hpp"
 #include "path/path_file.hpp"
+#include "path/pose_csv.hpp"
 #include "study/study.hpp"
 
 namespace wearplace {
@@ -196,13 +197,74 @@ std::vector<int> read_segments(const YamlNode& node, std::size_t segment_count) 
   return out;
 }
 
+bool is_csv_name(const std::string& file) {
+  std::string lower = file;
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ends_with(lower, ".csv");
+}
+
+// a path of timed poses: `path: FILE.csv`, or {csv: FILE | rtde_log: FILE, placement: {xyz, rpy_deg}, time_scale}
+void read_recorded_path(const YamlNode& p, const StudySpec& s, TrajectorySpec& t) {
+  RecordedPath r;
+  std::optional<YamlNode> file_node = p;
+  bool rtde = false;
+  if (p.is_map()) {
+    p.check_keys({"csv", "rtde_log", "placement", "time_scale"});
+    const auto csv = p.find("csv"), log = p.find("rtde_log");
+    if (csv && log) p.fail("both csv and rtde_log", "a recorded path comes from one file");
+    rtde = log.has_value();
+    file_node = rtde ? log : csv;
+    if (const auto placement = p.find("placement")) {
+      placement->check_keys({"xyz", "rpy_deg", "quaternion"});
+      r.placement = io::read_pose(*placement);
+    }
+    if (const auto k = p.find("time_scale")) {
+      r.time_scale = positive(*k, "(the file's times are multiplied by it)");
+      if (r.time_scale < 0.01 || r.time_scale > 100) k->fail(fmt::format("time_scale {} is outside 0.01 to 100", r.time_scale), "e.g. 0.5 replays the path twice as fast");
+    }
+  }
+  const std::string name = file_node->as_string();
+  if (name.empty()) file_node->fail("an empty file name", "give the timed CSV or the RTDE log");
+  const std::string file = resolve(s.base_dir, name);
+  r.kind = rtde ? "RTDE log" : "timed CSV";
+  try {
+    r.samples = rtde ? import_rtde_tcp_poses(file, s.measurement.rtde_columns) : import_pose_csv(file);
+  } catch (const InputError& e) {
+    const Problem& first = e.problems().front();
+    if (e.problems().size() == 1 && first.where.line == 0 && first.where.file == file)
+      file_node->fail(fmt::format("{} '{}': {}", r.kind, file, first.what), first.hint);
+    file_node->fail(e);
+  }
+  const double t0 = r.samples.front().t, k = r.time_scale;
+  const Matrix3 R = r.placement.linear();
+  for (PathSample& x : r.samples) {
+    x.t = (x.t - t0) * k;
+    x.p = r.placement * x.p;
+    x.q = Eigen::Quaterniond(R * x.q.toRotationMatrix());
+    x.v = R * x.v / k;
+    x.w = R * x.w / k;
+    x.a = R * x.a / (k * k);
+    x.alpha = R * x.alpha / (k * k);
+    x.sd /= k;
+    x.sdd /= k * k;
+  }
+  for (std::size_t i = 1; i < r.samples.size(); ++i)
+    if (r.samples[i].q.coeffs().dot(r.samples[i - 1].q.coeffs()) < 0) r.samples[i].q.coeffs() *= -1.0;
+  t.path.file = file;
+  t.path.name = t.name;
+  t.path.where = p.location();
+  t.recorded = std::move(r);
+}
+
 TrajectorySpec read_trajectory(const YamlNode& node, const StudySpec& s, std::size_t index) {
   node.check_keys({"name", "path", "speed", "weight", "process_wrench"});
   TrajectorySpec t;
   t.where = node.location();
   t.name = node.get_string("name", fmt::format("T{}", index + 1));
   const YamlNode p = node.at("path");
-  if (p.is_scalar()) {
+  if ((p.is_scalar() && is_csv_name(p.as_string())) || (p.is_map() && (p.has("csv") || p.has("rtde_log")))) {
+    read_recorded_path(p, s, t);
+  } else if (p.is_scalar()) {
     if (p.as_string().empty()) p.fail("an empty file name", "give a path file (docs/path-format.md), or the path inline");
     const std::string file = resolve(s.base_dir, p.as_string());
     try {
@@ -218,8 +280,16 @@ TrajectorySpec read_trajectory(const YamlNode& node, const StudySpec& s, std::si
     t.path = read_path(p);
   }
   if (t.path.name.empty()) t.path.name = t.name;
-  t.speed = node.has("speed") ? positive(node.at("speed"), "m/s") : t.path.timing.speed;
-  t.path.timing.speed = t.speed;
+  if (t.recorded) {
+    if (const auto sp = node.find("speed"))
+      sp->fail(fmt::format("a {} keeps its own times: speed does not apply", t.recorded->kind),
+               "leave speed out; path: {csv: FILE, time_scale: 0.5} replays it twice as fast");
+    const std::vector<PathSample>& r = t.recorded->samples;
+    t.speed = r.back().s / r.back().t;  // the mean speed
+  } else {
+    t.speed = node.has("speed") ? positive(node.at("speed"), "m/s") : t.path.timing.speed;
+    t.path.timing.speed = t.speed;
+  }
   if (const auto w = node.find("weight")) t.weight = positive(*w, "uses (a relative frequency)");
   if (const auto ws = node.find("process_wrench")) {
     if (!ws->is_sequence()) ws->fail("a list of {segments, force, torque}", "e.g. - {segments: [2, 3], force: [0, 0, -20]}");
@@ -227,7 +297,10 @@ TrajectorySpec read_trajectory(const YamlNode& node, const StudySpec& s, std::si
       const YamlNode w = ws->at(i);
       w.check_keys({"segments", "force", "torque"});
       ProcessWrench pw;
-      if (const auto seg = w.find("segments")) pw.segments = read_segments(*seg, t.path.segments.size());
+      if (const auto seg = w.find("segments")) {
+        if (t.recorded) seg->fail(fmt::format("a {} has no segments", t.recorded->kind), "give the wrench without segments: it then acts along the whole path");
+        pw.segments = read_segments(*seg, t.path.segments.size());
+      }
       pw.W_Tcp.force = w.get_vector3("force", Vector3::Zero());
       pw.W_Tcp.torque = w.get_vector3("torque", Vector3::Zero());
       t.wrenches.push_back(pw);
@@ -451,6 +524,7 @@ StudySpec read_study(const io::YamlDocument& doc, const std::string& base_dir) {
     if (c->is_scalar()) s.cell = load_cell_file(resolve(base_dir, c->as_string()));
     else s.cell = read_cell(*c, base_dir);
   }
+  if (const auto m = root.find("measurement")) read_measurement(*m, s.measurement);  // (a recorded path reads its columns)
   const YamlNode trajectories = root.at("trajectories");
   if (!trajectories.is_sequence() || trajectories.size() == 0)
     trajectories.fail("trajectories is a non-empty list", "e.g. - {name: A1, path: paths/A.yaml, speed: 0.1}");
@@ -464,7 +538,6 @@ StudySpec read_study(const io::YamlDocument& doc, const std::string& base_dir) {
   if (s.search.mountings.empty()) s.search.mountings.push_back(Mounting{"floor", Matrix3::Identity()});
   if (s.search.yaw.empty()) s.search.yaw.push_back(0.0);
   if (const auto sim = root.find("simulation")) read_simulation(*sim, s);
-  if (const auto m = root.find("measurement")) read_measurement(*m, s.measurement);
   doc.finish();
   return s;
 }
