@@ -47,7 +47,7 @@ if(WEARPLACE_BUILD_TESTS)
   wearplace_test(test_problem LABEL unit SOURCES problem/test_problem.cpp problem/test_redundancy.cpp LIBS wearplace_problem)
   wearplace_test(test_wear LABEL unit SOURCES search/test_wear.cpp LIBS wearplace_search)
   # whole searches of small studies: labelled integration (seconds each; too slow under the sanitizers)
-  wearplace_test(test_search LABEL integration SOURCES search/test_search.cpp
+  wearplace_test(test_search LABEL integration SOURCES search/test_search.cpp search/test_recorded_path.cpp
     LIBS wearplace_search wearplace_oracles)
   wearplace_test(test_refine LABEL integration SOURCES search/test_refine.cpp LIBS wearplace_search)
   wearplace_test(test_measure LABEL unit SOURCES measure/test_compare.cpp LIBS wearplace_measure)

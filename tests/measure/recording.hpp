@@ -5,11 +5,13 @@
 // repeated runs, and torques scaled as a real robot's differ from the model's.
 
 #include <cmath>
+#include <optional>
 #include <random>
 #include <string>
 
 #include <fmt/format.h>
 
+#include "kinematics/forward_kinematics.hpp"
 #include "search/evaluate.hpp"
 
 namespace wearplace::testing {
@@ -27,6 +29,9 @@ struct Recording {
   double torque_constant = 0.125;  // N m per A, for the actual_current columns
   bool spaces = false;          // the RTDE record example's layout, else ur_rtde's CSV
   unsigned seed = 7;
+  // with a model: actual_TCP_pose too (its TCP X_TipTcp, in the robot's base frame, from q)
+  const RobotModel* model = nullptr;
+  Pose X_TipTcp = Pose::Identity();
 };
 
 // the series at time s of its own clock (linear between samples, clamped)
@@ -51,7 +56,11 @@ inline std::string record(const Series& m, const Recording& r) {
   std::string out = "timestamp";
   for (const char* field : {"actual_q", "actual_qd", "target_moment", "actual_current"})
     for (int j = 0; j < n; ++j) out += fmt::format("{}{}_{}", sep, field, j);
+  if (r.model)
+    for (int j = 0; j < 6; ++j) out += fmt::format("{}actual_TCP_pose_{}", sep, j);
   out += "\n";
+  std::optional<KinematicsData> fk;
+  if (r.model) fk.emplace(*r.model);
   VectorX q, qd, tau, q_end, qd_end, tau_end, q0, qd0, tau0;
   state_at(m, 0.0, q0, qd0, tau0);
   state_at(m, T, q_end, qd_end, tau_end);
@@ -82,6 +91,13 @@ inline std::string record(const Series& m, const Recording& r) {
     for (int j = 0; j < n; ++j) real[j] = r.tau_scale * tau[j] + r.tau_noise * normal(rng);
     for (int j = 0; j < n; ++j) out += fmt::format("{}{:.9g}", sep, real[j]);
     for (int j = 0; j < n; ++j) out += fmt::format("{}{:.9g}", sep, real[j] / r.torque_constant);
+    if (r.model) {
+      calc_forward_kinematics(*r.model, q, *fk);
+      const Pose X = fk->X_RTip * r.X_TipTcp;
+      const Eigen::AngleAxisd aa(X.linear());
+      const Vector3 rv = aa.axis() * aa.angle();
+      for (double x : {X.translation().x(), X.translation().y(), X.translation().z(), rv.x(), rv.y(), rv.z()}) out += fmt::format("{}{:.9g}", sep, x);
+    }
     out += "\n";
   }
   return out;

@@ -255,6 +255,44 @@ TEST(RtdeLog, ALogShorterThanTheTrajectoryIsRefused) {
   EXPECT_NE(m.find("shorter than A1's 8.400 s"), std::string::npos) << m;
 }
 
+// A program already running on a real robot, studied at other placements: the log's TCP poses as a path
+TEST(RecordedPath, AnRtdeLogsTcpPosesPlacedInTheCellGiveTheSimulationsFfBack) {
+  const std::unique_ptr<PreparedProblem> coarse = problem_at(0.008), fine = problem_at(0.002);
+  const Simulated sim = simulate(*coarse, kB);
+  Recording r;
+  r.runs = 1;
+  r.q_noise = 0.0;
+  r.model = &coarse->model;
+  r.X_TipTcp = coarse->X_TipTcp;
+  testing::TempDir dir("rtde-path");
+  testing::write_text(dir.file("b.log"), record(simulate(*fine, kB, sim.branch).series, r));
+  // the recording robot stood at B: its base frame is placed there in the cell
+  const std::unique_ptr<PreparedProblem> replay = prepare_problem(parse_study(fmt::format(R"(name: replay
+robot: {{urdf: ur3}}
+cell:
+  objects:
+    - {{name: stand, plane: true, role: mount, follows_base: true}}
+trajectories:
+  - {{name: A1-log, path: {{rtde_log: {}, placement: {{xyz: [0, -0.3, -0.3]}}}}}}
+)",
+                                                                              dir.file("b.log")),
+                                                                  "study.yaml", source_path(".")));
+  const PreparedTrajectory& t = replay->trajectories[0];
+  EXPECT_NEAR(t.length, 0.8, 0.002);  // path A: 0.8 m
+  EXPECT_NEAR(t.duration, 3.2117 + 8.4 + 1.0, 0.02);  // with the lead-in and the rest after the run
+  // from B the replayed path is followed as the path was, and from the middle location too (the branch may
+  // differ: at B the arm's LDN and RDF wear within 1 % of each other)
+  for (const Vector3& at : {kB, kMid}) {
+    const Simulated from_path = simulate(*coarse, at);
+    EvaluationScratch scratch(*replay);
+    Candidate c;
+    c.p = at;
+    const Outcome o = evaluate_candidate(*replay, c, 0, scratch);
+    ASSERT_EQ(o.status, Rejection::kValid) << at.transpose();
+    EXPECT_NEAR(o.chosen()->wear.ff / from_path.wear.ff, 1.0, 0.02) << at.transpose();
+  }
+}
+
 TEST(RankCorrelation, SpearmansRhoWithTies) {
   EXPECT_DOUBLE_EQ(rank_correlation({1, 2, 3}, {10, 20, 30}), 1.0);
   EXPECT_DOUBLE_EQ(rank_correlation({1, 2, 3}, {3, 2, 1}), -1.0);
