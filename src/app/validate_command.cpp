@@ -72,7 +72,14 @@ int run_validate(const ValidateRequest& request, std::ostream& out, Diagnostics&
   }
   long samples = 0;
   out << fmt::format("trajectories: {}\n", p.trajectories.size());
-  for (const PreparedTrajectory& t : p.trajectories) {
+  for (std::size_t i = 0; i < p.trajectories.size(); ++i) {
+    const PreparedTrajectory& t = p.trajectories[i];
+    if (const std::optional<RecordedPath>& r = study.trajectories[i].recorded) {
+      out << fmt::format("  {:<10} {} {}: its own times, length {:.4g} m, duration {:.4g} s (mean speed {:.4g} m/s{}), {} samples, weight {:.4g}\n",
+                         t.name, r->kind, study.trajectories[i].path.file, t.length, t.duration, t.speed,
+                         r->time_scale != 1 ? fmt::format(", time_scale {:.4g}", r->time_scale) : std::string(), t.samples.size(), t.weight);
+      continue;
+    }
     // the speeds of one path share their samples' arc lengths (kinematics once for all of them)
     const PreparedGroup& g = p.groups[t.group];
     std::string shared;

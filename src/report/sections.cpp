@@ -459,9 +459,9 @@ void ReportSections::measured(Data& d) const {
   const Json& c = f_.comparison;
   const std::vector<Json>& entries = c["comparisons"].elements();
   const Json& s = c["summary"];
-  std::string intro = fmt::format("{} compared with the simulation of their locations (comparison.json). r = ff_real / ff_sim: mean {}, "
+  std::string intro = fmt::format("{} compared with the simulation of {} (comparison.json). r = ff_real / ff_sim: mean {}, "
                                   "standard deviation {} (the paper's UR3: 0.745 and 0.126).",
-                                  count_of(static_cast<long>(entries.size()), "recording"), fnum(s["ratio_mean"].number_or(NAN), 3),
+                                  count_of(static_cast<long>(entries.size()), "recording"), entries.size() == 1 ? "its location" : "their locations", fnum(s["ratio_mean"].number_or(NAN), 3),
                                   fnum(s["ratio_std"].number_or(NAN), 3));
   for (const Json& r : s["rankings"].elements())
     if (r["locations"].integer() >= 2)
@@ -561,7 +561,8 @@ void ReportSections::measured(Data& d) const {
       Data chart;
       chart.set("svg", line_chart_svg({{"simulated", t, column(fmt::format("tau_sim{}", j)), "#2c7fb8"},
                                        {"measured", t, column(fmt::format("tau_real{}", j)), "#d95f0e"}},
-                                      "t (s)", "tau (N m)", fmt::format("{} {}: joint {} torque", e["trajectory"].str(), label(e), j), 400));
+                                      "t (s)", fmt::format("joint {}: tau (N m)", j), fmt::format("{} {}: joint {} torque", e["trajectory"].str(), label(e), j),
+                                      400));
       charts.push_back(chart);
     }
     group.set("charts", charts);

@@ -20,6 +20,22 @@ tail -c 32 "$work/out/report.pdf" | grep -aq '%%EOF' || { echo "FAIL: report.pdf
 size=$(stat -c %s "$work/out/report.pdf")
 [ "$size" -gt 100000 ] || { echo "FAIL: report.pdf has only $size bytes" >&2; exit 1; }
 echo "report.pdf: $size bytes"
+# a recording of B (the simulation's own motion at 125 Hz, twice, the torques at 0.8 of the model's) compared
+# into the folder, for the report's section 9
+"$binary" inspect "$source/tests/data/small_study.yaml" --trajectory A1 --at 0,-0.3,-0.3 > "$work/b.csv" 2>/dev/null
+/usr/bin/python3 - "$work/b.csv" "$work/b.log" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+names = ["timestamp"] + [f"{f}_{j}" for f in ("actual_q", "actual_qd", "target_moment") for j in range(6)]
+with open(sys.argv[2], "w") as out:
+    out.write(" ".join(names) + "\n")
+    for rep in range(2):
+        for r in rows:
+            t = 100.0 + rep * 10.0 + float(r["t"])
+            values = [r[f"q{j}"] for j in range(1, 7)] + [r[f"qd{j}"] for j in range(1, 7)] + [str(0.8 * float(r[f"tau{j}"])) for j in range(1, 7)]
+            out.write(" ".join([f"{t:.6f}"] + values) + "\n")
+PY
+"$binary" compare "$work/out" --trajectory A1 --log "$work/b.log" --location B
 rm -rf "$artefacts" && mkdir -p "$artefacts"
 /usr/bin/python3 "$source/tests/report/check_report_browser.py" "$work/out/index.html" "$artefacts"
 cp "$work/out/index.html" "$work/out/report.pdf" "$artefacts/"

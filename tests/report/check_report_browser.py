@@ -67,7 +67,7 @@ def main():
             box = driver.execute_script("const r = arguments[0].getBoundingClientRect(); return [r.width, r.height]", svg)
             if box[0] <= 0 or box[1] <= 0:
                 failures.append(f"SVG {i} has no size: {box}")
-        for section in ("summary", "table2", "boxplots", "views", "heatmaps", "wear", "timeseries", "five", "inputs"):
+        for section in ("summary", "table2", "boxplots", "views", "heatmaps", "wear", "timeseries", "five", "measured", "inputs"):
             found = driver.find_elements(By.ID, section)
             if not found:
                 failures.append(f"section #{section} is missing")
