@@ -10,6 +10,7 @@
 
 #include "app/run_binary.hpp"
 #include "io/json_reader.hpp"
+#include "path/path_file.hpp"
 #include "measure/recording.hpp"
 #include "search/evaluate.hpp"
 
@@ -24,10 +25,14 @@ using testing::source_path;
 using testing::TempDir;
 using testing::write_text;
 
-// the small study's trajectory simulated at 2 ms (finer than the run's 8 ms) at `at`, on `branch`
-Series fine_series(const Vector3& at, const std::string& branch) {
+// the small study's trajectory (or another path) simulated at 2 ms (finer than the run's 8 ms) at `at`, on `branch`
+Series fine_series(const Vector3& at, const std::string& branch, const std::string& other_path = {}) {
   StudySpec s = load_study_file(source_path("tests/data/small_study.yaml"));
   s.simulation.dt = 0.002;
+  if (!other_path.empty()) {
+    s.trajectories[0].path = load_path_file(source_path(other_path));
+    s.trajectories[0].path.timing.speed = 0.1;
+  }
   const std::unique_ptr<PreparedProblem> p = prepare_problem(s);
   EvaluationScratch scratch(*p);
   Candidate c;
@@ -146,6 +151,9 @@ TEST_F(CompareCommand, BadLogsAndRequestsLeaveTheFolderAsItWas) {
     for (const std::string& l : lines) back += l + "\n";
   }
   const std::string half = good.substr(0, good.find('\n', good.size() / 6) + 1);
+  Recording c;
+  c.runs = 2;
+  const std::string path_c = record(fine_series(Vector3(0.0, -0.3, -0.3), "", "examples/paths/C.yaml"), c);
   struct Bad {
     std::string name, text, args, message;
   };
@@ -153,6 +161,7 @@ TEST_F(CompareCommand, BadLogsAndRequestsLeaveTheFolderAsItWas) {
       {"missing.log", drop_column(good, "target_moment_0"), "", "'target_moment_0': missing column 'target_moment_0'"},
       {"back.log", back, "", ":5: 'timestamp': time"},
       {"half.log", half, "", "shorter than A1's 8.400 s"},
+      {"path-c.log", path_c, "", "no stretch of the log follows A1"},
       {"good.log", good, "--location X", "unknown location 'X'"},
       {"good.log", good, "--location B --torque current", "--torque current needs 6 torque constants"},
       {"good.log", good, "--location B --repetitions 3", "--repetitions 3: the log holds 2 runs"},
