@@ -185,7 +185,9 @@ void evaluate_branch_dynamics(const PreparedProblem& problem, const PreparedTraj
   JointVector tau_k(n);
   for (std::size_t m = 0; m + 1 < M; ++m) {
     const std::size_t d0 = static_cast<std::size_t>(D[m]), d1 = static_cast<std::size_t>(D[m + 1]);
-    const auto [first, end] = smooth ? group.smooth_terms.stencil[m] : traj.torques.stencil[m];
+    // (named, not bound: a structured binding cannot be captured by the lambda below in C++17)
+    const std::pair<int, int> stencil = smooth ? group.smooth_terms.stencil[m] : traj.torques.stencil[m];
+    const int first = stencil.first, end = stencil.second;
     if (!compute_through(static_cast<std::size_t>(end) - 1)) return;
     // the samples between: N, the joint count where it is known when compiling (6: the joint loops
     // unrolled), else 0; the stencil's nodes are the same for the whole interval

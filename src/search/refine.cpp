@@ -270,7 +270,8 @@ class LocalSearch {
 std::vector<long> choose_starts(const PreparedProblem& p, const std::vector<std::pair<double, long>>& ranked, int k) {
   const long per_point = static_cast<long>(p.study.search.mountings.size() * p.study.search.yaw.size());
   std::vector<long> starts;
-  for (const auto& [ff, c] : ranked) {
+  for (const std::pair<double, long>& entry : ranked) {
+    const long c = entry.second;  // (not a structured binding: the lambda below captures it)
     if (static_cast<int>(starts.size()) >= k) break;
     const auto& i = p.grid.points[static_cast<std::size_t>(c / per_point)].index;
     const bool neighbour = std::any_of(starts.begin(), starts.end(), [&](long s) {

@@ -27,7 +27,11 @@ seed() {
                find "$src"/tests/data/robots -name '*.urdf' -exec cp {} "$dir"/ \; ;;
     fuzz_csv) { printf '\0'; cat "$src"/examples/torques/ur3_states.csv; } > "$dir/states"
               { printf '\1'; printf 't,x,y,z,roll_deg,pitch_deg,yaw_deg\n0,0,0,0,180,0,0\n0.1,0.01,0,0,180,0,10\n0.2,0.02,0,0,180,0,20\n'; } > "$dir/poses_rpy"
-              { printf '\1'; printf 't,x,y,z,qx,qy,qz,qw\n0,0.3,0,0.2,0,0,0,1\n0.1,0.31,0,0.2,0,0,0,1\n'; } > "$dir/poses_quat" ;;
+              { printf '\1'; printf 't,x,y,z,qx,qy,qz,qw\n0,0.3,0,0.2,0,0,0,1\n0.1,0.31,0,0.2,0,0,0,1\n'; } > "$dir/poses_quat"
+              # an RTDE log of a 2-joint arm (the first byte's bits 2-4: the joint count - 1), both layouts
+              { printf '\6'; printf 'timestamp actual_q_0 actual_q_1 actual_qd_0 actual_qd_1 target_moment_0 target_moment_1\n1.0 0 0 0 0 1 2\n1.008 0.01 0 1 0 1 2\n'; } > "$dir/rtde_spaces"
+              { printf '\6'; printf 'timestamp,actual_q_0,actual_q_1,actual_qd_0,actual_qd_1,target_moment_0,target_moment_1\n1.0,0,0,0,0,1,2\n1.008,0.01,0,1,0,1,2\n'; } > "$dir/rtde_commas"
+              { printf '\3'; printf 'timestamp actual_TCP_pose_0 actual_TCP_pose_1 actual_TCP_pose_2 actual_TCP_pose_3 actual_TCP_pose_4 actual_TCP_pose_5\n0 0.3 0 0.2 3.14 0 0\n0.008 0.301 0 0.2 3.14 0 0\n0.016 0.302 0 0.2 3.14 0 0\n'; } > "$dir/rtde_tcp" ;;
     fuzz_mesh) # (the index of each format in supported_mesh_formats(): stl obj ply gltf glb dae 3mf)
                local i=0
                for f in box_mm.stl box_mm_ascii.stl box_m.obj box_m.ply box_mm_quads.ply box.gltf box_m_yup.dae box_in_zup.dae box_mm.3mf; do
