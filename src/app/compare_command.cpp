@@ -24,12 +24,17 @@ std::string joints_text(const VectorX& v) {
 
 int run_compare(const FolderCompareRequest& request, std::ostream& out, Diagnostics& diagnostics) {
   const FolderComparison c = compare_folder(request, diagnostics);
-  // the folder is rewritten whole (its files carried over): a failure from here on leaves it as it was
-  io::OutputFolder folder(request.folder);
+  // the folder is rewritten whole (its files carried over): a failure from here on leaves it as it was;
+  // a `--timestamped` series' `latest` is followed to the run it points at
+  namespace fs = std::filesystem;
+  io::OutputFolder folder(fs::canonical(request.folder).string());
   folder.carry_over();
+  if (fs::exists(fs::path(folder.staging()) / "report.pdf")) {
+    folder.remove("report.pdf");
+    diagnostics.note({}, fmt::format("report.pdf removed: it no longer matches index.html; `wearplace report {} --pdf` prints it again", request.folder));
+  }
   std::set<std::string> kept;
   for (const ComparisonEntry& e : c.all) kept.insert(e.series);
-  namespace fs = std::filesystem;
   std::error_code ec;
   for (auto it = fs::directory_iterator(fs::path(folder.staging()) / "comparison", ec); !ec && it != fs::directory_iterator(); it.increment(ec))
     if (!kept.count("comparison/" + it->path().filename().string())) folder.remove("comparison/" + it->path().filename().string());
@@ -42,8 +47,10 @@ int run_compare(const FolderCompareRequest& request, std::ostream& out, Diagnost
                        e.position.x(), e.position.y(), e.position.z(), e.branch, count_of(static_cast<long>(e.runs.size()), "run"),
                        fmt::format("{:.3f}", e.real.duration), e.log,
                        e.runs_detected ? "found by the TCP's speeds" : "--repetitions");
-    out << fmt::format("  ff_sim {:.4g}, ff_real {:.4g}, r = ff_real / ff_sim = {:.3f}; first run at t = {:.4f} s of the log\n", e.sim.ff, e.real.ff,
-                       e.ratio(), e.time_shift);
+    std::string starts;
+    for (const MeasuredRun& run : e.runs) starts += fmt::format("{}{:.3f}", starts.empty() ? "" : ", ", run.start);
+    out << fmt::format("  runs at t = {} s of the log's clock\n", starts);
+    out << fmt::format("  ff_sim {:.4g}, ff_real {:.4g}, r = ff_real / ff_sim = {:.3f}\n", e.sim.ff, e.real.ff, e.ratio());
     out << fmt::format("  RMS torque error per joint: ({}) N m; joint positions {:.3g} rad RMS from the simulation's{}\n", joints_text(e.rms_tau_error),
                        e.q_rms, e.same_location ? "" : " (another location?)");
   }

@@ -132,6 +132,19 @@ TEST_F(CompareCommand, ALogOfAnotherLocationIsComparedAndWarnedOf) {
   EXPECT_FALSE((*entry)["same_location"].boolean());
 }
 
+TEST_F(CompareCommand, ThroughALatestLinkTheRunItPointsAtGetsTheComparisonAndAStalePdfGoes) {
+  TempDir series("compare-series");
+  fs::copy(out(), series.file("20261222T020000Z"), fs::copy_options::recursive);
+  write_text(series.file("20261222T020000Z/report.pdf"), "%PDF- an older report");
+  fs::create_directory_symlink("20261222T020000Z", series.file("latest"));
+  const auto r = run(fmt::format("compare {} --trajectory A1 --log {} --location B", series.file("latest"), log("B")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::is_symlink(series.file("latest")));
+  EXPECT_TRUE(fs::exists(series.file("20261222T020000Z/comparison.json")));
+  EXPECT_FALSE(fs::exists(series.file("20261222T020000Z/report.pdf")));
+  EXPECT_NE(r.err.find("report.pdf removed"), std::string::npos) << r.err;
+}
+
 TEST_F(CompareCommand, BadLogsAndRequestsLeaveTheFolderAsItWas) {
   const std::map<std::string, std::string> before = snapshot(out());
   const std::string good = testing::read_text(log("B"));
