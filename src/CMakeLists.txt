@@ -30,11 +30,13 @@ wearplace_module(path
   SOURCES path/geometry.cpp path/profile.cpp path/timed_path.cpp path/path_file.cpp path/pose_csv.cpp
   PUBLIC wearplace_core wearplace_io)
 
-# assimp (mesh.cpp) and Embree (clearance.cpp) stay inside this module
+# assimp (mesh.cpp), OpenCASCADE (cad_import.cpp) and Embree (clearance.cpp) stay inside this module
 wearplace_module(cell
-  SOURCES cell/distance.cpp cell/mesh.cpp cell/cell.cpp cell/collision_shapes.cpp cell/clearance.cpp cell/displacement_due_avx2.cpp
+  SOURCES cell/distance.cpp cell/mesh.cpp cell/cad_import.cpp cell/cell.cpp cell/collision_shapes.cpp cell/clearance.cpp cell/displacement_due_avx2.cpp
   PUBLIC wearplace_core wearplace_io wearplace_robot wearplace_kinematics
-  PRIVATE assimp::assimp embree)
+  PRIVATE assimp::assimp embree TKXDESTEP TKXDEIGES TKXCAF TKLCAF TKMesh TKBRep TKTopAlgo TKernel TKMath)
+# OpenCASCADE's headers are third-party: no warnings of ours for them
+target_include_directories(wearplace_cell SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 # the clearance's due test (cell/displacement_due.hpp) in 4 AVX2 lanes where the CPU has them, chosen
 # at run time; without fused multiply-adds, so that every CPU skips the same tests
 set_source_files_properties(cell/clearance.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

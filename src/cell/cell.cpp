@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include <fmt/format.h>
@@ -55,7 +56,7 @@ double non_negative_length(const io::YamlNode& node) {
 CellObjectSpec read_object(const io::YamlNode& item, const std::string& base_dir, std::size_t index) {
   const std::vector<std::string> shapes = {"mesh", "box", "cylinder", "sphere", "plane"};
   item.check_keys({"name", "role", "follows_base", "touch_links", "mesh", "box", "cylinder", "sphere", "plane", "units", "scale",
-                   "up_axis", "xyz", "rpy_deg", "quaternion"});
+                   "up_axis", "tessellation_mm", "split", "xyz", "rpy_deg", "quaternion"});
   CellObjectSpec o;
   o.where = item.location();
   o.name = item.get_string("name", fmt::format("object{}", index + 1));
@@ -86,7 +87,7 @@ CellObjectSpec read_object(const io::YamlNode& item, const std::string& base_dir
   const std::string shape = given.front();
   const io::YamlNode s = item.at(shape);
   auto no_mesh_keys = [&]() {
-    for (const char* k : {"units", "scale", "up_axis"})
+    for (const char* k : {"units", "scale", "up_axis", "tessellation_mm", "split"})
       if (item.has(k)) item.at(k).fail(fmt::format("'{}' applies to a mesh, not to a {}", k, shape));
   };
   if (shape == "mesh") {
@@ -106,6 +107,17 @@ CellObjectSpec read_object(const io::YamlNode& item, const std::string& base_dir
       else o.mesh.scale = Vector3::Constant(sc->as_double());
       if (!(o.mesh.scale->minCoeff() > 0.0) || !o.mesh.scale->allFinite()) sc->fail("scale factors must be positive");
     }
+    std::string ext = file.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const bool cad = ext == ".step" || ext == ".stp" || ext == ".iges" || ext == ".igs";
+    for (const char* k : {"tessellation_mm", "split"})
+      if (item.has(k) && !cad) item.at(k).fail(fmt::format("'{}' applies to a STEP or IGES file, not to a {} mesh", k, ext.empty() ? "" : ext.substr(1)));
+    if (const auto t = item.find("tessellation_mm")) {
+      const double mm = t->as_double();
+      if (!(mm >= 0.01 && mm <= 50.0)) t->fail(fmt::format("tessellation_mm {} is outside 0.01 to 50 mm", t->as_string()), "the default is 0.5 mm");
+      o.mesh.tessellation = mm * 1e-3;
+    }
+    o.split = item.get_bool("split", false);
     if (const auto up = item.find("up_axis")) {
       const std::string axis = up->as_string();
       if (axis == "z") o.mesh.up_axis = UpAxis::kZ;
@@ -206,52 +218,114 @@ void warn_unlikely_units(const CellObject& o, Diagnostics& diagnostics) {
                                           "or is its placement (`xyz`) in millimetres?", s.name, far, read));
 }
 
+// The parts of a STEP or IGES assembly as objects of their own, named "<object>/<part>" (numbered where
+// the file names none, or names two alike), each with its colour.
+std::vector<CellObject> split_parts(const CellObject& whole) {
+  std::vector<CellObject> out;
+  std::map<std::string, int> seen;
+  for (std::size_t k = 0; k < whole.info.parts.size(); ++k) {
+    const MeshPart& part = whole.info.parts[k];
+    CellObject o;
+    o.spec = whole.spec;
+    std::string name = part.name.empty() ? fmt::format("part{}", k + 1) : part.name;
+    if (const int n = ++seen[name]; n > 1) name += fmt::format("#{}", n);
+    o.spec.name = whole.spec.name + "/" + name;
+    o.info = whole.info;
+    o.info.parts = {part};
+    o.info.parts.front().first = 0;
+    o.colour = part.colour;
+    std::map<int, int> index;
+    for (std::size_t t = part.first; t < part.first + part.count; ++t) {
+      std::array<int, 3> tri{};
+      for (int c = 0; c < 3; ++c) {
+        const int v = whole.mesh.triangles[t][static_cast<std::size_t>(c)];
+        const auto [it, added] = index.emplace(v, static_cast<int>(o.mesh.vertices.size()));
+        if (added) o.mesh.vertices.push_back(whole.mesh.vertices[static_cast<std::size_t>(v)]);
+        tri[static_cast<std::size_t>(c)] = it->second;
+      }
+      o.mesh.triangles.push_back(tri);
+    }
+    o.info.triangles = o.mesh.size();
+    o.info.watertight = is_watertight(o.mesh);
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
+// the colour of a whole assembly: its parts' when they all have the same one
+std::optional<std::array<float, 3>> common_colour(const std::vector<MeshPart>& parts) {
+  if (parts.empty() || !parts.front().colour) return std::nullopt;
+  for (const MeshPart& p : parts)
+    if (p.colour != parts.front().colour) return std::nullopt;
+  return parts.front().colour;
+}
+
+// An object made ready: its primitive meshed, placed in its frame, bounded, and said so
+void add_object(CellObject o, Cell& cell, Diagnostics& diagnostics) {
+  const CellObjectSpec& s = o.spec;
+  switch (s.shape) {
+    case ShapeKind::kMesh: break;
+    case ShapeKind::kBox:
+      o.mesh = make_box_mesh(s.size);
+      o.info.watertight = true;
+      break;
+    case ShapeKind::kCylinder:
+      o.mesh = make_cylinder_mesh(s.radius, s.length);
+      o.info.watertight = true;
+      break;
+    case ShapeKind::kSphere:
+    case ShapeKind::kPlane: o.info.watertight = true; break;
+  }
+  o.info.format = s.shape == ShapeKind::kMesh ? o.info.format : to_string(s.shape);
+  o.mesh.transform(s.X_PO);
+  o.info.triangles = o.mesh.size();
+  o.bounds = o.mesh.bounds();
+  o.center = s.X_PO.translation();
+  o.normal = s.X_PO.linear().col(2);
+  if (s.shape == ShapeKind::kSphere) o.bounds = Eigen::AlignedBox3d(o.center.array() - s.radius, o.center.array() + s.radius);
+  const char* frame = s.follows_base ? "base frame, follows the base" : "cell frame";
+  if (s.shape == ShapeKind::kPlane) {
+    diagnostics.note(s.where, fmt::format("object '{}' ({}, plane): normal ({:.3g}, {:.3g}, {:.3g}) through ({:.4g}, {:.4g}, {:.4g}) m, {}",
+                                          s.name, to_string(s.role), o.normal.x(), o.normal.y(), o.normal.z(), o.center.x(),
+                                          o.center.y(), o.center.z(), frame));
+  } else {
+    diagnostics.note(s.where, fmt::format("object '{}' ({}, {}): {} triangles, scale {}, bounds [{:.4g}, {:.4g}, {:.4g}] to "
+                                          "[{:.4g}, {:.4g}, {:.4g}] m, {}",
+                                          s.name, to_string(s.role), o.info.format, o.info.triangles,
+                                          o.info.scale_source.empty() ? "1" : o.info.scale_source, o.bounds.min().x(),
+                                          o.bounds.min().y(), o.bounds.min().z(), o.bounds.max().x(), o.bounds.max().y(),
+                                          o.bounds.max().z(), frame));
+  }
+  if (!o.info.watertight)
+    diagnostics.warn(s.where, fmt::format("object '{}': the mesh is not closed (watertight), so a link entirely inside it reads "
+                                          "as clear; only its surface is an obstacle", s.name));
+  if (s.shape == ShapeKind::kMesh) warn_unlikely_units(o, diagnostics);
+  cell.objects.push_back(std::move(o));
+}
+
 }  // namespace
 
 Cell build_cell(const CellSpec& spec, Diagnostics& diagnostics) {
   Cell cell;
   cell.collision = spec.collision;
-  for (const CellObjectSpec& s : spec.objects) {
-    CellObject o;
-    o.spec = s;
-    switch (s.shape) {
-      case ShapeKind::kMesh: o.mesh = load_mesh(s.mesh, o.info, diagnostics); break;
-      case ShapeKind::kBox:
-        o.mesh = make_box_mesh(s.size);
-        o.info.watertight = true;
-        break;
-      case ShapeKind::kCylinder:
-        o.mesh = make_cylinder_mesh(s.radius, s.length);
-        o.info.watertight = true;
-        break;
-      case ShapeKind::kSphere:
-      case ShapeKind::kPlane: o.info.watertight = true; break;
+  for (const CellObjectSpec& spec_object : spec.objects) {
+    CellObject loaded;
+    loaded.spec = spec_object;
+    std::vector<CellObject> objects;
+    if (spec_object.shape == ShapeKind::kMesh) {
+      loaded.mesh = load_mesh(spec_object.mesh, loaded.info, diagnostics);
+      loaded.inflate = loaded.info.tessellation;
+      loaded.colour = common_colour(loaded.info.parts);
     }
-    o.info.format = s.shape == ShapeKind::kMesh ? o.info.format : to_string(s.shape);
-    o.mesh.transform(s.X_PO);
-    o.info.triangles = o.mesh.size();
-    o.bounds = o.mesh.bounds();
-    o.center = s.X_PO.translation();
-    o.normal = s.X_PO.linear().col(2);
-    if (s.shape == ShapeKind::kSphere) o.bounds = Eigen::AlignedBox3d(o.center.array() - s.radius, o.center.array() + s.radius);
-    const char* frame = s.follows_base ? "base frame, follows the base" : "cell frame";
-    if (s.shape == ShapeKind::kPlane) {
-      diagnostics.note(s.where, fmt::format("object '{}' ({}, plane): normal ({:.3g}, {:.3g}, {:.3g}) through ({:.4g}, {:.4g}, {:.4g}) m, {}",
-                                            s.name, to_string(s.role), o.normal.x(), o.normal.y(), o.normal.z(), o.center.x(),
-                                            o.center.y(), o.center.z(), frame));
+    if (spec_object.split) {
+      objects = split_parts(loaded);
+      for (CellObject& part : objects) part.inflate = loaded.inflate;
+      diagnostics.note(spec_object.where, fmt::format("object '{}': {} of the assembly, each an object of its own", spec_object.name,
+                                                      count_of(static_cast<long>(objects.size()), "part")));
     } else {
-      diagnostics.note(s.where, fmt::format("object '{}' ({}, {}): {} triangles, scale {}, bounds [{:.4g}, {:.4g}, {:.4g}] to "
-                                            "[{:.4g}, {:.4g}, {:.4g}] m, {}",
-                                            s.name, to_string(s.role), o.info.format, o.info.triangles,
-                                            o.info.scale_source.empty() ? "1" : o.info.scale_source, o.bounds.min().x(),
-                                            o.bounds.min().y(), o.bounds.min().z(), o.bounds.max().x(), o.bounds.max().y(),
-                                            o.bounds.max().z(), frame));
+      objects.push_back(std::move(loaded));
     }
-    if (!o.info.watertight)
-      diagnostics.warn(s.where, fmt::format("object '{}': the mesh is not closed (watertight), so a link entirely inside it reads "
-                                            "as clear; only its surface is an obstacle", s.name));
-    if (s.shape == ShapeKind::kMesh) warn_unlikely_units(o, diagnostics);
-    cell.objects.push_back(std::move(o));
+    for (CellObject& o : objects) add_object(std::move(o), cell, diagnostics);
   }
   return cell;
 }

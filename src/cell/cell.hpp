@@ -3,6 +3,7 @@
 // (docs/cell-format.md). A description (plain structs, read from YAML) and the loaded cell (meshes in
 // metres, z up, in the cell frame; or in the base frame for a mount that follows the base).
 
+#include <array>
 #include <optional>
 #include <string>
 #include <utility>
@@ -30,6 +31,7 @@ struct CellObjectSpec {
   bool follows_base = false;
   ShapeKind shape = ShapeKind::kBox;
   MeshImport mesh;                  // kMesh
+  bool split = false;               // kMesh from STEP or IGES: one object per solid of the assembly
   Vector3 size = Vector3::Zero();   // kBox (m)
   double radius = 0.0;              // kCylinder, kSphere (m)
   double length = 0.0;              // kCylinder (m), along z of the object frame
@@ -67,6 +69,10 @@ struct CellObject {
   CellObjectSpec spec;
   TriangleMesh mesh;   // kMesh, kBox, kCylinder: in the cell frame (base frame when follows_base)
   MeshInfo info;       // triangle count, scale applied, watertight
+  // STEP and IGES: the tessellation's bound (m), added to the margin against this object, so that the
+  // chordal error stays on the safe side; and the colour the file gives the part (sRGB 0..1)
+  double inflate = 0.0;
+  std::optional<std::array<float, 3>> colour;
   Eigen::AlignedBox3d bounds;  // in the same frame as the mesh (planes: empty)
   // analytic shapes in the same frame: sphere centre, plane point and upward normal
   Vector3 center = Vector3::Zero();

@@ -29,6 +29,7 @@ constexpr std::size_t kDueLanes = 4;
 struct EmbreeScene {
   RTCScene scene = nullptr;
   std::vector<int> object_of_geometry;  // geomID -> cell object index
+  double inflate = 0.0;                 // the largest of its objects' (CellObject::inflate)
 };
 
 }  // namespace
@@ -130,7 +131,7 @@ struct CollisionWorld::Impl {
     if (obj.spec.shape == ShapeKind::kPlane) return std::min(obj.normal.dot(a - obj.center), obj.normal.dot(b - obj.center));
     double best = INFINITY;
     for (const Triangle& t : triangles[o]) {
-      best = std::min(best, segment_triangle_distance(a, b, t));
+      best = std::min(best, segment_triangle_distance(a, b, t) - obj.inflate);
       if (best < enough) break;
     }
     return best;
@@ -181,6 +182,7 @@ struct CollisionWorld::Impl {
       rtcReleaseGeometry(g);
       if (target.object_of_geometry.size() <= id) target.object_of_geometry.resize(id + 1, -1);
       target.object_of_geometry[id] = static_cast<int>(o);
+      target.inflate = std::max(target.inflate, obj.inflate);
     }
     rtcCommitScene(fixed.scene);
     rtcCommitScene(base.scene);
@@ -259,16 +261,18 @@ struct CollisionWorld::Impl {
     const int o = q.scene->object_of_geometry[args->geomID];
     if (o < 0 || !q.impl->applies[static_cast<std::size_t>(q.capsule)][static_cast<std::size_t>(o)]) return false;
     // cheap lower bounds first: the piece's distance to the triangle's plane, then to its bounding sphere
+    // (a tessellated object's distances are less its tessellation bound: the surface may lie that far out)
+    const double inflate = q.impl->cell.objects[static_cast<std::size_t>(o)].inflate;
     const Bounds& bound = q.impl->bounds[static_cast<std::size_t>(o)][args->primID];
     const double s0 = bound.normal.dot(q.p0) - bound.offset, s1 = bound.normal.dot(q.p1) - bound.offset;
-    if (s0 * s1 > 0.0 && std::min(std::abs(s0), std::abs(s1)) >= q.best) return false;
-    if (point_segment_distance(bound.centre, q.p0, q.p1) - bound.radius >= q.best) return false;
+    if (s0 * s1 > 0.0 && std::min(std::abs(s0), std::abs(s1)) - inflate >= q.best) return false;
+    if (point_segment_distance(bound.centre, q.p0, q.p1) - bound.radius - inflate >= q.best) return false;
     const Triangle& t = q.impl->triangles[static_cast<std::size_t>(o)][args->primID];
-    const double d = segment_triangle_distance(q.p0, q.p1, t);
+    const double d = segment_triangle_distance(q.p0, q.p1, t) - inflate;
     if (d < q.best) {
       q.best = d;
       q.best_object = o;
-      const float r = static_cast<float>(q.best + q.h + kFloatSlack);
+      const float r = static_cast<float>(q.best + q.h + q.scene->inflate + kFloatSlack);
       if (r < args->query->radius) {
         args->query->radius = r;
         return true;
@@ -297,7 +301,7 @@ struct CollisionWorld::Impl {
       pq.y = static_cast<float>(q.centre.y());
       pq.z = static_cast<float>(q.centre.z());
       pq.time = 0.0f;
-      pq.radius = static_cast<float>(q.best + q.h + kFloatSlack);
+      pq.radius = static_cast<float>(q.best + q.h + scene.inflate + kFloatSlack);
       rtcInitPointQueryContext(&context);
       rtcPointQuery(scene.scene, &pq, &context, &Impl::on_candidate, &q);
     }

@@ -23,6 +23,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "cell/cad_import.hpp"
 #include "core/text.hpp"
 #include "io/read_file.hpp"
 
@@ -65,7 +66,7 @@ std::optional<double> parse_length_unit(const std::string& unit) {
 }
 
 const std::vector<std::string>& supported_mesh_formats() {
-  static const std::vector<std::string> formats = {"stl", "obj", "ply", "gltf", "glb", "dae", "3mf"};
+  static const std::vector<std::string> formats = {"stl", "obj", "ply", "gltf", "glb", "dae", "3mf", "step", "stp", "iges", "igs"};
   return formats;
 }
 
@@ -164,9 +165,40 @@ struct Imported {
   TriangleMesh mesh;
   std::size_t skipped = 0, bad = 0;
   bool out_of_memory = false;  // past ImportLimits' memory
+  // STEP and IGES: the file's unit, and its parts one after the other in `mesh` (their vertices and
+  // triangles in blocks, in order)
+  std::string unit, unit_note;  // unit_note: an IGES unit OpenCASCADE misread, corrected
+  struct Part {
+    std::uint64_t vertices = 0, triangles = 0;
+    float colour[3] = {0, 0, 0};
+    std::uint32_t has_colour = 0;
+  };
+  std::vector<Part> parts;
+  std::vector<char> names;  // the parts' names, each ended by '\0'
 };
 
+Imported import_cad_file(const MeshImport& import) {
+  Imported r;
+  CadFile cad = import_cad(import.file, lower_extension(import.file), import.tessellation);
+  r.error = cad.error;
+  r.unit = cad.unit;
+  r.unit_note = cad.corrected_unit;
+  for (CadPart& part : cad.parts) {
+    Imported::Part head;
+    head.vertices = part.mesh.vertices.size();
+    head.triangles = part.mesh.triangles.size();
+    head.has_colour = part.has_colour ? 1 : 0;
+    for (int k = 0; k < 3; ++k) head.colour[k] = part.colour[static_cast<std::size_t>(k)];
+    r.parts.push_back(head);
+    r.names.insert(r.names.end(), part.name.begin(), part.name.end());
+    r.names.push_back('\0');
+    r.mesh.append(part.mesh);
+  }
+  return r;
+}
+
 Imported import_scene(const MeshImport& import) {
+  if (is_cad_format(lower_extension(import.file))) return import_cad_file(import);
   Imported r;
   Assimp::Importer importer;
   // the up axis of a DAE file is applied by assimp (to y up) unless the study gives its own
@@ -181,6 +213,8 @@ Imported import_scene(const MeshImport& import) {
   flatten(scene, scene->mRootNode, aiMatrix4x4(), r.mesh, r.skipped, r.bad);
   return r;
 }
+
+const char* importer_name(const MeshImport& import) { return is_cad_format(lower_extension(import.file)) ? "OpenCASCADE" : "assimp"; }
 
 // The bytes of an Imported, and of a request for one, through a socket.
 bool send_all(int fd, const void* data, std::size_t size) {
@@ -250,6 +284,7 @@ class ImporterProcess {
     if (pid_ < 0 && !start()) return import_scene(import);  // (no fork: in this process)
     Request head;
     head.up_axis_given = import.up_axis.has_value();
+    head.tessellation = import.tessellation;
     head.cpu_seconds = limits_.cpu_seconds;
     std::error_code ec;
     const double size = static_cast<double>(std::filesystem::file_size(import.file, ec));
@@ -260,25 +295,28 @@ class ImporterProcess {
     if (!send_message(fd_, request) || !receive_message(fd_, answer, std::uint64_t(1) << 40)) {
       const int status = reap();
       if (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU)
-        fail(import, fmt::format("the importer (assimp) took more than {:.0f} s of CPU time on it", head.cpu_seconds),
+        fail(import, fmt::format("the importer ({}) took more than {:.0f} s of CPU time on it", importer_name(import), head.cpu_seconds),
              "the file may be malformed, or far larger than a cell part needs: repair, re-export or simplify it");
       if (WIFSIGNALED(status))
-        fail(import, fmt::format("the importer (assimp) crashed on it ({})", strsignal(WTERMSIG(status))),
+        fail(import, fmt::format("the importer ({}) crashed on it ({})", importer_name(import), strsignal(WTERMSIG(status))),
              "the file is malformed: repair or re-export it");
-      fail(import, "the importer (assimp) ended without an answer", "the file may be malformed: repair or re-export it");
+      fail(import, fmt::format("the importer ({}) ended without an answer", importer_name(import)), "the file may be malformed: repair or re-export it");
     }
     Imported r;
     std::uint64_t counts[3] = {0, 0, 0};
-    std::vector<char> error;
+    std::vector<char> error, unit, unit_note;
     std::size_t at = sizeof counts;
     const bool whole = answer.size() >= sizeof counts && (std::memcpy(counts, answer.data(), sizeof counts), true) &&
                        read_vector(answer, at, error) && read_vector(answer, at, r.mesh.vertices) &&
-                       read_vector(answer, at, r.mesh.triangles) && at == answer.size();
-    if (!whole) fail(import, "the importer (assimp) answered in pieces", "the file may be malformed: repair or re-export it");
+                       read_vector(answer, at, r.mesh.triangles) && read_vector(answer, at, unit) && read_vector(answer, at, unit_note) && read_vector(answer, at, r.parts) &&
+                       read_vector(answer, at, r.names) && at == answer.size();
+    r.unit.assign(unit.begin(), unit.end());
+    r.unit_note.assign(unit_note.begin(), unit_note.end());
+    if (!whole) fail(import, fmt::format("the importer ({}) answered in pieces", importer_name(import)), "the file may be malformed: repair or re-export it");
     r.skipped = counts[0];
     r.bad = counts[1];
     if (counts[2] != 0)
-      fail(import, fmt::format("the importer (assimp) needed more than {:.3g} GB of memory for it", head.memory_bytes / 1e9),
+      fail(import, fmt::format("the importer ({}) needed more than {:.3g} GB of memory for it", importer_name(import), head.memory_bytes / 1e9),
            "the file may be malformed (a count far beyond its contents), or far larger than a cell part needs: repair, re-export or simplify it");
     r.error.assign(error.begin(), error.end());
     return r;
@@ -291,7 +329,7 @@ class ImporterProcess {
 
  private:
   struct Request {
-    double cpu_seconds = 0.0, memory_bytes = 0.0;
+    double cpu_seconds = 0.0, memory_bytes = 0.0, tessellation = 0.0;
     bool up_axis_given = false;
   };
   ImporterProcess() = default;
@@ -328,6 +366,7 @@ class ImporterProcess {
       std::memcpy(&head, request.data(), sizeof head);
       MeshImport import;
       if (head.up_axis_given) import.up_axis = UpAxis::kZ;  // (only whether it is given matters to import_scene)
+      import.tessellation = head.tessellation;
       import.file = request.substr(sizeof head);
       limit(head);
       Imported r;
@@ -347,6 +386,10 @@ class ImporterProcess {
       put_vector(answer, std::vector<char>(r.error.begin(), r.error.end()));
       put_vector(answer, r.mesh.vertices);
       put_vector(answer, r.mesh.triangles);
+      put_vector(answer, std::vector<char>(r.unit.begin(), r.unit.end()));
+      put_vector(answer, std::vector<char>(r.unit_note.begin(), r.unit_note.end()));
+      put_vector(answer, r.parts);
+      put_vector(answer, r.names);
       if (!send_message(fd, answer)) break;
     }
     ::_exit(0);  // (no destructors, no exit handlers: the parent's state is not the child's to tear down)
@@ -446,6 +489,62 @@ bool is_watertight(const TriangleMesh& mesh) {
 
 void set_import_limits(const ImportLimits& limits) { ImporterProcess::instance().set_limits(limits); }
 
+namespace {
+
+// a bounding box that suggests a unit mistake is refused
+void check_size(const MeshImport& import, const TriangleMesh& mesh, const MeshInfo& info) {
+  const double diagonal = mesh.bounds().diagonal().norm();
+  if (diagonal > 100.0 || diagonal < 0.01) {
+    const bool big = diagonal > 100.0;
+    fail(import,
+         fmt::format("its bounding box diagonal is {:.4g} m after scaling ({}), {} for a cell object", diagonal,
+                     info.scale_source, big ? "too large" : "too small"),
+         big ? "is the file in millimetres? set `units: mm`" : "is the file in metres while `units` says mm? set `units: m`");
+  }
+}
+
+// A STEP or IGES file's parts (metres already, z up as CAD is): each cleaned on its own, then one after
+// the other in the mesh, with their names and colours.
+TriangleMesh finish_cad_mesh(const MeshImport& import, const Imported& imported, MeshInfo& info, Diagnostics& diagnostics) {
+  info.scale = Vector3::Ones();
+  info.scale_source = imported.unit.empty() ? std::string("the file's unit") : fmt::format("the file's unit, {}", imported.unit);
+  info.up_axis = UpAxis::kZ;
+  info.tessellation = import.tessellation;
+  if (!imported.unit_note.empty()) diagnostics.warn(import.where, fmt::format("'{}': {}", import.file, imported.unit_note));
+  TriangleMesh mesh;
+  std::size_t vertex = 0, triangle = 0, name = 0;
+  for (const Imported::Part& head : imported.parts) {
+    TriangleMesh part;
+    part.vertices.assign(imported.mesh.vertices.begin() + static_cast<std::ptrdiff_t>(vertex),
+                         imported.mesh.vertices.begin() + static_cast<std::ptrdiff_t>(vertex + head.vertices));
+    for (std::size_t t = triangle; t < triangle + head.triangles; ++t) {
+      const auto& tri = imported.mesh.triangles[t];
+      part.triangles.push_back({tri[0] - static_cast<int>(vertex), tri[1] - static_cast<int>(vertex), tri[2] - static_cast<int>(vertex)});
+    }
+    vertex += head.vertices;
+    triangle += head.triangles;
+    MeshPart p;
+    const std::size_t end = std::find(imported.names.begin() + static_cast<std::ptrdiff_t>(name), imported.names.end(), '\0') - imported.names.begin();
+    p.name.assign(imported.names.begin() + static_cast<std::ptrdiff_t>(name), imported.names.begin() + static_cast<std::ptrdiff_t>(end));
+    name = end + 1;
+    if (head.has_colour) p.colour = std::array<float, 3>{head.colour[0], head.colour[1], head.colour[2]};
+    info.degenerate += clean_mesh(part, import.file, import.where);
+    p.first = mesh.triangles.size();
+    p.count = part.triangles.size();
+    mesh.append(part);
+    if (p.count > 0) info.parts.push_back(std::move(p));
+  }
+  if (info.degenerate > 0)
+    diagnostics.note(import.where, fmt::format("'{}': {} degenerate (zero-area) triangle(s) of the tessellation dropped", import.file, info.degenerate));
+  if (mesh.triangles.empty()) fail(import, "has only degenerate triangles", "re-export the part");
+  check_size(import, mesh, info);
+  info.triangles = mesh.triangles.size();
+  info.watertight = is_watertight(mesh);
+  return mesh;
+}
+
+}  // namespace
+
 TriangleMesh load_mesh(const MeshImport& import, MeshInfo& info, Diagnostics& diagnostics) {
   const std::string ext = lower_extension(import.file);
   info.format = ext;
@@ -458,9 +557,6 @@ TriangleMesh load_mesh(const MeshImport& import, MeshInfo& info, Diagnostics& di
   } catch (const InputError& e) {
     fail(import, e.problems().front().what, e.problems().front().hint);
   }
-  if (ext == "step" || ext == "stp" || ext == "igs" || ext == "iges")
-    fail(import, "STEP and IGES need the optional OpenCASCADE importer, which this build does not include",
-         fmt::format("export the part as STL (in mm or m) or one of: {}", quoted_list(supported_mesh_formats())));
   const auto& formats = supported_mesh_formats();
   if (std::find(formats.begin(), formats.end(), ext) == formats.end())
     fail(import, fmt::format("format '{}' is not supported", ext), fmt::format("use one of: {}", quoted_list(formats)));
@@ -471,10 +567,17 @@ TriangleMesh load_mesh(const MeshImport& import, MeshInfo& info, Diagnostics& di
          "add `units: mm` (or m, cm, in) or an explicit `scale`");
 
   if (ext == "ply") check_ply_header(import);
+  const bool cad = is_cad_format(ext);
+  if (cad && (import.units || import.scale))
+    fail(import, fmt::format("{} files carry their own unit", ext == "step" || ext == "stp" ? "STEP" : "IGES"), "leave `units` and `scale` out");
+  if (cad && !(import.tessellation >= 1e-5 && import.tessellation <= 0.05))
+    fail(import, fmt::format("tessellation {:.4g} mm is outside 0.01 to 50 mm", import.tessellation * 1e3), "the default is 0.5 mm");
 
   Imported imported = ImporterProcess::instance().import(import);
   if (!imported.error.empty())
-    fail(import, fmt::format("assimp could not read it: {}", imported.error), "check that the file is complete and of the format its extension says");
+    fail(import, cad ? imported.error : fmt::format("assimp could not read it: {}", imported.error),
+         "check that the file is complete and of the format its extension says");
+  if (cad) return finish_cad_mesh(import, imported, info, diagnostics);
   TriangleMesh mesh = std::move(imported.mesh);
   const std::size_t skipped = imported.skipped, bad = imported.bad;
   if (bad > 0) fail(import, fmt::format("{} face(s) refer to vertices the file does not have", bad), "repair or re-export the mesh");
@@ -518,14 +621,7 @@ TriangleMesh load_mesh(const MeshImport& import, MeshInfo& info, Diagnostics& di
   if (info.degenerate > 0)
     diagnostics.warn(import.where, fmt::format("'{}': {} degenerate (zero-area) triangle(s) dropped", import.file, info.degenerate));
   if (mesh.triangles.empty()) fail(import, "has only degenerate triangles", "re-export the mesh");
-  const double diagonal = mesh.bounds().diagonal().norm();
-  if (diagonal > 100.0 || diagonal < 0.01) {
-    const bool big = diagonal > 100.0;
-    fail(import,
-         fmt::format("its bounding box diagonal is {:.4g} m after scaling ({}), {} for a cell object", diagonal,
-                     info.scale_source, big ? "too large" : "too small"),
-         big ? "is the file in millimetres? set `units: mm`" : "is the file in metres while `units` says mm? set `units: m`");
-  }
+  check_size(import, mesh, info);
   info.triangles = mesh.triangles.size();
   info.watertight = is_watertight(mesh);
   return mesh;

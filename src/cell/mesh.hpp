@@ -29,7 +29,15 @@ struct MeshImport {
   std::optional<double> units;   // metres per file unit (m 1, mm 0.001, in 0.0254), when given
   std::optional<Vector3> scale;  // an explicit scale (replaces units)
   std::optional<UpAxis> up_axis; // when given; else the format's own (glTF y, DAE its file's, others z)
+  double tessellation = 0.0005;  // STEP and IGES: the chordal tolerance of their triangles (m)
   SourceLocation where;          // the object's key, for messages
+};
+
+// One named solid of a STEP or IGES assembly: a run of the loaded mesh's triangles.
+struct MeshPart {
+  std::string name;              // as the file names it ("" when it does not)
+  std::optional<std::array<float, 3>> colour;  // sRGB 0..1, when the file gives one
+  std::size_t first = 0, count = 0;  // its triangles in the mesh
 };
 
 struct MeshInfo {
@@ -41,6 +49,10 @@ struct MeshInfo {
   UpAxis up_axis = UpAxis::kZ; // of the file, as used
   bool watertight = false;     // closed and consistently oriented: every edge used as often in each
                                // direction (after merging equal vertices), so ray parity is sound
+  // STEP and IGES: the chordal tolerance used (m; 0 for other formats: their triangles are the surface)
+  // and the assembly's solids, in the mesh's order
+  double tessellation = 0.0;
+  std::vector<MeshPart> parts;
 };
 
 // What one import may take: assimp believes the counts a corrupt file declares and may allocate and loop
@@ -56,14 +68,14 @@ void set_import_limits(const ImportLimits& limits);  // for every later import (
 // Metres per unit for a `units` value ("m", "mm", "cm", "in"); nullopt for anything else.
 std::optional<double> parse_length_unit(const std::string& unit);
 
-// The file extensions assimp reads here (lower case, no dot), for messages.
+// The file extensions read here (lower case, no dot): assimp's, then STEP and IGES (OpenCASCADE).
 const std::vector<std::string>& supported_mesh_formats();
 
 // Loads a mesh file in metres, z up, in the object's own frame (node transforms flattened, the root's
-// included). InputError (exit code 2) for: a missing file, a format that does not load (STEP/IGES: the
-// optional OpenCASCADE importer), a corrupt file, a format without units given neither `units` nor
-// `scale`, an empty mesh, non-finite vertices, a size that suggests a unit mistake. Zero-area triangles
-// are dropped and counted.
+// included). InputError (exit code 2) for: a missing file, a format that does not load, a corrupt file
+// (with what assimp or OpenCASCADE said), a format without units given neither `units` nor `scale`, a
+// unit given for a STEP or IGES file (they carry theirs), an empty mesh, non-finite vertices, a size
+// that suggests a unit mistake. Zero-area triangles are dropped and counted.
 TriangleMesh load_mesh(const MeshImport& import, MeshInfo& info, Diagnostics& diagnostics);
 
 // Drops zero-area triangles (returns how many), checks for non-finite vertices (an InputError that

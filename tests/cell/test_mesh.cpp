@@ -85,9 +85,8 @@ TEST(Mesh, BadFilesAreClearErrors) {
   };
   EXPECT_NE(message(dir.file("nope.stl")).find("file not found"), std::string::npos);
   write_text(dir.file("part.step"), "ISO-10303-21;\n");
-  const std::string step = message(dir.file("part.step"));
-  EXPECT_NE(step.find("OpenCASCADE"), std::string::npos) << step;
-  EXPECT_NE(step.find("'stl'"), std::string::npos) << step;
+  const std::string step = message(dir.file("part.step"), std::nullopt);
+  EXPECT_NE(step.find("OpenCASCADE could not read it as STEP"), std::string::npos) << step;
   write_text(dir.file("part.fbx"), "x");
   EXPECT_NE(message(dir.file("part.fbx")).find("not supported"), std::string::npos);
   // corrupt: a binary STL header that promises triangles it does not have

@@ -1,0 +1,190 @@
+// STEP and IGES through OpenCASCADE on real files (tests/data/cad): their bounds against an independent
+// reading of the file (a box's vertices, a bilinear patch's corner points, read here from the text), an
+// assembly split into its named solids, the tessellation's bound added to the margin, and bad files.
+
+#include <fstream>
+#include <regex>
+#include <set>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "cell/clearance.hpp"
+#include "kinematics/forward_kinematics.hpp"
+#include "robot/urdf_loader.hpp"
+#include "test_support.hpp"
+
+namespace wearplace {
+namespace {
+
+using testing::input_error_message;
+using testing::read_text;
+using testing::source_path;
+using testing::TempDir;
+using testing::write_text;
+
+TriangleMesh load(const std::string& file, MeshInfo& info, Diagnostics& d, double tessellation = 0.0005) {
+  MeshImport import;
+  import.file = source_path("tests/data/cad/" + file);
+  import.tessellation = tessellation;
+  import.where.key = "cell.objects[0].mesh";
+  return load_mesh(import, info, d);
+}
+
+// the box of a STEP file's vertices (VERTEX_POINT -> CARTESIAN_POINT), read from its text (mm)
+Eigen::AlignedBox3d step_vertex_box(const std::string& file) {
+  const std::string text = read_text(source_path("tests/data/cad/" + file));
+  std::map<std::string, Vector3> points;
+  const std::regex point(R"(#(\d+)\s*=\s*CARTESIAN_POINT\s*\(\s*'[^']*'\s*,\s*\(\s*([^,()]+),([^,()]+),([^,()]+)\))");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), point); it != std::sregex_iterator(); ++it)
+    points[(*it)[1]] = Vector3(std::stod((*it)[2]), std::stod((*it)[3]), std::stod((*it)[4]));
+  Eigen::AlignedBox3d box;
+  const std::regex vertex(R"(VERTEX_POINT\s*\(\s*'[^']*'\s*,\s*#(\d+)\s*\))");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), vertex); it != std::sregex_iterator(); ++it) box.extend(points.at((*it)[1]));
+  return box;
+}
+
+TEST(Cad, AStepBoxHasTheBoundsOfItsVertices) {
+  MeshInfo info;
+  Diagnostics d;
+  const TriangleMesh mesh = load("test_ocaf.stp", info, d);
+  const Eigen::AlignedBox3d truth = step_vertex_box("test_ocaf.stp");
+  ASSERT_NEAR(truth.diagonal().norm(), std::sqrt(3.0) * 100.0, 1e-9);  // a 100 mm cube
+  EXPECT_LT((mesh.bounds().min() - 1e-3 * truth.min()).norm(), 1e-12);
+  EXPECT_LT((mesh.bounds().max() - 1e-3 * truth.max()).norm(), 1e-12);
+  EXPECT_EQ(mesh.size(), 12u);  // six flat faces, two triangles each
+  EXPECT_TRUE(info.watertight);
+  EXPECT_NE(info.scale_source.find("millimetre"), std::string::npos) << info.scale_source;
+  EXPECT_DOUBLE_EQ(info.tessellation, 0.0005);
+}
+
+TEST(Cad, AnIgesPatchHasTheBoundsOfItsCornersAndItsMisreadUnitIsCorrected) {
+  MeshInfo info;
+  Diagnostics d;
+  const TriangleMesh mesh = load("testfile.igs", info, d);
+  // the file's one surface (entity 128, degree 1 by 1) is the bilinear patch of these four corner points (mm),
+  // read from its parameter section
+  const Vector3 corners[] = {{0.6478892123989652, -1.511404777835494, 0}, {-17.4713751196072, 18.99888250379516, 0},
+                             {22.26938756285151, 9.955893545296618, 0}, {1.831971402399674, 39.01970722272699, 0}};
+  ASSERT_NE(read_text(source_path("tests/data/cad/testfile.igs")).find("-17.4713751196072D0,18.99888250379516D0"), std::string::npos);
+  Eigen::AlignedBox3d truth;
+  for (const Vector3& c : corners) truth.extend(1e-3 * c);
+  EXPECT_LT((mesh.bounds().min() - truth.min()).norm(), 1e-9);
+  EXPECT_LT((mesh.bounds().max() - truth.max()).norm(), 1e-9);
+  // OpenCASCADE took the file for inches (25.4 times too large): the file's own unit flag (2, mm) wins, and says so
+  ASSERT_FALSE(d.items().empty());
+  bool said = false;
+  for (const Diagnostic& item : d.items()) said = said || item.to_string().find("unit flag 2, which OpenCASCADE read as flag 1") != std::string::npos;
+  EXPECT_TRUE(said);
+  EXPECT_FALSE(info.watertight);  // a surface, not a solid
+}
+
+TEST(Cad, AnAssemblySplitsIntoItsNamedSolidsPlacedAsTheFileSays) {
+  TempDir dir("cad");
+  write_text(dir.file("cell.yaml"), fmt::format("objects:\n  - {{name: as1, mesh: {0}}}\n  - {{name: parts, mesh: {0}, split: true, xyz: [1, 0, 0]}}\n",
+                                                source_path("tests/data/cad/as1-oc-214.stp")));
+  Diagnostics d;
+  const Cell cell = build_cell(load_cell_file(dir.file("cell.yaml")), d);
+  ASSERT_EQ(cell.objects.size(), 19u);  // the whole, and its 18 solids
+  const CellObject& whole = cell.objects[0];
+  EXPECT_TRUE(whole.info.watertight);
+  std::set<std::string> kinds;
+  std::size_t triangles = 0;
+  Eigen::AlignedBox3d parts;
+  for (std::size_t i = 1; i < cell.objects.size(); ++i) {
+    const CellObject& o = cell.objects[i];
+    ASSERT_EQ(o.spec.name.rfind("parts/", 0), 0u) << o.spec.name;
+    kinds.insert(o.spec.name.substr(6, o.spec.name.find('_') - 6));
+    triangles += o.mesh.size();
+    parts.extend(o.bounds);
+    EXPECT_TRUE(o.info.watertight) << o.spec.name;
+    EXPECT_DOUBLE_EQ(o.inflate, 0.0005);
+  }
+  EXPECT_EQ(kinds, (std::set<std::string>{"bolt", "l-bracket", "nut", "plate", "rod"}));
+  EXPECT_EQ(triangles, whole.mesh.size());
+  // the parts together are the whole, 1 m along x
+  EXPECT_LT((parts.min() - whole.bounds.min() - Vector3(1, 0, 0)).norm(), 1e-12);
+  EXPECT_LT((parts.max() - whole.bounds.max() - Vector3(1, 0, 0)).norm(), 1e-12);
+}
+
+TEST(Cad, TheTessellationsBoundIsAddedToTheMarginAgainstThePart) {
+  // the STEP cube and the same cube as a box primitive, 0.35 m in front of the arm: the clearance to the
+  // tessellated cube is the primitive's less the tessellation bound (flat faces: the triangles are exact)
+  const RobotModel model = load_robot("ur3");
+  VectorX q(6);
+  q << 0.0, -1.2, 1.4, -1.8, -1.57, 0.0;
+  KinematicsData fk(model);
+  calc_forward_kinematics(model, q, fk);
+  double clearance[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    CellObjectSpec o;
+    o.name = "cube";
+    if (k == 0) {
+      o.shape = ShapeKind::kMesh;
+      o.mesh.file = source_path("tests/data/cad/test_ocaf.stp");
+      o.mesh.tessellation = 0.002;
+      o.X_PO = make_pose(Vector3(0.30, -0.05, -0.05));
+    } else {
+      o.shape = ShapeKind::kBox;
+      o.size = Vector3::Constant(0.1);
+      o.X_PO = make_pose(Vector3(0.35, 0.0, 0.0));
+    }
+    CellSpec spec;
+    spec.objects.push_back(o);
+    spec.collision.horizon = 1.0;
+    Diagnostics d;
+    const Cell cell = build_cell(spec, d);
+    CollisionWorld world(model, cell, make_robot_shapes(model, {}, *model.find_frame("tool0"), spec.collision, d));
+    const auto data = world.make_data();
+    clearance[k] = world.check_pose(fk, Pose::Identity(), *data).min_clearance;
+  }
+  ASSERT_LT(clearance[1], 0.5);
+  EXPECT_NEAR(clearance[1] - clearance[0], 0.002, 1e-9) << clearance[0] << " " << clearance[1];
+}
+
+TEST(Cad, AFinerTessellationHasMoreTrianglesWithinTheCoarsersBound) {
+  MeshInfo fine, coarse;
+  Diagnostics d;
+  const TriangleMesh a = load("eight_cyl.stp", fine, d, 0.0002), b = load("eight_cyl.stp", coarse, d, 0.005);
+  EXPECT_GT(a.size(), b.size());
+  // both lie within the coarse bound of the surface, so their bounds agree to it
+  EXPECT_LT((a.bounds().min() - b.bounds().min()).cwiseAbs().maxCoeff(), 0.005);
+  EXPECT_LT((a.bounds().max() - b.bounds().max()).cwiseAbs().maxCoeff(), 0.005);
+}
+
+TEST(Cad, BadFilesAndKeysAreClearErrors) {
+  TempDir dir("cad-bad");
+  MeshInfo info;
+  Diagnostics d;
+  const auto message = [&](const std::string& file, const std::string& text) {
+    write_text(dir.file(file), text);
+    MeshImport import;
+    import.file = dir.file(file);
+    import.where.key = "cell.objects[0].mesh";
+    return input_error_message([&] { load_mesh(import, info, d); });
+  };
+  const std::string cut = message("cut.step", read_text(source_path("tests/data/cad/as1-oc-214.stp")).substr(0, 4000));
+  EXPECT_NE(cut.find("OpenCASCADE"), std::string::npos) << cut;
+  EXPECT_NE(cut.find("cut.step"), std::string::npos) << cut;
+  EXPECT_NE(message("empty.stp", "").find("OpenCASCADE"), std::string::npos);
+  EXPECT_NE(message("junk.igs", "this is not IGES\n").find("OpenCASCADE"), std::string::npos);
+  // a unit given for a file that carries its own
+  MeshImport with_units;
+  with_units.file = source_path("tests/data/cad/test_ocaf.stp");
+  with_units.units = 0.001;
+  EXPECT_NE(input_error_message([&] { load_mesh(with_units, info, d); }).find("STEP files carry their own unit"), std::string::npos);
+  // the cell file's keys
+  const auto cell_error = [&](const std::string& object) {
+    write_text(dir.file("cell.yaml"), "objects:\n  - " + object + "\n");
+    return input_error_message([&] { load_cell_file(dir.file("cell.yaml")); });
+  };
+  EXPECT_NE(cell_error(fmt::format("{{name: a, mesh: {}, tessellation_mm: 100}}", source_path("tests/data/cad/test_ocaf.stp")))
+                .find("tessellation_mm 100 is outside 0.01 to 50 mm"),
+            std::string::npos);
+  EXPECT_NE(cell_error(fmt::format("{{name: a, mesh: {}, units: mm, split: true}}", source_path("tests/data/meshes/box_mm.stl")))
+                .find("'split' applies to a STEP or IGES file, not to a stl mesh"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace wearplace
