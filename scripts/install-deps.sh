@@ -25,6 +25,7 @@ run_pkgs=(
   libassimp-dev libembree-dev libosmesa6-dev libpng-dev
   libyaml-cpp-dev nlohmann-json3-dev libkainjow-mustache-dev libcli11-dev
   libfmt-dev libspdlog-dev libtbb-dev libnlopt-dev
+  libocct-data-exchange-dev libocct-ocaf-dev libocct-visualization-dev
 )
 test_pkgs=(
   googletest libgtest-dev libgmock-dev libbenchmark-dev
