@@ -1,5 +1,5 @@
 // A mesh file loaded and cleaned as a cell object's is; the first byte chooses the format (and so the
-// file's extension, which picks assimp's importer).
+// file's extension, which picks assimp's importer or OpenCASCADE's).
 #include "cell/mesh.hpp"
 #include "fuzz_support.hpp"
 
@@ -19,6 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string& ext = formats[data[0] % formats.size()];
   MeshImport import;
   import.file = fuzz::write_input(data + 1, size - 1, "mesh." + ext);
+  if (ext == "stl" || ext == "obj" || ext == "ply") import.units = 0.001;  // (they carry none: else refused before reading)
   fuzz::expect_only_input_errors([&] {
     MeshInfo info;
     Diagnostics diagnostics;

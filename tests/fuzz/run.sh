@@ -32,12 +32,14 @@ seed() {
               { printf '\6'; printf 'timestamp actual_q_0 actual_q_1 actual_qd_0 actual_qd_1 target_moment_0 target_moment_1\n1.0 0 0 0 0 1 2\n1.008 0.01 0 1 0 1 2\n'; } > "$dir/rtde_spaces"
               { printf '\6'; printf 'timestamp,actual_q_0,actual_q_1,actual_qd_0,actual_qd_1,target_moment_0,target_moment_1\n1.0,0,0,0,0,1,2\n1.008,0.01,0,1,0,1,2\n'; } > "$dir/rtde_commas"
               { printf '\3'; printf 'timestamp actual_TCP_pose_0 actual_TCP_pose_1 actual_TCP_pose_2 actual_TCP_pose_3 actual_TCP_pose_4 actual_TCP_pose_5\n0 0.3 0 0.2 3.14 0 0\n0.008 0.301 0 0.2 3.14 0 0\n0.016 0.302 0 0.2 3.14 0 0\n'; } > "$dir/rtde_tcp" ;;
-    fuzz_mesh) # (the index of each format in supported_mesh_formats(): stl obj ply gltf glb dae 3mf)
+    fuzz_mesh) # (the index of each format in supported_mesh_formats(): stl obj ply gltf glb dae 3mf step stp iges igs)
                local i=0
                for f in box_mm.stl box_mm_ascii.stl box_m.obj box_m.ply box_mm_quads.ply box.gltf box_m_yup.dae box_in_zup.dae box_mm.3mf; do
                  case $f in *.stl) b=0 ;; *.obj) b=1 ;; *.ply) b=2 ;; *.gltf) b=3 ;; *.dae) b=5 ;; *.3mf) b=6 ;; esac
                  { printf "\\$(printf %03o $b)"; cat "$src/tests/data/meshes/$f"; } > "$dir/seed$i"; i=$((i + 1))
-               done ;;
+               done
+               { printf '\7'; cat "$src/tests/data/cad/test_ocaf.stp"; } > "$dir/seed_step"
+               { printf '\11'; cat "$src/tests/data/cad/testfile.igs"; } > "$dir/seed_iges" ;;
     *) echo "run.sh: no seeds for $target" >&2; return 1 ;;
   esac
 }
