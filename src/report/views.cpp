@@ -49,7 +49,15 @@ void add_cell(const Folder& f, const RobotPose& robot, const Eigen::AlignedBox3d
     const bool follows = o["follows_base"].boolean();
     if (follows && !robot.present) continue;
     const Pose X = follows ? robot.X_CB : Pose::Identity();
-    const Rgba colour = role == "workpiece" ? Rgba{205, 170, 110, 255} : role == "mount" ? Rgba{150, 150, 160, 255} : Rgba{120, 130, 150, 70};
+    Rgba colour = role == "workpiece" ? Rgba{205, 170, 110, 255} : role == "mount" ? Rgba{150, 150, 160, 255} : Rgba{120, 130, 150, 70};
+    // a part keeps the colour its CAD file gives it (obstacles stay translucent, so that the grid shows)
+    if (const Json* c = o.find("colour")) {
+      const std::vector<double> rgb = c->numbers();
+      if (rgb.size() == 3)
+        colour = Rgba{static_cast<unsigned char>(std::lround(255 * std::clamp(rgb[0], 0.0, 1.0))),
+                      static_cast<unsigned char>(std::lround(255 * std::clamp(rgb[1], 0.0, 1.0))),
+                      static_cast<unsigned char>(std::lround(255 * std::clamp(rgb[2], 0.0, 1.0))), colour.a};
+    }
     TriangleBatch& batch = role == "obstacle" ? scene.translucent : scene.opaque;
     if (const Json* mesh = o.find("mesh")) {
       const std::vector<Vector3>& corners = f.meshes.at(mesh->str());

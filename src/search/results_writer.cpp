@@ -449,6 +449,7 @@ std::vector<std::pair<std::string, std::string>> scene_files(const SearchResults
       const CellObject& o = objects[i];
       j.begin_object().field("name", o.spec.name).field("role", to_string(o.spec.role)).field("shape", to_string(o.spec.shape));
       j.field("follows_base", o.spec.follows_base);
+      if (o.colour) j.key("colour").values({(*o.colour)[0], (*o.colour)[1], (*o.colour)[2]});
       if (!o.mesh.triangles.empty()) {
         std::vector<Vector3> corners;
         corners.reserve(3 * o.mesh.triangles.size());
