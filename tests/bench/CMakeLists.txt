@@ -44,3 +44,11 @@ add_executable(refine_value refine_value.cpp)
 target_link_libraries(refine_value PRIVATE wearplace_search wearplace_study wearplace_options)
 target_include_directories(refine_value PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(refine_value PRIVATE WEARPLACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# a large STEP assembly loaded as a cell object: the test writes it with OpenCASCADE (the product reads
+# it through src/cell alone)
+add_executable(cad_load cad_load.cpp)
+target_link_libraries(cad_load PRIVATE wearplace_cell TKXDESTEP TKSTEP TKTopAlgo TKBRep wearplace_options)
+target_include_directories(cad_load PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(cad_load SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_compile_definitions(cad_load PRIVATE WEARPLACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
