@@ -211,4 +211,46 @@ RobotShapes make_robot_shapes(const RobotModel& model, const std::vector<Capsule
   return shapes;
 }
 
+std::vector<TriangleMesh> robot_visual_meshes(const RobotModel& model, Diagnostics& diagnostics) {
+  std::vector<TriangleMesh> out(model.bodies.size());
+  for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+    const Body& body = model.bodies[b];
+    TriangleMesh mesh;
+    bool complete = !body.visuals.empty();
+    for (const Geometry& g : body.visuals) {
+      TriangleMesh part;
+      switch (g.kind) {
+        case Geometry::Kind::kBox: part = make_box_mesh(g.box_size); break;
+        case Geometry::Kind::kCylinder: part = make_cylinder_mesh(g.radius, g.length, 32); break;
+        case Geometry::Kind::kSphere: part = make_sphere_mesh(g.radius); break;
+        case Geometry::Kind::kMesh: {
+          if (g.mesh_path.empty()) {
+            diagnostics.note({}, fmt::format("link '{}': visual mesh '{}' not found: the renders draw its collision capsules", g.link, g.mesh_uri));
+            complete = false;
+            break;
+          }
+          MeshImport import;
+          import.file = g.mesh_path;
+          import.scale = g.mesh_scale;  // URDF meshes are in metres times their scale
+          import.where.key = fmt::format("robot link '{}' visual", g.link);
+          MeshInfo info;
+          Diagnostics ignored;
+          try {
+            part = load_mesh(import, info, ignored);
+          } catch (const InputError& e) {
+            diagnostics.note({}, fmt::format("link '{}': visual mesh '{}' not drawn ({}): the renders draw its collision capsules", g.link,
+                                             g.mesh_uri, e.problems().front().what));
+            complete = false;
+          }
+          break;
+        }
+      }
+      part.transform(g.X_BG);
+      mesh.append(part);
+    }
+    if (complete) out[b] = std::move(mesh);
+  }
+  return out;
+}
+
 }  // namespace wearplace

@@ -44,4 +44,9 @@ struct RobotShapes {
 RobotShapes make_robot_shapes(const RobotModel& model, const std::vector<Capsule>& tool_capsules_in_tool0, int tool_frame,
                               const CollisionSettings& settings, Diagnostics& diagnostics);
 
+// The robot's look for the renders: each body's <visual> geometry as one mesh in the body frame (meshes
+// loaded with their URDF scale, primitives meshed); empty for a body with no visual, or whose visual
+// mesh is missing or does not load (a note says which: the renders draw that body's capsules instead).
+std::vector<TriangleMesh> robot_visual_meshes(const RobotModel& model, Diagnostics& diagnostics);
+
 }  // namespace wearplace

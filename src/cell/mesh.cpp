@@ -661,4 +661,29 @@ TriangleMesh make_cylinder_mesh(double radius, double length, int sides) {
   return m;
 }
 
+TriangleMesh make_sphere_mesh(double radius, int bands) {
+  TriangleMesh m;
+  const int around = 2 * bands;
+  m.vertices.emplace_back(0.0, 0.0, radius);
+  for (int i = 1; i < bands; ++i) {
+    const double polar = M_PI * i / bands;
+    for (int k = 0; k < around; ++k) {
+      const double a = 2 * M_PI * k / around;
+      m.vertices.emplace_back(radius * std::sin(polar) * std::cos(a), radius * std::sin(polar) * std::sin(a), radius * std::cos(polar));
+    }
+  }
+  m.vertices.emplace_back(0.0, 0.0, -radius);
+  const int south = static_cast<int>(m.vertices.size()) - 1;
+  const auto ring = [&](int i, int k) { return 1 + (i - 1) * around + (k % around); };
+  for (int k = 0; k < around; ++k) {
+    m.triangles.push_back({0, ring(1, k), ring(1, k + 1)});
+    m.triangles.push_back({south, ring(bands - 1, k + 1), ring(bands - 1, k)});
+    for (int i = 1; i + 1 < bands; ++i) {
+      m.triangles.push_back({ring(i, k), ring(i + 1, k), ring(i + 1, k + 1)});
+      m.triangles.push_back({ring(i, k), ring(i + 1, k + 1), ring(i, k + 1)});
+    }
+  }
+  return m;
+}
+
 }  // namespace wearplace

@@ -91,5 +91,7 @@ bool is_watertight(const TriangleMesh& mesh);
 // r (1 / cos(pi / sides) - 1) outside: 0.2 % of r with 48 sides).
 TriangleMesh make_box_mesh(const Vector3& size);
 TriangleMesh make_cylinder_mesh(double radius, double length, int sides = 48);
+// A sphere as latitude and longitude bands, for drawing (inscribed: not for clearances).
+TriangleMesh make_sphere_mesh(double radius, int bands = 12);
 
 }  // namespace wearplace

@@ -37,6 +37,8 @@ Folder load_folder(const std::string& dir) {
     f.has_scene = true;
     for (const Json& o : f.scene["objects"].elements())
       if (const Json* mesh = o.find("mesh")) f.meshes[mesh->str()] = io::read_binary_stl((fs::path(dir) / mesh->str()).string());
+    if (const Json* visuals = f.scene.find("robot_visuals"))
+      for (const Json& v : visuals->elements()) f.meshes[v["mesh"].str()] = io::read_binary_stl((fs::path(dir) / v["mesh"].str()).string());
   }
   return f;
 }

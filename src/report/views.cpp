@@ -23,8 +23,18 @@ Rgba rgba(const Rgb& c, std::uint8_t a = 255) { return {c.r, c.g, c.b, a}; }
 struct RobotPose {
   Pose X_CB = Pose::Identity();
   std::vector<std::pair<std::pair<Vector3, Vector3>, std::pair<double, bool>>> capsules;  // (a, b), (radius, tool)
+  std::vector<char> capsule_has_visual;  // per capsule: its body is drawn by its visual mesh instead
+  std::vector<Pose, Eigen::aligned_allocator<Pose>> bodies;  // each body's pose (cell frame)
   bool present = false;
 };
+
+Pose pose_of(const Json& j) {
+  Pose X = Pose::Identity();
+  X.translation() = vec3(j["position_m"]);
+  const std::vector<double> R = j["rotation"].numbers();
+  if (R.size() == 9) X.linear() << R[0], R[1], R[2], R[3], R[4], R[5], R[6], R[7], R[8];
+  return X;
+}
 
 RobotPose robot_pose(const Folder& f, const std::string& label) {
   RobotPose r;
@@ -32,11 +42,14 @@ RobotPose robot_pose(const Folder& f, const std::string& label) {
   for (const Json& robot : f.scene["robots"].elements()) {
     if (robot["label"].str() != label) continue;
     r.present = true;
-    r.X_CB.translation() = vec3(robot["position_m"]);
-    const std::vector<double> R = robot["rotation"].numbers();
-    if (R.size() == 9) r.X_CB.linear() << R[0], R[1], R[2], R[3], R[4], R[5], R[6], R[7], R[8];
-    for (const Json& c : robot["capsules"].elements())
+    r.X_CB = pose_of(robot);
+    for (const Json& c : robot["capsules"].elements()) {
       r.capsules.push_back({{vec3(c["a_m"]), vec3(c["b_m"])}, {c["radius_m"].number(), c["tool"].boolean()}});
+      const Json* visual = c.find("has_visual");
+      r.capsule_has_visual.push_back(visual && visual->boolean() ? 1 : 0);
+    }
+    if (const Json* bodies = robot.find("body_poses"))
+      for (const Json& b : bodies->elements()) r.bodies.push_back(pose_of(b));
   }
   return r;
 }
@@ -94,9 +107,24 @@ void add_paths(const Folder& f, Scene3d& scene) {
   }
 }
 
-void add_robot(const RobotPose& robot, Scene3d& scene) {
-  for (const auto& [ends, rt] : robot.capsules)
-    scene.opaque.add_capsule(ends.first, ends.second, rt.first, rt.second ? Rgba{230, 120, 20, 255} : Rgba{175, 178, 190, 255});
+// the robot as its URDF draws it (its visual meshes at each body's pose), with the collision capsules of
+// the bodies that have no visual and of the tool
+void add_robot(const Folder& f, const RobotPose& robot, Scene3d& scene) {
+  const Rgba grey{175, 178, 190, 255};
+  if (f.has_scene)
+    if (const Json* visuals = f.scene.find("robot_visuals"))
+      for (const Json& v : visuals->elements()) {
+        const std::size_t b = static_cast<std::size_t>(v["body"].integer());
+        if (b >= robot.bodies.size()) continue;
+        const Pose& X = robot.bodies[b];
+        const std::vector<Vector3>& corners = f.meshes.at(v["mesh"].str());
+        for (std::size_t i = 0; i + 2 < corners.size(); i += 3) scene.opaque.add(X * corners[i], X * corners[i + 1], X * corners[i + 2], grey);
+      }
+  for (std::size_t c = 0; c < robot.capsules.size(); ++c) {
+    const auto& [ends, rt] = robot.capsules[c];
+    if (c < robot.capsule_has_visual.size() && robot.capsule_has_visual[c] && !robot.bodies.empty()) continue;
+    scene.opaque.add_capsule(ends.first, ends.second, rt.first, rt.second ? Rgba{230, 120, 20, 255} : grey);
+  }
 }
 
 struct ViewSpec {
@@ -154,7 +182,7 @@ void add_task_views(const Folder& f, const TaskGrid& grid, const ReportOptions& 
   const Eigen::AlignedBox3d grid_box = add_grid(grid.locations, grid.scale, spacing, grid.best, grid.worst, grid.refined, scene);
   add_cell(f, task_robot, grid_box, scene);
   add_paths(f, scene);
-  add_robot(task_robot, scene);
+  add_robot(f, task_robot, scene);
   Eigen::AlignedBox3d fit = grid_box;
   for (const Polyline& l : scene.lines)
     for (const Vector3& p : l.points) fit.extend(p);
@@ -222,7 +250,7 @@ void add_trajectory_views(const Folder& f, const ReportOptions& o, RenderedViews
     const Eigen::AlignedBox3d box = add_grid(locs, colour_scale(ff), spacing, vec3(b["position_m"]), vec3(t["worst"]["position_m"]), refined, ts);
     add_cell(f, rp, box, ts);
     add_paths(f, ts);
-    add_robot(rp, ts);
+    add_robot(f, rp, ts);
     const ColourScale cs = colour_scale(ff);
     out.per_trajectory.push_back(view_data(ts, kIsometric, box, o,
                                            fmt::format("{}: {} valid locations coloured by its own ff from {} (green) to {} s (red); the robot at its B.",

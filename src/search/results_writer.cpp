@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "cell/collision_shapes.hpp"
 #include "io/csv.hpp"
 #include "io/json_writer.hpp"
 #include "io/stl.hpp"
@@ -405,9 +406,19 @@ void write_pose(io::JsonWriter& j, const Pose& X) {
   j.key("rotation").values({R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)});
 }
 
-// the robot's capsules (cell frame) at the start of `trajectory` from a candidate, on its policy branch
+// every corner of every triangle, in order (binary STL's layout)
+std::vector<Vector3> triangle_corners(const TriangleMesh& mesh) {
+  std::vector<Vector3> corners;
+  corners.reserve(3 * mesh.triangles.size());
+  for (const auto& t : mesh.triangles)
+    for (int v : t) corners.push_back(mesh.vertices[static_cast<std::size_t>(v)]);
+  return corners;
+}
+
+// the robot's capsules (cell frame) at the start of `trajectory` from a candidate, on its policy branch,
+// and its bodies' poses there (for their visual meshes); a capsule of a body drawn by its visual says so
 void write_robot(io::JsonWriter& j, const SearchResults& r, const std::string& label, long candidate, std::size_t trajectory,
-                 EvaluationScratch& scratch) {
+                 const std::vector<TriangleMesh>& visuals, EvaluationScratch& scratch) {
   const PreparedProblem& p = *r.problem;
   const Candidate c = r.candidate(candidate);
   Series series;
@@ -421,12 +432,20 @@ void write_robot(io::JsonWriter& j, const SearchResults& r, const std::string& l
   j.field("branch", r.record(candidate, trajectory).branch);
   write_pose(j, X_CB);
   j.key("q_rad").values(std::vector<double>(series.q.front().data(), series.q.front().data() + series.q.front().size()));
+  j.key("body_poses").begin_array();
+  for (std::size_t b = 0; b < p.model.bodies.size(); ++b) {
+    j.begin_object();
+    write_pose(j, X_CB * fk.X_RB[b]);
+    j.end_object();
+  }
+  j.end_array();
   j.key("capsules").begin_array();
   if (p.world)
     for (const Capsule& cap : p.world->shapes().capsules) {
       const Pose X = X_CB * fk.X_RB[static_cast<std::size_t>(cap.body)];
       const Vector3 a = X * cap.a, b = X * cap.b;
-      j.begin_object().field("link", cap.link).field("tool", cap.tool);
+      const bool drawn = !cap.tool && !visuals[static_cast<std::size_t>(cap.body)].triangles.empty();
+      j.begin_object().field("link", cap.link).field("tool", cap.tool).field("has_visual", drawn);
       j.key("a_m").values({a.x(), a.y(), a.z()});
       j.key("b_m").values({b.x(), b.y(), b.z()});
       j.field("radius_m", cap.radius).end_object();
@@ -451,12 +470,8 @@ std::vector<std::pair<std::string, std::string>> scene_files(const SearchResults
       j.field("follows_base", o.spec.follows_base);
       if (o.colour) j.key("colour").values({(*o.colour)[0], (*o.colour)[1], (*o.colour)[2]});
       if (!o.mesh.triangles.empty()) {
-        std::vector<Vector3> corners;
-        corners.reserve(3 * o.mesh.triangles.size());
-        for (const auto& t : o.mesh.triangles)
-          for (int v : t) corners.push_back(o.mesh.vertices[static_cast<std::size_t>(v)]);
         const std::string name = mesh_file_name(o.spec.name, i);
-        files.emplace_back(name, io::binary_stl(corners, "wearplace scene: " + o.spec.name));
+        files.emplace_back(name, io::binary_stl(triangle_corners(o.mesh), "wearplace scene: " + o.spec.name));
         j.field("mesh", name).field("triangles", o.mesh.triangles.size());
       } else if (o.spec.shape == ShapeKind::kSphere) {
         j.key("centre_m").values({o.center.x(), o.center.y(), o.center.z()});
@@ -482,13 +497,25 @@ std::vector<std::pair<std::string, std::string>> scene_files(const SearchResults
     j.end_array().end_object();
   }
   j.end_array();
+  // the robot's look: each body's visual meshes once, in its own frame (the robots below give the poses)
+  Diagnostics visual_notes;  // (a missing visual is drawn as capsules, and the scene says which)
+  const std::vector<TriangleMesh> visuals = robot_visual_meshes(p.model, visual_notes);
+  j.key("robot_visuals").begin_array();
+  for (std::size_t b = 0; b < visuals.size(); ++b) {
+    if (visuals[b].triangles.empty()) continue;
+    const std::string name = fmt::format("scene/robot-{:02d}-{}.stl", b, slug(p.model.bodies[b].name));
+    files.emplace_back(name, io::binary_stl(triangle_corners(visuals[b]), "wearplace robot visual: " + p.model.bodies[b].name));
+    j.begin_object().field("body", b).field("link", p.model.bodies[b].name).field("mesh", name).field("triangles", visuals[b].triangles.size());
+    j.end_object();
+  }
+  j.end_array();
   // the robot at the task's best location, in the start pose of the first trajectory; and at each
   // trajectory's best
   EvaluationScratch scratch(p);
   j.key("robots").begin_array();
-  if (r.task.best) write_robot(j, r, "task best", r.task.best->candidate, 0, scratch);
+  if (r.task.best) write_robot(j, r, "task best", r.task.best->candidate, 0, visuals, scratch);
   for (std::size_t t = 0; t < p.trajectories.size(); ++t)
-    if (r.trajectories[t].best) write_robot(j, r, "best of " + p.trajectories[t].name, r.trajectories[t].best->candidate, t, scratch);
+    if (r.trajectories[t].best) write_robot(j, r, "best of " + p.trajectories[t].name, r.trajectories[t].best->candidate, t, visuals, scratch);
   j.end_array();
   j.end_object();
   files.emplace(files.begin(), "scene.json", j.str() + "\n");

@@ -48,6 +48,13 @@ search:
   bool found = false;
   for (const io::Json& o : results["cell"].elements()) found = found || o["name"].str() == "as1/plate_1";
   EXPECT_TRUE(found);
+  // the robot as its URDF draws it: the built-in UR3's visual cylinders, one mesh per body, and the
+  // capsules of those bodies left out of the renders
+  ASSERT_EQ(scene["robot_visuals"].size(), 7u);
+  for (const io::Json& v : scene["robot_visuals"].elements()) EXPECT_GT(v["triangles"].integer(), 0);
+  const io::Json& robot = scene["robots"][0];
+  EXPECT_EQ(robot["body_poses"].size(), 7u);  // the root and the 6 moving bodies
+  for (const io::Json& c : robot["capsules"].elements()) EXPECT_TRUE(c["has_visual"].boolean()) << c["link"].str();
 }
 
 }  // namespace

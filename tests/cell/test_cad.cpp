@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "cell/clearance.hpp"
+#include "cell/collision_shapes.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "robot/urdf_loader.hpp"
 #include "test_support.hpp"
@@ -184,6 +185,67 @@ TEST(Cad, BadFilesAndKeysAreClearErrors) {
   EXPECT_NE(cell_error(fmt::format("{{name: a, mesh: {}, units: mm, split: true}}", source_path("tests/data/meshes/box_mm.stl")))
                 .find("'split' applies to a STEP or IGES file, not to a stl mesh"),
             std::string::npos);
+}
+
+}  // namespace
+}  // namespace wearplace
+
+namespace wearplace {
+namespace {
+
+// The robot's look (robot_visual_meshes): the KUKA KR16's URDF with its visual meshes pointed at the
+// package's real collision STLs draws each body as that mesh, placed by its <visual> origin; with the
+// URDF as published (its visual DAEs are not in the test data) each body falls back to its capsules,
+// and a note says so.
+TEST(RobotVisuals, EachBodyIsItsVisualMeshOrNothingWhenTheMeshIsMissing) {
+  const std::string dir = source_path("tests/data/robots/kuka_kr16_support");
+  RobotLoadOptions options;
+  options.package_paths = {source_path("tests/data/robots")};
+  Diagnostics d;
+  const RobotModel as_published = load_robot(dir + "/urdf/kr16_2.urdf", options, &d);
+  const std::vector<TriangleMesh> none = robot_visual_meshes(as_published, d);
+  for (const TriangleMesh& m : none) EXPECT_TRUE(m.triangles.empty());
+  bool noted = false;
+  for (const Diagnostic& item : d.items()) noted = noted || item.to_string().find("the renders draw its collision capsules") != std::string::npos;
+  EXPECT_TRUE(noted);
+
+  std::string urdf = read_text(dir + "/urdf/kr16_2.urdf");
+  for (std::size_t at = urdf.find("/visual/"); at != std::string::npos; at = urdf.find("/visual/")) urdf.replace(at, 8, "/collision/");
+  for (std::size_t at = urdf.find(".dae"); at != std::string::npos; at = urdf.find(".dae")) urdf.replace(at, 4, ".stl");
+  TempDir tmp("visuals");
+  write_text(tmp.file("kr16.urdf"), urdf);
+  Diagnostics d2;
+  const RobotModel drawn = load_robot(tmp.file("kr16.urdf"), options, &d2);
+  const std::vector<TriangleMesh> visuals = robot_visual_meshes(drawn, d2);
+  int bodies = 0;
+  for (std::size_t b = 0; b < drawn.bodies.size(); ++b) {
+    if (drawn.bodies[b].visuals.empty()) continue;
+    ++bodies;
+    // the same triangles as the STL read on its own, moved by the visual's origin
+    const Geometry& g = drawn.bodies[b].visuals.front();
+    MeshImport import;
+    import.file = g.mesh_path;
+    import.scale = g.mesh_scale;
+    MeshInfo info;
+    TriangleMesh alone = load_mesh(import, info, d2);
+    alone.transform(g.X_BG);
+    ASSERT_EQ(visuals[b].size(), alone.size()) << drawn.bodies[b].name;
+    EXPECT_LT((visuals[b].bounds().min() - alone.bounds().min()).norm(), 1e-12);
+    EXPECT_LT((visuals[b].bounds().max() - alone.bounds().max()).norm(), 1e-12);
+  }
+  EXPECT_EQ(bodies, 7);
+  // primitives: the built-in UR3 draws its cylinders
+  const RobotModel ur3 = load_robot("ur3");
+  const std::vector<TriangleMesh> cylinders = robot_visual_meshes(ur3, d2);
+  int drawn_bodies = 0;
+  for (const TriangleMesh& m : cylinders) drawn_bodies += m.triangles.empty() ? 0 : 1;
+  EXPECT_EQ(drawn_bodies, 7);
+}
+
+TEST(RobotVisuals, ASphereMeshIsClosedAndOnItsRadius) {
+  const TriangleMesh s = make_sphere_mesh(0.2);
+  EXPECT_TRUE(is_watertight(s));
+  for (const Vector3& v : s.vertices) EXPECT_NEAR(v.norm(), 0.2, 1e-12);
 }
 
 }  // namespace

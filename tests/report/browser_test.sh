@@ -20,6 +20,8 @@ tail -c 32 "$work/out/report.pdf" | grep -aq '%%EOF' || { echo "FAIL: report.pdf
 size=$(stat -c %s "$work/out/report.pdf")
 [ "$size" -gt 100000 ] || { echo "FAIL: report.pdf has only $size bytes" >&2; exit 1; }
 echo "report.pdf: $size bytes"
+rm -rf "$artefacts" && mkdir -p "$artefacts"
+cp "$work/out/report.pdf" "$artefacts/"  # (before the compare below, which removes the PDF it outdates)
 # a recording of B (the simulation's own motion at 125 Hz, twice, the torques at 0.8 of the model's) compared
 # into the folder, for the report's section 9
 "$binary" inspect "$source/tests/data/small_study.yaml" --trajectory A1 --at 0,-0.3,-0.3 > "$work/b.csv" 2>/dev/null
@@ -36,7 +38,7 @@ with open(sys.argv[2], "w") as out:
             out.write(" ".join([f"{t:.6f}"] + values) + "\n")
 PY
 "$binary" compare "$work/out" --trajectory A1 --log "$work/b.log" --location B
-rm -rf "$artefacts" && mkdir -p "$artefacts"
+[ ! -e "$work/out/report.pdf" ] || { echo "FAIL: compare left a report.pdf that no longer matches index.html" >&2; exit 1; }
 /usr/bin/python3 "$source/tests/report/check_report_browser.py" "$work/out/index.html" "$artefacts"
-cp "$work/out/index.html" "$work/out/report.pdf" "$artefacts/"
+cp "$work/out/index.html" "$artefacts/"
 echo "report and screenshots kept in $artefacts"
