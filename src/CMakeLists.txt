@@ -27,7 +27,7 @@ set_source_files_properties(kinematics/arm_lanes_avx2.cpp PROPERTIES COMPILE_OPT
 
 # path_file.hpp takes an io::YamlNode (our own type, not yaml-cpp's) for studies that inline a path
 wearplace_module(path
-  SOURCES path/geometry.cpp path/profile.cpp path/timed_path.cpp path/path_file.cpp path/pose_csv.cpp
+  SOURCES path/geometry.cpp path/profile.cpp path/timed_path.cpp path/path_file.cpp path/pose_csv.cpp path/urscript.cpp
   PUBLIC wearplace_core wearplace_io)
 
 # assimp (mesh.cpp), OpenCASCADE (cad_import.cpp) and Embree (clearance.cpp) stay inside this module

@@ -37,7 +37,7 @@ if(WEARPLACE_BUILD_TESTS)
   wearplace_test(test_io LABEL unit SOURCES io/test_yaml.cpp io/test_csv.cpp io/test_json_reader.cpp io/test_base64.cpp LIBS wearplace_io)
   wearplace_test(test_robot LABEL unit SOURCES robot/test_urdf_loader.cpp LIBS wearplace_robot wearplace_kinematics)
   wearplace_test(test_path LABEL unit SOURCES path/test_profile.cpp path/test_timed_path.cpp path/test_path_file.cpp
-    path/test_pose_csv.cpp LIBS wearplace_path)
+    path/test_pose_csv.cpp path/test_urscript.cpp LIBS wearplace_path)
   wearplace_test(test_kinematics LABEL unit SOURCES kinematics/test_forward_kinematics.cpp
     kinematics/test_inverse_kinematics.cpp kinematics/test_joint_rates.cpp kinematics/test_path_kinematics.cpp
     kinematics/test_arm_lanes.cpp kinematics/test_wrist_ik.cpp

@@ -8,6 +8,7 @@
 #include "core/text.hpp"
 #include "path/path_file.hpp"
 #include "path/pose_csv.hpp"
+#include "path/urscript.hpp"
 
 namespace wearplace::app {
 
@@ -25,7 +26,7 @@ void run_path(const PathRequest& request, std::ostream& out, std::ostream& summa
     return;
   }
   if (!(request.dt > 0)) throw InputError(Problem{{{}, 0, 0, "--dt"}, fmt::format("{} s is not a positive time step", request.dt), "e.g. --dt 0.008"});
-  PathSpec spec = load_path_file(request.file);
+  PathSpec spec = ends_with(request.file, ".script") ? load_urscript(request.file) : load_path_file(request.file);
   if (request.speed) {
     if (!(*request.speed > 0))
       throw InputError(Problem{{{}, 0, 0, "--speed"}, fmt::format("{} m/s is not a positive speed", *request.speed), "e.g. --speed 0.1"});

@@ -10,6 +10,7 @@
 #include "io/pose_keys.hpp"
 #include "path/path_file.hpp"
 #include "path/pose_csv.hpp"
+#include "path/urscript.hpp"
 #include "study/study.hpp"
 
 namespace wearplace {
@@ -256,14 +257,49 @@ void read_recorded_path(const YamlNode& p, const StudySpec& s, TrajectorySpec& t
   t.recorded = std::move(r);
 }
 
+// a URScript program's tool path: `path: FILE.script`, or {urscript: FILE, placement: {xyz, rpy_deg}, lines: [FIRST, LAST]}
+PathSpec read_urscript_path(const YamlNode& p, const StudySpec& s) {
+  UrScriptOptions o;
+  std::optional<YamlNode> file_node = p;
+  if (p.is_map()) {
+    p.check_keys({"urscript", "placement", "lines"});
+    file_node = p.at("urscript");
+    if (const auto placement = p.find("placement")) {
+      placement->check_keys({"xyz", "rpy_deg", "quaternion"});
+      o.placement = io::read_pose(*placement);
+    }
+    if (const auto lines = p.find("lines")) {
+      const std::vector<double> v = lines->as_doubles(2);
+      if (!(v[0] >= 1 && v[1] >= v[0] && v[1] < 1e9 && v[0] == std::floor(v[0]) && v[1] == std::floor(v[1])))
+        lines->fail(fmt::format("lines [{}, {}] is not a range of line numbers", lines->at(0).as_string(), lines->at(1).as_string()),
+                    "[FIRST, LAST], 1-based and inclusive");
+      o.lines = std::make_pair(static_cast<int>(v[0]), static_cast<int>(v[1]));
+    }
+  }
+  const std::string name = file_node->as_string();
+  if (name.empty()) file_node->fail("an empty file name", "give the URScript program (.script)");
+  o.where = file_node->location();
+  const std::string file = resolve(s.base_dir, name);
+  try {
+    return load_urscript(file, o);
+  } catch (const InputError& e) {
+    const Problem& first = e.problems().front();
+    if (e.problems().size() == 1 && first.where.line == 0 && first.where.file == file) file_node->fail(fmt::format("program '{}': {}", file, first.what), first.hint);
+    file_node->fail(e);
+  }
+}
+
 TrajectorySpec read_trajectory(const YamlNode& node, const StudySpec& s, std::size_t index) {
   node.check_keys({"name", "path", "speed", "weight", "process_wrench"});
   TrajectorySpec t;
   t.where = node.location();
   t.name = node.get_string("name", fmt::format("T{}", index + 1));
   const YamlNode p = node.at("path");
+  const bool program = (p.is_scalar() && ends_with(p.as_string(), ".script")) || (p.is_map() && p.has("urscript"));
   if ((p.is_scalar() && is_csv_name(p.as_string())) || (p.is_map() && (p.has("csv") || p.has("rtde_log")))) {
     read_recorded_path(p, s, t);
+  } else if (program) {
+    t.path = read_urscript_path(p, s);
   } else if (p.is_scalar()) {
     if (p.as_string().empty()) p.fail("an empty file name", "give a path file (docs/path-format.md), or the path inline");
     const std::string file = resolve(s.base_dir, p.as_string());
@@ -287,6 +323,8 @@ TrajectorySpec read_trajectory(const YamlNode& node, const StudySpec& s, std::si
     const std::vector<PathSample>& r = t.recorded->samples;
     t.speed = r.back().s / r.back().t;  // the mean speed
   } else {
+    if (program && node.has("speed"))
+      node.at("speed").fail("a URScript program's moves keep their own speeds (v): speed does not apply", "leave speed out, or change the program's v");
     t.speed = node.has("speed") ? positive(node.at("speed"), "m/s") : t.path.timing.speed;
     t.path.timing.speed = t.speed;
   }

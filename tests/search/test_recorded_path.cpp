@@ -108,3 +108,33 @@ TEST(RecordedPath, WrongFormsAreRefusedAtTheirKey) {
 
 }  // namespace
 }  // namespace wearplace
+
+namespace wearplace {
+namespace {
+
+TEST(UrScriptPath, AStudyTakesAProgramAndItsPartAndRefusesItsSpeed) {
+  TempDir dir("urscript-study");
+  write_text(dir.file("glue.script"), R"(def glue():
+  movej([0, -1.57, 1.57, -1.57, -1.57, 0])
+  movel(p[-0.15, -0.05, 0, 3.14159265358979, 0, 0], a=1.2, v=0.25)
+  movel(p[0.15, -0.05, 0, 3.14159265358979, 0, 0], a=1.0, v=0.1)
+  movel(p[0.15, 0.05, 0, 3.14159265358979, 0, 0], a=1.0, v=0.1)
+end
+)");
+  // the whole program has a movej: refused at its line, named from the study's key
+  const std::string whole = input_error_message([&] { study_with(fmt::format("{{name: G, path: {}}}", dir.file("glue.script"))); });
+  EXPECT_NE(whole.find("glue.script:2: movej is not a move along the tool path"), std::string::npos) << whole;
+  // lines 3 to 5: the tool path alone, placed 0.1 m up
+  const auto p = prepare_problem(study_with(fmt::format("{{name: G, path: {{urscript: {}, lines: [3, 5], placement: {{xyz: [0, 0, 0.1]}}}}}}",
+                                                        dir.file("glue.script"))));
+  EXPECT_NEAR(p->trajectories[0].length, 0.4, 1e-12);
+  EXPECT_NEAR(p->trajectories[0].duration, 3.1 + 1.1, 1e-9);  // 0.3 m and 0.1 m at 0.1 m/s with 0.1 s ramps
+  EXPECT_NEAR(p->trajectories[0].samples.front().p.z(), 0.1, 1e-12);
+  EXPECT_NE(input_error_message([&] {
+              study_with(fmt::format("{{name: G, path: {{urscript: {}, lines: [3, 5]}}, speed: 0.2}}", dir.file("glue.script")));
+            }).find("a URScript program's moves keep their own speeds"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace wearplace
