@@ -158,8 +158,9 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   path_cmd->footer(
       "Example: wearplace path examples/paths/A.yaml --speed 0.2 > A2.csv\n"
       "Output: CSV t,x,y,z,qx,qy,qz,qw,vx,vy,vz,wx,wy,wz,ax,ay,az,alx,aly,alz,s,sd,sdd (SI units); a summary on stderr.\n"
-      "A .csv input (t,x,y,z,qx,qy,qz,qw or t,x,y,z,roll_deg,pitch_deg,yaw_deg) is imported as a timed pose list.");
-  path_cmd->add_option("file", path.file, "Path file (.yaml) or timed pose list (.csv)")->required()->type_name("PATH");
+      "A .csv input (t,x,y,z,qx,qy,qz,qw or t,x,y,z,roll_deg,pitch_deg,yaw_deg) is imported as a timed pose list;\n"
+      "a .script input is a URScript program's movel, movep and movec (docs/path-format.md).");
+  path_cmd->add_option("file", path.file, "Path file (.yaml), timed pose list (.csv) or URScript program (.script)")->required()->type_name("PATH");
   CLI::Option* dt_option = path_cmd->add_option("--dt", path.dt, "Sample step, s (default 0.008)")->type_name("S");
   CLI::Option* speed_option = path_cmd->add_option("--speed", speed, "Nominal TCP speed, m/s (replaces the file's)")->check(kPositive)->type_name("M_S");
 

@@ -1,9 +1,10 @@
 # A starter study written by `wearplace init`: a UR3 on a table beside a fixture, gluing a blended
 # seam. It runs as is (`wearplace run study.yaml`, a few seconds); then make it yours:
 #   1. robot.urdf: your URDF file instead of the built-in ur3 (package:// meshes: robot.package_paths);
-#   2. cell.yaml: your CAD (STL, OBJ, PLY, glTF, DAE, 3MF) with its units;
-#   3. path.yaml: your tool path (lines, arcs, blends; or give a timed CSV, path: cam.csv, or an RTDE
-#      log's TCP poses, path: {rtde_log: run.csv, placement: {xyz: [x, y, z]}}, kept at their own times);
+#   2. cell.yaml: your CAD (STL, OBJ, PLY, glTF, DAE, 3MF, STEP, IGES) with its units;
+#   3. path.yaml: your tool path (lines, arcs, blends; or a URScript program, path: glue.script; or a
+#      timed CSV, path: cam.csv, or an RTDE log's TCP poses, path: {rtde_log: run.csv, placement:
+#      {xyz: [x, y, z]}}, kept at their own times);
 #   4. search.region: where the base may stand.
 # `wearplace validate study.yaml` prints what was understood and how long the search will take.
 # Every key: docs/study-format.md.
