@@ -8,6 +8,7 @@
 #include <Interface_Static.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
+#include <Message_Printer.hxx>
 #include <Poly_Triangulation.hxx>
 #include <Quantity_Color.hxx>
 #include <STEPCAFControl_Reader.hxx>
@@ -35,6 +36,24 @@
 namespace wearplace {
 
 namespace {
+
+// OpenCASCADE's own messages of a read, its failures and alarms kept to be quoted in an error (its
+// printers print nothing of ours)
+class KeptMessages : public Message_Printer {
+ public:
+  std::string first() const { return messages_.empty() ? std::string() : messages_.front(); }
+
+ protected:
+  void send(const TCollection_AsciiString& text, const Message_Gravity gravity) const override {
+    if (gravity < Message_Alarm || messages_.size() >= 8) return;
+    std::string line = text.ToCString();
+    while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.pop_back();
+    if (!line.empty()) messages_.push_back(line);
+  }
+
+ private:
+  mutable std::vector<std::string> messages_;
+};
 
 std::string label_name(const TDF_Label& label) {
   Handle(TDataStd_Name) name;
@@ -197,6 +216,8 @@ CadFile import_cad(const std::string& file, const std::string& ext, double defle
   CadFile out;
   try {
     Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_Printer));  // (OCCT's messages are not ours to print)
+    const Handle(KeptMessages) kept = new KeptMessages();
+    Message::DefaultMessenger()->AddPrinter(kept);
     const Handle(XCAFApp_Application) app = XCAFApp_Application::GetApplication();
     Handle(TDocStd_Document) doc;
     app->NewDocument("MDTV-XCAF", doc);
@@ -228,6 +249,8 @@ CadFile import_cad(const std::string& file, const std::string& ext, double defle
       if (out.parts.empty()) out.error = "it holds no surface OpenCASCADE could tessellate (no solid, shell or face)";
     }
     app->Close(doc);
+    Message::DefaultMessenger()->RemovePrinter(kept);
+    if (!out.error.empty() && !kept->first().empty()) out.error += fmt::format("; OpenCASCADE said: \"{}\"", kept->first());
   } catch (const Standard_Failure& e) {
     out.error = fmt::format("OpenCASCADE failed on it: {}", e.GetMessageString() ? e.GetMessageString() : e.DynamicType()->Name());
   }

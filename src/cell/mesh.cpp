@@ -15,6 +15,7 @@
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
+#include <assimp/material.h>
 #include <assimp/scene.h>
 #include <fmt/format.h>
 #include <fcntl.h>
@@ -132,10 +133,25 @@ void check_ply_header(const MeshImport& import) {
          "re-export the mesh (the header's counts do not match its data)");
 }
 
-void flatten(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, TriangleMesh& out, std::size_t& skipped, std::size_t& bad) {
+// the diffuse colour of a mesh's material, when it has one
+std::optional<std::array<float, 3>> material_colour(const aiScene* scene, const aiMesh* mesh) {
+  if (mesh->mMaterialIndex >= scene->mNumMaterials) return std::nullopt;
+  const aiMaterial* material = scene->mMaterials[mesh->mMaterialIndex];
+  aiString name;
+  // (assimp gives a file without materials, an STL say, a grey one of its own: not the file's colour)
+  if (material->Get(AI_MATKEY_NAME, name) == AI_SUCCESS && std::string(name.C_Str()) == AI_DEFAULT_MATERIAL_NAME) return std::nullopt;
+  aiColor4D c;
+  if (aiGetMaterialColor(material, AI_MATKEY_COLOR_DIFFUSE, &c) != AI_SUCCESS) return std::nullopt;
+  return std::array<float, 3>{std::clamp(c.r, 0.0f, 1.0f), std::clamp(c.g, 0.0f, 1.0f), std::clamp(c.b, 0.0f, 1.0f)};
+}
+
+// every mesh of the node tree, its transforms applied; `colours` gets each triangle's material colour
+void flatten(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, TriangleMesh& out, std::vector<std::optional<std::array<float, 3>>>& colours,
+             std::size_t& skipped, std::size_t& bad) {
   const aiMatrix4x4 X = parent * node->mTransformation;
   for (unsigned m = 0; m < node->mNumMeshes; ++m) {
     const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
+    const std::optional<std::array<float, 3>> colour = material_colour(scene, mesh);
     const int offset = static_cast<int>(out.vertices.size());
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D p = X * mesh->mVertices[v];
@@ -153,9 +169,10 @@ void flatten(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
       }
       out.triangles.push_back({offset + static_cast<int>(face.mIndices[0]), offset + static_cast<int>(face.mIndices[1]),
                                offset + static_cast<int>(face.mIndices[2])});
+      colours.push_back(colour);
     }
   }
-  for (unsigned c = 0; c < node->mNumChildren; ++c) flatten(scene, node->mChildren[c], X, out, skipped, bad);
+  for (unsigned c = 0; c < node->mNumChildren; ++c) flatten(scene, node->mChildren[c], X, out, colours, skipped, bad);
 }
 
 // What the importer makes of a file: the triangles of every mesh of its scene (points and lines
@@ -168,6 +185,8 @@ struct Imported {
   // STEP and IGES: the file's unit, and its parts one after the other in `mesh` (their vertices and
   // triangles in blocks, in order)
   std::string unit, unit_note;  // unit_note: an IGES unit OpenCASCADE misread, corrected
+  float colour[3] = {0, 0, 0};  // assimp: the material colour of most of the triangles
+  std::uint32_t has_colour = 0;
   struct Part {
     std::uint64_t vertices = 0, triangles = 0;
     float colour[3] = {0, 0, 0};
@@ -210,7 +229,17 @@ Imported import_scene(const MeshImport& import) {
     if (r.error.empty()) r.error = "no scene";
     return r;
   }
-  flatten(scene, scene->mRootNode, aiMatrix4x4(), r.mesh, r.skipped, r.bad);
+  std::vector<std::optional<std::array<float, 3>>> colours;
+  flatten(scene, scene->mRootNode, aiMatrix4x4(), r.mesh, colours, r.skipped, r.bad);
+  // the colour most of the triangles have (a part has one colour in the renders)
+  std::map<std::array<float, 3>, std::size_t> count;
+  for (const auto& c : colours)
+    if (c) ++count[*c];
+  const auto most = std::max_element(count.begin(), count.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  if (most != count.end() && 2 * most->second >= colours.size()) {
+    r.colour[0] = most->first[0], r.colour[1] = most->first[1], r.colour[2] = most->first[2];
+    r.has_colour = 1;
+  }
   return r;
 }
 
@@ -305,8 +334,11 @@ class ImporterProcess {
     Imported r;
     std::uint64_t counts[3] = {0, 0, 0};
     std::vector<char> error, unit, unit_note;
-    std::size_t at = sizeof counts;
-    const bool whole = answer.size() >= sizeof counts && (std::memcpy(counts, answer.data(), sizeof counts), true) &&
+    const std::size_t head_size = sizeof counts + sizeof r.colour + sizeof r.has_colour;
+    std::size_t at = head_size;
+    const bool whole = answer.size() >= head_size && (std::memcpy(counts, answer.data(), sizeof counts), true) &&
+                       (std::memcpy(r.colour, answer.data() + sizeof counts, sizeof r.colour), true) &&
+                       (std::memcpy(&r.has_colour, answer.data() + sizeof counts + sizeof r.colour, sizeof r.has_colour), true) &&
                        read_vector(answer, at, error) && read_vector(answer, at, r.mesh.vertices) &&
                        read_vector(answer, at, r.mesh.triangles) && read_vector(answer, at, unit) && read_vector(answer, at, unit_note) && read_vector(answer, at, r.parts) &&
                        read_vector(answer, at, r.names) && at == answer.size();
@@ -383,6 +415,8 @@ class ImporterProcess {
       std::string answer;
       const std::uint64_t counts[3] = {r.skipped, r.bad, r.out_of_memory ? 1u : 0u};
       answer.append(reinterpret_cast<const char*>(counts), sizeof counts);
+      answer.append(reinterpret_cast<const char*>(r.colour), sizeof r.colour);
+      answer.append(reinterpret_cast<const char*>(&r.has_colour), sizeof r.has_colour);
       put_vector(answer, std::vector<char>(r.error.begin(), r.error.end()));
       put_vector(answer, r.mesh.vertices);
       put_vector(answer, r.mesh.triangles);
@@ -624,6 +658,12 @@ TriangleMesh load_mesh(const MeshImport& import, MeshInfo& info, Diagnostics& di
   check_size(import, mesh, info);
   info.triangles = mesh.triangles.size();
   info.watertight = is_watertight(mesh);
+  if (imported.has_colour) {
+    MeshPart part;
+    part.colour = std::array<float, 3>{imported.colour[0], imported.colour[1], imported.colour[2]};
+    part.count = mesh.triangles.size();
+    info.parts.push_back(part);
+  }
   return mesh;
 }
 

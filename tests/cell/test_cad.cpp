@@ -250,3 +250,35 @@ TEST(RobotVisuals, ASphereMeshIsClosedAndOnItsRadius) {
 
 }  // namespace
 }  // namespace wearplace
+
+namespace wearplace {
+namespace {
+
+// assimp's formats keep their material colour too (the colour most of the triangles have); a file
+// without materials has none (not assimp's own default grey)
+TEST(MeshColour, AnObjWithAMaterialKeepsItsDiffuseColour) {
+  TempDir dir("colour");
+  write_text(dir.file("part.mtl"), "newmtl orange\nKd 0.9 0.5 0.1\n");
+  write_text(dir.file("part.obj"),
+             "mtllib part.mtl\nv 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nv 0 0 0.1\nusemtl orange\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+  MeshImport import;
+  import.file = dir.file("part.obj");
+  import.units = 1.0;
+  MeshInfo info;
+  Diagnostics d;
+  load_mesh(import, info, d);
+  ASSERT_EQ(info.parts.size(), 1u);
+  ASSERT_TRUE(info.parts[0].colour.has_value());
+  EXPECT_NEAR((*info.parts[0].colour)[0], 0.9f, 1e-6);
+  EXPECT_NEAR((*info.parts[0].colour)[1], 0.5f, 1e-6);
+  EXPECT_NEAR((*info.parts[0].colour)[2], 0.1f, 1e-6);
+  MeshImport stl;
+  stl.file = source_path("tests/data/meshes/box_mm.stl");
+  stl.units = 0.001;
+  MeshInfo plain;
+  load_mesh(stl, plain, d);
+  EXPECT_TRUE(plain.parts.empty());
+}
+
+}  // namespace
+}  // namespace wearplace
