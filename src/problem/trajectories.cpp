@@ -32,6 +32,21 @@ void group_by_geometry(const StudySpec& study, PreparedTrajectories& p) {
 // The shared samples of a group: the arc lengths of its slowest trajectory's samples (every dt), plus,
 // where another trajectory would step more than dt between them, that one's own samples. Each member's
 // samples and timing at those arc lengths, and the group's geometry there.
+// one shared sample of a group at parameter u: the TCP pose and its first and second derivatives by u
+void add_shared_sample(PreparedGroup& group, double u, const Matrix3& R, const Vector3& p, const Vector3& dp, const Vector3& w, const Vector3& ddp,
+                       const Vector3& dw) {
+  group.s.push_back(u);
+  Pose X = Pose::Identity();
+  X.linear() = R;
+  X.translation() = p;
+  group.X_CT.push_back(X);
+  Vector6 V, A;
+  V << dp, w;
+  A << ddp, dw;
+  group.V_s.push_back(V);
+  group.A_s.push_back(A);
+}
+
 // the group's tip positions (the reach screen's points), its bounding sphere, and the TCP's bounds
 void bound_group(const Pose& X_TipTcp, PreparedGroup& group, PreparedTrajectories& p) {
   const Vector3 p_TcpTip = X_TipTcp.inverse().translation();
@@ -56,16 +71,7 @@ GroupBreakpoints sample_recorded_group(const StudySpec& study, const Pose& X_Tip
   pt.length = pt.samples.back().s;
   pt.duration = pt.samples.back().t;
   for (const PathSample& smp : pt.samples) {
-    group.s.push_back(smp.t);
-    Pose X = Pose::Identity();
-    X.linear() = smp.q.toRotationMatrix();
-    X.translation() = smp.p;
-    group.X_CT.push_back(X);
-    Vector6 V, A;
-    V << smp.v, smp.w;
-    A << smp.a, smp.alpha;
-    group.V_s.push_back(V);
-    group.A_s.push_back(A);
+    add_shared_sample(group, smp.t, smp.q.toRotationMatrix(), smp.p, smp.v, smp.w, smp.a, smp.alpha);
     pt.timing.t.push_back(smp.t);
     pt.timing.ud.push_back(1.0);
     pt.timing.udd.push_back(0.0);
@@ -108,17 +114,8 @@ void sample_group(const StudySpec& study, const std::vector<const TimedPath*>& p
   }
   const TimedPath& base = *paths[group.trajectories[slowest]];
   for (const auto& [s_k, origin] : at) {
-    group.s.push_back(s_k);
     const GeometricPoint g = base.at_s(s_k);
-    Pose X = Pose::Identity();
-    X.linear() = g.R;
-    X.translation() = g.p;
-    group.X_CT.push_back(X);
-    Vector6 V, A;
-    V << g.dp, g.w_s;
-    A << g.ddp, g.dw_s;
-    group.V_s.push_back(V);
-    group.A_s.push_back(A);
+    add_shared_sample(group, s_k, g.R, g.p, g.dp, g.w_s, g.ddp, g.dw_s);
   }
   for (std::size_t m = 0; m < group.trajectories.size(); ++m) {
     const std::size_t i = group.trajectories[m];
