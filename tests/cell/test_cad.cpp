@@ -3,7 +3,9 @@
 // assembly split into its named solids, the tessellation's bound added to the margin, and bad files.
 
 #include <fstream>
-#include <regex>
+#include <algorithm>
+#include <map>
+#include <sstream>
 #include <set>
 
 #include <fmt/format.h>
@@ -32,16 +34,32 @@ TriangleMesh load(const std::string& file, MeshInfo& info, Diagnostics& d, doubl
   return load_mesh(import, info, d);
 }
 
-// the box of a STEP file's vertices (VERTEX_POINT -> CARTESIAN_POINT), read from its text (mm)
+// the box of a STEP file's vertices (VERTEX_POINT -> CARTESIAN_POINT), read from its text (mm), entity by
+// entity ("#12 = CARTESIAN_POINT('',(0.,0.,0.));"; no std::regex: GCC 12 warns inside it under ASan)
 Eigen::AlignedBox3d step_vertex_box(const std::string& file) {
   const std::string text = read_text(source_path("tests/data/cad/" + file));
-  std::map<std::string, Vector3> points;
-  const std::regex point(R"(#(\d+)\s*=\s*CARTESIAN_POINT\s*\(\s*'[^']*'\s*,\s*\(\s*([^,()]+),([^,()]+),([^,()]+)\))");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), point); it != std::sregex_iterator(); ++it)
-    points[(*it)[1]] = Vector3(std::stod((*it)[2]), std::stod((*it)[3]), std::stod((*it)[4]));
+  std::map<std::string, std::string> entities;  // "#12" -> "CARTESIAN_POINT('',(0.,0.,0.))"
+  for (std::size_t at = text.find('#'); at != std::string::npos; at = text.find('#', at + 1)) {
+    const std::size_t eq = text.find('=', at), end = text.find(';', at);
+    if (eq == std::string::npos || end == std::string::npos || eq > end) continue;
+    std::string id = text.substr(at, eq - at), body = text.substr(eq + 1, end - eq - 1);
+    id.erase(std::remove_if(id.begin(), id.end(), ::isspace), id.end());
+    body.erase(std::remove_if(body.begin(), body.end(), ::isspace), body.end());
+    if (id.find_first_not_of("#0123456789") == std::string::npos) entities[id] = body;
+    at = end;
+  }
   Eigen::AlignedBox3d box;
-  const std::regex vertex(R"(VERTEX_POINT\s*\(\s*'[^']*'\s*,\s*#(\d+)\s*\))");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), vertex); it != std::sregex_iterator(); ++it) box.extend(points.at((*it)[1]));
+  for (const auto& [id, body] : entities) {
+    if (body.rfind("VERTEX_POINT(", 0) != 0) continue;
+    const std::string point = entities.at(body.substr(body.find('#'), body.find(')') - body.find('#')));
+    const std::string inner = point.substr(point.find(",(") + 2, point.find("))") - point.find(",(") - 2);
+    std::stringstream in(inner);
+    std::string x, y, z;
+    std::getline(in, x, ',');
+    std::getline(in, y, ',');
+    std::getline(in, z, ',');
+    box.extend(Vector3(std::stod(x), std::stod(y), std::stod(z)));
+  }
   return box;
 }
 
