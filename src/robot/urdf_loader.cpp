@@ -356,7 +356,11 @@ RobotModel load_robot_from_string(const std::string& xml, const std::string& sou
   urdf::ModelInterfaceSharedPtr urdf_model;
   {
     CapturedConsole console;
-    urdf_model = urdf::parseURDF(xml);
+    // (TinyXML steps over a UTF-8 lead byte's whole sequence: one at the very end would take it past the
+    // terminator; NULs after the text keep such a read inside the buffer)
+    std::string padded = xml;
+    padded.append(8, '\0');
+    urdf_model = urdf::parseURDF(padded);
     if (!urdf_model) {
       const std::string why = console.joined();
       fail("not a valid URDF" + (why.empty() ? std::string() : ": " + why),

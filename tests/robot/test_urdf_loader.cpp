@@ -444,3 +444,16 @@ TEST(UrdfLoader, ALinkReachedTwiceIsRefused) {
 
 }  // namespace
 }  // namespace wearplace
+
+namespace wearplace {
+namespace {
+
+// a fuzz finding (CI, 2026-12-22): a URDF cut after a UTF-8 lead byte inside a tag made TinyXML read
+// past the end of the text (ASan: heap-buffer-overflow in TiXmlBase::ReadName); now an InputError
+TEST(UrdfLoader, AFileCutAfterAUtf8LeadByteIsAnErrorNotAnOverread) {
+  const std::string file = std::string(WEARPLACE_SOURCE_DIR) + "/tests/data/fuzz/urdf_utf8_lead_at_end.urdf";
+  EXPECT_THROW(load_robot(file), InputError);
+}
+
+}  // namespace
+}  // namespace wearplace
