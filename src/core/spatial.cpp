@@ -4,6 +4,11 @@
 
 namespace wearplace {
 
+Matrix3 rotation_from_vector(const Vector3& rv) {
+  const double angle = rv.norm();
+  return angle > 0 ? Matrix3(Eigen::AngleAxisd(angle, rv / angle)) : Matrix3::Identity();
+}
+
 Matrix3 rotation_from_rpy(double roll, double pitch, double yaw) {
   return (Eigen::AngleAxisd(yaw, Vector3::UnitZ()) * Eigen::AngleAxisd(pitch, Vector3::UnitY()) *
           Eigen::AngleAxisd(roll, Vector3::UnitX()))

@@ -22,6 +22,8 @@ using JointVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kM
 // Rotation from fixed-axis roll, pitch, yaw (rad): R = Rz(yaw) Ry(pitch) Rx(roll), the URDF convention.
 Matrix3 rotation_from_rpy(double roll, double pitch, double yaw);
 inline Matrix3 rotation_from_rpy(const Vector3& rpy) { return rotation_from_rpy(rpy.x(), rpy.y(), rpy.z()); }
+// A rotation vector (axis times angle, rad; UR's rx, ry, rz) as a rotation matrix; identity for zero.
+Matrix3 rotation_from_vector(const Vector3& rv);
 
 // An angle in (-pi, pi] (rad). Inline: it sits in the inner loops of inverse kinematics; std::remainder
 // is exact but several times slower.

@@ -96,12 +96,9 @@ RtdeLog parse_rtde_log(const std::string& text, const std::string& name, const R
                              fmt::format("--torque current needs {} torque constants (N m per A), one per joint; the study gives {}", n,
                                          o.torque_constants.size()),
                              "give measurement.torque_constants_Nm_per_A in the study, or compare with --torque target_moment"});
-  std::vector<std::size_t> pose_columns;
-  if (table.column(column_name(o, "actual_TCP_pose", 0)) >= 0) pose_columns = vector_columns(table, o, "actual_TCP_pose", 6);
   log.q_field = q_field;
   log.qd_field = qd_field;
   log.tau_field = tau_field;
-  log.has_tcp_pose = !pose_columns.empty();
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
     const std::vector<double>& row = table.rows[r];
     const double t = row[time_column];
@@ -117,15 +114,6 @@ RtdeLog parse_rtde_log(const std::string& text, const std::string& name, const R
     if (current)
       for (int j = 0; j < n; ++j) tau[j] *= o.torque_constants[static_cast<std::size_t>(j)];
     log.tau.push_back(std::move(tau));
-    if (log.has_tcp_pose) {
-      const VectorX x = row_values(row, pose_columns);
-      const Vector3 rv(x[3], x[4], x[5]);
-      Pose X = Pose::Identity();
-      X.translation() = Vector3(x[0], x[1], x[2]);
-      const double angle = rv.norm();
-      if (angle > 0) X.linear() = Eigen::AngleAxisd(angle, rv / angle).toRotationMatrix();
-      log.tcp.push_back(X);
-    }
   }
   if (log.t.size() < 2)
     throw InputError(Problem{{name, 0, 0, {}}, fmt::format("the log has {} samples", log.t.size()), "record the trajectory's whole run"});

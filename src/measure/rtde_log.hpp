@@ -35,8 +35,6 @@ struct RtdeLog {
   std::vector<VectorX> q, qd, tau;    // rad, rad/s, N m per sample
   std::vector<int> lines;             // the file's line of each sample
   std::string q_field, qd_field, tau_field;  // the RTDE fields read: actual_q or target_q, ...
-  bool has_tcp_pose = false;
-  std::vector<Pose> tcp;              // actual_TCP_pose in the robot's base frame, when recorded
   double median_step() const;         // s
 };
 

@@ -82,9 +82,7 @@ std::vector<PathSample> import_rtde_tcp_poses(const std::string& file, const std
   poses.time_key = rtde_column_name(columns, "timestamp", -1);
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
     const std::vector<double>& row = table.rows[i];
-    const Vector3 rv(row[col[4]], row[col[5]], row[col[6]]);
-    const double angle = rv.norm();
-    const Matrix3 R = angle > 0 ? Matrix3(Eigen::AngleAxisd(angle, rv / angle)) : Matrix3::Identity();
+    const Matrix3 R = rotation_from_vector(Vector3(row[col[4]], row[col[5]], row[col[6]]));
     poses.add(row[col[0]], Vector3(row[col[1]], row[col[2]], row[col[3]]), R, table.lines[i]);
   }
   return timed_samples(poses);

@@ -56,9 +56,7 @@ class Statement {
       if (v.size() != 6) fail(fmt::format("a pose has 6 numbers, '{}' has {}", a, v.size()), "p[x, y, z, rx, ry, rz]: metres and a rotation vector (rad)");
       Pose6 x;
       x.p = Vector3(v[0], v[1], v[2]);
-      const Vector3 rv(v[3], v[4], v[5]);
-      const double angle = rv.norm();
-      if (angle > 0) x.R = Eigen::AngleAxisd(angle, rv / angle).toRotationMatrix();
+      x.R = rotation_from_vector(Vector3(v[3], v[4], v[5]));
       return x;
     }
     const auto it = variables.find(a);
