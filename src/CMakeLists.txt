@@ -63,7 +63,7 @@ wearplace_module(problem
 # the placement search: candidate evaluation, wear criterion, ranking, refinement past the grid (NLopt,
 # in refine.cpp only)
 wearplace_module(search
-  SOURCES search/wear.cpp search/evaluate.cpp search/search.cpp search/refine.cpp search/results_writer.cpp
+  SOURCES search/wear.cpp search/evaluate.cpp search/candidate_results.cpp search/search.cpp search/refine.cpp search/results_writer.cpp
   PUBLIC wearplace_problem
   PRIVATE TBB::tbb NLopt::nlopt)
 

@@ -110,6 +110,7 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
     };
   }
   options.stop = &InterruptGuard::stop_flag();
+  options.spool_dir = folder.staging();
   struct FinishLine {
     ProgressReporter& p;
     ~FinishLine() { p.finish(); }
@@ -119,16 +120,13 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
   diagnostics.append(results.problem->diagnostics);
   const PreparedProblem& p = *results.problem;
 
-  // candidates.csv (the largest file, made on one thread) is made beside the scene and the time series
-  // of B and W, which do not depend on it: the same bytes, the other core busy
-  std::future<std::string> candidates = std::async(std::launch::async, [&results] { return candidates_csv(results); });
   folder.write("results.json", results_json(results));
-  folder.write("task.csv", task_csv(results));
+  folder.write_with("task.csv", [&](std::ostream& o) { write_task_csv(results, o); });
   for (const auto& [name, content] : scene_files(results)) folder.write(name, content);
   // time series of B and W per trajectory (the report's Figure 8)
   for (const LocationSeries& s : best_and_worst_series(results))
     folder.write(timeseries_file(p.trajectories[s.trajectory].name, s.which), series_csv(s.series, p.model.dof()));
-  folder.write("candidates.csv", candidates.get());
+  folder.write_with("candidates.csv", [&](std::ostream& o) { write_candidates_csv(results, o); });
   RunInfo info;
   info.version = WEARPLACE_VERSION;
   info.git_revision = WEARPLACE_GIT_REVISION;

@@ -121,11 +121,15 @@ OutputFolder::~OutputFolder() {
 }
 
 void OutputFolder::write(const std::string& name, const std::string& content) const {
+  write_with(name, [&content](std::ostream& out) { out << content; });
+}
+
+void OutputFolder::write_with(const std::string& name, const std::function<void(std::ostream&)>& fill) const {
   const fs::path file = fs::path(staging_) / name;
   std::error_code ec;
   fs::create_directories(file.parent_path(), ec);
   std::ofstream out(file, std::ios::binary);
-  out << content;
+  fill(out);
   out.close();
   if (!out) throw OutputError(fmt::format("cannot write '{}' (disk full or no permission?)", file.string()));
 }

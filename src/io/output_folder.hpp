@@ -6,6 +6,8 @@
 // refused (an advisory lock on `.<name>.lock` beside it).
 
 #include <filesystem>
+#include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,8 @@ class OutputFolder {
   const std::string& staging() const { return staging_; }
   // writes staging/name (subfolders made as needed); OutputError on failure
   void write(const std::string& name, const std::string& content) const;
+  // the same, the content streamed by `fill`
+  void write_with(const std::string& name, const std::function<void(std::ostream&)>& fill) const;
   // copies the target's files into the staging folder, for a command that adds to a committed folder
   // (`compare`): the commit then swaps in the old files with the new ones
   void carry_over() const;

@@ -323,9 +323,10 @@ void refine_results(SearchResults& r, const SearchOptions& options) {
     const bool task = t == T;
     const std::optional<std::size_t> trajectory = task ? std::nullopt : std::optional<std::size_t>(t);
     Job job{trajectory, Objective(p, trajectory), task ? &r.task : &r.trajectories[t], {}, {}, {}};
+    const CandidateResults& table = *r.candidates;
     for (long c = 0; c < n; ++c) {
-      if (task ? r.task_wear[static_cast<std::size_t>(c)].w.size() == 0 : r.record(c, t).status != Rejection::kValid) continue;
-      job.ranked.emplace_back(task ? r.task_wear[static_cast<std::size_t>(c)].ff : r.record(c, t).wear.ff, c);
+      if (task ? !table.task_valid(c) : !table.valid(c, t)) continue;
+      job.ranked.emplace_back(task ? table.task_ff(c) : table.ff(c, t), c);
     }
     std::sort(job.ranked.begin(), job.ranked.end());
     job.starts = choose_starts(p, job.ranked, spec.starts);
@@ -352,8 +353,10 @@ void refine_results(SearchResults& r, const SearchOptions& options) {
     std::optional<Record> record;
   };
   std::vector<Slot> slots;
+  std::vector<long> starts;
   for (std::size_t j = 0; j < jobs.size(); ++j)
-    for (long c : jobs[j].starts) slots.push_back({j, c, {}, {}});
+    for (long c : jobs[j].starts) slots.push_back({j, c, {}, {}}), starts.push_back(c);
+  r.keep(starts);  // their full records, before the threads read them
   if (options.refining) options.refining(static_cast<long>(slots.size()));
   tbb::global_control control(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(std::max(1, r.threads)));
   tbb::enumerable_thread_specific<std::shared_ptr<EvaluationScratch>> scratch([&] { return std::make_shared<EvaluationScratch>(p); });
@@ -366,7 +369,7 @@ void refine_results(SearchResults& r, const SearchOptions& options) {
           RefinedStart first;
           first.start_candidate = s.start;
           if (!job.trajectory) {
-            first.wear = r.task_wear[static_cast<std::size_t>(s.start)];
+            first.wear = r.task_wear(s.start);
           } else {
             const Record& rec = r.record(s.start, *job.trajectory);
             first.wear = rec.wear;

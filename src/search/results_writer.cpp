@@ -1,6 +1,8 @@
 #include "search/results_writer.hpp"
 
+#include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -281,38 +283,74 @@ std::string results_json(const SearchResults& r) {
   return j.str();
 }
 
-std::string candidates_csv(const SearchResults& r) {
-  const PreparedProblem& p = *r.problem;
-  const int n = p.model.dof();
+namespace {
+
+std::string candidates_csv_header(const PreparedProblem& p) {
   std::string out = "trajectory,candidate,x,y,z,mounting,yaw_rad,branch,status,first_failing_time_s,ff,A,sigma";
-  for (int j = 1; j <= n; ++j) out += fmt::format(",w{}", j);
+  for (int j = 1; j <= p.model.dof(); ++j) out += fmt::format(",w{}", j);
   out += ",energy_J,peak_tau_ratio,peak_omega_ratio,min_clearance_m,min_singularity,valid_branches";
   out += p.rolls.free ? ",roll_rad\n" : "\n";  // (a free roll's: its best sample, or the furthest one's)
-  const std::string end_of_row = "\n";
-  const long N = static_cast<long>(p.candidate_count());
-  for (std::size_t t = 0; t < p.trajectories.size(); ++t)
-    for (long c = 0; c < N; ++c) {
-      const Record& rec = r.record(c, t);
-      if (rec.screened) continue;
-      const Candidate cand = r.candidate(c);
-      out += fmt::format("{},{},{},{},{},{},{},{},{},", io::csv_field(p.trajectories[t].name), c, cand.p.x(), cand.p.y(), cand.p.z(),
-                         io::csv_field(p.study.search.mountings[static_cast<std::size_t>(cand.mounting)].name),
-                         p.study.search.yaw[static_cast<std::size_t>(cand.yaw)], rec.branch, to_string(rec.status));
-      if (rec.status == Rejection::kValid) {
-        out += fmt::format(",{},{},{}", rec.wear.ff, rec.wear.A, rec.wear.sigma);
-        for (int j = 0; j < n; ++j) out += fmt::format(",{}", rec.wear.w[j]);
-        out += fmt::format(",{},{},{},{},{},{}", rec.wear.energy, rec.wear.peak_tau_ratio.maxCoeff(), rec.wear.peak_omega_ratio.maxCoeff(),
-                           std::isfinite(rec.min_clearance) ? fmt::format("{}", rec.min_clearance) : std::string(),
-                           rec.min_singularity, rec.valid_branches);
-      } else {
-        out += fmt::format("{},,,,", rec.failed_time);
-        for (int j = 0; j < n; ++j) out += ",";
-        out += fmt::format(",,,,{},{}", rec.min_singularity, rec.valid_branches);
-      }
-      if (p.rolls.free) out += fmt::format(",{}", rec.roll);
-      out += end_of_row;
-    }
   return out;
+}
+
+std::string task_csv_header(const PreparedProblem& p) {
+  std::string out = "candidate,x,y,z,mounting,yaw_rad,ff,A,sigma";
+  for (int j = 1; j <= p.model.dof(); ++j) out += fmt::format(",w{}", j);
+  return out + '\n';
+}
+
+}  // namespace
+
+void append_candidate_row(std::string& out, const PreparedProblem& p, long c, std::size_t t, const Record& rec) {
+  const int n = p.model.dof();
+  const Candidate cand = candidate_at(p, c);
+  out += fmt::format("{},{},{},{},{},{},{},{},{},", io::csv_field(p.trajectories[t].name), c, cand.p.x(), cand.p.y(), cand.p.z(),
+                     io::csv_field(p.study.search.mountings[static_cast<std::size_t>(cand.mounting)].name),
+                     p.study.search.yaw[static_cast<std::size_t>(cand.yaw)], rec.branch, to_string(rec.status));
+  if (rec.status == Rejection::kValid) {
+    out += fmt::format(",{},{},{}", rec.wear.ff, rec.wear.A, rec.wear.sigma);
+    for (int j = 0; j < n; ++j) out += fmt::format(",{}", rec.wear.w[j]);
+    out += fmt::format(",{},{},{},{},{},{}", rec.wear.energy, rec.wear.peak_tau_ratio.maxCoeff(), rec.wear.peak_omega_ratio.maxCoeff(),
+                       std::isfinite(rec.min_clearance) ? fmt::format("{}", rec.min_clearance) : std::string(), rec.min_singularity,
+                       rec.valid_branches);
+  } else {
+    out += fmt::format("{},,,,", rec.failed_time);
+    for (int j = 0; j < n; ++j) out += ",";
+    out += fmt::format(",,,,{},{}", rec.min_singularity, rec.valid_branches);
+  }
+  if (p.rolls.free) out += fmt::format(",{}", rec.roll);
+  out += '\n';
+}
+
+void write_candidates_csv(const SearchResults& r, std::ostream& out) {
+  out << candidates_csv_header(*r.problem);
+  for (std::size_t t = 0; t < r.problem->trajectories.size(); ++t) r.candidates->write_rows(t, out);
+}
+
+std::string candidates_csv(const SearchResults& r) {
+  std::ostringstream out;
+  write_candidates_csv(r, out);
+  return out.str();
+}
+
+void append_task_row(std::string& out, const PreparedProblem& p, long c, const WearMetrics& w) {
+  const Candidate cand = candidate_at(p, c);
+  out += fmt::format("{},{},{},{},{},{},{},{},{}", c, cand.p.x(), cand.p.y(), cand.p.z(),
+                     io::csv_field(p.study.search.mountings[static_cast<std::size_t>(cand.mounting)].name),
+                     p.study.search.yaw[static_cast<std::size_t>(cand.yaw)], w.ff, w.A, w.sigma);
+  for (int j = 0; j < p.model.dof(); ++j) out += fmt::format(",{}", w.w[j]);
+  out += '\n';
+}
+
+void write_task_csv(const SearchResults& r, std::ostream& out) {
+  out << task_csv_header(*r.problem);
+  r.candidates->write_rows(r.problem->trajectories.size(), out);
+}
+
+std::string task_csv(const SearchResults& r) {
+  std::ostringstream out;
+  write_task_csv(r, out);
+  return out.str();
 }
 
 std::string series_csv(const Series& s, int n) {
@@ -372,26 +410,6 @@ namespace wearplace {
 
 std::string timeseries_file(const std::string& trajectory, const std::string& which) {
   return fmt::format("timeseries/{}-{}.csv", slug(trajectory), which);
-}
-
-std::string task_csv(const SearchResults& r) {
-  const PreparedProblem& p = *r.problem;
-  const int n = p.model.dof();
-  std::string out = "candidate,x,y,z,mounting,yaw_rad,ff,A,sigma";
-  for (int j = 1; j <= n; ++j) out += fmt::format(",w{}", j);
-  out += '\n';
-  const long N = static_cast<long>(p.candidate_count());
-  for (long c = 0; c < N; ++c) {
-    const WearMetrics& w = r.task_wear[static_cast<std::size_t>(c)];
-    if (w.W.size() == 0) continue;
-    const Candidate cand = r.candidate(c);
-    out += fmt::format("{},{},{},{},{},{},{},{},{}", c, cand.p.x(), cand.p.y(), cand.p.z(),
-                       io::csv_field(p.study.search.mountings[static_cast<std::size_t>(cand.mounting)].name),
-                       p.study.search.yaw[static_cast<std::size_t>(cand.yaw)], w.ff, w.A, w.sigma);
-    for (int j = 0; j < n; ++j) out += fmt::format(",{}", w.w[j]);
-    out += '\n';
-  }
-  return out;
 }
 
 namespace {

@@ -3,6 +3,7 @@
 // inputs (no time, host, thread count or absolute path in them), the time series of the best and worst
 // locations, and run.json with what may differ between runs.
 
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,11 +14,19 @@
 namespace wearplace {
 
 std::string results_json(const SearchResults& results);
-std::string candidates_csv(const SearchResults& results);
 
-// One row per location valid for every trajectory: candidate, x, y, z, mounting, yaw_rad, ff, A,
-// sigma, w1..wN of the weighted task (the report's task views).
+// candidates.csv: a row per (trajectory, candidate) not screened out, trajectory by trajectory, each in
+// candidate order. Its rows are made as the search evaluates (append_candidate_row) and streamed from
+// the search's spool.
+void write_candidates_csv(const SearchResults& results, std::ostream& out);
+std::string candidates_csv(const SearchResults& results);  // the same, whole
+void append_candidate_row(std::string& out, const PreparedProblem& problem, long candidate, std::size_t trajectory, const Record& record);
+
+// task.csv: one row per location valid for every trajectory: candidate, x, y, z, mounting, yaw_rad, ff,
+// A, sigma, w1..wN of the weighted task (the report's task views).
+void write_task_csv(const SearchResults& results, std::ostream& out);
 std::string task_csv(const SearchResults& results);
+void append_task_row(std::string& out, const PreparedProblem& problem, long candidate, const WearMetrics& task);
 
 // What the report's 3-D views need, so that a report is rebuilt from the folder alone: scene.json (cell
 // objects, the paths' polylines, the robot's capsules at the task's best location in its start pose)

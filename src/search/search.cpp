@@ -1,8 +1,11 @@
 #include "search/search.hpp"
 
+#include "search/results_writer.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <mutex>
 #include <numeric>
 #include <thread>
@@ -94,9 +97,91 @@ Statistics statistics(const SearchResults& r, const std::string& name, Valid val
   return s;
 }
 
+std::vector<const Statistics*> summaries(const SearchResults& r) {
+  std::vector<const Statistics*> out;
+  for (const Statistics& s : r.trajectories) out.push_back(&s);
+  out.push_back(&r.task);
+  return out;
+}
+
+// the designer's reference, off the grid: its mounting and yaw matched to the study's lists when they are in them
+void add_reference(SearchResults& r) {
+  const PreparedProblem& p = *r.problem;
+  const SearchSpec& search = p.study.search;
+  if (!search.reference) return;
+  EvaluationScratch scratch(p);
+  Candidate ref;
+  ref.p = search.reference->p;
+  for (std::size_t m = 0; m < search.mountings.size(); ++m)
+    if (search.mountings[m].name == search.reference->mounting.name) ref.mounting = static_cast<int>(m);
+  for (std::size_t y = 0; y < search.yaw.size(); ++y)
+    if (std::abs(search.yaw[y] - search.reference->yaw) < 1e-12) ref.yaw = static_cast<int>(y);
+  for (std::size_t t = 0; t < r.trajectories.size(); ++t) {
+    Statistics& s = r.trajectories[t];
+    s.reference_record = make_record(evaluate_candidate(p, ref, t, scratch));
+    LocationSummary l;
+    l.p = ref.p;
+    l.mounting = search.mountings[static_cast<std::size_t>(ref.mounting)].name;
+    l.yaw = search.yaw[static_cast<std::size_t>(ref.yaw)];
+    l.branch = s.reference_record->branch;
+    s.reference = l;
+    if (s.reference_record->status == Rejection::kValid && s.best)
+      s.imp_reference_pct = improvement_pct(s.best->record->wear.ff, s.reference_record->wear.ff);
+  }
+}
+
 }  // namespace
 
+struct SearchResults::Details {
+  std::map<long, CandidateDetail> kept;
+  std::mutex mutex;
+};
+
 Candidate SearchResults::candidate(long index) const { return candidate_at(*problem, index); }
+
+namespace {
+
+// the candidate's detail, evaluated now when not kept yet
+const CandidateDetail& detail_of(const SearchResults& r, long c) {
+  if (!r.details) throw Error(ExitCode::kUnexpected, "a search's details asked for before its summary");
+  {
+    std::lock_guard<std::mutex> lock(r.details->mutex);
+    auto it = r.details->kept.find(c);
+    if (it != r.details->kept.end()) return it->second;
+  }
+  EvaluationScratch scratch(*r.problem);
+  CandidateDetail d = evaluate_in_full(*r.problem, c, scratch);
+  std::lock_guard<std::mutex> lock(r.details->mutex);
+  return r.details->kept.emplace(c, std::move(d)).first->second;
+}
+
+}  // namespace
+
+const Record& SearchResults::record(long c, std::size_t t) const { return detail_of(*this, c).records.at(t); }
+const WearMetrics& SearchResults::task_wear(long c) const { return detail_of(*this, c).task; }
+
+void SearchResults::keep(std::vector<long> cs) const {
+  std::sort(cs.begin(), cs.end());
+  cs.erase(std::unique(cs.begin(), cs.end()), cs.end());
+  tbb::global_control control(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(std::max(1, threads)));
+  tbb::enumerable_thread_specific<std::shared_ptr<EvaluationScratch>> scratch([&] { return std::make_shared<EvaluationScratch>(*problem); });
+  std::vector<std::optional<CandidateDetail>> made(cs.size());
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, cs.size(), 1),
+      [&](const tbb::blocked_range<std::size_t>& range) {
+        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+          {
+            std::lock_guard<std::mutex> lock(details->mutex);
+            if (details->kept.count(cs[i])) continue;
+          }
+          made[i] = evaluate_in_full(*problem, cs[i], *scratch.local());
+        }
+      },
+      tbb::simple_partitioner());
+  std::lock_guard<std::mutex> lock(details->mutex);
+  for (std::size_t i = 0; i < cs.size(); ++i)
+    if (made[i]) details->kept.emplace(cs[i], std::move(*made[i]));
+}
 
 Record make_record(const Outcome& o) {
   Record r;
@@ -118,6 +203,50 @@ Record make_record(const Outcome& o) {
   return r;
 }
 
+CandidateDetail evaluate_in_full(const PreparedProblem& p, long c, EvaluationScratch& s) {
+  const std::size_t T = p.trajectories.size();
+  CandidateDetail d;
+  d.records.resize(T);
+  const Candidate cand = candidate_at(p, c);
+  // the trajectories of one path together (q(s) shared by its speeds)
+  std::vector<Outcome> outcomes;
+  for (std::size_t g = 0; g < p.groups.size(); ++g) {
+    evaluate_group(p, cand, g, s, outcomes);
+    for (std::size_t m = 0; m < outcomes.size(); ++m) d.records[p.groups[g].trajectories[m]] = make_record(outcomes[m]);
+  }
+  // the task: each trajectory with its own policy branch; W_j weighted
+  std::vector<const WearMetrics*> parts;
+  std::vector<double> weights;
+  for (std::size_t t = 0; t < T; ++t) {
+    if (d.records[t].status == Rejection::kValid) parts.push_back(&d.records[t].wear);
+    weights.push_back(p.trajectories[t].weight);
+  }
+  if (parts.size() == T) d.task = combine_work(parts, weights, p.tau_max, p.omega_max);
+  return d;
+}
+
+ChunkResult evaluate_chunk(const PreparedProblem& p, long chunk, long size, EvaluationScratch& s) {
+  const std::size_t T = p.trajectories.size();
+  const long n = static_cast<long>(p.candidate_count()), first = chunk * size, end = std::min(n, first + size);
+  ChunkResult out;
+  out.chunk = chunk;
+  out.status.reserve(static_cast<std::size_t>(end - first) * T);
+  out.rows.resize(T + 1);
+  for (long c = first; c < end; ++c) {
+    const CandidateDetail d = evaluate_in_full(p, c, s);
+    for (std::size_t t = 0; t < T; ++t) {
+      const Record& rec = d.records[t];
+      out.status.push_back(static_cast<std::uint8_t>(static_cast<std::uint8_t>(rec.status) | (rec.screened ? ChunkResult::kScreened : 0)));
+      out.ff.push_back(rec.status == Rejection::kValid ? rec.wear.ff : 0.0);
+      if (!rec.screened) append_candidate_row(out.rows[t], p, c, t, rec);
+    }
+    const bool task_valid = d.task.W.size() != 0;
+    out.task_ff.push_back(task_valid ? d.task.ff : std::nan(""));
+    if (task_valid) append_task_row(out.rows[T], p, c, d.task);
+  }
+  return out;
+}
+
 ChunkOrder make_chunk_order(long n, long size) {
   ChunkOrder o;
   o.size = std::max(1L, size);
@@ -127,9 +256,58 @@ ChunkOrder make_chunk_order(long n, long size) {
   return o;
 }
 
-long ChunkOrder::first(long i) const {
+long ChunkOrder::chunk(long i) const {
   const auto c = static_cast<unsigned long long>(chunks);
-  return static_cast<long>(static_cast<unsigned long long>(i) * static_cast<unsigned long long>(stride) % c) * size;
+  return static_cast<long>(static_cast<unsigned long long>(i) * static_cast<unsigned long long>(stride) % c);
+}
+
+LocalExchange::LocalExchange(CandidateResults& results, std::function<void(long, long)> progress, int shard, int shards)
+    : results_(results),
+      progress_(std::move(progress)),
+      order_(make_chunk_order(results.candidates(), results.chunk_size())),
+      shard_(shard),
+      shards_(std::max(1, shards)) {
+  for (long i = shard_; i < order_.chunks; i += shards_) {
+    const long k = order_.chunk(i);
+    candidates_ += results.chunk_end(k) - results.chunk_begin(k);
+  }
+}
+
+long LocalExchange::take() {
+  const long i = shard_ + shards_ * next_.fetch_add(1);
+  return i < order_.chunks ? order_.chunk(i) : -1;
+}
+
+void LocalExchange::give(ChunkResult&& result) {
+  const long m = results_.chunk_end(result.chunk) - results_.chunk_begin(result.chunk);
+  results_.add(std::move(result));
+  std::lock_guard<std::mutex> lock(mutex_);
+  given_ += m;
+  if (progress_) progress_(given_, candidates_);
+}
+
+int search_chunks(const PreparedProblem& p, ChunkExchange& exchange, const SearchOptions& options, StageTimes& times) {
+  const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  tbb::global_control control(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+  std::vector<std::unique_ptr<EvaluationScratch>> scratch(static_cast<std::size_t>(threads));
+  tbb::task_group group;
+  for (int w = 0; w < threads; ++w)
+    group.run([&, w] {
+      auto& s = scratch[static_cast<std::size_t>(w)];
+      s = std::make_unique<EvaluationScratch>(p);
+      for (long k = exchange.take(); k >= 0; k = exchange.take()) {
+        if (options.stop && options.stop->load()) return;
+        exchange.give(evaluate_chunk(p, k, kSearchChunk, *s));
+      }
+    });
+  group.wait();
+  if (options.stop && options.stop->load()) throw InterruptedError();
+  for (const auto& s : scratch)
+    if (s) {
+      times.cpu += s->seconds;
+      times.layouts += s->layouts;
+    }
+  return threads;
 }
 
 SearchResults run_search(const StudySpec& study, const SearchOptions& options, bool force) {
@@ -143,117 +321,64 @@ SearchResults run_search(const StudySpec& study, const SearchOptions& options, b
 }
 
 SearchResults run_search(std::unique_ptr<PreparedProblem> problem, const SearchOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto candidates = std::make_unique<CandidateResults>(static_cast<long>(problem->candidate_count()), problem->trajectories.size(), kSearchChunk,
+                                                       options.spool_dir);
+  LocalExchange exchange(*candidates, options.progress);
+  StageTimes times;
+  const int threads = search_chunks(*problem, exchange, options, times);
+  times.search = seconds_since(t0);
+  return summarise_search(std::move(problem), std::move(candidates), options, times, threads);
+}
+
+SearchResults summarise_search(std::unique_ptr<PreparedProblem> problem, std::unique_ptr<CandidateResults> candidates, const SearchOptions& options,
+                               const StageTimes& times, int threads) {
   SearchResults r;
-  auto t0 = std::chrono::steady_clock::now();
   r.problem = std::move(problem);
+  r.candidates = std::move(candidates);
+  r.details = std::make_shared<SearchResults::Details>();
+  r.times = times;
+  r.threads = threads > 0 ? threads : options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const PreparedProblem& p = *r.problem;
+  const CandidateResults& table = *r.candidates;
   const StudySpec& study = p.study;
   const long n = static_cast<long>(p.candidate_count());
-
-  t0 = std::chrono::steady_clock::now();
+  if (table.chunks_added() != table.chunks()) throw Error(ExitCode::kUnexpected, "the search's summary asked for before every chunk was in");
+  auto t0 = std::chrono::steady_clock::now();
   const std::size_t T = p.trajectories.size();
-  r.records.resize(static_cast<std::size_t>(n) * T);
-  r.threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  tbb::global_control control(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(r.threads));
-  tbb::enumerable_thread_specific<std::shared_ptr<EvaluationScratch>> scratch(
-      [&] { return std::make_shared<EvaluationScratch>(p); });
-  std::atomic<long> done{0};
-  const ChunkOrder order = make_chunk_order(n, kSearchChunk);
-  std::mutex progress_mutex;
-  tbb::task_group_context context;
-  tbb::parallel_for(
-      tbb::blocked_range<long>(0, order.chunks, 1),
-      [&](const tbb::blocked_range<long>& taken) {
-        EvaluationScratch& s = *scratch.local();
-        std::vector<Outcome> outcomes;
-        for (long i = taken.begin(); i != taken.end(); ++i) {  // (one chunk each: the grain is 1)
-          const long first = order.first(i), end = std::min(n, first + order.size);
-          for (long c = first; c != end; ++c) {
-            if (options.stop && options.stop->load()) {
-              context.cancel_group_execution();
-              return;
-            }
-            const Candidate cand = r.candidate(c);
-            // the trajectories of one path together (q(s) shared by its speeds)
-            for (std::size_t g = 0; g < p.groups.size(); ++g) {
-              evaluate_group(p, cand, g, s, outcomes);
-              for (std::size_t m = 0; m < outcomes.size(); ++m)
-                r.records[static_cast<std::size_t>(c) * T + p.groups[g].trajectories[m]] = make_record(outcomes[m]);
-            }
-          }
-          const long now = done.fetch_add(end - first) + (end - first);
-          if (options.progress) {
-            std::lock_guard<std::mutex> lock(progress_mutex);
-            options.progress(now, n);
-          }
-        }
-      },
-      tbb::simple_partitioner(), context);
-  if (options.stop && options.stop->load()) throw InterruptedError();
-  r.times.search = seconds_since(t0);
-  for (const auto& s : scratch) {
-    r.times.cpu += s->seconds;
-    r.times.layouts += s->layouts;
-  }
-
-  t0 = std::chrono::steady_clock::now();
-  // the designer's reference: its mounting and yaw matched to the study's lists when they are in them
-  std::optional<EvaluationScratch> ref_scratch;
-  Candidate ref;
-  if (study.search.reference) {
-    ref_scratch.emplace(p);
-    ref.p = study.search.reference->p;
-    for (std::size_t m = 0; m < study.search.mountings.size(); ++m)
-      if (study.search.mountings[m].name == study.search.reference->mounting.name) ref.mounting = static_cast<int>(m);
-    for (std::size_t y = 0; y < study.search.yaw.size(); ++y)
-      if (std::abs(study.search.yaw[y] - study.search.reference->yaw) < 1e-12) ref.yaw = static_cast<int>(y);
-  }
   for (std::size_t t = 0; t < T; ++t) {
     r.trajectories.push_back(statistics(
-        r, p.trajectories[t].name, [&](long c) { return r.record(c, t).status == Rejection::kValid; },
-        [&](long c) { return r.record(c, t).wear.ff; }, [&](long c) { return r.record(c, t).status; }));
-    Statistics& s = r.trajectories.back();
-    for (long c = 0; c < n; ++c) s.screened += r.record(c, t).screened;
-    if (s.best) s.best->record = &r.record(s.best->candidate, t), s.best->branch = s.best->record->branch;
-    if (s.worst) s.worst->record = &r.record(s.worst->candidate, t), s.worst->branch = s.worst->record->branch;
-    for (LocationSummary& q : s.quantiles) q.record = &r.record(q.candidate, t), q.branch = q.record->branch;
-    if (ref_scratch) {
-      s.reference_record = make_record(evaluate_candidate(p, ref, t, *ref_scratch));
-      LocationSummary l;
-      l.p = ref.p;
-      l.mounting = study.search.mountings[static_cast<std::size_t>(ref.mounting)].name;
-      l.yaw = study.search.yaw[static_cast<std::size_t>(ref.yaw)];
-      l.branch = s.reference_record->branch;
-      s.reference = l;
-      if (s.reference_record->status == Rejection::kValid && s.best)
-        s.imp_reference_pct = improvement_pct(s.best->record->wear.ff, s.reference_record->wear.ff);
-    }
-  }
-  // the task: locations valid for every trajectory, each with its own policy branch; W_j weighted
-  r.task_wear.resize(static_cast<std::size_t>(n));
-  std::vector<double> weights;
-  for (const PreparedTrajectory& t : p.trajectories) weights.push_back(t.weight);
-  std::vector<char> task_valid(static_cast<std::size_t>(n), 0);
-  for (long c = 0; c < n; ++c) {
-    std::vector<const WearMetrics*> parts;
-    for (std::size_t t = 0; t < T; ++t)
-      if (r.record(c, t).status == Rejection::kValid) parts.push_back(&r.record(c, t).wear);
-    if (parts.size() != T) continue;
-    task_valid[static_cast<std::size_t>(c)] = 1;
-    r.task_wear[static_cast<std::size_t>(c)] = combine_work(parts, weights, p.tau_max, p.omega_max);
+        r, p.trajectories[t].name, [&](long c) { return table.valid(c, t); }, [&](long c) { return table.ff(c, t); },
+        [&](long c) { return table.status(c, t); }));
+    for (long c = 0; c < n; ++c) r.trajectories.back().screened += table.screened(c, t);
   }
   r.task = statistics(
-      r, "task", [&](long c) { return task_valid[static_cast<std::size_t>(c)] != 0; },
-      [&](long c) { return r.task_wear[static_cast<std::size_t>(c)].ff; },
+      r, "task", [&](long c) { return table.task_valid(c); }, [&](long c) { return table.task_ff(c); },
       [&](long c) {
         // the first trajectory that rejects it gives the reason
         for (std::size_t t = 0; t < T; ++t)
-          if (r.record(c, t).status != Rejection::kValid) return r.record(c, t).status;
+          if (!table.valid(c, t)) return table.status(c, t);
         return Rejection::kValid;
       });
+
+  // the named locations' full records, evaluated again
+  std::vector<long> named;
+  for (const Statistics* s : summaries(r)) {
+    for (const auto* l : {&s->best, &s->worst})
+      if (*l) named.push_back((*l)->candidate);
+    for (const LocationSummary& q : s->quantiles) named.push_back(q.candidate);
+  }
+  r.keep(named);
+  for (std::size_t t = 0; t < T; ++t) {
+    Statistics& s = r.trajectories[t];
+    for (auto* l : {&s.best, &s.worst})
+      if (*l) (*l)->record = &r.record((*l)->candidate, t), (*l)->branch = (*l)->record->branch;
+    for (LocationSummary& q : s.quantiles) q.record = &r.record(q.candidate, t), q.branch = q.record->branch;
+  }
   for (auto* l : {&r.task.best, &r.task.worst})
-    if (*l) (*l)->wear = r.task_wear[static_cast<std::size_t>((*l)->candidate)];
-  for (LocationSummary& q : r.task.quantiles) q.wear = r.task_wear[static_cast<std::size_t>(q.candidate)];
+    if (*l) (*l)->wear = r.task_wear((*l)->candidate);
+  for (LocationSummary& q : r.task.quantiles) q.wear = r.task_wear(q.candidate);
+  add_reference(r);
   r.times.statistics = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();

@@ -8,10 +8,12 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "search/candidate_results.hpp"
 #include "search/evaluate.hpp"
 
 namespace wearplace {
@@ -36,6 +38,7 @@ struct SearchOptions {
   std::function<void(long done, long total)> progress;  // called from worker threads, serialised
   std::function<void(long starts)> refining;            // called once, on the calling thread, as the refinement begins
   const std::atomic<bool>* stop = nullptr;  // set to stop early (InterruptedError)
+  std::string spool_dir;                    // where the candidates' rows are spooled ("": the system's temporary folder)
 };
 
 // The order in which the search takes the candidates: chunks of `size` consecutive candidates (grid
@@ -45,7 +48,8 @@ struct SearchOptions {
 // progress's time left). Results are stored by candidate index: the order changes no byte of them.
 struct ChunkOrder {
   long size = 1, chunks = 0, stride = 1;
-  long first(long i) const;  // the first candidate of the i-th chunk taken
+  long chunk(long i) const;  // the i-th chunk taken (chunk k: candidates k * size ...)
+  long first(long i) const { return chunk(i) * size; }  // its first candidate
 };
 ChunkOrder make_chunk_order(long candidates, long size);
 // (smaller chunks lose more of the last policy branch's head start: docs/PERFORMANCE.md)
@@ -124,20 +128,74 @@ struct Statistics {
   std::optional<Refinement> refined;  // past the grid (search.refine), when a location is valid
 };
 
+// Every trajectory's record of one candidate and its task's combined wear (W empty unless every
+// trajectory is valid), as the search makes them.
+struct CandidateDetail {
+  std::vector<Record> records;
+  WearMetrics task;
+};
+CandidateDetail evaluate_in_full(const PreparedProblem& problem, long candidate, EvaluationScratch& scratch);
+
 struct SearchResults {
   std::unique_ptr<PreparedProblem> problem;
-  std::vector<Record> records;  // [candidate * trajectories + trajectory]
+  std::unique_ptr<CandidateResults> candidates;  // every candidate's status, ff and rows
   std::vector<Statistics> trajectories;
   Statistics task;
-  std::vector<WearMetrics> task_wear;  // per candidate valid for every trajectory (else ff = 0 and W empty)
   StageTimes times;
   int threads = 1;
 
-  const Record& record(long candidate, std::size_t trajectory) const {
-    return records[static_cast<std::size_t>(candidate) * problem->trajectories.size() + trajectory];
-  }
+  // A candidate's full record along a trajectory, and its task's wear: evaluated again when first asked
+  // for (the same bits as the search's) and kept. Thread-safe; `keep` evaluates many on `threads` threads.
+  const Record& record(long candidate, std::size_t trajectory) const;
+  const WearMetrics& task_wear(long candidate) const;
+  void keep(std::vector<long> candidates) const;
   Candidate candidate(long index) const;
+
+  struct Details;
+  std::shared_ptr<Details> details;  // (made by summarise_search)
 };
+
+// Where a process's search threads take chunks (of kSearchChunk candidates: chunk k holds candidates
+// [k * size, (k + 1) * size)) and give their results: this process alone (LocalExchange), or shared among
+// processes (distributed/).
+class ChunkExchange {
+ public:
+  virtual ~ChunkExchange() = default;
+  // The next chunk for one of this process's threads, or -1 when none is left. Thread-safe.
+  virtual long take() = 0;
+  // The results of a chunk this process took. Thread-safe.
+  virtual void give(ChunkResult&& result) = 0;
+};
+
+// The chunks in ChunkOrder, or a shard's share of them (every `shards`-th, from the `shard`-th: each
+// spread over the grid), given to `results`, with the progress of the chunks given.
+class LocalExchange final : public ChunkExchange {
+ public:
+  LocalExchange(CandidateResults& results, std::function<void(long done, long total)> progress, int shard = 0, int shards = 1);
+  long take() override;
+  void give(ChunkResult&& result) override;
+  long candidates() const { return candidates_; }  // this exchange's share
+
+ private:
+  CandidateResults& results_;
+  std::function<void(long, long)> progress_;
+  ChunkOrder order_;
+  long shard_, shards_, candidates_ = 0;
+  std::atomic<long> next_{0};
+  long given_ = 0;
+  std::mutex mutex_;
+};
+
+// The results of one chunk: every candidate in full, its status, ff and rows kept.
+ChunkResult evaluate_chunk(const PreparedProblem& problem, long chunk, long chunk_size, EvaluationScratch& scratch);
+
+// Evaluates the chunks `exchange` hands out on options.threads threads until none is left; InterruptedError
+// on options.stop. Returns the threads used; their CPU seconds and layouts go into `times`.
+int search_chunks(const PreparedProblem& problem, ChunkExchange& exchange, const SearchOptions& options, StageTimes& times);
+
+// The statistics and the refinement of a search whose every chunk is in `candidates`.
+SearchResults summarise_search(std::unique_ptr<PreparedProblem> problem, std::unique_ptr<CandidateResults> candidates,
+                               const SearchOptions& options, const StageTimes& times = {}, int threads = 0);
 
 // Runs the search of a study. Refuses (InputError) more than study.search.max_candidates candidates
 // unless `force`.

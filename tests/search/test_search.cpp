@@ -388,7 +388,7 @@ TEST(Search, RobustnessCountsBsGridNeighboursByBruteForce) {
   };
   check(r.trajectories[0], [&](long c) { return r.record(c, 0).status == Rejection::kValid; }, [&](long c) { return r.record(c, 0).wear.ff; });
   check(r.task, [&](long c) { return r.record(c, 0).status == Rejection::kValid; },
-        [&](long c) { return r.task_wear[static_cast<std::size_t>(c)].ff; });
+        [&](long c) { return r.task_wear(c).ff; });
 }
 
 // A base yaw of the UR is an offset of q1 (DESIGN.md, Conventions): with collisions off, every location
