@@ -28,6 +28,15 @@ find_package(PNG REQUIRED)
 find_package(NLopt 2.7 CONFIG REQUIRED)
 # OSMesa through pkg-config only: never libGL/libOpenGL beside it (DESIGN.md, traps: every GL call
 # would become a no-op)
+# Open MPI (optional): `mpirun -np N wearplace run` shares a search among N processes (src/distributed)
+set(MPI_CXX_SKIP_MPICXX ON)  # the C API only (the C++ bindings are deprecated)
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  message(STATUS "MPI ${MPI_CXX_VERSION} found: mpirun runs a search over several processes")
+else()
+  message(STATUS "MPI not found: a run is one process (--shard and merge still split it); install libopenmpi-dev for mpirun")
+endif()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 

@@ -67,6 +67,20 @@ wearplace_module(search
   PUBLIC wearplace_problem
   PRIVATE TBB::tbb NLopt::nlopt)
 
+# scale-out: shards of a search and their merge (parts.cpp); Open MPI's ranks (mpi_exchange.cpp, the only
+# file that includes mpi.h, built when the build finds MPI)
+if(MPI_CXX_FOUND)
+  set(_cluster distributed/mpi_cluster.cpp)
+  set(_mpi MPI::MPI_CXX)
+else()
+  set(_cluster distributed/no_mpi_cluster.cpp)
+  set(_mpi)
+endif()
+wearplace_module(distributed
+  SOURCES distributed/parts.cpp distributed/cluster_common.cpp ${_cluster}
+  PUBLIC wearplace_search
+  PRIVATE wearplace_io ${_mpi})
+
 # recordings of the real robot (UR RTDE logs) and their comparison with the simulation of a run's locations
 wearplace_module(measure
   SOURCES measure/rtde_log.cpp measure/comparison.cpp measure/comparison_file.cpp measure/folder_comparison.cpp
@@ -100,9 +114,9 @@ foreach(_f study path cell)
   list(APPEND _default_sources ${PROJECT_BINARY_DIR}/generated/init_${_f}.cpp)
 endforeach()
 wearplace_module(app
-  SOURCES app/cli.cpp app/default_study.cpp app/init_command.cpp ${_default_sources} app/torques_command.cpp app/path_command.cpp app/cell_command.cpp app/run_command.cpp app/inspect_command.cpp app/report_command.cpp app/progress.cpp app/validate_command.cpp app/compare_command.cpp
+  SOURCES app/cli.cpp app/default_study.cpp app/init_command.cpp ${_default_sources} app/torques_command.cpp app/path_command.cpp app/cell_command.cpp app/run_command.cpp app/inspect_command.cpp app/report_command.cpp app/progress.cpp app/validate_command.cpp app/compare_command.cpp app/merge_command.cpp
   PUBLIC wearplace_core
-  PRIVATE wearplace_io wearplace_path wearplace_robot wearplace_kinematics wearplace_cell wearplace_dynamics wearplace_study wearplace_problem wearplace_search wearplace_measure wearplace_report wearplace_pdf CLI11::CLI11 spdlog::spdlog)
+  PRIVATE wearplace_io wearplace_path wearplace_robot wearplace_kinematics wearplace_cell wearplace_dynamics wearplace_study wearplace_problem wearplace_search wearplace_measure wearplace_distributed wearplace_report wearplace_pdf CLI11::CLI11 spdlog::spdlog)
 
 add_dependencies(wearplace_app wearplace_version)  # cli.cpp and run_command.cpp include the version header
 

@@ -14,6 +14,7 @@
 #include "app/default_study.hpp"
 #include "app/init_command.hpp"
 #include "app/inspect_command.hpp"
+#include "app/merge_command.hpp"
 #include "app/path_command.hpp"
 #include "app/report_command.hpp"
 #include "app/run_command.hpp"
@@ -21,6 +22,7 @@
 #include "app/torques_command.hpp"
 #include "core/error.hpp"
 #include "core/text.hpp"
+#include "distributed/cluster.hpp"
 #include "wearplace_version.hpp"
 
 namespace wearplace::app {
@@ -35,6 +37,30 @@ LogLevel g_level = LogLevel::kInfo;
 void print_diagnostics(const Diagnostics& diagnostics, std::ostream& err) {
   for (const Diagnostic& d : diagnostics.items())
     if ((d.severity == Severity::kWarning && g_level >= LogLevel::kWarn) || g_level >= LogLevel::kInfo) err << d.to_string() << '\n';
+}
+
+// A run under mpirun: rank 0 prints and writes, the others are silent. A rank that fails ends every rank
+// at once (MPI_Abort, after rank 0's message), so that none waits on it.
+int run_on_cluster(const RunRequest& run, const distributed::Cluster& cluster, std::ostream& out, std::ostream& err, Diagnostics& diagnostics) {
+  const bool speaks = cluster.rank() == 0;
+  std::ostream silent(nullptr);
+  RunRequest request = run;
+  request.quiet = run.quiet || !speaks;
+  int code = 0;
+  try {
+    code = run_study(request, speaks ? out : silent, speaks ? err : silent, diagnostics, cluster);
+  } catch (const std::exception& e) {
+    const ExitCode failed = exit_code_of(e);
+    if (speaks) {
+      print_diagnostics(diagnostics, err);
+      err << (failed == ExitCode::kUnexpected ? "internal error: " : "error: ") << e.what() << '\n';
+      err.flush();
+      out.flush();
+    }
+    cluster.abort(static_cast<int>(failed));
+  }
+  if (speaks) print_diagnostics(diagnostics, err);
+  return code;
 }
 
 // non-negative numbers, the placeholder alone in the help (no ":NONNEGATIVE" after it)
@@ -202,7 +228,27 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
       ->check(kNonNegative)
       ->type_name("PCT");
   run_cmd->add_option("--keep", run.keep, "With --timestamped: keep only the newest N runs (default: all)")->check(kNonNegative)->type_name("N");
+  run_cmd->add_option("--shard", run.shard, "Only the i-th of N shares of the candidates, written as a part folder for `merge` (0 <= i < N)")
+      ->type_name("I/N");
   add_report_flags(run_cmd, run.report_flags, "Report: ");
+
+  // merge
+  MergeRequest merge;
+  CLI::App* merge_cmd = cli.add_subcommand("merge", "Put the part folders of `run --shard i/N` together into one run's output folder.");
+  merge_cmd->footer(
+      "Example: for i in 0 1 2; do wearplace run study.yaml --shard $i/3 --out parts/$i; done; wearplace merge parts/* --out out\n"
+      "Writes what a single run writes, the same bytes (docs/scale-out.md). Exit code 2 for a missing, duplicate, foreign or damaged part.");
+  merge_cmd->add_option("parts", merge.parts, "Part folders, one per shard")->required()->type_name("PART");
+  merge_cmd->add_option("--out", merge.run.out, "Output folder (default reports/<slug of the study name>)")->type_name("DIR");
+  merge_cmd->add_option("--study", merge.run.study, "The study (default: the one the parts name)")->type_name("STUDY");
+  merge_cmd->add_option("--threads", merge.run.threads, "Worker threads of the refinement and the report (default: all cores)")->check(kNonNegative)->type_name("N");
+  merge_cmd->add_flag("-q,--quiet", merge.run.quiet, "No progress lines");
+  bool merge_no_report = false;
+  merge_cmd->add_flag("--no-report", merge_no_report, "Write the results only, no index.html");
+  merge_cmd->add_flag("--timestamped", merge.run.timestamped, "Write to <out>/<UTC timestamp>/ and point <out>/latest at it (nightly runs)");
+  merge_cmd->add_option("--fail-on-change", merge.run.fail_on_change, "As for run")->check(kNonNegative)->type_name("PCT");
+  merge_cmd->add_option("--keep", merge.run.keep, "With --timestamped: keep only the newest N runs (default: all)")->check(kNonNegative)->type_name("N");
+  add_report_flags(merge_cmd, merge.run.report_flags, "Report: ");
 
   // report
   ReportRequest report_request;
@@ -334,7 +380,16 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
         err << "wearplace: no study given: running the embedded default, the paper's UR3 study (examples/ur3-paper/study.yaml;\n"
                "  under a minute on 2 cores; `wearplace run STUDY.yaml` runs yours, `wearplace help` lists the commands)\n";
       }
-      const int code = run_study(run, out, err, diagnostics);
+      const distributed::Cluster cluster;  // under mpirun: MPI for this run
+      if (cluster.distributed()) return run_on_cluster(run, cluster, out, err, diagnostics);
+      const int code = run_study(run, out, err, diagnostics, cluster);
+      print_diagnostics(diagnostics, err);
+      return code;
+    }
+    if (merge_cmd->parsed()) {
+      for (int i = 0; i < argc; ++i) merge.run.command_line += (i ? " " : "") + std::string(argv[i]);
+      merge.run.report = !merge_no_report;
+      const int code = run_merge(merge, out, err, diagnostics);
       print_diagnostics(diagnostics, err);
       return code;
     }

@@ -21,6 +21,8 @@
 #include "core/text.hpp"
 #include "io/output_folder.hpp"
 #include "io/output_series.hpp"
+#include "distributed/cluster.hpp"
+#include "distributed/parts.hpp"
 #include "pdf/print_pdf.hpp"
 #include "report/changes.hpp"
 #include "search/results_writer.hpp"
@@ -70,53 +72,158 @@ std::string refined_text(const Statistics& s) {
 
 }  // namespace
 
-int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, Diagnostics& diagnostics) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::string started = utc_now();
-  const HostCpu cpu = read_host_cpu();  // before the run loads the machine
+RunStart RunStart::now() {
+  RunStart s;
+  s.t0 = std::chrono::steady_clock::now();
+  s.started = utc_now();
+  s.cpu = read_host_cpu();  // before the run loads the machine
+  return s;
+}
+
+double RunStart::seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
+
+RunDestination::RunDestination(const RunRequest& request, const std::string& default_base) {
+  base = request.out.empty() ? default_base : request.out;
+  stamp = utc_stamp();
+  // two runs in one second: the second gets a suffix rather than replacing the first
+  for (int i = 1; request.timestamped && std::filesystem::exists(std::filesystem::path(base) / stamp); ++i) stamp = utc_stamp() + "-" + std::to_string(i);
+  target = request.timestamped ? (std::filesystem::path(base) / stamp).string() : base;
+  if (request.timestamped) {
+    std::error_code ec;
+    std::filesystem::create_directories(base, ec);
+    if (ec) throw OutputError(fmt::format("cannot make '{}': {}", base, ec.message()));
+  }
+}
+
+SearchSession::SearchSession(const RunRequest& request, std::ostream& err, const std::string& spool_dir)
+    : progress_(err, isatty(STDERR_FILENO) != 0, "search") {
+  options.threads = request.threads;
+  if (!request.quiet) {
+    options.progress = [this](long done, long total) { progress_.update(done, total); };
+    options.refining = [this, &err](long starts) {
+      progress_.finish();
+      err << fmt::format("refining the best locations past the grid: {} ...\n", count_of(starts, "start"));
+    };
+  }
+  options.stop = &InterruptGuard::stop_flag();
+  options.spool_dir = spool_dir;
+}
+
+SearchSession::~SearchSession() { progress_.finish(); }
+
+void SearchSession::finish() { progress_.finish(); }
+
+namespace {
+
+StudySpec load_run_study(const RunRequest& request) {
   StudySpec study = load_study_file(request.study);
   if (request.spacing > 0) {
     if (request.spacing < 0.001)
       throw InputError(Problem{{"", 0, 0, "--spacing"}, fmt::format("spacing {} m is below 1 mm", request.spacing), "the paper uses 0.03 m"});
     study.search.spacing = request.spacing;
   }
-  const std::string base = request.out.empty() ? (std::filesystem::path("reports") / slug(study.name)).string() : request.out;
-  std::string stamp = utc_stamp();
-  // two runs in one second: the second gets a suffix rather than replacing the first
-  for (int i = 1; request.timestamped && std::filesystem::exists(std::filesystem::path(base) / stamp); ++i) stamp = utc_stamp() + "-" + std::to_string(i);
-  const std::string target = request.timestamped ? (std::filesystem::path(base) / stamp).string() : base;
-  if (request.timestamped) {
-    std::error_code ec;
-    std::filesystem::create_directories(base, ec);
-    if (ec) throw OutputError(fmt::format("cannot make '{}': {}", base, ec.message()));
-  }
+  return study;
+}
+
+std::string version_text() { return fmt::format("{} ({})", WEARPLACE_VERSION, WEARPLACE_GIT_REVISION); }
+
+// a rank other than 0: its share of the search, nothing written
+int run_worker(const StudySpec& study, const RunRequest& request, const distributed::Cluster& cluster) {
+  InterruptGuard interrupt;
+  SearchOptions options;
+  options.threads = request.threads;
+  options.stop = &InterruptGuard::stop_flag();
+  std::unique_ptr<PreparedProblem> problem = prepare_problem(study, options.stop);
+  check_search_size(*problem, request.force);
+  const std::unique_ptr<distributed::ClusterExchange> exchange = cluster.exchange(nullptr, {}, options.stop);
+  StageTimes times;
+  search_chunks(*problem, *exchange, options, times);
+  exchange->finish();
+  return 0;
+}
+
+// rank 0 of several: the search shared with the other ranks, the results of all of them here
+SearchResults search_on_cluster(const StudySpec& study, const SearchOptions& options, bool force, const distributed::Cluster& cluster) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::unique_ptr<PreparedProblem> problem = prepare_problem(study, options.stop);
+  check_search_size(*problem, force);
+  const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto t1 = std::chrono::steady_clock::now();
+  auto candidates = std::make_unique<CandidateResults>(static_cast<long>(problem->candidate_count()), problem->trajectories.size(), kSearchChunk,
+                                                       options.spool_dir);
+  const std::unique_ptr<distributed::ClusterExchange> exchange = cluster.exchange(candidates.get(), options.progress, options.stop);
+  StageTimes times;
+  const int threads = search_chunks(*problem, *exchange, options, times);
+  exchange->finish();
+  times.search = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  SearchResults r = summarise_search(std::move(problem), std::move(candidates), options, times, threads);
+  r.times.setup = setup;
+  return r;
+}
+
+// --shard i/N: the shard's chunks searched, written to a part folder for `merge`
+int write_part(const RunRequest& request, const StudySpec& study, io::OutputFolder& folder, const SearchOptions& options, const RunStart& start,
+               std::ostream& out, Diagnostics& diagnostics) {
+  const distributed::Shard shard = distributed::parse_shard(request.shard, "--shard");
+  std::unique_ptr<PreparedProblem> problem = prepare_problem(study, options.stop);
+  check_search_size(*problem, request.force);
+  diagnostics.append(problem->diagnostics);
+  CandidateResults candidates(static_cast<long>(problem->candidate_count()), problem->trajectories.size(), kSearchChunk, options.spool_dir);
+  LocalExchange exchange(candidates, options.progress, shard.index, shard.count);
+  StageTimes times;
+  const int threads = search_chunks(*problem, exchange, options, times);
+  distributed::PartWriter writer(candidates, shard);
+  folder.write_with(distributed::kChunksFile, [&](std::ostream& o) { writer.write_chunks(o); });
+  const std::string study_file = request.embedded ? "embedded" : std::filesystem::absolute(request.study).lexically_normal().string();
+  folder.write(distributed::kPartFile, writer.part_json(study.name, study_file, distributed::inputs_of(*problem, version_text())));
+  if (InterruptGuard::stop_flag().load()) throw InterruptedError();
+  folder.commit();
+  out << fmt::format("study '{}': part {}/{}, {} of {}, {:.1f} s on {}\n", study.name, shard.index, shard.count, count_of(exchange.candidates(), "candidate"),
+                     problem->candidate_count(), start.seconds(), count_of(threads, "thread"));
+  out << fmt::format("part: {} (put every part together with `wearplace merge PART... --out DIR`)\n", folder.target());
+  return 0;
+}
+
+void check_run_request(const RunRequest& request, const distributed::Cluster& cluster) {
+  if (request.shard.empty()) return;
+  std::vector<Problem> problems;
+  if (cluster.distributed()) problems.push_back({{"", 0, 0, "--shard"}, "is given to a run that mpirun started", "use mpirun or shards, not both"});
+  if (request.timestamped) problems.push_back({{"", 0, 0, "--timestamped"}, "does not go with --shard (a part is not a run)", "merge the parts into a --timestamped folder"});
+  if (request.fail_on_change >= 0) problems.push_back({{"", 0, 0, "--fail-on-change"}, "does not go with --shard", "give it to merge instead"});
+  if (request.report_flags.pdf) problems.push_back({{"", 0, 0, "--pdf"}, "does not go with --shard (a part has no report)", "give it to merge instead"});
+  if (!problems.empty()) throw InputError(problems);
+}
+
+}  // namespace
+
+int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, Diagnostics& diagnostics, const distributed::Cluster& cluster) {
+  const RunStart start = RunStart::now();
+  check_run_request(request, cluster);
+  StudySpec study = load_run_study(request);
+  if (cluster.rank() != 0) return run_worker(study, request, cluster);
+  const std::string default_base = (std::filesystem::path("reports") / slug(study.name)).string();
+  const distributed::Shard shard = request.shard.empty() ? distributed::Shard{} : distributed::parse_shard(request.shard, "--shard");
+  const RunDestination where(request, request.shard.empty() ? default_base : fmt::format("{}-part-{}-of-{}", default_base, shard.index, shard.count));
   // Ctrl-C or SIGTERM from here to the commit (loading, search, outputs, report): the work stops at its
   // next step, the staging folder goes, the previous output stays (exit code 130)
   InterruptGuard interrupt;
+  io::OutputFolder folder(where.target);  // refuses a foreign folder before any work
+  for (const std::string& note : folder.notes()) diagnostics.note({}, note);
+  SearchSession session(request, err, folder.staging());
+  if (!request.shard.empty()) return write_part(request, study, folder, session.options, start, out, diagnostics);
+  SearchResults results = cluster.distributed() ? search_on_cluster(study, session.options, request.force, cluster)
+                                                : run_search(study, session.options, request.force);
+  session.finish();  // the bar's line ends before anything else is printed (the session's destructor: on an error)
+  RunRequest published = request;
+  published.ranks = cluster.size();
+  return publish_results(published, where, results, folder, start, out, err, diagnostics);
+}
+
+int publish_results(const RunRequest& request, const RunDestination& where, SearchResults& results, io::OutputFolder& folder, const RunStart& start,
+                    std::ostream& out, std::ostream& err, Diagnostics& diagnostics) {
   const auto check_stop = [] {
     if (InterruptGuard::stop_flag().load()) throw InterruptedError();
   };
-  io::OutputFolder folder(target);  // refuses a foreign folder before any work
-  for (const std::string& note : folder.notes()) diagnostics.note({}, note);
-
-  SearchOptions options;
-  options.threads = request.threads;
-  ProgressReporter progress(err, isatty(STDERR_FILENO) != 0, "search");
-  if (!request.quiet) {
-    options.progress = [&](long done, long total) { progress.update(done, total); };
-    options.refining = [&](long starts) {
-      progress.finish();
-      err << fmt::format("refining the best locations past the grid: {} ...\n", count_of(starts, "start"));
-    };
-  }
-  options.stop = &InterruptGuard::stop_flag();
-  options.spool_dir = folder.staging();
-  struct FinishLine {
-    ProgressReporter& p;
-    ~FinishLine() { p.finish(); }
-  } finish_line{progress};
-  SearchResults results = run_search(study, options, request.force);
-  progress.finish();  // the bar's line ends before anything else is printed (the guard: on an error)
   diagnostics.append(results.problem->diagnostics);
   const PreparedProblem& p = *results.problem;
 
@@ -133,14 +240,14 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
   info.command_line = request.command_line;
   info.study_file = request.embedded ? "embedded" : std::filesystem::absolute(request.study).lexically_normal().string();
   info.host = host_name();
-  info.cpu = cpu;
-  info.started_utc = started;
+  info.cpu = start.cpu;
+  info.started_utc = start.started;
   info.diagnostics = diagnostics.items();
-  info.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  info.total_seconds = start.seconds();
   folder.write("run.json", run_json(results, info));
   // the run this one follows: the folder it replaces, or the latest of a --timestamped series
   namespace fs = std::filesystem;
-  const fs::path previous = request.timestamped ? fs::path(base) / "latest" : fs::path(target);
+  const fs::path previous = request.timestamped ? fs::path(where.base) / "latest" : fs::path(where.target);
   std::optional<report::Changes> changes;
   if (fs::exists(previous / "results.json")) {
     try {
@@ -159,16 +266,16 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
     ReportFlags flags = request.report_flags;
     flags.pdf = false;
     info.report_seconds = write_report(folder.staging(), folder.staging(), flags, nullptr);
-    info.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    info.total_seconds = start.seconds();
     folder.write("run.json", run_json(results, info));
   }
   check_stop();
   folder.commit();
   const bool pdf_failed = request.report && request.report_flags.pdf && !print_committed_pdf(folder.target(), diagnostics);
   if (request.timestamped) {
-    io::point_latest(base, stamp);
-    for (const std::string& gone : io::prune_stamped(base, request.keep))
-      if (!request.quiet) err << fmt::format("removed the old run {} (--keep {})\n", (std::filesystem::path(base) / gone).string(), request.keep);
+    io::point_latest(where.base, where.stamp);
+    for (const std::string& gone : io::prune_stamped(where.base, request.keep))
+      if (!request.quiet) err << fmt::format("removed the old run {} (--keep {})\n", (std::filesystem::path(where.base) / gone).string(), request.keep);
   }
 
   if (request.verbose) {
@@ -184,9 +291,9 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
     for (const report::Change& c : changes->items) out << fmt::format("  {}{}: {}\n", c.counts ? "* " : "  ", c.subject, c.what);
   }
   bool all_valid = true;
-  out << fmt::format("study '{}': {} ({}), {}, {:.1f} s on {}\n", study.name, count_of(static_cast<long>(p.candidate_count()), "candidate"),
+  out << fmt::format("study '{}': {} ({}), {}, {:.1f} s on {}{}\n", p.study.name, count_of(static_cast<long>(p.candidate_count()), "candidate"),
                      count_of(static_cast<long>(p.grid.points.size()), "grid point"), count_of(static_cast<long>(p.trajectories.size()), "trajectory", "trajectories"),
-                     info.total_seconds, count_of(results.threads, "thread"));
+                     info.total_seconds, count_of(results.threads, "thread"), request.ranks > 1 ? fmt::format(" in each of {} processes", request.ranks) : std::string());
   for (const Statistics& s : results.trajectories) {
     if (!s.best) {
       all_valid = false;

@@ -1,0 +1,53 @@
+#pragma once
+// The processes of one run started by Open MPI's mpirun (docs/scale-out.md): rank 0 hands out the
+// search's chunks a few at a time to whichever rank asks (a rank on the slow part of the grid simply
+// asks less often), evaluates chunks itself, takes every rank's results and alone writes the output.
+// Without mpirun, one process as before. mpi.h is included by mpi_cluster.cpp alone.
+
+#include <atomic>
+#include <functional>
+#include <memory>
+
+#include "search/search.hpp"
+
+namespace wearplace::distributed {
+
+// whether mpirun started this process (its environment says so)
+bool started_by_mpirun();
+// whether this build has MPI
+bool built_with_mpi();
+
+// A ChunkExchange among the ranks; after search_chunks, finish() ends this rank's part of the exchange:
+// rank 0 waits for every other rank's last results (then every chunk is in), the others send theirs.
+class ClusterExchange : public ChunkExchange {
+ public:
+  virtual void finish() = 0;
+};
+
+class Cluster {
+ public:
+  // Initialises MPI when mpirun started this process (Error when this build has no MPI); else one
+  // process of rank 0.
+  Cluster();
+  ~Cluster();  // MPI_Finalize
+  Cluster(const Cluster&) = delete;
+  Cluster& operator=(const Cluster&) = delete;
+
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  bool distributed() const { return size_ > 1; }
+
+  // Ends every rank at once with `code` (a failing rank must not leave the others waiting on it).
+  [[noreturn]] void abort(int code) const;
+
+  // Rank 0's exchange takes every rank's results into `results` (its progress counts them all); the
+  // others' ask rank 0 for chunks and send it their results (`results` unused). `stop`: set to stop.
+  std::unique_ptr<ClusterExchange> exchange(CandidateResults* results, std::function<void(long done, long total)> progress,
+                                            const std::atomic<bool>* stop) const;
+
+ private:
+  int rank_ = 0, size_ = 1;
+  bool initialised_ = false;
+};
+
+}  // namespace wearplace::distributed
