@@ -26,6 +26,7 @@ run_pkgs=(
   libyaml-cpp-dev nlohmann-json3-dev libkainjow-mustache-dev libcli11-dev
   libfmt-dev libspdlog-dev libtbb-dev libnlopt-dev
   libocct-data-exchange-dev libocct-ocaf-dev libocct-visualization-dev
+  openmpi-bin libopenmpi-dev
 )
 test_pkgs=(
   googletest libgtest-dev libgmock-dev libbenchmark-dev

@@ -60,6 +60,11 @@ if(WEARPLACE_BUILD_TESTS)
   add_dependencies(test_app wearplace)
   wearplace_test(test_compare_command LABEL integration SOURCES app/test_compare_command.cpp LIBS wearplace_measure wearplace_io)
   add_dependencies(test_compare_command wearplace)
+  wearplace_test(test_scale_out LABEL integration SOURCES app/test_scale_out.cpp LIBS wearplace_io)
+  add_dependencies(test_scale_out wearplace)
+  if(MPI_CXX_FOUND)
+    target_compile_definitions(test_scale_out PRIVATE WEARPLACE_HAVE_MPI)
+  endif()
 
   # the README's quick start, its commands taken literally from the README
   add_test(NAME readme_quick_start

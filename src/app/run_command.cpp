@@ -242,6 +242,7 @@ int publish_results(const RunRequest& request, const RunDestination& where, Sear
   info.host = host_name();
   info.cpu = start.cpu;
   info.started_utc = start.started;
+  info.ranks = request.ranks;
   info.diagnostics = diagnostics.items();
   info.total_seconds = start.seconds();
   folder.write("run.json", run_json(results, info));

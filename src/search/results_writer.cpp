@@ -383,7 +383,7 @@ std::string run_json(const SearchResults& r, const RunInfo& info) {
   j.end_array();
   if (info.cpu.load_average >= 0) j.field("load_average_at_start", info.cpu.load_average);
   j.end_object();
-  j.field("threads", r.threads);
+  j.field("threads", r.threads).field("ranks", info.ranks);
   j.key("seconds").begin_object();
   j.field("setup", r.times.setup).field("search", r.times.search).field("statistics", r.times.statistics).field("refine", r.times.refine);
   if (info.report_seconds >= 0) j.field("report", info.report_seconds);

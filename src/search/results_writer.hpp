@@ -48,6 +48,7 @@ struct RunInfo {
   HostCpu cpu;
   double total_seconds = 0.0;
   double report_seconds = -1.0;        // < 0: no report (yet)
+  int ranks = 1;                       // processes mpirun started
   std::vector<Diagnostic> diagnostics;  // warnings and notes of loading, for the report
 };
 std::string run_json(const SearchResults& results, const RunInfo& info);

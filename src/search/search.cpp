@@ -341,7 +341,6 @@ SearchResults summarise_search(std::unique_ptr<PreparedProblem> problem, std::un
   r.threads = threads > 0 ? threads : options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const PreparedProblem& p = *r.problem;
   const CandidateResults& table = *r.candidates;
-  const StudySpec& study = p.study;
   const long n = static_cast<long>(p.candidate_count());
   if (table.chunks_added() != table.chunks()) throw Error(ExitCode::kUnexpected, "the search's summary asked for before every chunk was in");
   auto t0 = std::chrono::steady_clock::now();

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -719,6 +721,108 @@ TEST(Search, AHeldChainsClosedFormAgreesWithTheNumericSolver) {
   EXPECT_GT(valid, 20);
   EXPECT_LT(worst, 1e-9);
   EXPECT_LT(missed, branches / 10);
+}
+
+}  // namespace
+}  // namespace wearplace
+
+namespace wearplace {
+namespace {
+
+// What the search keeps of a candidate is small; everything else is evaluated again when asked for.
+// Evaluated again alone, with a fresh scratch, every candidate's record gives the row the search made
+// in its chunk (a thread's earlier candidates change nothing), and the table holds its status and ff.
+TEST(SearchTable, RecordsEvaluatedAgainMatchTheSearchsRowsAndTable) {
+  StudySpec s = study("  spacing: 0.1\n  region: {min: [-0.3, -0.3, -0.4], max: [0.3, 0.3, -0.2]}\n  yaw_deg: [0, 45]", "dt: 0.008",
+                      "  - {name: A2, path: " + source_path("examples/paths/A.yaml") + ", speed: 0.2}\n");
+  add_post(s);
+  SearchOptions options;
+  options.threads = 2;
+  const SearchResults r = run_search(s, options);
+  const PreparedProblem& p = *r.problem;
+  const long n = static_cast<long>(p.candidate_count());
+  ASSERT_GT(n, 64);  // several chunks
+  const std::string csv = candidates_csv(r), task = task_csv(r);
+  long valid = 0, task_valid = 0;
+  std::string rows, task_rows;
+  std::vector<std::string> by_trajectory(p.trajectories.size());
+  for (long c = 0; c < n; ++c) {
+    EvaluationScratch fresh(p);
+    const CandidateDetail d = evaluate_in_full(p, c, fresh);
+    for (std::size_t t = 0; t < p.trajectories.size(); ++t) {
+      const Record& rec = d.records[t];
+      EXPECT_EQ(rec.status, r.candidates->status(c, t)) << c;
+      EXPECT_EQ(rec.screened, r.candidates->screened(c, t)) << c;
+      if (rec.status == Rejection::kValid) {
+        EXPECT_EQ(rec.wear.ff, r.candidates->ff(c, t)) << c;
+        EXPECT_EQ(rec.wear.ff, r.record(c, t).wear.ff) << c;
+        ++valid;
+      }
+      if (!rec.screened) append_candidate_row(by_trajectory[t], p, c, t, rec);
+    }
+    EXPECT_EQ(d.task.W.size() != 0, r.candidates->task_valid(c)) << c;
+    if (d.task.W.size() != 0) {
+      EXPECT_EQ(d.task.ff, r.candidates->task_ff(c)) << c;
+      append_task_row(task_rows, p, c, d.task);
+      ++task_valid;
+    }
+  }
+  for (const std::string& t : by_trajectory) rows += t;
+  EXPECT_GT(valid, 10);
+  EXPECT_GT(task_valid, 5);
+  EXPECT_EQ(csv.substr(csv.find('\n') + 1), rows);
+  EXPECT_EQ(task.substr(task.find('\n') + 1), task_rows);
+}
+
+ChunkResult made_chunk(long k, long size, long n, std::size_t T) {
+  ChunkResult c;
+  c.chunk = k;
+  const long m = std::min(n, (k + 1) * size) - k * size;
+  for (long i = 0; i < m * static_cast<long>(T); ++i) {
+    c.status.push_back(static_cast<std::uint8_t>(i % 3 == 0 ? 0 : (i % 7) | (i % 2 ? ChunkResult::kScreened : 0)));
+    c.ff.push_back(i % 3 == 0 ? 0.25 + static_cast<double>(i) * 1e-3 : 0.0);
+  }
+  for (long i = 0; i < m; ++i) c.task_ff.push_back(i % 2 ? std::nan("") : 0.5 + static_cast<double>(k));
+  for (std::size_t t = 0; t <= T; ++t) c.rows.push_back(fmt::format("rows of chunk {} part {}\n", k, t));
+  return c;
+}
+
+// The spool: chunks given in any order come out in candidate order; their binary form reads back the
+// same, and a cut or foreign form, a chunk given twice, or one out of range is refused.
+TEST(SearchTable, ChunksSpoolAndReadBack) {
+  const long n = 100, size = 32;
+  const std::size_t T = 2;
+  CandidateResults results(n, T, size);
+  ASSERT_EQ(results.chunks(), 4);
+  for (long k : {2L, 0L, 3L, 1L}) results.add(made_chunk(k, size, n, T));
+  EXPECT_THROW(results.add(made_chunk(1, size, n, T)), Error);
+  EXPECT_THROW(results.add(made_chunk(4, size, n, T)), Error);
+  std::ostringstream part1, task;
+  results.write_rows(1, part1);
+  results.write_rows(T, task);
+  EXPECT_EQ(part1.str(), "rows of chunk 0 part 1\nrows of chunk 1 part 1\nrows of chunk 2 part 1\nrows of chunk 3 part 1\n");
+  EXPECT_EQ(task.str(), "rows of chunk 0 part 2\nrows of chunk 1 part 2\nrows of chunk 2 part 2\nrows of chunk 3 part 2\n");
+  const ChunkResult three = made_chunk(3, size, n, T);  // the short last chunk: 4 candidates
+  for (long c = 96; c < n; ++c)
+    for (std::size_t t = 0; t < T; ++t) {
+      const std::size_t i = static_cast<std::size_t>(c - 96) * T + t;
+      EXPECT_EQ(static_cast<std::uint8_t>(results.status(c, t)) | (results.screened(c, t) ? ChunkResult::kScreened : 0), three.status[i]);
+      EXPECT_EQ(results.ff(c, t), three.ff[i]);
+    }
+  // the binary form
+  const std::string bytes = results.chunk_bytes(3);
+  std::string_view view(bytes);
+  const ChunkResult back = read_chunk(view, T, size, n);
+  EXPECT_TRUE(view.empty());
+  EXPECT_EQ(back.status, three.status);
+  EXPECT_EQ(back.rows, three.rows);
+  EXPECT_EQ(back.task_ff.size(), three.task_ff.size());
+  for (std::size_t cut : {std::size_t{0}, std::size_t{3}, std::size_t{20}, bytes.size() - 1}) {
+    std::string_view part(bytes.data(), cut);
+    EXPECT_THROW(read_chunk(part, T, size, n), std::runtime_error) << cut;
+  }
+  std::string_view other(bytes);
+  EXPECT_THROW(read_chunk(other, T + 1, size, n), std::runtime_error);
 }
 
 }  // namespace
