@@ -31,7 +31,7 @@ run_pkgs=(
 test_pkgs=(
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   liborocos-kdl-dev libmujoco-dev
-  chromium chromium-driver python3-selenium
+  chromium chromium-driver python3-selenium python3-yaml
   clang libclang-rt-14-dev
 )
 pkgs=("${run_pkgs[@]}")

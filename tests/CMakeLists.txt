@@ -66,6 +66,11 @@ if(WEARPLACE_BUILD_TESTS)
     target_compile_definitions(test_scale_out PRIVATE WEARPLACE_HAVE_MPI)
   endif()
 
+  # the scale-out examples (Slurm, Kubernetes, Slurm with MPI) run as their schedulers would run them
+  add_test(NAME scale_out_examples
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/scale_out_examples.sh $<TARGET_FILE:wearplace> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scale_out_examples PROPERTIES LABELS integration TIMEOUT 300)
+
   # the README's quick start, its commands taken literally from the README
   add_test(NAME readme_quick_start
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/readme_quick_start.sh $<TARGET_FILE:wearplace> ${PROJECT_SOURCE_DIR})

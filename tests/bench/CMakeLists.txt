@@ -52,3 +52,10 @@ target_link_libraries(cad_load PRIVATE wearplace_cell TKXDESTEP TKSTEP TKTopAlgo
 target_include_directories(cad_load PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(cad_load SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_definitions(cad_load PRIVATE WEARPLACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# not a Google Benchmark: the per-chunk cost and bytes measured, and a model of the search on many MPI
+# ranks (docs/scale-out.md)
+add_executable(scale_model scale_model.cpp)
+target_link_libraries(scale_model PRIVATE wearplace_search wearplace_study wearplace_options)
+target_include_directories(scale_model PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(scale_model PRIVATE WEARPLACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
