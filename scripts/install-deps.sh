@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Install the Debian 12 packages wearplace needs.
 #
-#   scripts/install-deps.sh          build and run: compiler, CMake and the libraries
+#   scripts/install-deps.sh          build and run: compiler, CMake and the libraries (Open MPI too)
 #   scripts/install-deps.sh --test   the above plus test oracles and tools (KDL, MuJoCo,
 #                                    GoogleTest, Google Benchmark, Chromium, Selenium, and
-#                                    clang with libFuzzer for tests/fuzz)
+#                                    clang with libFuzzer for tests/fuzz, PyYAML)
 #
 # Idempotent: when every package is present it prints nothing and changes nothing.
 # Needs root (or sudo) only when something is missing.
