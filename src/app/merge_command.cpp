@@ -9,7 +9,6 @@
 #include "core/error.hpp"
 #include "core/text.hpp"
 #include "distributed/parts.hpp"
-#include "wearplace_version.hpp"
 
 namespace wearplace::app {
 
@@ -55,7 +54,7 @@ int run_merge(const MergeRequest& request, std::ostream& out, std::ostream& err,
   SearchSession session(run, err, folder.staging());
   const auto t0 = std::chrono::steady_clock::now();
   std::unique_ptr<PreparedProblem> problem = prepare_problem(study, session.options.stop);
-  distributed::check_parts(parts, distributed::inputs_of(*problem, fmt::format("{} ({})", WEARPLACE_VERSION, WEARPLACE_GIT_REVISION)));
+  distributed::check_parts(parts, distributed::inputs_of(*problem, program_version()));
   StageTimes times;
   times.setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   auto candidates = std::make_unique<CandidateResults>(static_cast<long>(problem->candidate_count()), problem->trajectories.size(), kSearchChunk,

@@ -9,7 +9,6 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
-#include <future>
 #include <optional>
 #include <ostream>
 
@@ -72,6 +71,8 @@ std::string refined_text(const Statistics& s) {
 
 }  // namespace
 
+std::string program_version() { return fmt::format("{} ({})", WEARPLACE_VERSION, WEARPLACE_GIT_REVISION); }
+
 RunStart RunStart::now() {
   RunStart s;
   s.t0 = std::chrono::steady_clock::now();
@@ -125,8 +126,6 @@ StudySpec load_run_study(const RunRequest& request) {
   return study;
 }
 
-std::string version_text() { return fmt::format("{} ({})", WEARPLACE_VERSION, WEARPLACE_GIT_REVISION); }
-
 // a rank other than 0: its share of the search, nothing written
 int run_worker(const StudySpec& study, const RunRequest& request, const distributed::Cluster& cluster) {
   InterruptGuard interrupt;
@@ -162,9 +161,8 @@ SearchResults search_on_cluster(const StudySpec& study, const SearchOptions& opt
 }
 
 // --shard i/N: the shard's chunks searched, written to a part folder for `merge`
-int write_part(const RunRequest& request, const StudySpec& study, io::OutputFolder& folder, const SearchOptions& options, const RunStart& start,
-               std::ostream& out, Diagnostics& diagnostics) {
-  const distributed::Shard shard = distributed::parse_shard(request.shard, "--shard");
+int write_part(const RunRequest& request, distributed::Shard shard, const StudySpec& study, io::OutputFolder& folder, const SearchOptions& options,
+               const RunStart& start, std::ostream& out, Diagnostics& diagnostics) {
   std::unique_ptr<PreparedProblem> problem = prepare_problem(study, options.stop);
   check_search_size(*problem, request.force);
   diagnostics.append(problem->diagnostics);
@@ -175,7 +173,7 @@ int write_part(const RunRequest& request, const StudySpec& study, io::OutputFold
   distributed::PartWriter writer(candidates, shard);
   folder.write_with(distributed::kChunksFile, [&](std::ostream& o) { writer.write_chunks(o); });
   const std::string study_file = request.embedded ? "embedded" : std::filesystem::absolute(request.study).lexically_normal().string();
-  folder.write(distributed::kPartFile, writer.part_json(study.name, study_file, distributed::inputs_of(*problem, version_text())));
+  folder.write(distributed::kPartFile, writer.part_json(study.name, study_file, distributed::inputs_of(*problem, program_version())));
   if (InterruptGuard::stop_flag().load()) throw InterruptedError();
   folder.commit();
   out << fmt::format("study '{}': part {}/{}, {} of {}, {:.1f} s on {}\n", study.name, shard.index, shard.count, count_of(exchange.candidates(), "candidate"),
@@ -210,7 +208,7 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
   io::OutputFolder folder(where.target);  // refuses a foreign folder before any work
   for (const std::string& note : folder.notes()) diagnostics.note({}, note);
   SearchSession session(request, err, folder.staging());
-  if (!request.shard.empty()) return write_part(request, study, folder, session.options, start, out, diagnostics);
+  if (!request.shard.empty()) return write_part(request, shard, study, folder, session.options, start, out, diagnostics);
   SearchResults results = cluster.distributed() ? search_on_cluster(study, session.options, request.force, cluster)
                                                 : run_search(study, session.options, request.force);
   session.finish();  // the bar's line ends before anything else is printed (the session's destructor: on an error)

@@ -42,6 +42,9 @@ struct RunRequest {
 // Under mpirun, `cluster` shares the search among its ranks; rank 0 alone writes.
 int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, Diagnostics& diagnostics, const distributed::Cluster& cluster);
 
+// "0.1.0 (git revision)": what a part records as the program that made it
+std::string program_version();
+
 // What `run` and `merge` share: when the run began, where it writes, the search's progress and options,
 // and everything after the search (the output files, the comparison with the previous run, the report,
 // the commit, the summary printed).
