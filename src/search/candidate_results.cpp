@@ -65,11 +65,21 @@ ChunkResult read_chunk(std::string_view& in, std::size_t T, long size, long n) {
   c.ff.resize(m * T);
   std::memcpy(c.ff.data(), in.data(), m * T * sizeof(double));
   in.remove_prefix(m * T * sizeof(double));
+  for (std::size_t i = 0; i < m * T; ++i) {
+    const auto status = static_cast<std::uint8_t>(c.status[i] & ~ChunkResult::kScreened);
+    if (status > static_cast<std::uint8_t>(Rejection::kTorqueLimit))
+      throw std::runtime_error(fmt::format("chunk {} holds the status {}, which is none", c.chunk, static_cast<int>(status)));
+    const bool valid = status == static_cast<std::uint8_t>(Rejection::kValid);
+    if (valid ? !(std::isfinite(c.ff[i]) && c.ff[i] >= 0.0) : c.ff[i] != 0.0)
+      throw std::runtime_error(fmt::format("chunk {} holds the ff {} for a {} location", c.chunk, c.ff[i], valid ? "valid" : "rejected"));
+  }
   if (get<std::uint64_t>(in, "task size") != m || in.size() < m * sizeof(double))
     throw std::runtime_error(fmt::format("chunk {}'s task values are cut or of another size", c.chunk));
   c.task_ff.resize(m);
   std::memcpy(c.task_ff.data(), in.data(), m * sizeof(double));
   in.remove_prefix(m * sizeof(double));
+  for (double f : c.task_ff)
+    if (!std::isnan(f) && !(std::isfinite(f) && f >= 0.0)) throw std::runtime_error(fmt::format("chunk {} holds the task ff {}", c.chunk, f));
   if (get<std::uint64_t>(in, "parts") != T + 1) throw std::runtime_error(fmt::format("chunk {} has another number of row parts", c.chunk));
   for (std::size_t k = 0; k <= T; ++k) {
     const auto bytes = get<std::uint64_t>(in, "row size");

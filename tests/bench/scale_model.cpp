@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
     measured.push_back(c);
   }
   SearchOptions options;
-  options.threads = 1;
+  options.threads = 2;
   t0 = std::chrono::steady_clock::now();
   SearchResults r = summarise_search(std::move(problem), std::move(results), options);
   std::ostringstream files;
@@ -182,17 +182,31 @@ int main(int argc, char** argv) {
               1e3 * quantile(secs, 1.0), work);
   std::printf("bytes to rank 0: mean %.0f per chunk, %.1f MB in all; rank 0 reads and keeps them in %.2f s (%.0f MB/s)\n",
               total_bytes / static_cast<double>(chunks.size()), total_bytes / 1e6, keep * replicate, total_bytes / 1e6 / (keep * replicate));
-  std::printf("summary on rank 0 (statistics, refinement, results.json, candidates.csv, task.csv; no report): %.1f s%s\n", summary,
+  std::printf("summary on rank 0, 2 threads (statistics, refinement, results.json, candidates.csv, task.csv; no report): %.1f s%s\n", summary,
               replicate > 1 ? " (of the measured grid: it grows with the candidates)" : "");
   std::printf("model: round trip %.0f us, rank 0's link %.2g GB/s\n", latency * 1e6, bandwidth / 1e9);
-  std::printf("%6s %8s %12s %10s %12s %10s\n", "ranks", "threads", "search s", "speed-up", "efficiency", "rank 0 busy");
-  const Model one = simulate(chunks, 1, 1, latency, bandwidth);
-  for (int ranks : {1, 2, 8, 64, 256, 1024})
-    for (int threads : {1, 2, 8}) {
-      if (ranks == 1 && threads == 8) continue;
-      const Model m = simulate(chunks, ranks, threads, latency, bandwidth);
-      std::printf("%6d %8d %12.2f %10.1f %11.0f%% %9.0f%%\n", ranks, threads, m.search, one.search / m.search,
-                  100.0 * one.search / m.search / (ranks * threads), 100.0 * m.service_busy / m.search);
+  for (int copies : {1, replicate}) {
+    if (copies == 1 && replicate > 1) continue;
+    std::printf("%s: %ld chunks\n", copies == 1 ? "the grid measured" : "the finer grid", static_cast<long>(chunks.size()));
+    std::printf("%6s %8s %12s %10s %12s %10s\n", "ranks", "threads", "search s", "speed-up", "efficiency", "rank 0 busy");
+    const Model one = simulate(chunks, 1, 1, latency, bandwidth);
+    for (int ranks : {1, 2, 8, 64, 256, 1024})
+      for (int threads : {1, 2, 8}) {
+        if (ranks == 1 && threads == 8) continue;
+        const Model m = simulate(chunks, ranks, threads, latency, bandwidth);
+        std::printf("%6d %8d %12.2f %10.1f %11.0f%% %9.0f%%\n", ranks, threads, m.search, one.search / m.search,
+                    100.0 * one.search / m.search / (ranks * threads), 100.0 * m.service_busy / m.search);
+      }
+  }
+  if (replicate > 1) {
+    // the measured grid too, for comparison
+    std::printf("the grid measured: %zu chunks\n", measured.size());
+    std::printf("%6s %8s %12s %10s %12s\n", "ranks", "threads", "search s", "speed-up", "efficiency");
+    const Model one = simulate(measured, 1, 1, latency, bandwidth);
+    for (int ranks : {1, 2, 8, 64, 256, 1024}) {
+      const Model m = simulate(measured, ranks, 2, latency, bandwidth);
+      std::printf("%6d %8d %12.2f %10.1f %11.0f%%\n", ranks, 2, m.search, one.search / m.search, 100.0 * one.search / m.search / (ranks * 2));
     }
+  }
   return 0;
 }

@@ -10,7 +10,7 @@ build=$(cd "${1:?usage: tests/fuzz/run.sh BUILD_DIR SECONDS [TARGET ...]}" && pw
 seconds=${2:?usage: tests/fuzz/run.sh BUILD_DIR SECONDS [TARGET ...]}
 shift 2
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_path fuzz_study fuzz_cell fuzz_urdf fuzz_csv fuzz_mesh)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_path fuzz_study fuzz_cell fuzz_urdf fuzz_csv fuzz_mesh fuzz_part)
 src="$(cd "$(dirname "$0")/../.." && pwd)"
 work="$build/fuzz-work"
 mkdir -p "$work"
@@ -40,6 +40,22 @@ seed() {
                done
                { printf '\7'; cat "$src/tests/data/cad/test_ocaf.stp"; } > "$dir/seed_step"
                { printf '\11'; cat "$src/tests/data/cad/testfile.igs"; } > "$dir/seed_iges" ;;
+    fuzz_part) # the binary form of two chunks of 2 trajectories (first byte 2) and a part.json (first byte 1)
+               python3 - "$dir" <<'PY'
+import math, struct, sys
+def chunk(k, m, T=2):
+    status = bytes((0 if (i % 3 == 0) else 1 + (i % 6)) | (0x80 if i % 5 == 4 else 0) for i in range(m * T))
+    ff = [0.3 + i / 1000 if status[i] == 0 else 0.0 for i in range(m * T)]
+    task = [0.5 if i % 2 == 0 else math.nan for i in range(m)]
+    rows = [f"A1,{k * 32},0,0,0,floor,0,LUF,valid,,0.3\n".encode(), b"", b"1,0,0,0,floor,0,0.4,0.5,0.1\n"]
+    out = struct.pack("<IqQ", 0x4B4E4843, k, m * T)
+    out += status + struct.pack(f"<{m * T}d", *ff) + struct.pack("<Q", m) + struct.pack(f"<{m}d", *task)
+    out += struct.pack("<Q", len(rows)) + b"".join(struct.pack("<Q", len(r)) + r for r in rows)
+    return out
+open(sys.argv[1] + "/chunks", "wb").write(b"\x02" + chunk(0, 32) + chunk(3, 4))
+open(sys.argv[1] + "/part_json", "wb").write(b"\x01" + b'{"format": "wearplace part", "format_version": 1, "study": "s", "study_file": "/s.yaml", "shard": 0, "shards": 2, "candidates": 100, "trajectories": 2, "chunk_size": 32, "chunks": 2, "chunks_bytes": 0, "chunks_hash": "00", "inputs": {"wearplace": "0.1.0"}}')
+PY
+               ;;
     *) echo "run.sh: no seeds for $target" >&2; return 1 ;;
   esac
 }
