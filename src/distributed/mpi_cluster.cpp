@@ -29,7 +29,7 @@ constexpr std::size_t kFlushBytes = std::size_t{1} << 20;  // a rank's results a
 constexpr long kMaxBatch = 16;                              // chunks handed out per request, at most
 constexpr auto kPoll = std::chrono::microseconds(200);
 
-MPI_Status wait_for(MPI_Request& request) {
+MPI_Status wait_for(MPI_Request& request, std::chrono::microseconds poll = kPoll) {
   MPI_Status status;
   for (;;) {
     int done = 0;
@@ -38,7 +38,7 @@ MPI_Status wait_for(MPI_Request& request) {
       MPI_Test(&request, &done, &status);
     }
     if (done) return status;
-    std::this_thread::sleep_for(kPoll);
+    std::this_thread::sleep_for(poll);
   }
 }
 
@@ -224,7 +224,15 @@ Cluster::Cluster() {
 }
 
 Cluster::~Cluster() {
-  if (initialised_) MPI_Finalize();
+  if (!initialised_) return;
+  // the ranks done early wait here, asleep, while rank 0 summarises and writes
+  MPI_Request barrier;
+  {
+    std::lock_guard<std::mutex> lock(g_mpi);
+    MPI_Ibarrier(MPI_COMM_WORLD, &barrier);
+  }
+  wait_for(barrier, std::chrono::milliseconds(20));
+  MPI_Finalize();
 }
 
 void Cluster::abort(int code) const {
