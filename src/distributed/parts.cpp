@@ -167,11 +167,13 @@ void check_parts(const std::vector<Part>& parts, const Inputs& inputs) {
     if (p.shard.count != first.shard.count)
       problems.push_back({{p.folder, 0, 0, "shards"}, fmt::format("is a shard of {} parts; '{}' of {}", p.shard.count, first.folder, first.shard.count),
                           "merge the parts of one split"});
-    for (const auto& [label, value] : inputs) {
-      auto it = std::find_if(p.inputs.begin(), p.inputs.end(), [&](const auto& kv) { return kv.first == label; });
-      if (it == p.inputs.end() || it->second != value)
+    for (const auto& input : inputs) {
+      const std::string& label = input.first;
+      auto it = std::find_if(p.inputs.begin(), p.inputs.end(), [&label](const auto& kv) { return kv.first == label; });
+      if (it == p.inputs.end() || it->second != input.second)
         problems.push_back({{p.folder, 0, 0, "inputs." + label},
-                            fmt::format("was made with {} '{}', the study here has '{}'", label, it == p.inputs.end() ? std::string("none") : it->second, value),
+                            fmt::format("was made with {} '{}', the study here has '{}'", label, it == p.inputs.end() ? std::string("none") : it->second,
+                                        input.second),
                             "a part of another study or of changed inputs: make it again from this study"});
     }
     if (p.inputs.size() != inputs.size() && problems.empty())

@@ -182,6 +182,10 @@ Json parse_json(const std::string& text, const std::string& name) {
     }
     throw InputError(Problem{{name, line, column, {}}, "not valid JSON: " + std::string(e.what()),
                              "the file may be truncated or edited by hand: rerun the study"});
+  } catch (const nlohmann::ordered_json::exception& e) {
+    // a number beyond a double's range, and whatever else the parser refuses outside its syntax errors
+    throw InputError(Problem{{name, 0, 0, {}}, "not readable JSON: " + std::string(e.what()),
+                             "the file may be truncated or edited by hand: rerun the study"});
   }
   if (too_deep)
     throw InputError(Problem{SourceLocation{name, 0, 0, std::string()}, fmt::format("values nested more than {} deep", kMaxDepth),

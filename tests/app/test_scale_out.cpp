@@ -192,6 +192,17 @@ TEST_F(ScaleOut, MergeRefusesACutOrCorruptPart) {
   expect_same_outputs(single(), out, "mended part");
 }
 
+// fuzz_part's finding through the binary: exit 2 naming the file, not exit 1
+TEST_F(ScaleOut, AHostilePartJsonIsBadInput) {
+  const std::string part = dir.file("hostile");
+  fs::create_directories(part);
+  fs::copy_file(source_path("tests/data/fuzz/part_number_overflow.json"), part + "/part.json");
+  write_text(part + "/chunks.bin", "");
+  const testing::CommandResult r = merge({part}, dir.file("out"));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(part + "/part.json: not readable JSON"), std::string::npos) << r.err;
+}
+
 TEST_F(ScaleOut, ShardOptionsAreChecked) {
   for (const char* bad : {"3/3", "-1/2", "1/0", "a/b", "1", "1/2/3"}) {
     const testing::CommandResult r = run(fmt::format("run {} --shard {} --out {}", dir.file("study.yaml"), bad, dir.file("x")));

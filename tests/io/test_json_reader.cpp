@@ -50,6 +50,17 @@ TEST(JsonReader, SyntaxErrorsGiveLineAndColumn) {
   EXPECT_NE(message_of([] { read_json_file("/nonexistent/results.json"); }).find("cannot read '/nonexistent/results.json'"), std::string::npos);
 }
 
+// a number beyond a double's range is bad input, not a bug (a fuzz_part finding in a part.json)
+TEST(JsonReader, ANumberOutOfRangeIsBadInput) {
+  try {
+    parse_json("{\"chunks\": 6666666666666666666666666666666666666666666666666666666602086778e517}", "part.json");
+    FAIL() << "parsed";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("part.json: not readable JSON"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("number overflow"), std::string::npos) << e.what();
+  }
+}
+
 TEST(TextCsv, QuotedCellsRoundTripThroughCsvField) {
   const std::vector<std::string> cells = {"plain", "a,b", "say \"hi\"", "two\nlines", ""};
   std::string line;
