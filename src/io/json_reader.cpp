@@ -91,6 +91,8 @@ double Json::number() const {
 long Json::integer() const {
   const double v = number();
   if (v != std::floor(v)) throw InputError(fmt::format("{}: expected an integer, found {}", where_, v));
+  // (a long holds every integer below 2^63 in magnitude; a cast of anything larger is undefined)
+  if (!(std::abs(v) < 9.2e18)) throw InputError(fmt::format("{}: expected an integer of at most 18 digits, found {}", where_, v));
   return static_cast<long>(v);
 }
 

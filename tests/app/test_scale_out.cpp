@@ -194,13 +194,15 @@ TEST_F(ScaleOut, MergeRefusesACutOrCorruptPart) {
 
 // fuzz_part's finding through the binary: exit 2 naming the file, not exit 1
 TEST_F(ScaleOut, AHostilePartJsonIsBadInput) {
-  const std::string part = dir.file("hostile");
-  fs::create_directories(part);
-  fs::copy_file(source_path("tests/data/fuzz/part_number_overflow.json"), part + "/part.json");
-  write_text(part + "/chunks.bin", "");
-  const testing::CommandResult r = merge({part}, dir.file("out"));
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find(part + "/part.json: not readable JSON"), std::string::npos) << r.err;
+  for (const char* input : {"part_number_overflow.json", "part_integer_beyond_long.json"}) {
+    const std::string part = dir.file(std::string("hostile-") + input);
+    fs::create_directories(part);
+    fs::copy_file(source_path(std::string("tests/data/fuzz/") + input), part + "/part.json");
+    write_text(part + "/chunks.bin", "");
+    const testing::CommandResult r = merge({part}, dir.file("out"));
+    EXPECT_EQ(r.exit_code, 2) << input << ": " << r.err;
+    EXPECT_NE(r.err.find(part + "/part.json"), std::string::npos) << input << ": " << r.err;
+  }
 }
 
 TEST_F(ScaleOut, ShardOptionsAreChecked) {

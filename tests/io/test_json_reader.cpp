@@ -61,6 +61,15 @@ TEST(JsonReader, ANumberOutOfRangeIsBadInput) {
   }
 }
 
+// an integer beyond a long's range is bad input, and never cast (undefined; a fuzz_part finding)
+TEST(JsonReader, AnIntegerBeyondALongIsBadInput) {
+  const Json j = parse_json("{\"shard\": 8.88889e+113, \"chunks\": -1e19, \"ok\": 9000000000000000000}", "part.json");
+  EXPECT_NE(message_of([&] { j["shard"].integer(); }).find("part.json: shard: expected an integer of at most 18 digits, found 8.88889e+113"),
+            std::string::npos);
+  EXPECT_THROW(j["chunks"].integer(), InputError);
+  EXPECT_EQ(j["ok"].integer(), 9000000000000000000L);
+}
+
 TEST(TextCsv, QuotedCellsRoundTripThroughCsvField) {
   const std::vector<std::string> cells = {"plain", "a,b", "say \"hi\"", "two\nlines", ""};
   std::string line;
