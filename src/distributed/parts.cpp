@@ -139,16 +139,23 @@ Part read_part(const std::string& folder) {
   p.folder = folder;
   p.study_name = j["study"].str();
   p.study_file = j["study_file"].str();
-  p.shard = {static_cast<int>(j["shard"].integer()), static_cast<int>(j["shards"].integer())};
+  const long shard = j["shard"].integer(), shards = j["shards"].integer();
+  if (shards < 1 || shards > kMaxShards || shard < 0 || shard >= shards)
+    throw InputError(Problem{{json.string(), 0, 0, "shard"}, fmt::format("shard {} of {} is none", shard, shards), "make the part again"});
+  p.shard = {static_cast<int>(shard), static_cast<int>(shards)};
   p.candidates = j["candidates"].integer();
-  p.trajectories = static_cast<std::size_t>(j["trajectories"].integer());
+  const long trajectories = j["trajectories"].integer(), bytes = j["chunks_bytes"].integer();
   p.chunk_size = j["chunk_size"].integer();
   p.chunks = j["chunks"].integer();
-  p.chunks_bytes = static_cast<unsigned long long>(j["chunks_bytes"].integer());
-  p.chunks_hash = std::stoull(j["chunks_hash"].str(), nullptr, 16);
+  const std::string& hash = j["chunks_hash"].str();
+  const std::from_chars_result parsed = std::from_chars(hash.data(), hash.data() + hash.size(), p.chunks_hash, 16);
+  if (parsed.ec != std::errc() || parsed.ptr != hash.data() + hash.size() || hash.empty())
+    throw InputError(Problem{{json.string(), 0, 0, "chunks_hash"}, fmt::format("'{}' is not a hash of 16 hex digits", hash), "make the part again"});
   for (const auto& [label, value] : j["inputs"].members()) p.inputs.emplace_back(label, value.str());
-  if (p.shard.count < 1 || p.shard.index < 0 || p.shard.index >= p.shard.count || p.candidates < 0 || p.chunk_size < 1)
-    throw InputError(Problem{{json.string(), 0, 0, "shard"}, "holds a shard, candidate count or chunk size out of range", "make the part again"});
+  if (p.candidates < 0 || p.chunk_size < 1 || trajectories < 1 || p.chunks < 0 || bytes < 0)
+    throw InputError(Problem{{json.string(), 0, 0, ""}, "holds a count of candidates, trajectories or chunks, or a size, out of range", "make the part again"});
+  p.trajectories = static_cast<std::size_t>(trajectories);
+  p.chunks_bytes = static_cast<unsigned long long>(bytes);
   std::error_code ec;
   const auto size = fs::file_size(fs::path(folder) / kChunksFile, ec);
   if (ec || size != p.chunks_bytes)

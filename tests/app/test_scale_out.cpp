@@ -194,7 +194,7 @@ TEST_F(ScaleOut, MergeRefusesACutOrCorruptPart) {
 
 // fuzz_part's finding through the binary: exit 2 naming the file, not exit 1
 TEST_F(ScaleOut, AHostilePartJsonIsBadInput) {
-  for (const char* input : {"part_number_overflow.json", "part_integer_beyond_long.json"}) {
+  for (const char* input : {"part_number_overflow.json", "part_integer_beyond_long.json", "part_bad_hash.json"}) {
     const std::string part = dir.file(std::string("hostile-") + input);
     fs::create_directories(part);
     fs::copy_file(source_path(std::string("tests/data/fuzz/") + input), part + "/part.json");
