@@ -246,7 +246,10 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   bool merge_no_report = false;
   merge_cmd->add_flag("--no-report", merge_no_report, "Write the results only, no index.html");
   merge_cmd->add_flag("--timestamped", merge.run.timestamped, "Write to <out>/<UTC timestamp>/ and point <out>/latest at it (nightly runs)");
-  merge_cmd->add_option("--fail-on-change", merge.run.fail_on_change, "As for run")->check(kNonNegative)->type_name("PCT");
+  merge_cmd->add_option("--fail-on-change", merge.run.fail_on_change,
+                        "Exit code 5 when, since the previous run, a best location moved or ff_best or a valid count changed by more than PCT %")
+      ->check(kNonNegative)
+      ->type_name("PCT");
   merge_cmd->add_option("--keep", merge.run.keep, "With --timestamped: keep only the newest N runs (default: all)")->check(kNonNegative)->type_name("N");
   add_report_flags(merge_cmd, merge.run.report_flags, "Report: ");
 
