@@ -115,6 +115,9 @@ int run_validate(const ValidateRequest& request, std::ostream& out, Diagnostics&
     out << fmt::format("estimate: about {} for the search on {} (measured on {} candidates spread over the grid; the report adds a "
                        "few seconds)\n",
                        format_duration(estimate), count_of(threads, "thread"), evaluated);
+    if (estimate > 1800)
+      out << "  that is long for one machine: `mpirun -np N wearplace run` shares it among N processes, or `run --shard i/N` and\n"
+             "  `wearplace merge` split it over a scheduler's jobs (docs/scale-out.md)\n";
   }
   out << fmt::format("{} per candidate over all paths; {}\n", count_of(samples, "kinematic sample"),
                      count_of(static_cast<long>(diagnostics.warning_count()), "warning"));

@@ -18,6 +18,9 @@ Folder load_folder(const std::string& dir) {
   f.dir = dir;
   if (!fs::is_directory(dir))
     throw InputError(fmt::format("'{}' is not a folder", dir), "give the output folder of `wearplace run` (it holds results.json)");
+  if (!fs::exists(fs::path(dir) / "results.json") && fs::exists(fs::path(dir) / "part.json"))
+    throw InputError(fmt::format("'{}' is one shard's part folder (`run --shard`), not a run's output", dir),
+                     "put every part together first: `wearplace merge PART... --out DIR`, then report DIR");
   f.results = io::read_json_file((fs::path(dir) / "results.json").string());
   if (f.results["schema_version"].integer() != 1)
     throw InputError(fmt::format("{}: schema_version {} is not 1", f.results.where(), f.results["schema_version"].integer()),

@@ -111,6 +111,9 @@ TEST_F(ScaleOut, ShardsMergedGiveTheSingleRunsBytes) {
     EXPECT_NE(part.find("\"format\": \"wearplace part\""), std::string::npos) << part;
     EXPECT_NE(part.find("\"path of slow\""), std::string::npos) << part;
     EXPECT_FALSE(fs::exists(parts.front() + "/results.json"));
+    const testing::CommandResult report = run("report " + parts.front());
+    EXPECT_EQ(report.exit_code, 2) << report.err;
+    EXPECT_NE(report.err.find("is one shard's part folder"), std::string::npos) << report.err;
     const std::string out = dir.file(fmt::format("merged{}", n));
     const testing::CommandResult r = merge(parts, out);
     ASSERT_EQ(r.exit_code, 0) << r.err;
