@@ -134,30 +134,10 @@ int run_worker(const StudySpec& study, const RunRequest& request, const distribu
   options.stop = &InterruptGuard::stop_flag();
   std::unique_ptr<PreparedProblem> problem = prepare_problem(study, options.stop);
   check_search_size(*problem, request.force);
-  const std::unique_ptr<distributed::ClusterExchange> exchange = cluster.exchange(nullptr, {}, options.stop);
+  const std::unique_ptr<ChunkExchange> exchange = cluster.exchange(nullptr, {}, options.stop);
   StageTimes times;
   search_chunks(*problem, *exchange, options, times);
-  exchange->finish();
   return 0;
-}
-
-// rank 0 of several: the search shared with the other ranks, the results of all of them here
-SearchResults search_on_cluster(const StudySpec& study, const SearchOptions& options, bool force, const distributed::Cluster& cluster) {
-  const auto t0 = std::chrono::steady_clock::now();
-  std::unique_ptr<PreparedProblem> problem = prepare_problem(study, options.stop);
-  check_search_size(*problem, force);
-  const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const auto t1 = std::chrono::steady_clock::now();
-  auto candidates = std::make_unique<CandidateResults>(static_cast<long>(problem->candidate_count()), problem->trajectories.size(), kSearchChunk,
-                                                       options.spool_dir);
-  const std::unique_ptr<distributed::ClusterExchange> exchange = cluster.exchange(candidates.get(), options.progress, options.stop);
-  StageTimes times;
-  const int threads = search_chunks(*problem, *exchange, options, times);
-  exchange->finish();
-  times.search = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-  SearchResults r = summarise_search(std::move(problem), std::move(candidates), options, times, threads);
-  r.times.setup = setup;
-  return r;
 }
 
 // --shard i/N: the shard's chunks searched, written to a part folder for `merge`
@@ -166,18 +146,18 @@ int write_part(const RunRequest& request, distributed::Shard shard, const StudyS
   std::unique_ptr<PreparedProblem> problem = prepare_problem(study, options.stop);
   check_search_size(*problem, request.force);
   diagnostics.append(problem->diagnostics);
-  CandidateResults candidates(static_cast<long>(problem->candidate_count()), problem->trajectories.size(), kSearchChunk, options.spool_dir);
-  LocalExchange exchange(candidates, options.progress, shard.index, shard.count);
-  StageTimes times;
-  const int threads = search_chunks(*problem, exchange, options, times);
+  const CandidateSearch search = search_candidates(*problem, options, [&](CandidateResults& results) {
+    return std::make_unique<LocalExchange>(results, options.progress, shard.index, shard.count);
+  });
+  const CandidateResults& candidates = *search.results;
   distributed::PartWriter writer(candidates, shard);
   folder.write_with(distributed::kChunksFile, [&](std::ostream& o) { writer.write_chunks(o); });
   const std::string study_file = request.embedded ? "embedded" : std::filesystem::absolute(request.study).lexically_normal().string();
   folder.write(distributed::kPartFile, writer.part_json(study.name, study_file, distributed::inputs_of(*problem, program_version())));
   if (InterruptGuard::stop_flag().load()) throw InterruptedError();
   folder.commit();
-  out << fmt::format("study '{}': part {}/{}, {} of {}, {:.1f} s on {}\n", study.name, shard.index, shard.count, count_of(exchange.candidates(), "candidate"),
-                     problem->candidate_count(), start.seconds(), count_of(threads, "thread"));
+  out << fmt::format("study '{}': part {}/{}, {} of {}, {:.1f} s on {}\n", study.name, shard.index, shard.count, count_of(candidates.candidates_added(), "candidate"),
+                     problem->candidate_count(), start.seconds(), count_of(search.threads, "thread"));
   out << fmt::format("part: {} (put every part together with `wearplace merge PART... --out DIR`)\n", folder.target());
   return 0;
 }
@@ -209,8 +189,11 @@ int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, D
   for (const std::string& note : folder.notes()) diagnostics.note({}, note);
   SearchSession session(request, err, folder.staging());
   if (!request.shard.empty()) return write_part(request, shard, study, folder, session.options, start, out, diagnostics);
-  SearchResults results = cluster.distributed() ? search_on_cluster(study, session.options, request.force, cluster)
-                                                : run_search(study, session.options, request.force);
+  // under mpirun, the ranks share the chunks; rank 0 takes every rank's results
+  MakeExchange shared;
+  if (cluster.distributed())
+    shared = [&](CandidateResults& results) { return cluster.exchange(&results, session.options.progress, session.options.stop); };
+  SearchResults results = run_search(study, session.options, request.force, shared);
   session.finish();  // the bar's line ends before anything else is printed (the session's destructor: on an error)
   RunRequest published = request;
   published.ranks = cluster.size();

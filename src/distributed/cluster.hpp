@@ -17,13 +17,6 @@ bool started_by_mpirun();
 // whether this build has MPI
 bool built_with_mpi();
 
-// A ChunkExchange among the ranks; after search_chunks, finish() ends this rank's part of the exchange:
-// rank 0 waits for every other rank's last results (then every chunk is in), the others send theirs.
-class ClusterExchange : public ChunkExchange {
- public:
-  virtual void finish() = 0;
-};
-
 class Cluster {
  public:
   // Initialises MPI when mpirun started this process (Error when this build has no MPI); else one
@@ -40,9 +33,10 @@ class Cluster {
   // Ends every rank at once with `code` (a failing rank must not leave the others waiting on it).
   [[noreturn]] void abort(int code) const;
 
-  // Rank 0's exchange takes every rank's results into `results` (its progress counts them all); the
-  // others' ask rank 0 for chunks and send it their results (`results` unused). `stop`: set to stop.
-  std::unique_ptr<ClusterExchange> exchange(CandidateResults* results, std::function<void(long done, long total)> progress,
+  // The ranks' ChunkExchange. Rank 0's takes every rank's results into `results` (its progress counts
+  // them all), and its finish() waits for the other ranks' last ones; the others' ask rank 0 for chunks
+  // and send it their results (`results` unused), their finish() the last ones. `stop`: set to stop.
+  std::unique_ptr<ChunkExchange> exchange(CandidateResults* results, std::function<void(long done, long total)> progress,
                                             const std::atomic<bool>* stop) const;
 
  private:

@@ -57,7 +57,7 @@ void send_bytes(const std::string& bytes, int tag) {
 }
 
 // A rank other than 0: asks rank 0 for chunks when its queue is empty, sending its results along.
-class WorkerExchange final : public ClusterExchange {
+class WorkerExchange final : public ChunkExchange {
  public:
   long take() override {
     std::lock_guard<std::mutex> lock(take_mutex_);
@@ -110,7 +110,7 @@ class WorkerExchange final : public ClusterExchange {
 
 // Rank 0: its own threads take chunks from the same dispenser the other ranks' requests draw on; a
 // service thread answers the requests and takes the results that come with them.
-class MasterExchange final : public ClusterExchange {
+class MasterExchange final : public ChunkExchange {
  public:
   MasterExchange(CandidateResults& results, std::function<void(long, long)> progress, int ranks, const std::atomic<bool>* stop)
       : results_(results),
@@ -142,11 +142,9 @@ class MasterExchange final : public ClusterExchange {
 
  private:
   void add(ChunkResult&& result) {
-    const long m = results_.chunk_end(result.chunk) - results_.chunk_begin(result.chunk);
-    results_.add(std::move(result));
-    std::lock_guard<std::mutex> lock(progress_mutex_);
-    given_ += m;
-    if (progress_) progress_(given_, results_.candidates());
+    results_.add(std::move(result), [this](long added) {
+      if (progress_) progress_(added, results_.candidates());
+    });
   }
 
   void add_all(const std::string& bytes, int rank) {
@@ -203,8 +201,6 @@ class MasterExchange final : public ClusterExchange {
   const std::atomic<bool>* stop_;
   std::atomic<long> next_{0};
   std::atomic<bool> quit_{false};
-  std::mutex progress_mutex_;
-  long given_ = 0;
   std::exception_ptr error_;
   std::thread service_;  // (last: started once the rest is made)
 };
@@ -240,7 +236,7 @@ void Cluster::abort(int code) const {
   std::_Exit(code);
 }
 
-std::unique_ptr<ClusterExchange> Cluster::exchange(CandidateResults* results, std::function<void(long, long)> progress,
+std::unique_ptr<ChunkExchange> Cluster::exchange(CandidateResults* results, std::function<void(long, long)> progress,
                                                    const std::atomic<bool>* stop) const {
   if (rank_ == 0) return std::make_unique<MasterExchange>(*results, std::move(progress), size_, stop);
   return std::make_unique<WorkerExchange>();

@@ -18,7 +18,7 @@ Cluster::~Cluster() = default;
 
 void Cluster::abort(int code) const { std::_Exit(code); }
 
-std::unique_ptr<ClusterExchange> Cluster::exchange(CandidateResults*, std::function<void(long, long)>, const std::atomic<bool>*) const {
+std::unique_ptr<ChunkExchange> Cluster::exchange(CandidateResults*, std::function<void(long, long)>, const std::atomic<bool>*) const {
   throw Error(ExitCode::kUnexpected, "a cluster exchange asked for in a build without MPI");
 }
 

@@ -108,9 +108,9 @@ CandidateResults::~CandidateResults() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-long CandidateResults::add(ChunkResult&& c) {
+void CandidateResults::add(ChunkResult&& c, const std::function<void(long)>& added) {
   if (c.chunk < 0 || c.chunk >= chunks()) throw Error(ExitCode::kUnexpected, fmt::format("chunk {} of {} given to the search's results", c.chunk, chunks()));
-  const long first = chunk_begin(c.chunk), m = chunk_end(c.chunk) - first;
+  const long first = chunk_begin(c.chunk), m = chunk_candidates(c.chunk);
   if (c.status.size() != static_cast<std::size_t>(m) * T_ || c.ff.size() != c.status.size() || c.task_ff.size() != static_cast<std::size_t>(m) ||
       c.rows.size() != T_ + 1)
     throw Error(ExitCode::kUnexpected, fmt::format("chunk {}'s results have the wrong size", c.chunk));
@@ -137,7 +137,7 @@ long CandidateResults::add(ChunkResult&& c) {
   std::copy(c.task_ff.begin(), c.task_ff.end(), task_ff_.begin() + first);
   ++added_;
   candidates_added_ += m;
-  return candidates_added_;
+  if (added) added(candidates_added_);
 }
 
 std::string CandidateResults::read_spool(long long offset, std::size_t size) const {

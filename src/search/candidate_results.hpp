@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <ostream>
@@ -48,11 +49,15 @@ class CandidateResults {
   long chunk_begin(long chunk) const { return chunk * size_; }
   long chunk_end(long chunk) const { return std::min(n_, (chunk + 1) * size_); }
 
-  // Takes a chunk's results (thread-safe); returns the candidates taken so far. A chunk given twice or
-  // out of range is an Error (a bug).
-  long add(ChunkResult&& chunk);
+  long chunk_candidates(long chunk) const { return chunk_end(chunk) - chunk_begin(chunk); }
+
+  // Takes a chunk's results (thread-safe), then calls `added` with the candidates taken so far, still
+  // under the lock (so that a progress line never goes back). A chunk given twice or out of range is an
+  // Error (a bug).
+  void add(ChunkResult&& chunk, const std::function<void(long candidates_added)>& added = {});
   bool has(long chunk) const { return spooled_[static_cast<std::size_t>(chunk)].offset >= 0; }
   long chunks_added() const { return added_; }
+  long candidates_added() const { return candidates_added_; }
 
   Rejection status(long c, std::size_t t) const { return static_cast<Rejection>(status_[index(c, t)] & ~ChunkResult::kScreened); }
   bool screened(long c, std::size_t t) const { return (status_[index(c, t)] & ChunkResult::kScreened) != 0; }

@@ -267,10 +267,7 @@ LocalExchange::LocalExchange(CandidateResults& results, std::function<void(long,
       order_(make_chunk_order(results.candidates(), results.chunk_size())),
       shard_(shard),
       shards_(std::max(1, shards)) {
-  for (long i = shard_; i < order_.chunks; i += shards_) {
-    const long k = order_.chunk(i);
-    candidates_ += results.chunk_end(k) - results.chunk_begin(k);
-  }
+  for (long i = shard_; i < order_.chunks; i += shards_) candidates_ += results.chunk_candidates(order_.chunk(i));
 }
 
 long LocalExchange::take() {
@@ -279,15 +276,19 @@ long LocalExchange::take() {
 }
 
 void LocalExchange::give(ChunkResult&& result) {
-  const long m = results_.chunk_end(result.chunk) - results_.chunk_begin(result.chunk);
-  results_.add(std::move(result));
-  std::lock_guard<std::mutex> lock(mutex_);
-  given_ += m;
-  if (progress_) progress_(given_, candidates_);
+  results_.add(std::move(result), [this](long added) {
+    if (progress_) progress_(added, candidates_);
+  });
 }
 
+namespace {
+int thread_count(const SearchOptions& options) {
+  return options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+}  // namespace
+
 int search_chunks(const PreparedProblem& p, ChunkExchange& exchange, const SearchOptions& options, StageTimes& times) {
-  const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = thread_count(options);
   tbb::global_control control(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   std::vector<std::unique_ptr<EvaluationScratch>> scratch(static_cast<std::size_t>(threads));
   tbb::task_group group;
@@ -302,6 +303,7 @@ int search_chunks(const PreparedProblem& p, ChunkExchange& exchange, const Searc
     });
   group.wait();
   if (options.stop && options.stop->load()) throw InterruptedError();
+  exchange.finish();
   for (const auto& s : scratch)
     if (s) {
       times.cpu += s->seconds;
@@ -310,25 +312,30 @@ int search_chunks(const PreparedProblem& p, ChunkExchange& exchange, const Searc
   return threads;
 }
 
-SearchResults run_search(const StudySpec& study, const SearchOptions& options, bool force) {
+SearchResults run_search(const StudySpec& study, const SearchOptions& options, bool force, const MakeExchange& make_exchange) {
   const auto t0 = std::chrono::steady_clock::now();
   std::unique_ptr<PreparedProblem> problem = prepare_problem(study, options.stop);
   check_search_size(*problem, force);
   const double setup = seconds_since(t0);
-  SearchResults r = run_search(std::move(problem), options);
+  SearchResults r = run_search(std::move(problem), options, make_exchange);
   r.times.setup = setup;
   return r;
 }
 
-SearchResults run_search(std::unique_ptr<PreparedProblem> problem, const SearchOptions& options) {
+CandidateSearch search_candidates(const PreparedProblem& p, const SearchOptions& options, const MakeExchange& make_exchange) {
   const auto t0 = std::chrono::steady_clock::now();
-  auto candidates = std::make_unique<CandidateResults>(static_cast<long>(problem->candidate_count()), problem->trajectories.size(), kSearchChunk,
-                                                       options.spool_dir);
-  LocalExchange exchange(*candidates, options.progress);
-  StageTimes times;
-  const int threads = search_chunks(*problem, exchange, options, times);
-  times.search = seconds_since(t0);
-  return summarise_search(std::move(problem), std::move(candidates), options, times, threads);
+  CandidateSearch s;
+  s.results = std::make_unique<CandidateResults>(static_cast<long>(p.candidate_count()), p.trajectories.size(), kSearchChunk, options.spool_dir);
+  const std::unique_ptr<ChunkExchange> exchange =
+      make_exchange ? make_exchange(*s.results) : std::make_unique<LocalExchange>(*s.results, options.progress);
+  s.threads = search_chunks(p, *exchange, options, s.times);
+  s.times.search = seconds_since(t0);
+  return s;
+}
+
+SearchResults run_search(std::unique_ptr<PreparedProblem> problem, const SearchOptions& options, const MakeExchange& make_exchange) {
+  CandidateSearch s = search_candidates(*problem, options, make_exchange);
+  return summarise_search(std::move(problem), std::move(s.results), options, s.times, s.threads);
 }
 
 SearchResults summarise_search(std::unique_ptr<PreparedProblem> problem, std::unique_ptr<CandidateResults> candidates, const SearchOptions& options,
@@ -338,7 +345,7 @@ SearchResults summarise_search(std::unique_ptr<PreparedProblem> problem, std::un
   r.candidates = std::move(candidates);
   r.details = std::make_shared<SearchResults::Details>();
   r.times = times;
-  r.threads = threads > 0 ? threads : options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  r.threads = threads > 0 ? threads : thread_count(options);
   const PreparedProblem& p = *r.problem;
   const CandidateResults& table = *r.candidates;
   const long n = static_cast<long>(p.candidate_count());

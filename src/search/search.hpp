@@ -8,7 +8,6 @@
 #include <functional>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -165,6 +164,9 @@ class ChunkExchange {
   virtual long take() = 0;
   // The results of a chunk this process took. Thread-safe.
   virtual void give(ChunkResult&& result) = 0;
+  // After this process's threads are done: what the exchange still owes (another process's results, or
+  // this one's to another). This process alone: nothing.
+  virtual void finish() {}
 };
 
 // The chunks in ChunkOrder, or a shard's share of them (every `shards`-th, from the `shard`-th: each
@@ -174,34 +176,44 @@ class LocalExchange final : public ChunkExchange {
   LocalExchange(CandidateResults& results, std::function<void(long done, long total)> progress, int shard = 0, int shards = 1);
   long take() override;
   void give(ChunkResult&& result) override;
-  long candidates() const { return candidates_; }  // this exchange's share
 
  private:
   CandidateResults& results_;
   std::function<void(long, long)> progress_;
   ChunkOrder order_;
-  long shard_, shards_, candidates_ = 0;
+  long shard_, shards_, candidates_ = 0;  // candidates_: this exchange's share
   std::atomic<long> next_{0};
-  long given_ = 0;
-  std::mutex mutex_;
 };
 
 // The results of one chunk: every candidate in full, its status, ff and rows kept.
 ChunkResult evaluate_chunk(const PreparedProblem& problem, long chunk, long chunk_size, EvaluationScratch& scratch);
 
-// Evaluates the chunks `exchange` hands out on options.threads threads until none is left; InterruptedError
-// on options.stop. Returns the threads used; their CPU seconds and layouts go into `times`.
+// Evaluates the chunks `exchange` hands out on options.threads threads until none is left, then finishes
+// the exchange; InterruptedError on options.stop. Returns the threads used; their CPU seconds and layouts
+// go into `times`.
 int search_chunks(const PreparedProblem& problem, ChunkExchange& exchange, const SearchOptions& options, StageTimes& times);
+
+// The exchange a search's chunks go through, made for its results: none given, this process's
+// LocalExchange of every chunk.
+using MakeExchange = std::function<std::unique_ptr<ChunkExchange>(CandidateResults& results)>;
+
+// Every chunk `make_exchange`'s exchange hands this process, into results (spooled in options.spool_dir).
+struct CandidateSearch {
+  std::unique_ptr<CandidateResults> results;
+  StageTimes times;  // search, cpu, layouts
+  int threads = 1;
+};
+CandidateSearch search_candidates(const PreparedProblem& problem, const SearchOptions& options, const MakeExchange& make_exchange = {});
 
 // The statistics and the refinement of a search whose every chunk is in `candidates`.
 SearchResults summarise_search(std::unique_ptr<PreparedProblem> problem, std::unique_ptr<CandidateResults> candidates,
                                const SearchOptions& options, const StageTimes& times = {}, int threads = 0);
 
-// Runs the search of a study. Refuses (InputError) more than study.search.max_candidates candidates
-// unless `force`.
-SearchResults run_search(const StudySpec& study, const SearchOptions& options, bool force = false);
+// Runs the search of a study (its chunks through `make_exchange`'s exchange: search_candidates), then
+// summarises it. Refuses (InputError) more than study.search.max_candidates candidates unless `force`.
+SearchResults run_search(const StudySpec& study, const SearchOptions& options, bool force = false, const MakeExchange& make_exchange = {});
 // The same on a problem prepared already (prepare_problem, check_search_size).
-SearchResults run_search(std::unique_ptr<PreparedProblem> problem, const SearchOptions& options);
+SearchResults run_search(std::unique_ptr<PreparedProblem> problem, const SearchOptions& options, const MakeExchange& make_exchange = {});
 
 // The refinement past the grid (search/refine.cpp) of every trajectory's and the task's best basins, into
 // their Statistics::refined; on results.threads threads, the same bytes at any count.
