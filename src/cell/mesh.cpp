@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cstring>
 #include <cctype>
+#include <csignal>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -84,6 +85,21 @@ std::string lower_extension(const std::string& file) {
   throw InputError(Problem{import.where, fmt::format("mesh '{}': {}", import.file, what), hint});
 }
 
+// where a PLY header ends as assimp's reader finds it: a line (lines end at CR, LF, NUL or FF) whose
+// first word, after blanks, is end_header; without one assimp reads past the end of the file forever
+std::size_t find_end_header(const std::string& head) {
+  const auto line_end = [](char c) { return c == '\r' || c == '\n' || c == '\0' || c == '\f'; };
+  const auto blank = [](char c) { return c == ' ' || c == '\t'; };
+  static const std::string token = "end_header";
+  for (std::size_t at = head.find(token); at != std::string::npos; at = head.find(token, at + 1)) {
+    std::size_t before = at;
+    while (before > 0 && blank(head[before - 1])) --before;
+    const std::size_t after = at + token.size();
+    if ((before == 0 || line_end(head[before - 1])) && (after == head.size() || line_end(head[after]) || blank(head[after]))) return at;
+  }
+  return std::string::npos;
+}
+
 // A PLY header's element counts against the bytes that follow it: assimp believes the counts (it
 // reserves and reads what they declare), so a header that promises more than the file holds is refused.
 // Each item takes at least 2 bytes per property in ASCII (a digit and a separator), its size in binary.
@@ -92,8 +108,8 @@ void check_ply_header(const MeshImport& import) {
   std::string head(64 * 1024, '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in.gcount()));
-  const std::size_t end = head.find("end_header");
-  if (end == std::string::npos) fail(import, "PLY without end_header in its first 64 KiB", "re-export the mesh");
+  const std::size_t end = find_end_header(head);
+  if (end == std::string::npos) fail(import, "PLY without an end_header line in its first 64 KiB", "re-export the mesh");
   const std::size_t body_start = head.find('\n', end);
   std::error_code ec;
   const std::uintmax_t size = std::filesystem::file_size(import.file, ec);
@@ -386,6 +402,9 @@ class ImporterProcess {
   }
 
   [[noreturn]] static void serve(int fd) {
+    // a crash kills the child at once: a sanitizer's or fuzzer's handler inherited from the parent would
+    // report it (and run a symbolizer, a second each, and write a fuzzer artifact), though it is the file's
+    for (const int s : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL}) std::signal(s, SIG_DFL);
     if (const int null = ::open("/dev/null", O_WRONLY); null >= 0) ::dup2(null, 2);
     if (fd != 3) {
       ::dup2(fd, 3);

@@ -91,6 +91,29 @@ TEST(HostileInputs, BrokenPlyFilesAreRefused) {
   expect_refused(bounded("cell " + dir.file("cell.yaml")), "need at least 1.2e+04 bytes, and the file has 100 bytes");
 }
 
+// end_header where assimp's reader does not see one (found by tests/fuzz: it then reads past the end of
+// the file until its CPU limit, 2 minutes); one it does see, after blanks and before CR LF, is taken
+TEST(HostileInputs, APlyHeaderWithoutAnEndIsRefusedAtOnce) {
+  TempDir dir("ply_end");
+  const std::string start = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                            "element face 1\nproperty list uchar int vertex_indices\n";
+  const std::string data = "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  write_text(dir.file("glued.ply"), start + "end_header6 2\n" + data);
+  write_text(dir.file("comment.ply"), start + "comment end_header\n" + data);
+  write_text(dir.file("missing.ply"), start + data);
+  for (const char* name : {"glued", "comment", "missing"}) {
+    SCOPED_TRACE(name);
+    write_text(dir.file("cell.yaml"), fmt::format("objects:\n  - {{name: x, mesh: {}.ply, units: m}}\n", name));
+    expect_refused(bounded("cell " + dir.file("cell.yaml")), "PLY without an end_header line in its first 64 KiB");
+  }
+  std::string crlf = start + "  end_header \n" + data;
+  for (std::size_t at = crlf.find('\n'); at != std::string::npos; at = crlf.find('\n', at + 2)) crlf.replace(at, 1, "\r\n");
+  write_text(dir.file("crlf.ply"), crlf);
+  write_text(dir.file("cell.yaml"), "objects:\n  - {name: x, mesh: crlf.ply, units: m}\n");
+  const testing::CommandResult r = bounded("cell " + dir.file("cell.yaml"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
 // a 3MF whose zip entry fails its checksum (tests/data/meshes/broken_zip.3mf, found by tests/fuzz from
 // box_mm.3mf): assimp asserts and aborts; its import runs in a child process, so the study is refused
 TEST(HostileInputs, AMeshThatCrashesTheImporterIsRefused) {
