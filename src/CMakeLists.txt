@@ -32,7 +32,7 @@ wearplace_module(path
 
 # assimp (mesh.cpp), OpenCASCADE (cad_import.cpp) and Embree (clearance.cpp) stay inside this module
 wearplace_module(cell
-  SOURCES cell/distance.cpp cell/mesh.cpp cell/cad_import.cpp cell/cell.cpp cell/collision_shapes.cpp cell/clearance.cpp cell/displacement_due_avx2.cpp
+  SOURCES cell/distance.cpp cell/mesh.cpp cell/file_checks.cpp cell/cad_import.cpp cell/cell.cpp cell/collision_shapes.cpp cell/clearance.cpp cell/displacement_due_avx2.cpp
   PUBLIC wearplace_core wearplace_io wearplace_robot wearplace_kinematics
   PRIVATE assimp::assimp embree TKXDESTEP TKXDEIGES TKXCAF TKLCAF TKMesh TKBRep TKTopAlgo TKernel TKMath)
 # OpenCASCADE's headers are third-party: no warnings of ours for them

@@ -26,6 +26,7 @@
 #include <unistd.h>
 
 #include "cell/cad_import.hpp"
+#include "cell/file_checks.hpp"
 #include "core/text.hpp"
 #include "io/read_file.hpp"
 
@@ -83,70 +84,6 @@ std::string lower_extension(const std::string& file) {
 
 [[noreturn]] void fail(const MeshImport& import, const std::string& what, const std::string& hint = {}) {
   throw InputError(Problem{import.where, fmt::format("mesh '{}': {}", import.file, what), hint});
-}
-
-// where a PLY header ends as assimp's reader finds it: a line (lines end at CR, LF, NUL or FF) whose
-// first word, after blanks, is end_header; without one assimp reads past the end of the file forever
-std::size_t find_end_header(const std::string& head) {
-  const auto line_end = [](char c) { return c == '\r' || c == '\n' || c == '\0' || c == '\f'; };
-  const auto blank = [](char c) { return c == ' ' || c == '\t'; };
-  static const std::string token = "end_header";
-  for (std::size_t at = head.find(token); at != std::string::npos; at = head.find(token, at + 1)) {
-    std::size_t before = at;
-    while (before > 0 && blank(head[before - 1])) --before;
-    const std::size_t after = at + token.size();
-    if ((before == 0 || line_end(head[before - 1])) && (after == head.size() || line_end(head[after]) || blank(head[after]))) return at;
-  }
-  return std::string::npos;
-}
-
-// A PLY header's element counts against the bytes that follow it: assimp believes the counts (it
-// reserves and reads what they declare), so a header that promises more than the file holds is refused.
-// Each item takes at least 2 bytes per property in ASCII (a digit and a separator), its size in binary.
-void check_ply_header(const MeshImport& import) {
-  std::ifstream in(import.file, std::ios::binary);
-  std::string head(64 * 1024, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<std::size_t>(in.gcount()));
-  const std::size_t end = find_end_header(head);
-  if (end == std::string::npos) fail(import, "PLY without an end_header line in its first 64 KiB", "re-export the mesh");
-  const std::size_t body_start = head.find('\n', end);
-  std::error_code ec;
-  const std::uintmax_t size = std::filesystem::file_size(import.file, ec);
-  const double body = body_start == std::string::npos || ec ? 0.0 : static_cast<double>(size - (body_start + 1));
-  const std::map<std::string, int> sizes = {{"char", 1},   {"uchar", 1}, {"int8", 1},    {"uint8", 1},   {"short", 2},   {"ushort", 2},
-                                            {"int16", 2},  {"uint16", 2}, {"int", 4},    {"uint", 4},    {"int32", 4},   {"uint32", 4},
-                                            {"float", 4},  {"float32", 4}, {"double", 8}, {"float64", 8}};
-  std::istringstream lines(head.substr(0, end));
-  std::string line;
-  bool ascii = true;
-  double needed = 0.0, count = 0.0, per_item = 0.0;
-  std::string element;
-  auto close_element = [&] { needed += count * per_item; };
-  while (std::getline(lines, line)) {
-    std::istringstream words(line);
-    std::string word;
-    words >> word;
-    if (word == "format") {
-      words >> word;
-      ascii = word == "ascii";
-    } else if (word == "element") {
-      close_element();
-      words >> element >> count;
-      if (!words || !(count >= 0) || !std::isfinite(count)) fail(import, fmt::format("PLY header line '{}': not an element count", line), "re-export the mesh");
-      per_item = 0.0;
-    } else if (word == "property") {
-      std::string type;
-      words >> type;
-      if (type == "list") words >> type;  // (a list's count type: at least the count is there)
-      const auto it = sizes.find(type);
-      per_item += ascii ? 2.0 : (it == sizes.end() ? 1.0 : it->second);
-    }
-  }
-  close_element();
-  if (needed > body)
-    fail(import, fmt::format("its PLY header declares elements that need at least {:.4g} bytes, and the file has {:.4g} bytes after the header", needed, body),
-         "re-export the mesh (the header's counts do not match its data)");
 }
 
 // the diffuse colour of a mesh's material, when it has one
@@ -619,7 +556,10 @@ TriangleMesh load_mesh(const MeshImport& import, MeshInfo& info, Diagnostics& di
     fail(import, fmt::format("{} files carry no unit", ext == "stl" ? "STL" : ext == "obj" ? "OBJ" : "PLY"),
          "add `units: mm` (or m, cm, in) or an explicit `scale`");
 
-  if (ext == "ply") check_ply_header(import);
+  const std::optional<FileProblem> problem = ext == "ply"                    ? ply_header_problem(import.file)
+                                            : ext == "step" || ext == "stp" ? step_entity_problem(import.file)
+                                                                            : std::nullopt;
+  if (problem) fail(import, problem->what, problem->hint);
   const bool cad = is_cad_format(ext);
   if (cad && (import.units || import.scale))
     fail(import, fmt::format("{} files carry their own unit", ext == "step" || ext == "stp" ? "STEP" : "IGES"), "leave `units` and `scale` out");

@@ -114,6 +114,17 @@ TEST(HostileInputs, APlyHeaderWithoutAnEndIsRefusedAtOnce) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
+// a STEP file whose DATA section begins twice (tests/data/fuzz/step_entity_defined_twice.step, found by
+// tests/fuzz): OpenCASCADE read it, but a second such file in one run looped until the CPU limit
+TEST(HostileInputs, AStepFileWithAnEntityDefinedTwiceIsRefusedAtOnce) {
+  TempDir dir("step_twice");
+  const std::string step = source_path("tests/data/fuzz/step_entity_defined_twice.step");
+  write_text(dir.file("cell.yaml"), fmt::format("objects:\n  - {{name: x, mesh: {0}}}\n  - {{name: y, mesh: {0}, xyz: [1, 0, 0]}}\n", step));
+  expect_refused(bounded("cell " + dir.file("cell.yaml")),
+                 "'objects[0].mesh': mesh '" + step + "': STEP entity #1 is defined twice, on lines 10 and 23 (12 names are defined more than once) "
+                 "(the file is corrupt, or two files joined into one: re-export it)");
+}
+
 // a 3MF whose zip entry fails its checksum (tests/data/meshes/broken_zip.3mf, found by tests/fuzz from
 // box_mm.3mf): assimp asserts and aborts; its import runs in a child process, so the study is refused
 TEST(HostileInputs, AMeshThatCrashesTheImporterIsRefused) {
