@@ -134,10 +134,10 @@ std::optional<FileProblem> step_entity_problem(const std::string& file) {
           } else if (c == '/') {
             at = At::kSlash;
           }
-          scoped = scoped || c == '&';
           recent.push_back(static_cast<char>(std::toupper(static_cast<unsigned char>(c))));
           if (recent.size() > 7) recent.erase(0, 1);
           ended = recent == "END-ISO";
+          scoped = scoped || recent.compare(1, std::string::npos, "&SCOPE") == 0;
           break;
         case At::kString:
           if (c == '\'') at = At::kStringQuote;
@@ -155,7 +155,6 @@ std::optional<FileProblem> step_entity_problem(const std::string& file) {
       }
     }
   }
-  if (scoped) return std::nullopt;  // (&SCOPE: names local to a scope may repeat outer ones)
   // the name whose second definition comes first in the file
   std::stable_sort(names.begin(), names.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   const std::pair<std::uint64_t, std::size_t>* first = nullptr;
@@ -171,7 +170,8 @@ std::optional<FileProblem> step_entity_problem(const std::string& file) {
   if (!first) return std::nullopt;
   return FileProblem{fmt::format("STEP entity #{} is defined twice, on lines {} and {}{}", first->first, first->second, second_line,
                                  repeated > 1 ? fmt::format(" ({} names are defined more than once)", repeated) : std::string()),
-                     "the file is corrupt, or two files joined into one: re-export it"};
+                     scoped ? "the file uses &SCOPE, whose local names OpenCASCADE's reader mishandles: export it without scopes"
+                            : "the file is corrupt, or two files joined into one: re-export it"};
 }
 
 }  // namespace wearplace

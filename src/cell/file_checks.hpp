@@ -17,7 +17,8 @@ struct FileProblem {
 std::optional<FileProblem> ply_header_problem(const std::string& file);
 
 // a STEP file's entity instance names (#N = ...): one defined twice sends OpenCASCADE 7.6's reader
-// into a second resolution pass that reads uninitialised memory (seen looping for ever)
+// into a second resolution pass that reads uninitialised memory (seen looping for ever). Names local
+// to an &SCOPE may repeat by the standard, but no CAD exporter writes scopes: those are refused too.
 std::optional<FileProblem> step_entity_problem(const std::string& file);
 
 }  // namespace wearplace

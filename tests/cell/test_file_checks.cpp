@@ -49,8 +49,11 @@ TEST(FileChecks, OnlyWhatTheLexerReadsAsADefinitionCounts) {
   EXPECT_FALSE(step_with(dir, "#1 = A();\n#1\n= B();\n"));                 // a line end before '=': a reference
   EXPECT_FALSE(step_with(dir, "#1 = A(#1, #1);\n"));                       // references
   EXPECT_FALSE(step_with(dir, "#1 = A();\nENDSEC;\nEND-ISO-10303-21;\n#1 = B();\n"));  // after the end
-  EXPECT_FALSE(step_with(dir, "#1 = &SCOPE #2 = A(); ENDSCOPE B();\n#2 = C();\n"));     // a scope's names are its own
   EXPECT_TRUE(step_with(dir, "#1 = A('s', 't');\n#1 = B();\n"));
+  EXPECT_TRUE(step_with(dir, "#1 = A('&');\n#1 = B(&);\n"));  // ('&' alone is no scope)
+  const std::optional<FileProblem> scoped = step_with(dir, "#1 = &scope #2 = A(); ENDSCOPE B();\n#2 = C();\n");
+  ASSERT_TRUE(scoped);
+  EXPECT_EQ(scoped->hint, "the file uses &SCOPE, whose local names OpenCASCADE's reader mishandles: export it without scopes");
 }
 
 }  // namespace
