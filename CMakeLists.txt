@@ -16,6 +16,8 @@ option(WEARPLACE_BUILD_TESTS "Build the unit and integration tests (needs script
 option(WEARPLACE_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(WEARPLACE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(WEARPLACE_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; ASan and UBSan on)" OFF)
+# the fuzz build's sanitizers: `undefined` alone runs the mesh target some times faster (tests/fuzz/README.md)
+set(WEARPLACE_FUZZ_SANITIZERS "address,undefined" CACHE STRING "Sanitizers of the WEARPLACE_FUZZ build: address,undefined or undefined")
 # warnings are errors in CI (the CI runner sets CI=true) and when asked for
 if(DEFINED ENV{CI} AND NOT "$ENV{CI}" STREQUAL "" AND NOT "$ENV{CI}" STREQUAL "false")
   set(_werror_default ON)

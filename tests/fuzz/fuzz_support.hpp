@@ -17,12 +17,19 @@
 
 namespace wearplace::fuzz {
 
+// (removed when the run ends; a crash leaves it, beside libFuzzer's artifact)
 inline const std::string& scratch_dir() {
   static const std::string dir = [] {
     std::filesystem::path d = std::filesystem::temp_directory_path() / ("wearplace-fuzz-" + std::to_string(::getpid()));
     std::filesystem::create_directories(d);
     return d.string();
   }();
+  // (registered after `dir` is made, so it runs before `dir` is destroyed)
+  static const bool removed_at_exit = std::atexit([] {
+    std::error_code ec;
+    std::filesystem::remove_all(scratch_dir(), ec);
+  }) == 0;
+  (void)removed_at_exit;
   return dir;
 }
 
