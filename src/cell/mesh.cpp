@@ -1,6 +1,7 @@
 #include "cell/mesh.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <cctype>
@@ -10,7 +11,9 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <new>
 #include <sstream>
+#include <stdexcept>
 #include <tuple>
 
 #include <assimp/Importer.hpp>
@@ -20,6 +23,7 @@
 #include <assimp/scene.h>
 #include <fmt/format.h>
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
@@ -27,6 +31,7 @@
 
 #include "cell/cad_import.hpp"
 #include "cell/file_checks.hpp"
+#include "core/fault.hpp"
 #include "core/text.hpp"
 #include "io/read_file.hpp"
 
@@ -40,6 +45,9 @@
 #endif
 #ifndef WEARPLACE_ADDRESS_SANITIZER
 #define WEARPLACE_ADDRESS_SANITIZER 0
+#endif
+#if WEARPLACE_ADDRESS_SANITIZER
+#include <sanitizer/common_interface_defs.h>
 #endif
 
 namespace wearplace {
@@ -89,7 +97,8 @@ std::string lower_extension(const std::string& file) {
 // the diffuse colour of a mesh's material, when it has one
 std::optional<std::array<float, 3>> material_colour(const aiScene* scene, const aiMesh* mesh) {
   if (mesh->mMaterialIndex >= scene->mNumMaterials) return std::nullopt;
-  const aiMaterial* material = scene->mMaterials[mesh->mMaterialIndex];
+  const aiMaterial* material = scene->mMaterials ? scene->mMaterials[mesh->mMaterialIndex] : nullptr;
+  if (!material) return std::nullopt;
   aiString name;
   // (assimp gives a file without materials, an STL say, a grey one of its own: not the file's colour)
   if (material->Get(AI_MATKEY_NAME, name) == AI_SUCCESS && std::string(name.C_Str()) == AI_DEFAULT_MATERIAL_NAME) return std::nullopt;
@@ -98,34 +107,48 @@ std::optional<std::array<float, 3>> material_colour(const aiScene* scene, const 
   return std::array<float, 3>{std::clamp(c.r, 0.0f, 1.0f), std::clamp(c.g, 0.0f, 1.0f), std::clamp(c.b, 0.0f, 1.0f)};
 }
 
-// every mesh of the node tree, its transforms applied; `colours` gets each triangle's material colour
-void flatten(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, TriangleMesh& out, std::vector<std::optional<std::array<float, 3>>>& colours,
-             std::size_t& skipped, std::size_t& bad) {
-  const aiMatrix4x4 X = parent * node->mTransformation;
-  for (unsigned m = 0; m < node->mNumMeshes; ++m) {
-    const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
-    const std::optional<std::array<float, 3>> colour = material_colour(scene, mesh);
-    const int offset = static_cast<int>(out.vertices.size());
-    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-      const aiVector3D p = X * mesh->mVertices[v];
-      out.vertices.emplace_back(p.x, p.y, p.z);
-    }
-    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-      const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices != 3) {
-        ++skipped;  // points and lines have no surface
-        continue;
+// every mesh of the node tree, its transforms applied; `colours` gets each triangle's material colour.
+// The tree is walked with a stack of its own (a file may nest nodes deeper than a thread's stack), and
+// a scene assimp left inconsistent is an error, not an index past an array.
+std::string flatten(const aiScene* scene, TriangleMesh& out, std::vector<std::optional<std::array<float, 3>>>& colours, std::size_t& skipped, std::size_t& bad) {
+  std::vector<std::pair<const aiNode*, aiMatrix4x4>> stack = {{scene->mRootNode, aiMatrix4x4()}};
+  std::size_t nodes = 0;
+  while (!stack.empty()) {
+    const auto [node, parent] = stack.back();
+    stack.pop_back();
+    if (++nodes > 10'000'000) return "its scene has more than 10 million nodes";
+    const aiMatrix4x4 X = parent * node->mTransformation;
+    for (unsigned m = 0; m < node->mNumMeshes; ++m) {
+      const unsigned index = node->mMeshes ? node->mMeshes[m] : scene->mNumMeshes;
+      const aiMesh* mesh = scene->mMeshes && index < scene->mNumMeshes ? scene->mMeshes[index] : nullptr;
+      if (!mesh || (mesh->mNumVertices > 0 && !mesh->mVertices) || (mesh->mNumFaces > 0 && !mesh->mFaces))
+        return fmt::format("its scene refers to mesh {} of {}, which assimp did not make", index, scene->mNumMeshes);
+      const std::optional<std::array<float, 3>> colour = material_colour(scene, mesh);
+      const int offset = static_cast<int>(out.vertices.size());
+      for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+        const aiVector3D p = X * mesh->mVertices[v];
+        out.vertices.emplace_back(p.x, p.y, p.z);
       }
-      if (face.mIndices[0] >= mesh->mNumVertices || face.mIndices[1] >= mesh->mNumVertices || face.mIndices[2] >= mesh->mNumVertices) {
-        ++bad;  // refers to a vertex the file does not have
-        continue;
+      for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+        const aiFace& face = mesh->mFaces[f];
+        if (face.mNumIndices != 3 || !face.mIndices) {
+          ++skipped;  // points and lines have no surface
+          continue;
+        }
+        if (face.mIndices[0] >= mesh->mNumVertices || face.mIndices[1] >= mesh->mNumVertices || face.mIndices[2] >= mesh->mNumVertices) {
+          ++bad;  // refers to a vertex the file does not have
+          continue;
+        }
+        out.triangles.push_back({offset + static_cast<int>(face.mIndices[0]), offset + static_cast<int>(face.mIndices[1]),
+                                 offset + static_cast<int>(face.mIndices[2])});
+        colours.push_back(colour);
       }
-      out.triangles.push_back({offset + static_cast<int>(face.mIndices[0]), offset + static_cast<int>(face.mIndices[1]),
-                               offset + static_cast<int>(face.mIndices[2])});
-      colours.push_back(colour);
     }
+    // (children pushed last first: the walk visits them in their order, as a recursion would)
+    for (unsigned c = node->mNumChildren; c > 0; --c)
+      if (node->mChildren && node->mChildren[c - 1]) stack.emplace_back(node->mChildren[c - 1], X);
   }
-  for (unsigned c = 0; c < node->mNumChildren; ++c) flatten(scene, node->mChildren[c], X, out, colours, skipped, bad);
+  return {};
 }
 
 // What the importer makes of a file: the triangles of every mesh of its scene (points and lines
@@ -169,21 +192,44 @@ Imported import_cad_file(const MeshImport& import) {
   return r;
 }
 
-Imported import_scene(const MeshImport& import) {
-  if (is_cad_format(lower_extension(import.file))) return import_cad_file(import);
+// Where an importer child is, kept where its parent can read it after the child's death: a crash in
+// the library is the file's (an InputError), one in wearplace's own code a bug.
+enum class Stage : std::uint32_t { kIdle, kLibrary, kOurs };
+class StageMark {
+ public:
+  explicit StageMark(std::atomic<Stage>* stage) : stage_(stage) {}
+  void set(Stage s) const {
+    if (stage_) stage_->store(s);
+  }
+
+ private:
+  std::atomic<Stage>* stage_;  // null: no child, nobody to tell
+};
+
+Imported import_scene(const MeshImport& import, const StageMark& mark) {
+  if (is_cad_format(lower_extension(import.file))) {
+    mark.set(Stage::kLibrary);  // (OpenCASCADE's calls and ours interleave: all of it is the library's)
+    Imported r = import_cad_file(import);
+    mark.set(Stage::kOurs);
+    return r;
+  }
   Imported r;
   Assimp::Importer importer;
   // the up axis of a DAE file is applied by assimp (to y up) unless the study gives its own
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, import.up_axis.has_value());
   // no JoinIdenticalVertices: it dominates the load time (DESIGN.md, traps), and collision needs no shared vertices
+  mark.set(Stage::kLibrary);
   const aiScene* scene = importer.ReadFile(import.file, aiProcess_Triangulate);
+  mark.set(Stage::kOurs);
   if (!scene || !scene->mRootNode) {
     r.error = importer.GetErrorString();
     if (r.error.empty()) r.error = "no scene";
     return r;
   }
   std::vector<std::optional<std::array<float, 3>>> colours;
-  flatten(scene, scene->mRootNode, aiMatrix4x4(), r.mesh, colours, r.skipped, r.bad);
+  if (fault_injected("importer-crash-in-our-code")) std::raise(SIGSEGV);
+  r.error = flatten(scene, r.mesh, colours, r.skipped, r.bad);
+  if (!r.error.empty()) return r;
   // the colour most of the triangles have (a part has one colour in the renders)
   std::map<std::array<float, 3>, std::size_t> count;
   for (const auto& c : colours)
@@ -263,7 +309,8 @@ class ImporterProcess {
   }
   Imported import(const MeshImport& import) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (pid_ < 0 && !start()) return import_scene(import);  // (no fork: in this process)
+    if (pid_ < 0 && !start()) return import_scene(import, StageMark(nullptr));  // (no fork: in this process)
+    stage_->store(Stage::kIdle);
     Request head;
     head.up_axis_given = import.up_axis.has_value();
     head.tessellation = import.tessellation;
@@ -276,6 +323,10 @@ class ImporterProcess {
     std::string answer;
     if (!send_message(fd_, request) || !receive_message(fd_, answer, std::uint64_t(1) << 40)) {
       const int status = reap();
+      const int signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+      if (stage_->load() == Stage::kOurs && (signal == SIGSEGV || signal == SIGBUS || signal == SIGILL || signal == SIGFPE || signal == SIGABRT))
+        throw std::logic_error(fmt::format("the importer process crashed in wearplace's own code on mesh '{}' ({}), after {} had read it",
+                                           import.file, strsignal(signal), importer_name(import)));
       if (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU)
         fail(import, fmt::format("the importer ({}) took more than {:.0f} s of CPU time on it", importer_name(import), head.cpu_seconds),
              "the file may be malformed, or far larger than a cell part needs: repair, re-export or simplify it");
@@ -317,7 +368,11 @@ class ImporterProcess {
     double cpu_seconds = 0.0, memory_bytes = 0.0, tessellation = 0.0;
     bool up_axis_given = false;
   };
-  ImporterProcess() = default;
+  // (the stage lives in a page shared with every child forked later)
+  ImporterProcess() {
+    void* page = ::mmap(nullptr, sizeof(std::atomic<Stage>), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+    stage_ = page == MAP_FAILED ? &unshared_stage_ : new (page) std::atomic<Stage>(Stage::kIdle);
+  }
   ~ImporterProcess() {
     if (pid_ >= 0) reap();  // (closing the socket ends the child's requests: it exits)
   }
@@ -331,17 +386,20 @@ class ImporterProcess {
       ::close(fds[1]);
       return false;
     }
-    if (pid == 0) serve(fds[1]);
+    if (pid == 0) serve(fds[1], stage_);
     ::close(fds[1]);
     pid_ = pid;
     fd_ = fds[0];
     return true;
   }
 
-  [[noreturn]] static void serve(int fd) {
+  [[noreturn]] static void serve(int fd, std::atomic<Stage>* stage) {
     // a crash kills the child at once: a sanitizer's or fuzzer's handler inherited from the parent would
     // report it (and run a symbolizer, a second each, and write a fuzzer artifact), though it is the file's
     for (const int s : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL}) std::signal(s, SIG_DFL);
+#if WEARPLACE_ADDRESS_SANITIZER
+    __sanitizer_set_death_callback(nullptr);  // (libFuzzer's, which writes a crash artifact for the child's death)
+#endif
     if (const int null = ::open("/dev/null", O_WRONLY); null >= 0) ::dup2(null, 2);
     if (fd != 3) {
       ::dup2(fd, 3);
@@ -349,7 +407,9 @@ class ImporterProcess {
     }
     ::close_range(4, ~0U, 0);
     std::string request;
+    const StageMark mark(stage);
     while (receive_message(fd, request, 1 << 16) && request.size() >= sizeof(Request)) {
+      mark.set(Stage::kOurs);
       Request head;
       std::memcpy(&head, request.data(), sizeof head);
       MeshImport import;
@@ -359,7 +419,7 @@ class ImporterProcess {
       limit(head);
       Imported r;
       try {
-        r = import_scene(import);
+        r = import_scene(import, mark);
       } catch (const std::bad_alloc&) {
         r = Imported{};
         r.out_of_memory = true;
@@ -381,6 +441,7 @@ class ImporterProcess {
       put_vector(answer, r.parts);
       put_vector(answer, r.names);
       if (!send_message(fd, answer)) break;
+      mark.set(Stage::kIdle);
     }
     ::_exit(0);  // (no destructors, no exit handlers: the parent's state is not the child's to tear down)
   }
@@ -426,6 +487,8 @@ class ImporterProcess {
 
   std::mutex mutex_;
   ImportLimits limits_;
+  std::atomic<Stage> unshared_stage_{Stage::kIdle};
+  std::atomic<Stage>* stage_ = nullptr;
   pid_t pid_ = -1;
   int fd_ = -1;
 };
