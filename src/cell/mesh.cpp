@@ -1,7 +1,6 @@
 #include "cell/mesh.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <cctype>
@@ -11,9 +10,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
-#include <new>
 #include <sstream>
-#include <stdexcept>
 #include <tuple>
 
 #include <assimp/Importer.hpp>
@@ -23,7 +20,6 @@
 #include <assimp/scene.h>
 #include <fmt/format.h>
 #include <fcntl.h>
-#include <sys/mman.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
@@ -31,7 +27,6 @@
 
 #include "cell/cad_import.hpp"
 #include "cell/file_checks.hpp"
-#include "core/fault.hpp"
 #include "core/text.hpp"
 #include "io/read_file.hpp"
 
@@ -192,42 +187,20 @@ Imported import_cad_file(const MeshImport& import) {
   return r;
 }
 
-// Where an importer child is, kept where its parent can read it after the child's death: a crash in
-// the library is the file's (an InputError), one in wearplace's own code a bug.
-enum class Stage : std::uint32_t { kIdle, kLibrary, kOurs };
-class StageMark {
- public:
-  explicit StageMark(std::atomic<Stage>* stage) : stage_(stage) {}
-  void set(Stage s) const {
-    if (stage_) stage_->store(s);
-  }
-
- private:
-  std::atomic<Stage>* stage_;  // null: no child, nobody to tell
-};
-
-Imported import_scene(const MeshImport& import, const StageMark& mark) {
-  if (is_cad_format(lower_extension(import.file))) {
-    mark.set(Stage::kLibrary);  // (OpenCASCADE's calls and ours interleave: all of it is the library's)
-    Imported r = import_cad_file(import);
-    mark.set(Stage::kOurs);
-    return r;
-  }
+Imported import_scene(const MeshImport& import) {
+  if (is_cad_format(lower_extension(import.file))) return import_cad_file(import);
   Imported r;
   Assimp::Importer importer;
   // the up axis of a DAE file is applied by assimp (to y up) unless the study gives its own
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, import.up_axis.has_value());
   // no JoinIdenticalVertices: it dominates the load time (DESIGN.md, traps), and collision needs no shared vertices
-  mark.set(Stage::kLibrary);
   const aiScene* scene = importer.ReadFile(import.file, aiProcess_Triangulate);
-  mark.set(Stage::kOurs);
   if (!scene || !scene->mRootNode) {
     r.error = importer.GetErrorString();
     if (r.error.empty()) r.error = "no scene";
     return r;
   }
   std::vector<std::optional<std::array<float, 3>>> colours;
-  if (fault_injected("importer-crash-in-our-code")) std::raise(SIGSEGV);
   r.error = flatten(scene, r.mesh, colours, r.skipped, r.bad);
   if (!r.error.empty()) return r;
   // the colour most of the triangles have (a part has one colour in the renders)
@@ -299,6 +272,8 @@ bool receive_message(int fd, std::string& bytes, std::uint64_t most) {
 // assimp asserts (aborts the process) on some malformed files, such as a 3MF whose zip entry fails its
 // checksum: imports run in a child process, forked at the first import and serving every later one, and
 // the child's death is an InputError of the file it was reading, not ours; the next import forks anew.
+// (Even where the child dies in our own code: a library's heap corruption surfaces late, in the next
+// free, as fuzz_mesh found in assimp's scene destructor after a PLY.)
 // The child holds only its socket and stderr (sent to /dev/null: assimp's messages are not ours to
 // print), so that it keeps no lock or file of the parent's open.
 class ImporterProcess {
@@ -309,8 +284,7 @@ class ImporterProcess {
   }
   Imported import(const MeshImport& import) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (pid_ < 0 && !start()) return import_scene(import, StageMark(nullptr));  // (no fork: in this process)
-    stage_->store(Stage::kIdle);
+    if (pid_ < 0 && !start()) return import_scene(import);  // (no fork: in this process)
     Request head;
     head.up_axis_given = import.up_axis.has_value();
     head.tessellation = import.tessellation;
@@ -323,10 +297,6 @@ class ImporterProcess {
     std::string answer;
     if (!send_message(fd_, request) || !receive_message(fd_, answer, std::uint64_t(1) << 40)) {
       const int status = reap();
-      const int signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
-      if (stage_->load() == Stage::kOurs && (signal == SIGSEGV || signal == SIGBUS || signal == SIGILL || signal == SIGFPE || signal == SIGABRT))
-        throw std::logic_error(fmt::format("the importer process crashed in wearplace's own code on mesh '{}' ({}), after {} had read it",
-                                           import.file, strsignal(signal), importer_name(import)));
       if (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU)
         fail(import, fmt::format("the importer ({}) took more than {:.0f} s of CPU time on it", importer_name(import), head.cpu_seconds),
              "the file may be malformed, or far larger than a cell part needs: repair, re-export or simplify it");
@@ -368,11 +338,7 @@ class ImporterProcess {
     double cpu_seconds = 0.0, memory_bytes = 0.0, tessellation = 0.0;
     bool up_axis_given = false;
   };
-  // (the stage lives in a page shared with every child forked later)
-  ImporterProcess() {
-    void* page = ::mmap(nullptr, sizeof(std::atomic<Stage>), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
-    stage_ = page == MAP_FAILED ? &unshared_stage_ : new (page) std::atomic<Stage>(Stage::kIdle);
-  }
+  ImporterProcess() = default;
   ~ImporterProcess() {
     if (pid_ >= 0) reap();  // (closing the socket ends the child's requests: it exits)
   }
@@ -386,14 +352,14 @@ class ImporterProcess {
       ::close(fds[1]);
       return false;
     }
-    if (pid == 0) serve(fds[1], stage_);
+    if (pid == 0) serve(fds[1]);
     ::close(fds[1]);
     pid_ = pid;
     fd_ = fds[0];
     return true;
   }
 
-  [[noreturn]] static void serve(int fd, std::atomic<Stage>* stage) {
+  [[noreturn]] static void serve(int fd) {
     // a crash kills the child at once: a sanitizer's or fuzzer's handler inherited from the parent would
     // report it (and run a symbolizer, a second each, and write a fuzzer artifact), though it is the file's
     for (const int s : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL}) std::signal(s, SIG_DFL);
@@ -407,9 +373,7 @@ class ImporterProcess {
     }
     ::close_range(4, ~0U, 0);
     std::string request;
-    const StageMark mark(stage);
     while (receive_message(fd, request, 1 << 16) && request.size() >= sizeof(Request)) {
-      mark.set(Stage::kOurs);
       Request head;
       std::memcpy(&head, request.data(), sizeof head);
       MeshImport import;
@@ -419,7 +383,7 @@ class ImporterProcess {
       limit(head);
       Imported r;
       try {
-        r = import_scene(import, mark);
+        r = import_scene(import);
       } catch (const std::bad_alloc&) {
         r = Imported{};
         r.out_of_memory = true;
@@ -441,7 +405,6 @@ class ImporterProcess {
       put_vector(answer, r.parts);
       put_vector(answer, r.names);
       if (!send_message(fd, answer)) break;
-      mark.set(Stage::kIdle);
     }
     ::_exit(0);  // (no destructors, no exit handlers: the parent's state is not the child's to tear down)
   }
@@ -487,8 +450,6 @@ class ImporterProcess {
 
   std::mutex mutex_;
   ImportLimits limits_;
-  std::atomic<Stage> unshared_stage_{Stage::kIdle};
-  std::atomic<Stage>* stage_ = nullptr;
   pid_t pid_ = -1;
   int fd_ = -1;
 };

@@ -135,19 +135,13 @@ TEST(HostileInputs, AMeshThatCrashesTheImporterIsRefused) {
   EXPECT_EQ(r.err.find("ai_assert"), std::string::npos) << r.err;
 }
 
-// the importer child tells a crash in assimp (the file's error, above) from one in our own code after
-// it (WEARPLACE_FAULT, core/fault.hpp): that one is a bug, exit 1, and not blamed on the file
-TEST(HostileInputs, ACrashOfOurOwnInTheImporterIsABugNotTheFiles) {
-  TempDir dir("own_crash");
-  write_text(dir.file("cell.yaml"), fmt::format("objects:\n  - {{name: x, mesh: {}, units: mm}}\n", source_path("tests/data/meshes/box_mm.stl")));
-  const testing::CommandResult r = testing::run("cell " + dir.file("cell.yaml"), "WEARPLACE_FAULT=importer-crash-in-our-code timeout 30");
-  EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_NE(r.err.find("the importer process crashed in wearplace's own code on mesh '" + source_path("tests/data/meshes/box_mm.stl") +
-                       "' (Segmentation fault), after assimp had read it"),
-            std::string::npos)
-      << r.err;
-  EXPECT_NE(r.err.find("This is a bug in wearplace"), std::string::npos) << r.err;
-  EXPECT_EQ(testing::run("cell " + dir.file("cell.yaml"), "timeout 30").exit_code, 0);
+// a PLY on which assimp overruns a heap block (tests/data/fuzz/ply_corrupts_assimps_heap.ply, found by
+// tests/fuzz): glibc aborts the importer child when the scene is freed, and the cell is refused
+TEST(HostileInputs, AMeshThatCorruptsTheImportersHeapIsRefused) {
+  TempDir dir("heap");
+  const std::string ply = source_path("tests/data/fuzz/ply_corrupts_assimps_heap.ply");
+  write_text(dir.file("cell.yaml"), fmt::format("objects:\n  - {{name: x, mesh: {}, units: mm}}\n", ply));
+  expect_refused(bounded("cell " + dir.file("cell.yaml")), "'objects[0].mesh': mesh '" + ply + "': the importer (assimp) crashed on it (Aborted)");
 }
 
 // a DAE two bytes away from a good one (tests/data/meshes/count_bomb.dae, found by tests/fuzz) on which
