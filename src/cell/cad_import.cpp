@@ -1,6 +1,8 @@
 #include "cell/cad_import.hpp"
 
+#include <BRepBndLib.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
+#include <Bnd_Box.hxx>
 #include <BRep_Tool.hxx>
 #include <IGESCAFControl_Reader.hxx>
 #include <IGESData_GlobalSection.hxx>
@@ -29,6 +31,7 @@
 #include <XSControl_WorkSession.hxx>
 
 #include <cctype>
+#include <cmath>
 #include <fstream>
 
 #include <fmt/format.h>
@@ -131,6 +134,21 @@ class PartCollector {
   double deflection_, scale_;
 };
 
+// The diagonal of the box of the document's shapes (its lengths), 0 when the box is empty or
+// unbounded. `tight`: OpenCASCADE's optimal box (slower); else a quick box that may be larger (a
+// B-spline's control points), never smaller.
+double shapes_diagonal(const TDF_LabelSequence& roots, bool tight) {
+  Bnd_Box box;
+  for (int i = 1; i <= roots.Length(); ++i) {
+    const TopoDS_Shape shape = XCAFDoc_ShapeTool::GetShape(roots.Value(i));
+    if (shape.IsNull()) continue;
+    if (tight) BRepBndLib::AddOptimal(shape, box, false, false);
+    else BRepBndLib::Add(shape, box, false);
+  }
+  if (box.IsVoid() || box.IsOpen()) return 0.0;
+  return std::sqrt(box.SquareExtent());
+}
+
 // the length unit the file names (the reader converts every length to the document's)
 std::string file_unit(STEPCAFControl_Reader& reader) {
   TColStd_SequenceOfAsciiString lengths, angles, solid_angles;
@@ -212,7 +230,7 @@ std::string read_into(const std::string& file, const char* format, Handle(TDocSt
 
 bool is_cad_format(const std::string& ext) { return ext == "step" || ext == "stp" || ext == "iges" || ext == "igs"; }
 
-CadFile import_cad(const std::string& file, const std::string& ext, double deflection) {
+CadFile import_cad(const std::string& file, const std::string& ext, double deflection, double max_diagonal) {
   CadFile out;
   try {
     Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_Printer));  // (OCCT's messages are not ours to print)
@@ -244,9 +262,15 @@ CadFile import_cad(const std::string& file, const std::string& ext, double defle
       const Handle(XCAFDoc_ColorTool) colours = XCAFDoc_DocumentTool::ColorTool(doc->Main());
       TDF_LabelSequence roots;
       shapes->GetFreeShapes(roots);
-      PartCollector collector(shapes, colours, deflection / rescale, rescale);
-      for (int i = 1; i <= roots.Length(); ++i) collector.collect(roots.Value(i), TopLoc_Location(), {}, out);
-      if (out.parts.empty()) out.error = "it holds no surface OpenCASCADE could tessellate (no solid, shell or face)";
+      // a part far too large for a cell (a unit mistake) is not tessellated: at a cell's chordal
+      // tolerance that would take minutes and gigabytes before its size is seen
+      if (rescale * shapes_diagonal(roots, false) > max_diagonal) out.untessellated_diagonal = rescale * shapes_diagonal(roots, true);
+      if (out.untessellated_diagonal <= max_diagonal) {
+        out.untessellated_diagonal = 0.0;
+        PartCollector collector(shapes, colours, deflection / rescale, rescale);
+        for (int i = 1; i <= roots.Length(); ++i) collector.collect(roots.Value(i), TopLoc_Location(), {}, out);
+        if (out.parts.empty()) out.error = "it holds no surface OpenCASCADE could tessellate (no solid, shell or face)";
+      }
     }
     app->Close(doc);
     Message::DefaultMessenger()->RemovePrinter(kept);

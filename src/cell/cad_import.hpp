@@ -23,11 +23,13 @@ struct CadFile {
   std::string unit;                 // the file's length unit as it names it ("MM", "INCH", ...)
   std::string corrected_unit;       // when OpenCASCADE misread an IGES file's unit: what was corrected
   std::vector<CadPart> parts;       // one per solid (or free shell) of the assembly
+  double untessellated_diagonal = 0;  // > 0: the shapes' box diagonal (m), past `max_diagonal`: no parts
 };
 
 // `ext`: step, stp, iges or igs. `deflection`: the chordal tolerance (m): no point of a face is farther
-// than it from its triangles.
-CadFile import_cad(const std::string& file, const std::string& ext, double deflection);
+// than it from its triangles. Shapes whose box has a diagonal past `max_diagonal` (m) are not
+// tessellated (see CadFile::untessellated_diagonal).
+CadFile import_cad(const std::string& file, const std::string& ext, double deflection, double max_diagonal);
 
 // Whether the extension (lower case, no dot) is one import_cad reads.
 bool is_cad_format(const std::string& ext);

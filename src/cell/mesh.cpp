@@ -146,6 +146,9 @@ std::string flatten(const aiScene* scene, TriangleMesh& out, std::vector<std::op
   return {};
 }
 
+// the sizes of a cell object's box diagonal (m) past which a file's unit is taken for a mistake
+constexpr double kLargestObjectDiagonal = 100.0, kSmallestObjectDiagonal = 0.01;
+
 // What the importer makes of a file: the triangles of every mesh of its scene (points and lines
 // skipped, faces that refer to missing vertices counted), or why it could not read it.
 struct Imported {
@@ -158,6 +161,7 @@ struct Imported {
   std::string unit, unit_note;  // unit_note: an IGES unit OpenCASCADE misread, corrected
   float colour[3] = {0, 0, 0};  // assimp: the material colour of most of the triangles
   std::uint32_t has_colour = 0;
+  double untessellated_diagonal = 0;  // STEP and IGES: > 0, the box diagonal (m) of shapes too large to tessellate
   struct Part {
     std::uint64_t vertices = 0, triangles = 0;
     float colour[3] = {0, 0, 0};
@@ -169,8 +173,9 @@ struct Imported {
 
 Imported import_cad_file(const MeshImport& import) {
   Imported r;
-  CadFile cad = import_cad(import.file, lower_extension(import.file), import.tessellation);
+  CadFile cad = import_cad(import.file, lower_extension(import.file), import.tessellation, kLargestObjectDiagonal);
   r.error = cad.error;
+  r.untessellated_diagonal = cad.untessellated_diagonal;
   r.unit = cad.unit;
   r.unit_note = cad.corrected_unit;
   for (CadPart& part : cad.parts) {
@@ -308,11 +313,14 @@ class ImporterProcess {
     Imported r;
     std::uint64_t counts[3] = {0, 0, 0};
     std::vector<char> error, unit, unit_note;
-    const std::size_t head_size = sizeof counts + sizeof r.colour + sizeof r.has_colour;
+    const std::size_t head_size = sizeof counts + sizeof r.colour + sizeof r.has_colour + sizeof r.untessellated_diagonal;
     std::size_t at = head_size;
     const bool whole = answer.size() >= head_size && (std::memcpy(counts, answer.data(), sizeof counts), true) &&
                        (std::memcpy(r.colour, answer.data() + sizeof counts, sizeof r.colour), true) &&
                        (std::memcpy(&r.has_colour, answer.data() + sizeof counts + sizeof r.colour, sizeof r.has_colour), true) &&
+                       (std::memcpy(&r.untessellated_diagonal, answer.data() + sizeof counts + sizeof r.colour + sizeof r.has_colour,
+                                    sizeof r.untessellated_diagonal),
+                        true) &&
                        read_vector(answer, at, error) && read_vector(answer, at, r.mesh.vertices) &&
                        read_vector(answer, at, r.mesh.triangles) && read_vector(answer, at, unit) && read_vector(answer, at, unit_note) && read_vector(answer, at, r.parts) &&
                        read_vector(answer, at, r.names) && at == answer.size();
@@ -397,6 +405,7 @@ class ImporterProcess {
       answer.append(reinterpret_cast<const char*>(counts), sizeof counts);
       answer.append(reinterpret_cast<const char*>(r.colour), sizeof r.colour);
       answer.append(reinterpret_cast<const char*>(&r.has_colour), sizeof r.has_colour);
+      answer.append(reinterpret_cast<const char*>(&r.untessellated_diagonal), sizeof r.untessellated_diagonal);
       put_vector(answer, std::vector<char>(r.error.begin(), r.error.end()));
       put_vector(answer, r.mesh.vertices);
       put_vector(answer, r.mesh.triangles);
@@ -505,16 +514,18 @@ void set_import_limits(const ImportLimits& limits) { ImporterProcess::instance()
 
 namespace {
 
-// a bounding box that suggests a unit mistake is refused
-void check_size(const MeshImport& import, const TriangleMesh& mesh, const MeshInfo& info) {
-  const double diagonal = mesh.bounds().diagonal().norm();
-  if (diagonal > 100.0 || diagonal < 0.01) {
-    const bool big = diagonal > 100.0;
-    fail(import,
-         fmt::format("its bounding box diagonal is {:.4g} m after scaling ({}), {} for a cell object", diagonal,
-                     info.scale_source, big ? "too large" : "too small"),
-         big ? "is the file in millimetres? set `units: mm`" : "is the file in metres while `units` says mm? set `units: m`");
-  }
+// A bounding box that suggests a unit mistake is refused. `cad`: the file gives its own unit (STEP,
+// IGES), so the hint is about the file; `untessellated`: the shapes' box, measured before tessellation.
+void check_size(const MeshImport& import, double diagonal, const MeshInfo& info, bool cad, bool untessellated = false) {
+  if (diagonal <= kLargestObjectDiagonal && diagonal >= kSmallestObjectDiagonal) return;
+  const bool big = diagonal > kLargestObjectDiagonal;
+  const char* hint = cad   ? "were its lengths drawn in another unit than the one the file names? re-export it with the unit of its drawing"
+                     : big ? "is the file in millimetres? set `units: mm`"
+                           : "is the file in metres while `units` says mm? set `units: m`";
+  fail(import,
+       fmt::format("its bounding box diagonal is {:.4g} m after scaling ({}){}, {} for a cell object", diagonal, info.scale_source,
+                   untessellated ? ", measured on its shapes before tessellation" : "", big ? "too large" : "too small"),
+       hint);
 }
 
 // A STEP or IGES file's parts (metres already, z up as CAD is): each cleaned on its own, then one after
@@ -525,6 +536,7 @@ TriangleMesh finish_cad_mesh(const MeshImport& import, const Imported& imported,
   info.up_axis = UpAxis::kZ;
   info.tessellation = import.tessellation;
   if (!imported.unit_note.empty()) diagnostics.warn(import.where, fmt::format("'{}': {}", import.file, imported.unit_note));
+  if (imported.untessellated_diagonal > 0) check_size(import, imported.untessellated_diagonal, info, true, true);
   TriangleMesh mesh;
   std::size_t vertex = 0, triangle = 0, name = 0;
   for (const Imported::Part& head : imported.parts) {
@@ -551,7 +563,7 @@ TriangleMesh finish_cad_mesh(const MeshImport& import, const Imported& imported,
   if (info.degenerate > 0)
     diagnostics.note(import.where, fmt::format("'{}': {} degenerate (zero-area) triangle(s) of the tessellation dropped", import.file, info.degenerate));
   if (mesh.triangles.empty()) fail(import, "has only degenerate triangles", "re-export the part");
-  check_size(import, mesh, info);
+  check_size(import, mesh.bounds().diagonal().norm(), info, true);
   info.triangles = mesh.triangles.size();
   info.watertight = is_watertight(mesh);
   return mesh;
@@ -638,7 +650,7 @@ TriangleMesh load_mesh(const MeshImport& import, MeshInfo& info, Diagnostics& di
   if (info.degenerate > 0)
     diagnostics.warn(import.where, fmt::format("'{}': {} degenerate (zero-area) triangle(s) dropped", import.file, info.degenerate));
   if (mesh.triangles.empty()) fail(import, "has only degenerate triangles", "re-export the mesh");
-  check_size(import, mesh, info);
+  check_size(import, mesh.bounds().diagonal().norm(), info, false);
   info.triangles = mesh.triangles.size();
   info.watertight = is_watertight(mesh);
   if (imported.has_colour) {

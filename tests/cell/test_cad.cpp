@@ -171,6 +171,37 @@ TEST(Cad, AFinerTessellationHasMoreTrianglesWithinTheCoarsersBound) {
   EXPECT_LT((a.bounds().max() - b.bounds().max()).cwiseAbs().maxCoeff(), 0.005);
 }
 
+// The unit mistake a cell designer makes: an assembly drawn in millimetres whose file says metres. Its
+// shapes' box is measured before tessellation (at 0.5 mm, a 200 m assembly would be tessellated for
+// minutes), and the diagonal the refusal gives is 1000 times the one of the file read right.
+TEST(Cad, AnAssemblyFarTooLargeIsRefusedBeforeItIsTessellated) {
+  MeshInfo info;
+  Diagnostics d;
+  const double right = load("as1-oc-214.stp", info, d).bounds().diagonal().norm();
+  std::string text = read_text(source_path("tests/data/cad/as1-oc-214.stp"));
+  int units = 0;
+  for (std::size_t at = text.find("SI_UNIT(.MILLI.,.METRE.)"); at != std::string::npos; at = text.find("SI_UNIT(.MILLI.,.METRE.)"), ++units)
+    text.replace(at, 24, "SI_UNIT($,.METRE.)");
+  ASSERT_GT(units, 0);
+  ASSERT_EQ(text.find(".MILLI."), std::string::npos);  // (each of its 27 contexts)
+  TempDir dir("cad-huge");
+  write_text(dir.file("as1-in-metres.stp"), text);
+  MeshImport import;
+  import.file = dir.file("as1-in-metres.stp");
+  import.tessellation = 0.0005;
+  import.where.key = "cell.objects[0].mesh";
+  const std::string m = input_error_message([&] { load_mesh(import, info, d); });
+  EXPECT_NE(m.find("measured on its shapes before tessellation, too large for a cell object"), std::string::npos) << m;
+  EXPECT_NE(m.find("re-export it with the unit of its drawing"), std::string::npos) << m;
+  EXPECT_EQ(m.find("units: mm"), std::string::npos) << m;  // (a STEP file's unit is its own: `units` is refused)
+  const std::string marker = "diagonal is ";
+  ASSERT_NE(m.find(marker), std::string::npos) << m;
+  const double refused = std::stod(m.substr(m.find(marker) + marker.size()));
+  // the tessellation's vertices lie on the surfaces, so the two boxes agree to the chordal bound (0.5 mm
+  // of the right reading), and the message gives 4 digits
+  EXPECT_NEAR(refused / 1000.0, right, 5e-4 * right + 0.0005) << m;
+}
+
 TEST(Cad, BadFilesAndKeysAreClearErrors) {
   TempDir dir("cad-bad");
   MeshInfo info;
