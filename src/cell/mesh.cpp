@@ -514,17 +514,20 @@ void set_import_limits(const ImportLimits& limits) { ImporterProcess::instance()
 
 namespace {
 
-// A bounding box that suggests a unit mistake is refused. `cad`: the file gives its own unit (STEP,
-// IGES), so the hint is about the file; `untessellated`: the shapes' box, measured before tessellation.
-void check_size(const MeshImport& import, double diagonal, const MeshInfo& info, bool cad, bool untessellated = false) {
+// What a box diagonal was measured on: a mesh read by assimp (scaled by the study or its format), a STEP or IGES
+// file's tessellation or its shapes before tessellation (its unit the file's own)
+enum class Measured { kMesh, kCadMesh, kCadShapes };
+
+// a bounding box that suggests a unit mistake is refused
+void check_size(const MeshImport& import, double diagonal, const MeshInfo& info, Measured measured) {
   if (diagonal <= kLargestObjectDiagonal && diagonal >= kSmallestObjectDiagonal) return;
-  const bool big = diagonal > kLargestObjectDiagonal;
+  const bool big = diagonal > kLargestObjectDiagonal, cad = measured != Measured::kMesh;
   const char* hint = cad   ? "were its lengths drawn in another unit than the one the file names? re-export it with the unit of its drawing"
                      : big ? "is the file in millimetres? set `units: mm`"
                            : "is the file in metres while `units` says mm? set `units: m`";
   fail(import,
        fmt::format("its bounding box diagonal is {:.4g} m after scaling ({}){}, {} for a cell object", diagonal, info.scale_source,
-                   untessellated ? ", measured on its shapes before tessellation" : "", big ? "too large" : "too small"),
+                   measured == Measured::kCadShapes ? ", measured on its shapes before tessellation" : "", big ? "too large" : "too small"),
        hint);
 }
 
@@ -536,7 +539,7 @@ TriangleMesh finish_cad_mesh(const MeshImport& import, const Imported& imported,
   info.up_axis = UpAxis::kZ;
   info.tessellation = import.tessellation;
   if (!imported.unit_note.empty()) diagnostics.warn(import.where, fmt::format("'{}': {}", import.file, imported.unit_note));
-  if (imported.untessellated_diagonal > 0) check_size(import, imported.untessellated_diagonal, info, true, true);
+  if (imported.untessellated_diagonal > 0) check_size(import, imported.untessellated_diagonal, info, Measured::kCadShapes);
   TriangleMesh mesh;
   std::size_t vertex = 0, triangle = 0, name = 0;
   for (const Imported::Part& head : imported.parts) {
@@ -563,7 +566,7 @@ TriangleMesh finish_cad_mesh(const MeshImport& import, const Imported& imported,
   if (info.degenerate > 0)
     diagnostics.note(import.where, fmt::format("'{}': {} degenerate (zero-area) triangle(s) of the tessellation dropped", import.file, info.degenerate));
   if (mesh.triangles.empty()) fail(import, "has only degenerate triangles", "re-export the part");
-  check_size(import, mesh.bounds().diagonal().norm(), info, true);
+  check_size(import, mesh.bounds().diagonal().norm(), info, Measured::kCadMesh);
   info.triangles = mesh.triangles.size();
   info.watertight = is_watertight(mesh);
   return mesh;
@@ -650,7 +653,7 @@ TriangleMesh load_mesh(const MeshImport& import, MeshInfo& info, Diagnostics& di
   if (info.degenerate > 0)
     diagnostics.warn(import.where, fmt::format("'{}': {} degenerate (zero-area) triangle(s) dropped", import.file, info.degenerate));
   if (mesh.triangles.empty()) fail(import, "has only degenerate triangles", "re-export the mesh");
-  check_size(import, mesh.bounds().diagonal().norm(), info, false);
+  check_size(import, mesh.bounds().diagonal().norm(), info, Measured::kMesh);
   info.triangles = mesh.triangles.size();
   info.watertight = is_watertight(mesh);
   if (imported.has_colour) {
