@@ -264,9 +264,10 @@ CadFile import_cad(const std::string& file, const std::string& ext, double defle
       shapes->GetFreeShapes(roots);
       // a part far too large for a cell (a unit mistake) is not tessellated: at a cell's chordal
       // tolerance that would take minutes and gigabytes before its size is seen
-      if (rescale * shapes_diagonal(roots, false) > max_diagonal) out.untessellated_diagonal = rescale * shapes_diagonal(roots, true);
-      if (out.untessellated_diagonal <= max_diagonal) {
-        out.untessellated_diagonal = 0.0;
+      const double diagonal = rescale * shapes_diagonal(roots, false) > max_diagonal ? rescale * shapes_diagonal(roots, true) : 0.0;
+      if (diagonal > max_diagonal) {
+        out.untessellated_diagonal = diagonal;
+      } else {
         PartCollector collector(shapes, colours, deflection / rescale, rescale);
         for (int i = 1; i <= roots.Length(); ++i) collector.collect(roots.Value(i), TopLoc_Location(), {}, out);
         if (out.parts.empty()) out.error = "it holds no surface OpenCASCADE could tessellate (no solid, shell or face)";

@@ -311,25 +311,22 @@ class ImporterProcess {
       fail(import, fmt::format("the importer ({}) ended without an answer", importer_name(import)), "the file may be malformed: repair or re-export it");
     }
     Imported r;
-    std::uint64_t counts[3] = {0, 0, 0};
+    AnswerHead fixed;
     std::vector<char> error, unit, unit_note;
-    const std::size_t head_size = sizeof counts + sizeof r.colour + sizeof r.has_colour + sizeof r.untessellated_diagonal;
-    std::size_t at = head_size;
-    const bool whole = answer.size() >= head_size && (std::memcpy(counts, answer.data(), sizeof counts), true) &&
-                       (std::memcpy(r.colour, answer.data() + sizeof counts, sizeof r.colour), true) &&
-                       (std::memcpy(&r.has_colour, answer.data() + sizeof counts + sizeof r.colour, sizeof r.has_colour), true) &&
-                       (std::memcpy(&r.untessellated_diagonal, answer.data() + sizeof counts + sizeof r.colour + sizeof r.has_colour,
-                                    sizeof r.untessellated_diagonal),
-                        true) &&
+    std::size_t at = sizeof fixed;
+    const bool whole = answer.size() >= sizeof fixed && (std::memcpy(&fixed, answer.data(), sizeof fixed), true) &&
                        read_vector(answer, at, error) && read_vector(answer, at, r.mesh.vertices) &&
                        read_vector(answer, at, r.mesh.triangles) && read_vector(answer, at, unit) && read_vector(answer, at, unit_note) && read_vector(answer, at, r.parts) &&
                        read_vector(answer, at, r.names) && at == answer.size();
     r.unit.assign(unit.begin(), unit.end());
     r.unit_note.assign(unit_note.begin(), unit_note.end());
     if (!whole) fail(import, fmt::format("the importer ({}) answered in pieces", importer_name(import)), "the file may be malformed: repair or re-export it");
-    r.skipped = counts[0];
-    r.bad = counts[1];
-    if (counts[2] != 0)
+    r.skipped = fixed.skipped;
+    r.bad = fixed.bad;
+    std::memcpy(r.colour, fixed.colour, sizeof r.colour);
+    r.has_colour = fixed.has_colour;
+    r.untessellated_diagonal = fixed.untessellated_diagonal;
+    if (fixed.out_of_memory != 0)
       fail(import, fmt::format("the importer ({}) needed more than {:.3g} GB of memory for it", importer_name(import), head.memory_bytes / 1e9),
            "the file may be malformed (a count far beyond its contents), or far larger than a cell part needs: repair, re-export or simplify it");
     r.error.assign(error.begin(), error.end());
@@ -345,6 +342,13 @@ class ImporterProcess {
   struct Request {
     double cpu_seconds = 0.0, memory_bytes = 0.0, tessellation = 0.0;
     bool up_axis_given = false;
+  };
+  // an answer's fixed-size fields (Imported's), before its vectors (the child is a fork: one layout)
+  struct AnswerHead {
+    std::uint64_t skipped = 0, bad = 0, out_of_memory = 0;
+    float colour[3] = {0, 0, 0};
+    std::uint32_t has_colour = 0;
+    double untessellated_diagonal = 0;
   };
   ImporterProcess() = default;
   ~ImporterProcess() {
@@ -401,11 +405,14 @@ class ImporterProcess {
       if (r.error.find("bad_alloc") != std::string::npos) r.out_of_memory = true;  // (assimp catches it and says so)
       unlimit();
       std::string answer;
-      const std::uint64_t counts[3] = {r.skipped, r.bad, r.out_of_memory ? 1u : 0u};
-      answer.append(reinterpret_cast<const char*>(counts), sizeof counts);
-      answer.append(reinterpret_cast<const char*>(r.colour), sizeof r.colour);
-      answer.append(reinterpret_cast<const char*>(&r.has_colour), sizeof r.has_colour);
-      answer.append(reinterpret_cast<const char*>(&r.untessellated_diagonal), sizeof r.untessellated_diagonal);
+      AnswerHead fixed;
+      fixed.skipped = r.skipped;
+      fixed.bad = r.bad;
+      fixed.out_of_memory = r.out_of_memory ? 1 : 0;
+      std::memcpy(fixed.colour, r.colour, sizeof fixed.colour);
+      fixed.has_colour = r.has_colour;
+      fixed.untessellated_diagonal = r.untessellated_diagonal;
+      answer.append(reinterpret_cast<const char*>(&fixed), sizeof fixed);
       put_vector(answer, std::vector<char>(r.error.begin(), r.error.end()));
       put_vector(answer, r.mesh.vertices);
       put_vector(answer, r.mesh.triangles);
