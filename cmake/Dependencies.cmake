@@ -48,6 +48,13 @@ add_library(wearplace_urdfdom INTERFACE)
 target_link_libraries(wearplace_urdfdom INTERFACE urdfdom::urdfdom_model ${console_bridge_LIBRARIES})
 target_include_directories(wearplace_urdfdom SYSTEM INTERFACE ${urdfdom_INCLUDE_DIRS})
 
+# TinyXML (urdfdom's own XML parser, libtinyxml-dev): the SRDF reader's; no CMake config of its own
+find_path(TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
+find_library(TINYXML_LIBRARY tinyxml REQUIRED)
+add_library(wearplace_tinyxml INTERFACE)
+target_link_libraries(wearplace_tinyxml INTERFACE ${TINYXML_LIBRARY})
+target_include_directories(wearplace_tinyxml SYSTEM INTERFACE ${TINYXML_INCLUDE_DIR})
+
 if(WEARPLACE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   # KDL: test oracle only; no imported target (DESIGN.md, traps)

@@ -11,10 +11,10 @@ wearplace_module(io
 set(_ur3 ${PROJECT_SOURCE_DIR}/assets/robots/ur3/ur3.urdf)
 embed_text_file(${PROJECT_BINARY_DIR}/generated/builtin_ur3.cpp builtin_ur3_urdf ${_ur3})
 wearplace_module(robot
-  SOURCES robot/robot_model.cpp robot/urdf_loader.cpp robot/builtin_robots.cpp
+  SOURCES robot/robot_model.cpp robot/urdf_loader.cpp robot/srdf.cpp robot/builtin_robots.cpp
           ${PROJECT_BINARY_DIR}/generated/builtin_ur3.cpp
   PUBLIC wearplace_core
-  PRIVATE wearplace_io wearplace_urdfdom)
+  PRIVATE wearplace_io wearplace_urdfdom wearplace_tinyxml)
 
 wearplace_module(kinematics
   SOURCES kinematics/forward_kinematics.cpp kinematics/inverse_kinematics.cpp kinematics/joint_rates.cpp kinematics/path_kinematics.cpp kinematics/branch_tracker.cpp kinematics/wrist_ik.cpp
@@ -32,7 +32,7 @@ wearplace_module(path
 
 # assimp (mesh.cpp), OpenCASCADE (cad_import.cpp) and Embree (clearance.cpp) stay inside this module
 wearplace_module(cell
-  SOURCES cell/distance.cpp cell/mesh.cpp cell/file_checks.cpp cell/cad_import.cpp cell/cell.cpp cell/collision_shapes.cpp cell/clearance.cpp cell/displacement_due_avx2.cpp
+  SOURCES cell/distance.cpp cell/mesh.cpp cell/file_checks.cpp cell/cad_import.cpp cell/cell.cpp cell/capsule_fit.cpp cell/mesh_tree.cpp cell/collision_shapes.cpp cell/clearance.cpp cell/displacement_due_avx2.cpp
   PUBLIC wearplace_core wearplace_io wearplace_robot wearplace_kinematics
   PRIVATE assimp::assimp embree TKXDESTEP TKXDEIGES TKXCAF TKLCAF TKMesh TKBRep TKTopAlgo TKernel TKMath)
 # OpenCASCADE's headers are third-party: no warnings of ours for them

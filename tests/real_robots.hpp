@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "robot/urdf_loader.hpp"
 #include "test_support.hpp"
 
 namespace wearplace::testing {
@@ -47,6 +48,46 @@ inline std::string panda_robot(const std::string& more = "") {
   locked_joints: {{panda_finger_joint1: {{value_m: 0.02}}, panda_finger_joint2: {{value_m: 0.02}}}}
 {})",
                      real_robot("example-robot-data/robots/panda_description/urdf/panda.urdf"), real_robot(""), more);
+}
+
+// The arms of tests/data/robots (SOURCES.md) as description packages ship them: 13 arms of 7 makers, with
+// the tip and locked joints they need to load, and the SRDF of their MoveIt configuration where one is kept.
+struct RealArm {
+  std::string name;
+  std::string urdf;  // under tests/data/robots
+  std::string tip = "tool0";
+  std::vector<std::string> locked = {};  // joints locked at 0
+  std::string srdf = "";  // under tests/data/robots, or ""
+};
+
+inline std::vector<RealArm> real_arms() {
+  return {
+      {"UR3e", "ur_description/urdf/ur3e.urdf", "tool0", {}, "ur3e_moveit_config/config/ur3e.srdf"},
+      {"UR5", "example-robot-data/robots/ur_description/urdf/ur5_robot.urdf"},
+      {"Franka Panda", "example-robot-data/robots/panda_description/urdf/panda.urdf", "panda_hand_tcp",
+       {"panda_finger_joint1", "panda_finger_joint2"}},
+      {"KUKA LBR iiwa 14", "kuka_lbr_iiwa_support/urdf/lbr_iiwa_14_r820.urdf"},
+      {"KUKA KR 16-2", "kuka_kr16_support/urdf/kr16_2.urdf"},
+      {"KUKA KR 120 R2500 pro", "kuka_kr120_support/urdf/kr120r2500pro.urdf"},
+      {"ABB IRB 120", "abb_irb120_support/urdf/irb120.urdf"},
+      {"ABB IRB 2400", "abb_irb2400_support/urdf/irb2400.urdf"},
+      {"Fanuc LR Mate 200iD", "fanuc_lrmate200id_support/urdf/lrmate200id.urdf", "tool0", {},
+       "fanuc_lrmate200id_moveit_config/config/fanuc_lrmate200id.srdf"},
+      {"Fanuc M-20iA", "fanuc_m20ia_support/urdf/m20ia.urdf"},
+      {"Motoman MH5", "motoman_mh5_support/urdf/mh5.urdf", "link_t"},
+      {"Motoman SIA10D", "motoman_sia10d_support/urdf/sia10d.urdf", "link_t"},
+      {"Staubli TX90", "staubli_tx90_support/urdf/tx90.urdf"},
+  };
+}
+
+inline RobotLoadOptions real_arm_options(const RealArm& arm) {
+  RobotLoadOptions o;
+  o.tip = arm.tip;
+  o.package_paths = {real_robot("")};
+  o.use_ros_package_path = false;
+  for (const std::string& j : arm.locked) o.locked_joints[j] = {};
+  if (!arm.srdf.empty()) o.srdf = real_robot(arm.srdf);
+  return o;
 }
 
 }  // namespace wearplace::testing

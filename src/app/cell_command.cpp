@@ -48,16 +48,16 @@ bool run_cell(const CellRequest& request, std::ostream& out, Diagnostics& diagno
   RobotLoadOptions options;
   options.tip = request.tip;
   options.package_paths = request.package_paths;
+  options.srdf = request.srdf;
   const RobotModel model = load_robot(request.robot, options);
   RobotShapes shapes = make_robot_shapes(model, {}, model.tip_index, spec.collision, diagnostics);
   out << fmt::format("robot {}: {} capsules\n", model.name, shapes.capsules.size());
   for (const Capsule& c : shapes.capsules)
     out << fmt::format("  {:<20} radius {:.4f} m, axis length {:.4f} m\n", c.link, c.radius, (c.b - c.a).norm());
   if (spec.collision.self_collision) {
-    out << fmt::format("self-collision: {} capsule pairs checked; never checked ({}):", shapes.checked.size(),
-                       spec.collision.allowed_pairs ? "adjacent + allowed_self_collisions" : "adjacent + sampled");
-    for (const auto& [a, b] : shapes.allowed) out << fmt::format(" {}/{}", a, b);
-    out << '\n';
+    out << fmt::format("self-collision: {} capsule pairs checked; {} link pairs never checked:\n", shapes.checked.size(), shapes.unchecked.size());
+    for (const UncheckedPair& p : shapes.unchecked)
+      out << fmt::format("  {}/{}: {}{}\n", p.first, p.second, to_string(p.why), p.detail.empty() ? "" : " (" + p.detail + ")");
   } else {
     out << "self-collision: off\n";
   }

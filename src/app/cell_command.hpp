@@ -17,6 +17,7 @@ struct CellRequest {
   std::string robot = "ur3";            // URDF or built-in name
   std::string tip = "tool0";
   std::vector<std::string> package_paths;
+  std::string srdf;                     // MoveIt SRDF (optional)
   std::vector<double> q;                // joint angles (rad); empty: no pose check
   Vector3 base_xyz = Vector3::Zero();   // base origin in the cell frame (m)
   Vector3 base_rpy = Vector3::Zero();   // base orientation (rad)

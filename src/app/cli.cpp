@@ -202,6 +202,7 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   cell_cmd->add_option("--robot", cell.robot, "URDF file, or a built-in robot name")->capture_default_str()->type_name("URDF");
   cell_cmd->add_option("--tip", cell.tip, "Tip frame (a URDF link) ending the chain")->capture_default_str()->type_name("FRAME");
   cell_cmd->add_option("--package-path", cell.package_paths, "Directory searched for package:// mesh URIs (repeatable)")->type_name("DIR");
+  cell_cmd->add_option("--srdf", cell.srdf, "A MoveIt SRDF: its <disable_collisions> pairs are never checked")->type_name("SRDF");
   cell_cmd->add_option("--q", cell.q, "Joint angles to check, rad, comma separated")->delimiter(',')->type_name("Q1,...,QN");
   cell_cmd->add_option("--base", base_text, "Base origin in the cell frame, m (default 0,0,0)")->type_name("X,Y,Z");
   cell_cmd->add_option("--base-rpy-deg", base_rpy_text, "Base roll, pitch, yaw in the cell frame, degrees (default 0,0,0)")->type_name("R,P,Y");

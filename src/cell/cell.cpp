@@ -171,11 +171,10 @@ CellSpec read_cell(const io::YamlNode& node, const std::string& base_dir) {
     if (c.allowed_samples < 100 || c.allowed_samples > 10000000) n->fail("self_collision_samples must be between 100 and 10000000");
   }
   if (const auto pairs = node.find("allowed_self_collisions")) {
-    c.allowed_pairs.emplace();
     for (std::size_t i = 0; i < pairs->size(); ++i) {
       const io::YamlNode p = pairs->at(i);
       if (!p.is_sequence() || p.size() != 2) p.fail("each allowed pair is [link_a, link_b]");
-      c.allowed_pairs->emplace_back(p.at(std::size_t{0}).as_string(), p.at(std::size_t{1}).as_string());
+      c.allowed_pairs.emplace_back(p.at(std::size_t{0}).as_string(), p.at(std::size_t{1}).as_string());
       c.allowed_pairs_where.push_back(p.location());
     }
   }

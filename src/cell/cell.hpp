@@ -49,8 +49,8 @@ struct CollisionSettings {
   double horizon = 0.2;         // m, clearances beyond it read as "more than the horizon"
   bool self_collision = true;
   int allowed_samples = 20000;  // random joint poses for the allowed-collision list
-  // when given: the link pairs never checked for self-collision, replacing the sampled list
-  std::optional<std::vector<std::pair<std::string, std::string>>> allowed_pairs;
+  // link pairs never checked for self-collision, beside the adjacent, SRDF and sampled ones
+  std::vector<std::pair<std::string, std::string>> allowed_pairs;
   std::vector<SourceLocation> allowed_pairs_where;  // each pair's place in the cell file, for messages
   bool skip_by_displacement = true;  // along a trajectory (docs/cell-format.md, the bound)
 };

@@ -11,6 +11,7 @@
 
 #include "cell/displacement_due.hpp"
 #include "cell/distance.hpp"
+#include "cell/mesh_tree.hpp"
 #include "core/simd.hpp"
 #include "core/text.hpp"
 
@@ -25,6 +26,12 @@ constexpr double kFloatSlack = 1e-4;  // m
 const Vector3 kRayDirection = Vector3(0.5773502, 0.6172134, 0.5345225).normalized();
 // the displacement bounds of a trajectory's step are summed this many capsules and pairs at a time
 constexpr std::size_t kDueLanes = 4;
+// The narrow phase: a capsule closer than its margin is checked again on its body's mesh, against the
+// cell's triangles within the margin plus this of the capsule, so that its exact clearance is known up
+// to the margin plus this (beyond it, it reads as that).
+constexpr double kNarrowReach = 0.02;  // m
+// the clearance of two meshes that cross (their depth is not computed): below any margin, 0 included
+constexpr double kCrossing = -1e-9;  // m
 
 struct EmbreeScene {
   RTCScene scene = nullptr;
@@ -62,6 +69,7 @@ struct CollisionWorld::Impl {
   std::vector<double> item_margin;  // margin for a capsule, self_margin for a pair; 0 for the padding
   due::Items due_items;             // the two above, the padded count and the joints, for the due test
   std::vector<std::vector<char>> touching;  // [object][capsule]: a mount the capsule may touch
+  std::vector<MeshTree> trees;               // per body: its mesh where the capsules are only the broad phase
 
   // Per mount, the capsules that may touch it: those of touch_links where given; else, for a mount
   // that follows the base, those that touch it (closer than the margin) in every one of kMountSamples
@@ -114,8 +122,12 @@ struct CollisionWorld::Impl {
         const Capsule& cap = shapes.capsules[c];
         const Pose& X = data.X_RB[static_cast<std::size_t>(cap.body)];
         const Vector3 a = X * cap.a, b = X * cap.b;
-        for (const std::size_t o : sampled)
-          if (surface_distance(o, a, b, cap.radius + cell.collision.margin) - cap.radius < cell.collision.margin) ++count[o][c];
+        const MeshTree& tree = trees[static_cast<std::size_t>(cap.body)];
+        for (const std::size_t o : sampled) {
+          double d = surface_distance(o, a, b, cap.radius + cell.collision.margin) - cap.radius;
+          if (d < cell.collision.margin && !cap.tool && !tree.empty()) d = body_surface_distance(o, tree, X, cell.collision.margin);
+          if (d < cell.collision.margin) ++count[o][c];
+        }
       }
     }
     for (const std::size_t o : sampled)
@@ -134,6 +146,20 @@ struct CollisionWorld::Impl {
       best = std::min(best, segment_triangle_distance(a, b, t) - obj.inflate);
       if (best < enough) break;
     }
+    return best;
+  }
+  // the distance from a body's mesh (at X in the object's frame) to object o's surface, or `enough` as
+  // soon as it is known to be at least that (a plane: the lowest vertex's height, negative below it)
+  double body_surface_distance(std::size_t o, const MeshTree& tree, const Pose& X, double enough) const {
+    const CellObject& obj = cell.objects[o];
+    if (obj.spec.shape == ShapeKind::kSphere) return tree.distance(X, obj.center, enough + obj.spec.radius) - obj.spec.radius;
+    if (obj.spec.shape == ShapeKind::kPlane) {
+      double low = kInf;
+      for (const Vector3& v : tree.vertices()) low = std::min(low, obj.normal.dot(X * v - obj.center));
+      return low;
+    }
+    double best = enough;
+    for (const Triangle& t : triangles[o]) best = std::min(best, tree.distance(X, t, best + obj.inflate) - obj.inflate);
     return best;
   }
   std::vector<int> analytic;                         // spheres and planes
@@ -188,6 +214,8 @@ struct CollisionWorld::Impl {
     rtcCommitScene(base.scene);
 
     const int n = model.dof();
+    for (const TriangleMesh& body_mesh : shapes.body_meshes) trees.emplace_back(body_mesh);
+    trees.resize(model.bodies.size());
     touching = mount_touches();
     for (std::size_t ci = 0; ci < shapes.capsules.size(); ++ci) {
       const Capsule& c = shapes.capsules[ci];
@@ -202,7 +230,9 @@ struct CollisionWorld::Impl {
       applies.push_back(std::move(row));
       // a point of body i moves at most sum_j |dq_j| * (distance from axis j), bounded along the chain
       std::vector<double> r(static_cast<std::size_t>(n), 0.0);
-      const double own = std::max(c.a.norm(), c.b.norm());
+      // (a mesh checked in the narrow phase lies within the capsule: its points as far as the radius out)
+      const bool narrow = !c.tool && !trees[static_cast<std::size_t>(c.body)].empty();
+      const double own = std::max(c.a.norm(), c.b.norm()) + (narrow ? c.radius : 0.0);
       for (int j = 0; j < n && j + 1 <= c.body; ++j) {
         if (!model.joints[static_cast<std::size_t>(j)].is_revolute()) {
           r[static_cast<std::size_t>(j)] = 1.0;
@@ -309,6 +339,89 @@ struct CollisionWorld::Impl {
     return q.best_object >= 0 ? q.best : kInf;
   }
 
+  struct Gather {
+    const Impl* impl;
+    const EmbreeScene* scene;
+    int capsule;
+    Vector3 p0, p1;
+    double reach;  // axis distance below which a triangle is kept
+    std::vector<std::pair<int, unsigned>>* near;
+  };
+
+  static bool on_gather(RTCPointQueryFunctionArguments* args) {
+    Gather& g = *static_cast<Gather*>(args->userPtr);
+    if (args->geomID >= g.scene->object_of_geometry.size()) return false;
+    const int o = g.scene->object_of_geometry[args->geomID];
+    if (o < 0 || !g.impl->applies[static_cast<std::size_t>(g.capsule)][static_cast<std::size_t>(o)]) return false;
+    const double inflate = g.impl->cell.objects[static_cast<std::size_t>(o)].inflate;
+    const Triangle& t = g.impl->triangles[static_cast<std::size_t>(o)][args->primID];
+    if (segment_triangle_distance(g.p0, g.p1, t) - inflate < g.reach) g.near->push_back({o, args->primID});
+    return false;
+  }
+
+  // the triangles of `scene` that capsule c must keep clear of within `reach` of the segment [A, B]
+  void gather(const EmbreeScene& scene, int c, const Vector3& A, const Vector3& B, double within,
+              std::vector<std::pair<int, unsigned>>& near) const {
+    if (scene.object_of_geometry.empty()) return;
+    const double length = (B - A).norm();
+    const int pieces = std::max(1, std::min(16, static_cast<int>(std::ceil(length / std::max(2.0 * within, 0.04)))));
+    Gather g{this, &scene, c, A, B, within, &near};
+    RTCPointQueryContext context;
+    for (int i = 0; i < pieces; ++i) {
+      g.p0 = A + (B - A) * (static_cast<double>(i) / pieces);
+      g.p1 = A + (B - A) * (static_cast<double>(i + 1) / pieces);
+      const Vector3 centre = 0.5 * (g.p0 + g.p1);
+      RTCPointQuery pq;
+      pq.x = static_cast<float>(centre.x());
+      pq.y = static_cast<float>(centre.y());
+      pq.z = static_cast<float>(centre.z());
+      pq.time = 0.0f;
+      pq.radius = static_cast<float>(within + 0.5 * length / pieces + scene.inflate + kFloatSlack);
+      rtcInitPointQueryContext(&context);
+      rtcPointQuery(scene.scene, &pq, &context, &Impl::on_gather, &g);
+    }
+  }
+
+  // The narrow phase of capsule c against the cell: its body's mesh (at X_BBody in the base frame)
+  // against the triangles near the capsule and the analytic objects; exact up to margin + kNarrowReach,
+  // which it reads as beyond; -infinity when the mesh is inside a closed object.
+  double exact_clearance(int c, const Vector3& a_B, const Vector3& b_B, const Pose& X_CB, const Pose& X_BBody, int& object) const {
+    const Capsule& cap = shapes.capsules[static_cast<std::size_t>(c)];
+    const MeshTree& tree = trees[static_cast<std::size_t>(cap.body)];
+    const double margin = cell.collision.margin;
+    const double within = cap.radius + margin + kNarrowReach;
+    const Pose X_CBody = X_CB * X_BBody;
+    double best = margin + kNarrowReach;
+    object = -1;
+    std::vector<std::pair<int, unsigned>> near;
+    gather(fixed, c, X_CB * a_B, X_CB * b_B, within, near);
+    const std::size_t fixed_count = near.size();
+    gather(base, c, a_B, b_B, within, near);
+    for (std::size_t i = 0; i < near.size(); ++i) {
+      const auto [o, prim] = near[i];
+      const double inflate = cell.objects[static_cast<std::size_t>(o)].inflate;
+      const double d = tree.distance(i < fixed_count ? X_CBody : X_BBody, triangles[static_cast<std::size_t>(o)][prim], best + inflate) - inflate;
+      if (d < best) best = d, object = o;
+    }
+    for (int o : analytic) {
+      if (!applies[static_cast<std::size_t>(c)][static_cast<std::size_t>(o)]) continue;
+      const bool follows = cell.objects[static_cast<std::size_t>(o)].spec.follows_base;
+      const double d = body_surface_distance(static_cast<std::size_t>(o), tree, follows ? X_BBody : X_CBody, best);
+      if (d < best) best = d, object = o;
+    }
+    if (best == 0.0) return kCrossing;
+    if (best < margin) return best;
+    // clear of every surface: inside a closed solid only if all of it is
+    const Vector3 v = tree.vertices().front();
+    const int in_fixed = inside_object(fixed, false, c, X_CBody * v);
+    const int in = in_fixed >= 0 ? in_fixed : inside_object(base, true, c, X_BBody * v);
+    if (in >= 0) {
+      object = in;
+      return -kInf;
+    }
+    return best;
+  }
+
   // the closed objects of `scene` (that the capsule must avoid) containing the point p: ray parity
   int inside_object(const EmbreeScene& scene, bool base_frame, int capsule, const Vector3& p) const {
     bool candidate = false;
@@ -351,9 +464,10 @@ struct CollisionWorld::Impl {
     return -1;
   }
 
-  // clearance (surface to surface) of capsule c to the cell, given its ends in the base frame;
-  // -infinity when inside a closed object. `object`: the nearest object (or -1).
-  double capsule_clearance(int c, const Vector3& a_B, const Vector3& b_B, const Pose& X_CB, int& object) const {
+  // clearance (surface to surface) of capsule c to the cell, given its ends in the base frame and its
+  // body's pose there; -infinity when inside a closed object. Below the margin, a capsule on a body with
+  // a mesh gives way to the mesh's exact clearance (exact_clearance). `object`: the nearest object (or -1).
+  double capsule_clearance(int c, const Vector3& a_B, const Vector3& b_B, const Pose& X_CB, const Pose& X_BBody, int& object) const {
     const Capsule& cap = shapes.capsules[static_cast<std::size_t>(c)];
     const double limit = cell.collision.horizon + cap.radius;
     const Vector3 a_C = X_CB * a_B, b_C = X_CB * b_B;
@@ -381,7 +495,10 @@ struct CollisionWorld::Impl {
         object = o;
       }
     }
-    if (best - cap.radius < cell.collision.margin) return best - cap.radius;
+    if (best - cap.radius < cell.collision.margin) {
+      if (cap.tool || trees[static_cast<std::size_t>(cap.body)].empty()) return best - cap.radius;
+      return exact_clearance(c, a_B, b_B, X_CB, X_BBody, object);
+    }
     // not touching any surface: inside a closed solid only if its end is
     const int in_fixed = inside_object(fixed, false, c, a_C);
     const int in = in_fixed >= 0 ? in_fixed : inside_object(base, true, c, a_B);
@@ -416,11 +533,34 @@ struct CollisionWorld::Impl {
     for (std::size_t i = 0; i < shapes.capsules.size(); ++i) place_one(fk, i, data);
   }
 
-  double pair_clearance(std::size_t p, const ClearanceData& data) const {
+  // the clearance of checked pair p: its capsules', and below the self margin its bodies' meshes'
+  // (a tool capsule against the other body's mesh), exact up to self_margin + kNarrowReach
+  double pair_clearance(std::size_t p, const ClearanceData& data, const KinematicsData& fk) const {
     const auto [i, k] = shapes.checked[p];
-    return segment_segment_distance(data.a[static_cast<std::size_t>(i)], data.b[static_cast<std::size_t>(i)], data.a[static_cast<std::size_t>(k)],
-                                    data.b[static_cast<std::size_t>(k)]) -
-           shapes.capsules[static_cast<std::size_t>(i)].radius - shapes.capsules[static_cast<std::size_t>(k)].radius;
+    const Capsule& ci = shapes.capsules[static_cast<std::size_t>(i)];
+    const Capsule& ck = shapes.capsules[static_cast<std::size_t>(k)];
+    const Vector3 &ai = data.a[static_cast<std::size_t>(i)], &bi = data.b[static_cast<std::size_t>(i)];
+    const Vector3 &ak = data.a[static_cast<std::size_t>(k)], &bk = data.b[static_cast<std::size_t>(k)];
+    const double d = segment_segment_distance(ai, bi, ak, bk) - ci.radius - ck.radius;
+    const double limit = cell.collision.self_margin + kNarrowReach;
+    if (d >= cell.collision.self_margin) return d;
+    const MeshTree* ti = ci.tool ? nullptr : &trees[static_cast<std::size_t>(ci.body)];
+    const MeshTree* tk = ck.tool ? nullptr : &trees[static_cast<std::size_t>(ck.body)];
+    if (ti && ti->empty()) ti = nullptr;
+    if (tk && tk->empty()) tk = nullptr;
+    const Pose& Xi = fk.X_RB[static_cast<std::size_t>(ci.body)];
+    const Pose& Xk = fk.X_RB[static_cast<std::size_t>(ck.body)];
+    double exact;
+    if (ti && tk) {
+      exact = ti->distance(Xi, *tk, Xk, limit);
+    } else if (ti) {
+      exact = ti->distance(Xi, ak, bk, limit + ck.radius) - ck.radius;
+    } else if (tk) {
+      exact = tk->distance(Xk, ai, bi, limit + ci.radius) - ci.radius;
+    } else {
+      return d;
+    }
+    return exact == 0.0 ? kCrossing : exact;
   }
 
   std::string describe_pair(std::size_t p, double clearance) const {
@@ -455,7 +595,8 @@ PoseClearance CollisionWorld::check_pose(const KinematicsData& fk, const Pose& X
   out.min_self_clearance = kInf;
   for (std::size_t c = 0; c < w.shapes.capsules.size(); ++c) {
     int object = -1;
-    const double d = w.capsule_clearance(static_cast<int>(c), data.a[c], data.b[c], X_CB, object);
+    const double d = w.capsule_clearance(static_cast<int>(c), data.a[c], data.b[c], X_CB,
+                                         fk.X_RB[static_cast<std::size_t>(w.shapes.capsules[c].body)], object);
     double& g = out.group_clearance[static_cast<std::size_t>(w.shapes.group_of[c])];
     g = std::min(g, d);
     out.min_clearance = std::min(out.min_clearance, d);
@@ -471,7 +612,7 @@ PoseClearance CollisionWorld::check_pose(const KinematicsData& fk, const Pose& X
     const double bound = (0.5 * (data.a[a] + data.b[a] - data.a[b] - data.b[b])).norm() - 0.5 * (data.b[a] - data.a[a]).norm() -
                          0.5 * (data.b[b] - data.a[b]).norm() - w.shapes.capsules[a].radius - w.shapes.capsules[b].radius;
     if (bound >= out.min_self_clearance && bound >= w.cell.collision.self_margin) continue;
-    const double d = w.pair_clearance(p, data);
+    const double d = w.pair_clearance(p, data, fk);
     out.min_self_clearance = std::min(out.min_self_clearance, d);
     if (d < w.cell.collision.self_margin && !out.collision) {
       out.collision = true;
@@ -540,7 +681,8 @@ bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const Kinemat
         ++out.capsule_checks;
         place(i);
         int object = -1;
-        d = w.capsule_clearance(static_cast<int>(i), data.a[i], data.b[i], X_CB, object);
+        d = w.capsule_clearance(static_cast<int>(i), data.a[i], data.b[i], X_CB, fk.X_RB[static_cast<std::size_t>(w.shapes.capsules[i].body)],
+                                object);
         out.min_clearance = std::min(out.min_clearance, d);
         if (d < margin) {
           out.first_collision = static_cast<int>(k);
@@ -552,7 +694,7 @@ bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const Kinemat
         const std::size_t p = i - nc;
         place(static_cast<std::size_t>(w.shapes.checked[p].first));
         place(static_cast<std::size_t>(w.shapes.checked[p].second));
-        d = w.pair_clearance(p, data);
+        d = w.pair_clearance(p, data, fk);
         if (d < self_margin) {
           out.first_collision = static_cast<int>(k);
           out.what = w.describe_pair(p, d);

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "cell/capsule_fit.hpp"
 #include "cell/distance.hpp"
 #include "core/text.hpp"
 #include "kinematics/forward_kinematics.hpp"
@@ -42,16 +43,33 @@ Capsule fit_box_capsule(const Pose& X_BG, const Vector3& size) {
   return fit_cylinder_capsule(X, 0.5 * std::hypot(size[u], size[v]), size[axis]);
 }
 
-Capsule capsule_of(const Geometry& g, const std::string& link, const SourceLocation& where, Diagnostics& diagnostics) {
+// a primitive as a closed mesh in the body frame (the cylinder's polygon circumscribes it)
+TriangleMesh primitive_mesh(const Geometry& g) {
+  TriangleMesh m;
+  switch (g.kind) {
+    case Geometry::Kind::kBox: m = make_box_mesh(g.box_size); break;
+    case Geometry::Kind::kCylinder: m = make_cylinder_mesh(g.radius, g.length, 32); break;
+    // the bands inscribe their sphere: grown so that every face lies outside the ball
+    case Geometry::Kind::kSphere: m = make_sphere_mesh(g.radius / std::pow(std::cos(M_PI / 12), 2), 12); break;
+    case Geometry::Kind::kMesh: break;
+  }
+  m.transform(g.X_BG);
+  return m;
+}
+
+// the capsules of one collision element: a primitive's one, a mesh's fitted to its points (the mesh, in
+// the body frame, appended to `mesh`)
+std::vector<Capsule> capsules_of(const Geometry& g, const std::string& link, const SourceLocation& where, TriangleMesh& body_mesh,
+                                 Diagnostics& diagnostics) {
   switch (g.kind) {
     case Geometry::Kind::kSphere: {
       Capsule c;
       c.a = c.b = g.X_BG.translation();
       c.radius = g.radius;
-      return c;
+      return {c};
     }
-    case Geometry::Kind::kCylinder: return fit_cylinder_capsule(g.X_BG, g.radius, g.length);
-    case Geometry::Kind::kBox: return fit_box_capsule(g.X_BG, g.box_size);
+    case Geometry::Kind::kCylinder: return {fit_cylinder_capsule(g.X_BG, g.radius, g.length)};
+    case Geometry::Kind::kBox: return {fit_box_capsule(g.X_BG, g.box_size)};
     case Geometry::Kind::kMesh: {
       if (g.mesh_path.empty())
         throw InputError(Problem{where, fmt::format("link '{}': collision mesh '{}' could not be found", link, g.mesh_uri),
@@ -64,12 +82,19 @@ Capsule capsule_of(const Geometry& g, const std::string& link, const SourceLocat
       MeshInfo info;
       Diagnostics ignored;
       TriangleMesh mesh = load_mesh(import, info, ignored);
-      const Eigen::AlignedBox3d box = mesh.bounds();
-      Pose X = g.X_BG;
-      X.translation() = g.X_BG * box.center();
-      diagnostics.note(import.where, fmt::format("link '{}': mesh '{}' ({} triangles) enclosed by the capsule of its bounding box",
-                                                 link, g.mesh_uri, info.triangles));
-      return fit_box_capsule(X, box.sizes().cwiseMax(1e-6));
+      std::vector<Capsule> out;
+      for (const FittedCapsule& f : fit_mesh_capsules(mesh)) {
+        Capsule c;
+        c.a = g.X_BG * f.a;
+        c.b = g.X_BG * f.b;
+        c.radius = f.radius;
+        out.push_back(c);
+      }
+      diagnostics.note(import.where, fmt::format("link '{}': mesh '{}' ({} triangles) enclosed by {} capsule{} fitted to its points", link,
+                                                 g.mesh_uri, info.triangles, out.size(), out.size() == 1 ? "" : "s"));
+      mesh.transform(g.X_BG);
+      body_mesh.append(mesh);
+      return out;
     }
   }
   return {};
@@ -91,29 +116,31 @@ constexpr double kNearMiss = 0.05;
 
 double unit_random(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
-}  // namespace
-
-RobotShapes make_robot_shapes(const RobotModel& model, const std::vector<Capsule>& tool_capsules_in_tool0, int tool_frame,
-                              const CollisionSettings& settings, Diagnostics& diagnostics) {
-  RobotShapes shapes;
+// The capsules of every body's collision elements and of the tool.
+void add_capsules(const RobotModel& model, const std::vector<Capsule>& tool_capsules_in_tool0, int tool_frame, RobotShapes& shapes,
+                  Diagnostics& diagnostics) {
   const int n = model.dof();
-  for (int i = 0; i <= n; ++i) shapes.group_names.push_back(model.bodies[static_cast<std::size_t>(i)].name);
-  shapes.group_names.push_back("tool");
   std::vector<Problem> missing;
+  shapes.body_meshes.assign(static_cast<std::size_t>(n + 1), TriangleMesh{});
   for (int i = 0; i <= n; ++i) {
     const Body& body = model.bodies[static_cast<std::size_t>(i)];
+    TriangleMesh& body_mesh = shapes.body_meshes[static_cast<std::size_t>(i)];
+    const bool has_mesh = std::any_of(body.collisions.begin(), body.collisions.end(), [](const Geometry& g) { return g.kind == Geometry::Kind::kMesh; });
     for (const Geometry& g : body.collisions) {
-      Capsule c;
+      if (has_mesh && g.kind != Geometry::Kind::kMesh) body_mesh.append(primitive_mesh(g));
+      std::vector<Capsule> fitted;
       try {
-        c = capsule_of(g, g.link, model.where("link", g.link, g.link + " <collision>"), diagnostics);
+        fitted = capsules_of(g, g.link, model.where("link", g.link, g.link + " <collision>"), body_mesh, diagnostics);
       } catch (const InputError& e) {  // every missing mesh named at once
         missing.insert(missing.end(), e.problems().begin(), e.problems().end());
         continue;
       }
-      c.body = i;
-      c.link = g.link;
-      shapes.capsules.push_back(c);
-      shapes.group_of.push_back(i);
+      for (Capsule& c : fitted) {
+        c.body = i;
+        c.link = g.link;
+        shapes.capsules.push_back(c);
+        shapes.group_of.push_back(i);
+      }
     }
   }
   if (!missing.empty()) throw InputError(std::move(missing));
@@ -126,88 +153,161 @@ RobotShapes make_robot_shapes(const RobotModel& model, const std::vector<Capsule
     c.a = tool0.X_BF * t.a;
     c.b = tool0.X_BF * t.b;
     shapes.capsules.push_back(c);
-    shapes.group_of.push_back(n + 1);
+    shapes.group_of.push_back(model.dof() + 1);
   }
-  if (!settings.self_collision) return shapes;
+}
 
-  // group pairs: adjacent ones (bodies i and i + 1, the tool and the body it is on) never
-  const int groups = n + 2;
-  auto adjacent = [&](int g, int h) {
-    if (g > h) std::swap(g, h);
-    if (h == n + 1) return g == tool0.body;
-    return h == g + 1;
-  };
-  std::set<std::pair<int, int>> allowed;
-  for (int g = 0; g < groups; ++g)
-    for (int h = g + 1; h < groups; ++h)
-      if (adjacent(g, h)) allowed.insert({g, h});
-  if (settings.allowed_pairs) {
-    std::map<std::string, int> index;
-    for (int g = 0; g < groups; ++g) index[shapes.group_names[static_cast<std::size_t>(g)]] = g;
+// The group pairs left out of the self-collision check, each with the first reason found: adjacent,
+// then the SRDF's, then the study's, then the samples'.
+class UncheckedPairs {
+ public:
+  UncheckedPairs(const RobotModel& model, const RobotShapes& shapes, int tool_body)
+      : model_(model), shapes_(shapes), groups_(model.dof() + 2), tool_body_(tool_body) {
+    for (int g = 0; g < groups_; ++g) index_[shapes.group_names[static_cast<std::size_t>(g)]] = g;
     // links merged into a body name that body too
-    for (int i = 0; i <= n; ++i)
-      for (const std::string& l : model.bodies[static_cast<std::size_t>(i)].links) index.emplace(l, i);
+    for (int i = 0; i <= model.dof(); ++i)
+      for (const std::string& l : model.bodies[static_cast<std::size_t>(i)].links) index_.emplace(l, i);
+  }
+
+  // bodies i and i + 1, and the tool and the body it is on
+  void add_adjacent() {
+    for (int g = 0; g + 1 < groups_ - 1; ++g) add(g, g + 1, UncheckedReason::kAdjacent, "");
+    add(tool_body_, groups_ - 1, UncheckedReason::kAdjacent, "");
+  }
+
+  // the SRDF's <disable_collisions>: a link the model does not have is a warning (an SRDF of another
+  // version of the description), not an error
+  void add_srdf(const std::vector<DisabledCollision>& pairs, Diagnostics& diagnostics) {
+    std::set<std::string> unknown;
+    SourceLocation first_unknown;
+    for (const DisabledCollision& d : pairs) {
+      const auto g = index_.find(d.link1), h = index_.find(d.link2);
+      if (g == index_.end() || h == index_.end()) {
+        if (unknown.empty()) first_unknown = d.where;
+        unknown.insert(g == index_.end() ? d.link1 : d.link2);
+        continue;
+      }
+      add(g->second, h->second, UncheckedReason::kSrdf, d.reason);
+    }
+    if (!unknown.empty())
+      diagnostics.warn(first_unknown, fmt::format("the SRDF names link{} {} that the robot does not have: those pairs are checked "
+                                                  "(use the SRDF of the same description and version as the URDF)",
+                                                  unknown.size() == 1 ? "" : "s", quoted_list({unknown.begin(), unknown.end()})));
+  }
+
+  // the study's cell.allowed_self_collisions: an unknown link is an error
+  void add_study(const CollisionSettings& settings) {
     std::vector<std::string> names;
-    for (const auto& [name, g] : index) names.push_back(name);
-    for (std::size_t k = 0; k < settings.allowed_pairs->size(); ++k) {
-      const auto& [x, y] = (*settings.allowed_pairs)[k];
+    for (const auto& [name, g] : index_) names.push_back(name);
+    for (std::size_t k = 0; k < settings.allowed_pairs.size(); ++k) {
+      const auto& [x, y] = settings.allowed_pairs[k];
       const SourceLocation where =
           k < settings.allowed_pairs_where.size() ? settings.allowed_pairs_where[k] : SourceLocation{"", 0, 0, "cell.allowed_self_collisions"};
       for (const std::string& name : {x, y})
-        if (!index.count(name))
-          throw InputError(Problem{where,
-                                   fmt::format("unknown link '{}'{}", name, did_you_mean(name, names)),
+        if (!index_.count(name))
+          throw InputError(Problem{where, fmt::format("unknown link '{}'{}", name, did_you_mean(name, names)),
                                    fmt::format("links: {}", quoted_list(names))});
-      const int g = index[x], h = index[y];
-      allowed.insert({std::min(g, h), std::max(g, h)});
+      add(index_[x], index_[y], UncheckedReason::kStudy, "");
     }
-  } else {
-    // sampled: pairs that touch in every sample (overlapping by design) or in none are not checked
-    std::vector<std::vector<int>> touches(static_cast<std::size_t>(groups), std::vector<int>(static_cast<std::size_t>(groups), 0));
-    std::vector<std::vector<double>> closest(static_cast<std::size_t>(groups),
-                                             std::vector<double>(static_cast<std::size_t>(groups), std::numeric_limits<double>::infinity()));
+  }
+
+  // pairs that touch in every one of the seeded random poses (overlapping by design), or in none while
+  // never coming near
+  void add_sampled(const CollisionSettings& settings) {
+    const std::size_t groups = static_cast<std::size_t>(groups_);
+    std::vector<std::vector<int>> touches(groups, std::vector<int>(groups, 0));
+    std::vector<std::vector<double>> closest(groups, std::vector<double>(groups, std::numeric_limits<double>::infinity()));
     std::mt19937_64 rng(20211);
-    KinematicsData data(model);
-    std::vector<Vector3> a(shapes.capsules.size()), b(shapes.capsules.size());
-    VectorX q(n);
+    KinematicsData data(model_);
+    const std::vector<Capsule>& caps = shapes_.capsules;
+    std::vector<Vector3> a(caps.size()), b(caps.size());
+    VectorX q(model_.dof());
     for (int s = 0; s < settings.allowed_samples; ++s) {
-      for (int j = 0; j < n; ++j) {
-        const Joint& joint = model.joints[static_cast<std::size_t>(j)];
+      for (int j = 0; j < model_.dof(); ++j) {
+        const Joint& joint = model_.joints[static_cast<std::size_t>(j)];
         const double lo = std::isfinite(joint.q_min) ? std::max(joint.q_min, -M_PI) : -M_PI;
         const double hi = std::isfinite(joint.q_max) ? std::min(joint.q_max, M_PI) : M_PI;
         q[j] = lo + (hi - lo) * unit_random(rng);
       }
-      place_capsules(model, shapes.capsules, q, data, a, b);
-      std::vector<std::vector<char>> hit(static_cast<std::size_t>(groups), std::vector<char>(static_cast<std::size_t>(groups), 0));
-      for (std::size_t i = 0; i < shapes.capsules.size(); ++i)
-        for (std::size_t k = i + 1; k < shapes.capsules.size(); ++k) {
-          const int g = std::min(shapes.group_of[i], shapes.group_of[k]), h = std::max(shapes.group_of[i], shapes.group_of[k]);
+      place_capsules(model_, caps, q, data, a, b);
+      std::vector<std::vector<char>> hit(groups, std::vector<char>(groups, 0));
+      for (std::size_t i = 0; i < caps.size(); ++i)
+        for (std::size_t k = i + 1; k < caps.size(); ++k) {
+          const auto g = static_cast<std::size_t>(std::min(shapes_.group_of[i], shapes_.group_of[k]));
+          const auto h = static_cast<std::size_t>(std::max(shapes_.group_of[i], shapes_.group_of[k]));
           if (g == h) continue;
-          const double d = segment_segment_distance(a[i], b[i], a[k], b[k]) - shapes.capsules[i].radius - shapes.capsules[k].radius;
-          double& c = closest[static_cast<std::size_t>(g)][static_cast<std::size_t>(h)];
-          c = std::min(c, d);
-          if (d < settings.self_margin) hit[static_cast<std::size_t>(g)][static_cast<std::size_t>(h)] = 1;
+          const double d = segment_segment_distance(a[i], b[i], a[k], b[k]) - caps[i].radius - caps[k].radius;
+          closest[g][h] = std::min(closest[g][h], d);
+          if (d < settings.self_margin) hit[g][h] = 1;
         }
-      for (int g = 0; g < groups; ++g)
-        for (int h = g + 1; h < groups; ++h) touches[static_cast<std::size_t>(g)][static_cast<std::size_t>(h)] += hit[static_cast<std::size_t>(g)][static_cast<std::size_t>(h)];
+      for (std::size_t g = 0; g < groups; ++g)
+        for (std::size_t h = g + 1; h < groups; ++h) touches[g][h] += hit[g][h];
     }
-    for (int g = 0; g < groups; ++g)
-      for (int h = g + 1; h < groups; ++h) {
+    for (std::size_t g = 0; g < groups; ++g)
+      for (std::size_t h = g + 1; h < groups; ++h) {
         // a pair that never touched but came near may touch in a pose the samples missed: keep it
-        const int t = touches[static_cast<std::size_t>(g)][static_cast<std::size_t>(h)];
-        const bool never = t == 0 && closest[static_cast<std::size_t>(g)][static_cast<std::size_t>(h)] > kNearMiss;
-        if (never || t == settings.allowed_samples) allowed.insert({g, h});
+        if (touches[g][h] == settings.allowed_samples)
+          add(static_cast<int>(g), static_cast<int>(h), UncheckedReason::kSampledAlwaysTouching, "");
+        else if (touches[g][h] == 0 && closest[g][h] > kNearMiss)
+          add(static_cast<int>(g), static_cast<int>(h), UncheckedReason::kSampledNeverNear, "");
       }
   }
-  std::vector<char> has_capsules(static_cast<std::size_t>(groups), 0);
-  for (int g : shapes.group_of) has_capsules[static_cast<std::size_t>(g)] = 1;
-  for (const auto& [g, h] : allowed)
-    if (has_capsules[static_cast<std::size_t>(g)] && has_capsules[static_cast<std::size_t>(h)]) shapes.allowed.emplace_back(shapes.group_names[static_cast<std::size_t>(g)], shapes.group_names[static_cast<std::size_t>(h)]);
-  for (std::size_t i = 0; i < shapes.capsules.size(); ++i)
-    for (std::size_t k = i + 1; k < shapes.capsules.size(); ++k) {
-      const int g = std::min(shapes.group_of[i], shapes.group_of[k]), h = std::max(shapes.group_of[i], shapes.group_of[k]);
-      if (g != h && !allowed.count({g, h})) shapes.checked.emplace_back(static_cast<int>(i), static_cast<int>(k));
-    }
+
+  // the unchecked pairs of groups that have capsules, and the capsule pairs left to check
+  void write(RobotShapes& shapes) const {
+    std::vector<char> has_capsules(static_cast<std::size_t>(groups_), 0);
+    for (int g : shapes.group_of) has_capsules[static_cast<std::size_t>(g)] = 1;
+    for (const auto& [gh, why] : pairs_)
+      if (has_capsules[static_cast<std::size_t>(gh.first)] && has_capsules[static_cast<std::size_t>(gh.second)])
+        shapes.unchecked.push_back({shapes.group_names[static_cast<std::size_t>(gh.first)],
+                                    shapes.group_names[static_cast<std::size_t>(gh.second)], why.first, why.second});
+    for (std::size_t i = 0; i < shapes.capsules.size(); ++i)
+      for (std::size_t k = i + 1; k < shapes.capsules.size(); ++k) {
+        const int g = std::min(shapes.group_of[i], shapes.group_of[k]), h = std::max(shapes.group_of[i], shapes.group_of[k]);
+        if (g != h && !pairs_.count({g, h})) shapes.checked.emplace_back(static_cast<int>(i), static_cast<int>(k));
+      }
+  }
+
+ private:
+  void add(int g, int h, UncheckedReason why, const std::string& detail) {
+    if (g == h) return;
+    pairs_.emplace(std::make_pair(std::min(g, h), std::max(g, h)), std::make_pair(why, detail));  // the first reason stays
+  }
+
+  const RobotModel& model_;
+  const RobotShapes& shapes_;
+  int groups_;
+  int tool_body_;
+  std::map<std::string, int> index_;
+  std::map<std::pair<int, int>, std::pair<UncheckedReason, std::string>> pairs_;
+};
+
+}  // namespace
+
+const char* to_string(UncheckedReason why) {
+  switch (why) {
+    case UncheckedReason::kAdjacent: return "adjacent";
+    case UncheckedReason::kSrdf: return "SRDF";
+    case UncheckedReason::kStudy: return "study";
+    case UncheckedReason::kSampledAlwaysTouching: return "sampled: always touching";
+    case UncheckedReason::kSampledNeverNear: return "sampled: never near";
+  }
+  return "";
+}
+
+RobotShapes make_robot_shapes(const RobotModel& model, const std::vector<Capsule>& tool_capsules_in_tool0, int tool_frame,
+                              const CollisionSettings& settings, Diagnostics& diagnostics) {
+  RobotShapes shapes;
+  for (const Body& body : model.bodies) shapes.group_names.push_back(body.name);
+  shapes.group_names.push_back("tool");
+  add_capsules(model, tool_capsules_in_tool0, tool_frame, shapes, diagnostics);
+  if (!settings.self_collision) return shapes;
+  UncheckedPairs unchecked(model, shapes, model.frames[static_cast<std::size_t>(tool_frame)].body);
+  unchecked.add_adjacent();
+  unchecked.add_srdf(model.disabled_collisions, diagnostics);
+  unchecked.add_study(settings);
+  unchecked.add_sampled(settings);
+  unchecked.write(shapes);
   return shapes;
 }
 

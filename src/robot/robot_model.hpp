@@ -15,6 +15,7 @@
 
 #include "core/error.hpp"
 #include "core/spatial.hpp"
+#include "robot/srdf.hpp"
 
 namespace wearplace {
 
@@ -80,6 +81,7 @@ struct RobotModel {
   // the line of each element in the URDF text, for messages: "joint NAME" and "link NAME" (1-based)
   std::map<std::string, int> source_lines;
   std::vector<std::pair<std::string, double>> locked;  // joints held fixed, and their values (rad or m)
+  std::vector<DisabledCollision> disabled_collisions;  // the SRDF's link pairs never checked (none without one)
 
   int dof() const { return static_cast<int>(joints.size()); }
   const Frame& tip() const { return frames[static_cast<std::size_t>(tip_index)]; }

@@ -568,6 +568,7 @@ RobotModel load_robot_from_string(const std::string& xml, const std::string& sou
   apply_limit_overrides(model, options, problems);
   if (!problems.empty()) throw InputError(std::move(problems));
   model.tip_index = *model.find_frame(options.tip);
+  if (!options.srdf.empty()) model.disabled_collisions = load_srdf_disabled_collisions(options.srdf);
   return model;
 }
 

@@ -14,6 +14,7 @@ struct RobotLoadOptions {
   std::string tip = "tool0";               // tip frame (a link name)
   std::vector<std::string> package_paths;  // directories searched for package://NAME/... mesh URIs
   bool use_ros_package_path = true;        // also search $ROS_PACKAGE_PATH
+  std::string srdf;                        // a MoveIt SRDF whose <disable_collisions> pairs are never checked
   // wear normalisation overrides by joint name (N m or N; rad/s or m/s); default: URDF effort, velocity
   std::map<std::string, double> tau_max;
   std::map<std::string, double> omega_max;

@@ -122,6 +122,28 @@ void write_statistics(io::JsonWriter& j, const PreparedProblem& p, const Statist
 
 }  // namespace
 
+std::string display_path(const std::string& path, const std::string& base_dir);
+
+// the robot's collision shapes: how many capsules, and every link pair not checked for self-collision and why
+void write_robot_collision(io::JsonWriter& j, const PreparedProblem& p, const StudySpec& study) {
+  const RobotShapes& shapes = p.world->shapes();
+  j.key("collision").begin_object();
+  j.field("capsules", static_cast<long>(shapes.capsules.size()));
+  if (!study.robot_options.srdf.empty())
+    j.field("srdf", display_path(study.robot_options.srdf, study.base_dir)).field("srdf_hash", io::file_hash(study.robot_options.srdf));
+  j.field("self_collision", p.world->cell().collision.self_collision);
+  j.key("unchecked_pairs").begin_array();
+  for (const UncheckedPair& u : shapes.unchecked) {
+    j.begin_object();
+    j.key("links").begin_array().value(u.first).value(u.second).end_array();
+    j.field("why", to_string(u.why));
+    if (!u.detail.empty()) j.field("srdf_reason", u.detail);
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+}
+
 std::string display_path(const std::string& path, const std::string& base_dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -176,6 +198,7 @@ std::string results_json(const SearchResults& r) {
     j.field("tip_on_axis", p.rolls.tip_on_axis).end_object();
   }
   j.end_object();
+  if (p.world) write_robot_collision(j, p, study);
   j.end_object();
 
   j.key("gravity").values({study.gravity.x(), study.gravity.y(), study.gravity.z()});

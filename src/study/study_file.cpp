@@ -81,7 +81,7 @@ void read_redundancy(const YamlNode& node, RedundancySpec& r) {
 }
 
 void read_robot(const YamlNode& node, StudySpec& s) {
-  node.check_keys({"urdf", "tip", "package_paths", "limits", "locked_joints", "links", "redundancy", "tool"});
+  node.check_keys({"urdf", "tip", "package_paths", "srdf", "limits", "locked_joints", "links", "redundancy", "tool"});
   s.robot_options.options_file = s.file;
   s.robot_urdf = node.get_string("urdf", "ur3");
   // a file path (not a built-in name) resolves against the study's folder
@@ -90,6 +90,10 @@ void read_robot(const YamlNode& node, StudySpec& s) {
   s.robot_options.tip = node.get_string("tip", "tool0");
   if (const auto pp = node.find("package_paths"))
     for (std::size_t i = 0; i < pp->size(); ++i) s.robot_options.package_paths.push_back(resolve(s.base_dir, pp->at(i).as_string()));
+  if (const auto srdf = node.find("srdf")) {
+    s.robot_options.srdf = resolve(s.base_dir, srdf->as_string());
+    s.robot_options.where["robot.srdf"] = srdf->location();
+  }
   if (const auto limits = node.find("limits")) {
     limits->check_keys({"tau_max", "omega_max", "position_deg", "position_m"});
     for (const char* key : {"tau_max", "omega_max"}) {

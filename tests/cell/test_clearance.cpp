@@ -336,19 +336,34 @@ TEST(SelfCollision, TheSampledAllowedListExcludesNoPairThatCanCollide) {
   EXPECT_TRUE(found);
 }
 
-TEST(SelfCollision, AGivenAllowedListReplacesTheSampledOneAndUnknownLinksAreErrors) {
+TEST(SelfCollision, AGivenAllowedListAddsToTheSampledOneAndUnknownLinksAreErrors) {
   CellSpec spec;
-  spec.collision.allowed_pairs = std::vector<std::pair<std::string, std::string>>{{"upper_arm_link", "wrist_2_link"}};
+  World sampled(spec);
+  std::set<std::pair<std::string, std::string>> before;
+  for (const UncheckedPair& u : sampled.world->shapes().unchecked) before.insert({u.first, u.second});
+  ASSERT_FALSE(before.count({"upper_arm_link", "wrist_2_link"}));
+  spec.collision.allowed_pairs = {{"wrist_2_link", "upper_arm_link"}};
   World w(spec);
   const RobotShapes& shapes = w.world->shapes();
-  // adjacent pairs plus the one given: 6 + 1
-  EXPECT_EQ(shapes.allowed.size(), 7u);
+  // the sampled pairs stay, and the given one joins them, said to be the study's
+  std::set<std::pair<std::string, std::string>> after;
+  for (const UncheckedPair& u : shapes.unchecked) {
+    after.insert({u.first, u.second});
+    if (u.first == "upper_arm_link" && u.second == "wrist_2_link") {
+      EXPECT_EQ(u.why, UncheckedReason::kStudy);
+    }
+  }
+  before.insert({"upper_arm_link", "wrist_2_link"});
+  EXPECT_EQ(after, before);
+  int adjacent = 0;
+  for (const UncheckedPair& u : shapes.unchecked) adjacent += u.why == UncheckedReason::kAdjacent;
+  EXPECT_EQ(adjacent, 6);
   for (const auto& [i, k] : shapes.checked) {
     const std::string a = shapes.group_names[static_cast<std::size_t>(shapes.group_of[static_cast<std::size_t>(i)])];
     const std::string b = shapes.group_names[static_cast<std::size_t>(shapes.group_of[static_cast<std::size_t>(k)])];
     EXPECT_FALSE((a == "upper_arm_link" && b == "wrist_2_link") || (b == "upper_arm_link" && a == "wrist_2_link"));
   }
-  spec.collision.allowed_pairs = std::vector<std::pair<std::string, std::string>>{{"upper_arm", "wrist_2_link"}};
+  spec.collision.allowed_pairs = {{"upper_arm", "wrist_2_link"}};
   const std::string m = testing::input_error_message([&] { World bad(spec); });
   EXPECT_NE(m.find("unknown link 'upper_arm'"), std::string::npos) << m;
   EXPECT_NE(m.find("did you mean 'upper_arm_link'"), std::string::npos) << m;

@@ -1,0 +1,310 @@
+// The robot's collision shapes on the real arms of tests/data/robots: capsules fitted to each link's
+// mesh enclose it, are tighter than the capsule of its bounding box, and never call two links apart
+// by more than the fit's excess closer than their meshes are; the home pose and a real UR3e's
+// recorded poses are clear. Mesh-to-mesh distances come from a brute-force oracle over triangle pairs.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <random>
+#include <set>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "cell/capsule_fit.hpp"
+#include "cell/clearance.hpp"
+#include "cell/distance.hpp"
+#include "io/csv.hpp"
+#include "io/read_file.hpp"
+#include "kinematics/forward_kinematics.hpp"
+#include "real_robots.hpp"
+
+namespace wearplace {
+namespace {
+
+using testing::real_arm_options;
+using testing::real_arms;
+using testing::real_robot;
+
+struct BoxedTriangle {
+  Triangle t;
+  Eigen::AlignedBox3d box;
+};
+
+// a body's collision meshes in its own frame
+std::vector<Triangle> body_triangles(const Body& body) {
+  std::vector<Triangle> out;
+  for (const Geometry& g : body.collisions) {
+    TriangleMesh mesh;
+    switch (g.kind) {
+      case Geometry::Kind::kBox: mesh = make_box_mesh(g.box_size); break;
+      case Geometry::Kind::kCylinder: mesh = make_cylinder_mesh(g.radius, g.length); break;
+      case Geometry::Kind::kSphere: ADD_FAILURE() << "no sphere in the real arms: " << g.link; break;
+      case Geometry::Kind::kMesh: {
+        MeshImport import;
+        import.file = g.mesh_path;
+        import.scale = g.mesh_scale;
+        MeshInfo info;
+        Diagnostics ignored;
+        mesh = load_mesh(import, info, ignored);
+      }
+    }
+    mesh.transform(g.X_BG);
+    for (const auto& t : mesh.triangles)
+      out.push_back({mesh.vertices[static_cast<std::size_t>(t[0])], mesh.vertices[static_cast<std::size_t>(t[1])],
+                     mesh.vertices[static_cast<std::size_t>(t[2])]});
+  }
+  return out;
+}
+
+std::vector<BoxedTriangle> placed(const std::vector<Triangle>& tris, const Pose& X) {
+  std::vector<BoxedTriangle> out;
+  for (const Triangle& t : tris) {
+    BoxedTriangle b{{X * t.a, X * t.b, X * t.c}, {}};
+    b.box.extend(b.t.a);
+    b.box.extend(b.t.b);
+    b.box.extend(b.t.c);
+    out.push_back(b);
+  }
+  return out;
+}
+
+double box_distance(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
+  const Vector3 gap = (a.min() - b.max()).cwiseMax(b.min() - a.max()).cwiseMax(0.0);
+  return gap.norm();
+}
+
+// two triangles' distance: the nearest points lie on an edge of one of them (0 when they cross)
+double triangle_distance(const Triangle& p, const Triangle& q) {
+  double d = std::numeric_limits<double>::infinity();
+  for (const auto* pair : {&p, &q}) {
+    const Triangle& e = *pair;
+    const Triangle& other = pair == &p ? q : p;
+    d = std::min({d, segment_triangle_distance(e.a, e.b, other), segment_triangle_distance(e.b, e.c, other),
+                  segment_triangle_distance(e.c, e.a, other)});
+  }
+  return d;
+}
+
+// the meshes' distance when below `cap` (else a value of at least `cap`): every pair of triangles whose
+// boxes are nearer than the best distance so far
+double mesh_distance(const std::vector<BoxedTriangle>& a, const std::vector<BoxedTriangle>& b, double cap) {
+  Eigen::AlignedBox3d box_a, box_b;
+  for (const BoxedTriangle& t : a) box_a.extend(t.box);
+  for (const BoxedTriangle& t : b) box_b.extend(t.box);
+  std::vector<const BoxedTriangle*> near_a, near_b;
+  for (const BoxedTriangle& t : a)
+    if (box_distance(t.box, box_b) < cap) near_a.push_back(&t);
+  for (const BoxedTriangle& t : b)
+    if (box_distance(t.box, box_a) < cap) near_b.push_back(&t);
+  double best = cap;
+  for (const BoxedTriangle* s : near_a)
+    for (const BoxedTriangle* t : near_b)
+      if (box_distance(s->box, t->box) < best) best = std::min(best, triangle_distance(s->t, t->t));
+  return best;
+}
+
+// the capsule of a mesh's bounding box (the rule the fit replaced), for comparison
+FittedCapsule bounding_box_capsule(const TriangleMesh& mesh) {
+  const Eigen::AlignedBox3d box = mesh.bounds();
+  const Vector3 size = box.sizes();
+  int axis = 0;
+  size.maxCoeff(&axis);
+  const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  Matrix3 R;
+  R.col(0) = Vector3::Unit(u);
+  R.col(1) = Vector3::Unit(v);
+  R.col(2) = Vector3::Unit(axis);
+  Pose X = Pose::Identity();
+  X.linear() = R;
+  X.translation() = box.center();
+  const Capsule c = fit_cylinder_capsule(X, 0.5 * std::hypot(size[u], size[v]), size[axis]);
+  return {c.a, c.b, c.radius};
+}
+
+bool inside_union(const Vector3& p, const std::vector<FittedCapsule>& caps) {
+  for (const FittedCapsule& c : caps)
+    if (point_segment_distance(p, c.a, c.b) <= c.radius * (1 + 1e-9) + 1e-12) return true;
+  return false;
+}
+
+TEST(CapsuleFit, EnclosesEveryLinkMeshOfThirteenRealArmsTighterThanItsBoundingBox) {
+  std::mt19937_64 rng(40);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int meshes = 0, capsules = 0;
+  double worst_excess = 0.0, worst_box_excess = 0.0, volume = 0.0, box_volume = 0.0, sum_excess = 0.0, sum_box_excess = 0.0;
+  std::string worst;
+  for (const auto& arm : real_arms()) {
+    const RobotModel model = load_robot(real_robot(arm.urdf), real_arm_options(arm));
+    for (const Body& body : model.bodies)
+      for (const Geometry& g : body.collisions) {
+        if (g.kind != Geometry::Kind::kMesh) continue;
+        MeshImport import;
+        import.file = g.mesh_path;
+        import.scale = g.mesh_scale;
+        MeshInfo info;
+        Diagnostics ignored;
+        const TriangleMesh mesh = load_mesh(import, info, ignored);
+        const std::vector<FittedCapsule> fit = fit_mesh_capsules(mesh);
+        ASSERT_FALSE(fit.empty());
+        EXPECT_LE(static_cast<int>(fit.size()), CapsuleFitOptions{}.max_capsules);
+        // every vertex, and random points of every triangle, inside the union
+        int outside = 0;
+        for (const auto& t : mesh.triangles) {
+          const Vector3 &a = mesh.vertices[static_cast<std::size_t>(t[0])], &b = mesh.vertices[static_cast<std::size_t>(t[1])],
+                        &c = mesh.vertices[static_cast<std::size_t>(t[2])];
+          for (int k = 0; k < 4; ++k) {
+            double x = unit(rng), y = unit(rng);
+            if (x + y > 1) x = 1 - x, y = 1 - y;
+            outside += !inside_union(a + x * (b - a) + y * (c - a), fit);
+          }
+          outside += !inside_union(a, fit) + !inside_union(b, fit) + !inside_union(c, fit);
+        }
+        EXPECT_EQ(outside, 0) << arm.name << " " << g.link;
+        // the same bits again
+        const std::vector<FittedCapsule> again = fit_mesh_capsules(mesh);
+        ASSERT_EQ(again.size(), fit.size());
+        for (std::size_t i = 0; i < fit.size(); ++i) EXPECT_TRUE(again[i].a == fit[i].a && again[i].b == fit[i].b && again[i].radius == fit[i].radius);
+        // tighter than the box's capsule: in volume, and in how far its surface stands off the mesh
+        const FittedCapsule box = bounding_box_capsule(mesh);
+        double v = 0.0;
+        for (const FittedCapsule& c : fit) v += c.volume();
+        const double excess = capsule_fit_excess(mesh, fit, 200), box_excess = capsule_fit_excess(mesh, {box}, 200);
+        sum_excess += excess, sum_box_excess += box_excess;
+        if (std::getenv("WEARPLACE_FIT_DETAIL"))
+          std::cout << fmt::format("  {:<22} {:<16} {:>6} triangles: {} capsules, excess {:.1f} mm (box {:.1f} mm), volume {:.0f} %\n", arm.name,
+                                   g.link, mesh.size(), fit.size(), 1000 * excess, 1000 * box_excess, 100 * v / box.volume());
+        if (excess > worst_excess) worst_excess = excess, worst = arm.name + " " + g.link;
+        worst_box_excess = std::max(worst_box_excess, box_excess);
+        volume += v, box_volume += box.volume();
+        ++meshes, capsules += static_cast<int>(fit.size());
+      }
+  }
+  std::cout << fmt::format("{} link meshes, {} capsules; volume {:.1f} % of the bounding-box capsules'; excess mean {:.1f} mm "
+                           "(bounding-box capsules' {:.1f} mm), worst {:.1f} mm ({}; bounding-box capsules' {:.1f} mm)\n",
+                           meshes, capsules, 100.0 * volume / box_volume, 1000 * sum_excess / meshes, 1000 * sum_box_excess / meshes,
+                           1000 * worst_excess, worst, 1000 * worst_box_excess);
+  // tighter as a whole: a broad phase that sends fewer poses to the meshes' narrow phase
+  EXPECT_GE(meshes, 90);
+  EXPECT_LT(volume, 0.6 * box_volume);
+  EXPECT_LT(sum_excess, 0.8 * sum_box_excess);
+}
+
+// Every checked pair of links at the home pose and at seeded random poses within the limits, by the
+// collision world (capsules, then the meshes' narrow phase) and by the oracle on the meshes: the world
+// never calls a pose clear whose meshes cross, never reads a clearance above the meshes', and how often
+// it calls a pose a self-collision that the meshes keep clear (the goal is never).
+struct PairStatistics {
+  int poses = 0, false_collisions = 0, home_false_collisions = 0, missed = 0, collisions = 0;
+};
+
+// the oracle's distances are exact below this (m)
+constexpr double kNear = 0.03;
+
+PairStatistics compare_self_collisions(const testing::RealArm& arm, int random_poses) {
+  const RobotModel model = load_robot(real_robot(arm.urdf), real_arm_options(arm));
+  Cell cell;
+  Diagnostics notes;
+  const CollisionWorld world(model, cell, make_robot_shapes(model, {}, model.tip_index, cell.collision, notes));
+  const RobotShapes& shapes = world.shapes();
+  const std::unique_ptr<ClearanceData> data = world.make_data();
+  std::vector<std::vector<Triangle>> tris;
+  for (const Body& b : model.bodies) tris.push_back(body_triangles(b));
+  std::set<std::pair<int, int>> groups;
+  for (const auto& [i, k] : shapes.checked)
+    groups.insert({shapes.group_of[static_cast<std::size_t>(i)], shapes.group_of[static_cast<std::size_t>(k)]});
+  PairStatistics s;
+  KinematicsData fk(model);
+  std::mt19937_64 rng(41);
+  for (int pose = 0; pose <= random_poses; ++pose) {
+    VectorX q = VectorX::Zero(model.dof());
+    for (int j = 0; pose > 0 && j < model.dof(); ++j) {
+      const Joint& joint = model.joints[static_cast<std::size_t>(j)];
+      const double lo = std::isfinite(joint.q_min) ? std::max(joint.q_min, -M_PI) : -M_PI;
+      const double hi = std::isfinite(joint.q_max) ? std::min(joint.q_max, M_PI) : M_PI;
+      q[j] = std::uniform_real_distribution<double>(lo, hi)(rng);
+    }
+    calc_forward_kinematics(model, q, fk);
+    const PoseClearance pc = world.check_pose(fk, Pose::Identity(), *data);
+    double nearest = std::numeric_limits<double>::infinity();
+    std::string pair;
+    for (const auto& [g, h] : groups) {
+      const double d = mesh_distance(placed(tris[static_cast<std::size_t>(g)], fk.X_RB[static_cast<std::size_t>(g)]),
+                                     placed(tris[static_cast<std::size_t>(h)], fk.X_RB[static_cast<std::size_t>(h)]), kNear);
+      if (d < nearest) nearest = d, pair = shapes.group_names[static_cast<std::size_t>(g)] + " / " + shapes.group_names[static_cast<std::size_t>(h)];
+    }
+    if (nearest < kNear) {
+      EXPECT_LE(pc.min_self_clearance, nearest + 1e-9) << arm.name << " pose " << pose << ": " << pair;
+    }
+    const bool crossing = nearest <= 0.0;
+    s.collisions += crossing;
+    if (crossing && !pc.collision) {
+      ++s.missed;
+      ADD_FAILURE() << arm.name << " pose " << pose << ": the meshes of " << pair << " cross, the world says clear";
+    }
+    if (pc.collision && !crossing) {
+      ++s.false_collisions;
+      if (pose == 0) {
+        ++s.home_false_collisions;
+        ADD_FAILURE() << arm.name << " at its home pose: " << pc.what << "; the meshes are " << nearest << " m apart (" << pair << ")";
+      }
+    }
+    ++s.poses;
+  }
+  return s;
+}
+
+TEST(RobotShapes, NoRealArmCollidesWithItselfAtHomeAndTheMeshesDecideEveryRandomPose) {
+  int poses = 0, collisions = 0;
+  for (const auto& arm : real_arms()) {
+    const PairStatistics s = compare_self_collisions(arm, 40);
+    std::cout << fmt::format("{:<22} self-collisions of the meshes in {} of {} random poses; false ones: home {}, random {}; missed {}\n",
+                             arm.name, s.collisions, s.poses - 1, s.home_false_collisions, s.false_collisions - s.home_false_collisions,
+                             s.missed);
+    EXPECT_EQ(s.false_collisions, 0) << arm.name;
+    poses += s.poses - 1;
+    collisions += s.collisions;
+  }
+  // the random poses do reach real self-collisions, so the comparison means something
+  EXPECT_GT(collisions, 20) << collisions << " of " << poses;
+}
+
+// The joint angles a real UR3e went through (tests/data/rtde/ur3e-rad, actual_q at 25 Hz): none of them is a
+// self-collision of its own description (ur_description's ur3e.urdf and meshes, its MoveIt SRDF).
+TEST(RobotShapes, EveryPoseARealUr3eWasRecordedInIsClearOfItself) {
+  const auto arms = real_arms();
+  const RobotModel model = load_robot(real_robot(arms[0].urdf), real_arm_options(arms[0]));
+  ASSERT_EQ(model.name, "ur3e");
+  for (bool srdf : {true, false}) {
+    RobotLoadOptions options = real_arm_options(arms[0]);
+    if (!srdf) options.srdf.clear();
+    const RobotModel m = load_robot(real_robot(arms[0].urdf), options);
+    Cell cell;
+    Diagnostics notes;
+    const CollisionWorld world(m, cell, make_robot_shapes(m, {}, m.tip_index, cell.collision, notes));
+    const std::unique_ptr<ClearanceData> data = world.make_data();
+    KinematicsData fk(m);
+    int rows = 0;
+    for (const char* file : {"L0L1.csv", "L1L2.csv", "L2L3.csv", "L3L4.csv", "L4L5.csv"}) {
+      const std::string path = testing::source_path(std::string("tests/data/rtde/ur3e-rad/") + file);
+      std::string text = *io::read_file(path);
+      std::replace(text.begin(), text.end(), '\r', '\n');  // some of the files end their lines with CR alone
+      const io::TextCsvTable table = io::parse_text_csv(text, path);
+      std::vector<std::size_t> columns;
+      for (int j = 0; j < 6; ++j) columns.push_back(table.require_column(fmt::format("actual_q_{}", j)));
+      for (std::size_t r = 0; r < table.row_count(); ++r, ++rows) {
+        VectorX q(6);
+        for (int j = 0; j < 6; ++j) q[j] = std::stod(std::string(table.row(r)[columns[static_cast<std::size_t>(j)]]));
+        calc_forward_kinematics(m, q, fk);
+        const PoseClearance pc = world.check_pose(fk, Pose::Identity(), *data);
+        EXPECT_FALSE(pc.collision) << file << " row " << r << (srdf ? " with" : " without") << " the SRDF: " << pc.what;
+      }
+    }
+    EXPECT_EQ(rows, 225);
+  }
+}
+
+}  // namespace
+}  // namespace wearplace
