@@ -55,6 +55,9 @@ add_library(wearplace_tinyxml INTERFACE)
 target_link_libraries(wearplace_tinyxml INTERFACE ${TINYXML_LIBRARY})
 target_include_directories(wearplace_tinyxml SYSTEM INTERFACE ${TINYXML_INCLUDE_DIR})
 
+# FCL 0.7 (libfcl-dev): mesh-to-mesh distances of the robot's links, in the cell module only
+find_package(fcl REQUIRED)
+
 if(WEARPLACE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   # KDL: test oracle only; no imported target (DESIGN.md, traps)

@@ -22,7 +22,7 @@ done
 run_pkgs=(
   build-essential cmake pkg-config ccache git
   libeigen3-dev libsimbody-dev liburdfdom-dev libconsole-bridge-dev libtinyxml-dev
-  libassimp-dev libembree-dev libosmesa6-dev libpng-dev
+  libassimp-dev libembree-dev libfcl-dev libosmesa6-dev libpng-dev
   libyaml-cpp-dev nlohmann-json3-dev libkainjow-mustache-dev libcli11-dev
   libfmt-dev libspdlog-dev libtbb-dev libnlopt-dev
   libocct-data-exchange-dev libocct-ocaf-dev libocct-visualization-dev

@@ -34,7 +34,7 @@ wearplace_module(path
 wearplace_module(cell
   SOURCES cell/distance.cpp cell/mesh.cpp cell/file_checks.cpp cell/cad_import.cpp cell/cell.cpp cell/capsule_fit.cpp cell/mesh_tree.cpp cell/collision_shapes.cpp cell/clearance.cpp cell/displacement_due_avx2.cpp
   PUBLIC wearplace_core wearplace_io wearplace_robot wearplace_kinematics
-  PRIVATE assimp::assimp embree TKXDESTEP TKXDEIGES TKXCAF TKLCAF TKMesh TKBRep TKTopAlgo TKernel TKMath)
+  PRIVATE assimp::assimp embree fcl TKXDESTEP TKXDEIGES TKXCAF TKLCAF TKMesh TKBRep TKTopAlgo TKernel TKMath)
 # OpenCASCADE's headers are third-party: no warnings of ours for them
 target_include_directories(wearplace_cell SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 # the clearance's due test (cell/displacement_due.hpp) in 4 AVX2 lanes where the CPU has them, chosen

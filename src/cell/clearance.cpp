@@ -30,6 +30,9 @@ constexpr std::size_t kDueLanes = 4;
 // cell's triangles within the margin plus this of the capsule, so that its exact clearance is known up
 // to the margin plus this (beyond it, it reads as that).
 constexpr double kNarrowReach = 0.02;  // m
+// the same for a pair of links: their meshes' distance is searched only this far past the self margin
+// (FCL's search grows fast with it on nested housings)
+constexpr double kNarrowPairReach = 0.003;  // m
 // the clearance of two meshes that cross (their depth is not computed): below any margin, 0 included
 constexpr double kCrossing = -1e-9;  // m
 
@@ -153,11 +156,7 @@ struct CollisionWorld::Impl {
   double body_surface_distance(std::size_t o, const MeshTree& tree, const Pose& X, double enough) const {
     const CellObject& obj = cell.objects[o];
     if (obj.spec.shape == ShapeKind::kSphere) return tree.distance(X, obj.center, enough + obj.spec.radius) - obj.spec.radius;
-    if (obj.spec.shape == ShapeKind::kPlane) {
-      double low = kInf;
-      for (const Vector3& v : tree.vertices()) low = std::min(low, obj.normal.dot(X * v - obj.center));
-      return low;
-    }
+    if (obj.spec.shape == ShapeKind::kPlane) return tree.height(X, obj.normal, obj.center, enough);
     double best = enough;
     for (const Triangle& t : triangles[o]) best = std::min(best, tree.distance(X, t, best + obj.inflate) - obj.inflate);
     return best;
@@ -535,14 +534,14 @@ struct CollisionWorld::Impl {
 
   // the clearance of checked pair p: its capsules', and below the self margin its bodies' meshes'
   // (a tool capsule against the other body's mesh), exact up to self_margin + kNarrowReach
-  double pair_clearance(std::size_t p, const ClearanceData& data, const KinematicsData& fk) const {
+  double pair_clearance(std::size_t p, const ClearanceData& data, const KinematicsData& fk, ClearanceTrack* track) const {
     const auto [i, k] = shapes.checked[p];
     const Capsule& ci = shapes.capsules[static_cast<std::size_t>(i)];
     const Capsule& ck = shapes.capsules[static_cast<std::size_t>(k)];
     const Vector3 &ai = data.a[static_cast<std::size_t>(i)], &bi = data.b[static_cast<std::size_t>(i)];
     const Vector3 &ak = data.a[static_cast<std::size_t>(k)], &bk = data.b[static_cast<std::size_t>(k)];
     const double d = segment_segment_distance(ai, bi, ak, bk) - ci.radius - ck.radius;
-    const double limit = cell.collision.self_margin + kNarrowReach;
+    const double limit = cell.collision.self_margin + kNarrowPairReach;
     if (d >= cell.collision.self_margin) return d;
     const MeshTree* ti = ci.tool ? nullptr : &trees[static_cast<std::size_t>(ci.body)];
     const MeshTree* tk = ck.tool ? nullptr : &trees[static_cast<std::size_t>(ck.body)];
@@ -552,7 +551,24 @@ struct CollisionWorld::Impl {
     const Pose& Xk = fk.X_RB[static_cast<std::size_t>(ck.body)];
     double exact;
     if (ti && tk) {
-      exact = ti->distance(Xi, *tk, Xk, limit);
+      if (!track) {
+        exact = ti->distance(Xi, *tk, Xk, limit);
+      } else {
+        // along a trajectory: the last narrow phase of these bodies, less how far body k has moved
+        // against body i since (each of its points by at most |dt| + angle * its farthest vertex)
+        const std::size_t bodies = model.bodies.size();
+        ClearanceTrack::BodyPairMemo& memo = track->body_pairs[static_cast<std::size_t>(ci.body) * bodies + static_cast<std::size_t>(ck.body)];
+        const Pose X_GH = Xi.inverse() * Xk;
+        if (memo.known) {
+          const Pose change = memo.X_GH.inverse() * X_GH;
+          const double angle = Eigen::AngleAxisd(change.linear()).angle();
+          const double moved = (X_GH.translation() - memo.X_GH.translation()).norm() +
+                               2.0 * std::sin(std::min(0.5 * angle, 0.5 * M_PI)) * tk->farthest();
+          if (memo.clearance - moved >= cell.collision.self_margin) return memo.clearance - moved;
+        }
+        exact = ti->distance(Xi, *tk, Xk, limit);
+        memo = {true, exact, X_GH};
+      }
     } else if (ti) {
       exact = ti->distance(Xi, ak, bk, limit + ck.radius) - ck.radius;
     } else if (tk) {
@@ -612,7 +628,7 @@ PoseClearance CollisionWorld::check_pose(const KinematicsData& fk, const Pose& X
     const double bound = (0.5 * (data.a[a] + data.b[a] - data.a[b] - data.b[b])).norm() - 0.5 * (data.b[a] - data.a[a]).norm() -
                          0.5 * (data.b[b] - data.a[b]).norm() - w.shapes.capsules[a].radius - w.shapes.capsules[b].radius;
     if (bound >= out.min_self_clearance && bound >= w.cell.collision.self_margin) continue;
-    const double d = w.pair_clearance(p, data, fk);
+    const double d = w.pair_clearance(p, data, fk, nullptr);
     out.min_self_clearance = std::min(out.min_self_clearance, d);
     if (d < w.cell.collision.self_margin && !out.collision) {
       out.collision = true;
@@ -632,6 +648,7 @@ void CollisionWorld::reset(ClearanceTrack& t) const {
   t.swept.assign(static_cast<std::size_t>(w.model.dof()), 0.0);
   t.placed.assign(w.shapes.capsules.size(), 0);
   t.samples = 0;
+  t.body_pairs.assign(w.model.bodies.size() * w.model.bodies.size(), ClearanceTrack::BodyPairMemo{});
   t.result = TrajectoryClearance{};
   t.result.min_clearance = kInf;
 }
@@ -694,7 +711,7 @@ bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const Kinemat
         const std::size_t p = i - nc;
         place(static_cast<std::size_t>(w.shapes.checked[p].first));
         place(static_cast<std::size_t>(w.shapes.checked[p].second));
-        d = w.pair_clearance(p, data, fk);
+        d = w.pair_clearance(p, data, fk, &t);
         if (d < self_margin) {
           out.first_collision = static_cast<int>(k);
           out.what = w.describe_pair(p, d);
@@ -716,6 +733,31 @@ TrajectoryClearance CollisionWorld::check_trajectory(const std::vector<JointVect
     if (!step(track, qk, data.fk, X_CB, data)) break;
   }
   return track.result;
+}
+
+VectorX zero_pose(const RobotModel& model) {
+  VectorX q = VectorX::Zero(model.dof());
+  for (int j = 0; j < model.dof(); ++j) {
+    const Joint& joint = model.joints[static_cast<std::size_t>(j)];
+    q[j] = std::clamp(0.0, std::isfinite(joint.q_min) ? joint.q_min : 0.0, std::isfinite(joint.q_max) ? joint.q_max : 0.0);
+  }
+  return q;
+}
+
+std::vector<std::string> zero_pose_collisions(const RobotModel& model, const CollisionWorld& world) {
+  // a world of the mounts that follow the base alone: the rest of the cell depends on where the robot stands
+  Cell mounts;
+  mounts.collision = world.cell().collision;
+  for (const CellObject& o : world.cell().objects)
+    if (o.spec.follows_base) mounts.objects.push_back(o);
+  const CollisionWorld alone(model, mounts, world.shapes());
+  const std::unique_ptr<ClearanceData> data = alone.make_data();
+  KinematicsData fk(model);
+  calc_forward_kinematics(model, zero_pose(model), fk);
+  const PoseClearance pc = alone.check_pose(fk, Pose::Identity(), *data);
+  std::vector<std::string> out;
+  if (pc.collision) out.push_back(pc.what);
+  return out;
 }
 
 }  // namespace wearplace

@@ -51,6 +51,14 @@ struct ClearanceTrack {
   JointVector q_prev;
   std::vector<std::size_t> placed;  // per capsule: the sample whose ends ClearanceData::a, b hold, + 1 (0: none)
   std::size_t samples = 0;  // samples stepped so far
+  // per pair of bodies: the mesh clearance last computed by the narrow phase, and their relative pose
+  // then (a later pose's clearance is at least that less how far the one has moved against the other)
+  struct BodyPairMemo {
+    bool known = false;
+    double clearance = 0.0;
+    Pose X_GH = Pose::Identity();
+  };
+  std::vector<BodyPairMemo> body_pairs;
   TrajectoryClearance result;
 };
 
@@ -86,5 +94,13 @@ class CollisionWorld {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// The zero joint pose, each joint's 0 brought within its limits.
+VectorX zero_pose(const RobotModel& model);
+
+// What the robot collides with at its zero pose (zero_pose), among what stands with it wherever it is placed:
+// its own links, and the mounts that follow the base. Empty when clear. Each entry names the pair or the
+// link and the mount with their clearance, for a warning that says what to do.
+std::vector<std::string> zero_pose_collisions(const RobotModel& model, const CollisionWorld& world);
 
 }  // namespace wearplace

@@ -11,6 +11,7 @@
 
 #include "cell/capsule_fit.hpp"
 #include "cell/distance.hpp"
+#include "cell/mesh_tree.hpp"
 #include "core/text.hpp"
 #include "kinematics/forward_kinematics.hpp"
 
@@ -223,12 +224,7 @@ class UncheckedPairs {
     std::vector<Vector3> a(caps.size()), b(caps.size());
     VectorX q(model_.dof());
     for (int s = 0; s < settings.allowed_samples; ++s) {
-      for (int j = 0; j < model_.dof(); ++j) {
-        const Joint& joint = model_.joints[static_cast<std::size_t>(j)];
-        const double lo = std::isfinite(joint.q_min) ? std::max(joint.q_min, -M_PI) : -M_PI;
-        const double hi = std::isfinite(joint.q_max) ? std::min(joint.q_max, M_PI) : M_PI;
-        q[j] = lo + (hi - lo) * unit_random(rng);
-      }
+      random_pose(rng, q);
       place_capsules(model_, caps, q, data, a, b);
       std::vector<std::vector<char>> hit(groups, std::vector<char>(groups, 0));
       for (std::size_t i = 0; i < caps.size(); ++i)
@@ -246,12 +242,43 @@ class UncheckedPairs {
     for (std::size_t g = 0; g < groups; ++g)
       for (std::size_t h = g + 1; h < groups; ++h) {
         // a pair that never touched but came near may touch in a pose the samples missed: keep it
-        if (touches[g][h] == settings.allowed_samples)
+        if (touches[g][h] == settings.allowed_samples && meshes_always_touch(static_cast<int>(g), static_cast<int>(h), settings))
           add(static_cast<int>(g), static_cast<int>(h), UncheckedReason::kSampledAlwaysTouching, "");
         else if (touches[g][h] == 0 && closest[g][h] > kNearMiss)
           add(static_cast<int>(g), static_cast<int>(h), UncheckedReason::kSampledNeverNear, "");
       }
   }
+
+  // whether two bodies whose capsules touched in every sample touch by their meshes too, in the first
+  // kMeshSamples of the same poses (bodies without a mesh, and the tool, by their capsules alone)
+  bool meshes_always_touch(int g, int h, const CollisionSettings& settings) const {
+    const auto& meshes = shapes_.body_meshes;
+    const auto has_mesh = [&](int b) { return b < static_cast<int>(meshes.size()) && !meshes[static_cast<std::size_t>(b)].triangles.empty(); };
+    if (!has_mesh(g) || !has_mesh(h)) return true;
+    const MeshTree tg(meshes[static_cast<std::size_t>(g)]), th(meshes[static_cast<std::size_t>(h)]);
+    std::mt19937_64 rng(20211);
+    KinematicsData data(model_);
+    VectorX q(model_.dof());
+    for (int s = 0; s < std::min(kMeshSamples, settings.allowed_samples); ++s) {
+      random_pose(rng, q);
+      calc_forward_kinematics(model_, q, data);
+      const double d = tg.distance(data.X_RB[static_cast<std::size_t>(g)], th, data.X_RB[static_cast<std::size_t>(h)], settings.self_margin + 1.0);
+      if (d > 0.0 && d >= settings.self_margin) return false;
+    }
+    return true;
+  }
+
+  // seeded random joint values within the limits (within +-pi where a joint turns further)
+  void random_pose(std::mt19937_64& rng, VectorX& q) const {
+    for (int j = 0; j < model_.dof(); ++j) {
+      const Joint& joint = model_.joints[static_cast<std::size_t>(j)];
+      const double lo = std::isfinite(joint.q_min) ? std::max(joint.q_min, -M_PI) : -M_PI;
+      const double hi = std::isfinite(joint.q_max) ? std::min(joint.q_max, M_PI) : M_PI;
+      q[j] = lo + (hi - lo) * unit_random(rng);
+    }
+  }
+
+  static constexpr int kMeshSamples = 200;
 
   // the unchecked pairs of groups that have capsules, and the capsule pairs left to check
   void write(RobotShapes& shapes) const {

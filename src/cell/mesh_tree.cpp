@@ -4,6 +4,11 @@
 #include <cmath>
 #include <utility>
 
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
 namespace wearplace {
 
 namespace {
@@ -14,6 +19,8 @@ Vector3 centroid(const Triangle& t) { return (t.a + t.b + t.c) / 3.0; }
 
 Triangle moved(const Pose& X, const Triangle& t) { return {X * t.a, X * t.b, X * t.c}; }
 
+double ball_radius(const Triangle& t, const Vector3& c) { return std::max({(t.a - c).norm(), (t.b - c).norm(), (t.c - c).norm()}); }
+
 }  // namespace
 
 double triangle_triangle_distance(const Triangle& p, const Triangle& q) {
@@ -21,11 +28,31 @@ double triangle_triangle_distance(const Triangle& p, const Triangle& q) {
                    segment_triangle_distance(q.a, q.b, p), segment_triangle_distance(q.b, q.c, p), segment_triangle_distance(q.c, q.a, p)});
 }
 
+struct MeshTree::Fcl {
+  fcl::BVHModel<fcl::OBBRSSd> model;
+};
+
 MeshTree::MeshTree(const TriangleMesh& mesh) : vertices_(mesh.vertices) {
+  for (const Vector3& v : vertices_) farthest_ = std::max(farthest_, v.norm());
+  if (!mesh.triangles.empty()) {
+    auto f = std::make_shared<Fcl>();
+    std::vector<fcl::Triangle> tris;
+    for (const auto& t : mesh.triangles)
+      tris.emplace_back(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]), static_cast<std::size_t>(t[2]));
+    f->model.beginModel(static_cast<int>(tris.size()), static_cast<int>(mesh.vertices.size()));
+    f->model.addSubModel(mesh.vertices, tris);
+    f->model.endModel();
+    fcl_ = std::move(f);
+  }
   for (const auto& t : mesh.triangles)
     triangles_.push_back({mesh.vertices[static_cast<std::size_t>(t[0])], mesh.vertices[static_cast<std::size_t>(t[1])],
                           mesh.vertices[static_cast<std::size_t>(t[2])]});
-  if (!triangles_.empty()) build(0, static_cast<int>(triangles_.size()));
+  if (triangles_.empty()) return;
+  build(0, static_cast<int>(triangles_.size()));
+  for (const Triangle& t : triangles_) {
+    const Vector3 c = centroid(t);
+    balls_.push_back({c, ball_radius(t, c)});
+  }
 }
 
 // a node over triangles [first, first + count): split at the median centroid along the box's longest axis
@@ -61,41 +88,20 @@ int MeshTree::build(int first, int count) {
 
 double MeshTree::distance(const Pose& X_W1, const MeshTree& other, const Pose& X_W2, double limit) const {
   if (empty() || other.empty()) return limit;
-  // the other tree in this tree's frame
-  const Pose X_12 = X_W1.inverse() * X_W2;
-  double best = limit;
-  std::vector<std::pair<int, int>> stack{{0, 0}};
-  while (!stack.empty()) {
-    const auto [a, b] = stack.back();
-    stack.pop_back();
-    const Node& na = nodes_[static_cast<std::size_t>(a)];
-    const Node& nb = other.nodes_[static_cast<std::size_t>(b)];
-    if ((na.centre - X_12 * nb.centre).norm() - na.radius - nb.radius >= best) continue;
-    if (na.count > 0 && nb.count > 0) {
-      for (int j = nb.first; j < nb.first + nb.count; ++j) {
-        const Triangle t = moved(X_12, other.triangles_[static_cast<std::size_t>(j)]);
-        for (int i = na.first; i < na.first + na.count; ++i) best = std::min(best, triangle_triangle_distance(triangles_[static_cast<std::size_t>(i)], t));
-      }
-      if (best == 0.0) return 0.0;
-      continue;
-    }
-    // open the larger sphere (a leaf is never opened)
-    if (nb.count > 0 || (na.count == 0 && na.radius >= nb.radius)) {
-      stack.push_back({na.left, b});
-      stack.push_back({na.right, b});
-    } else {
-      stack.push_back({a, nb.left});
-      stack.push_back({a, nb.right});
-    }
-  }
-  return best;
+  const fcl::Transform3d X1(X_W1.matrix()), X2(X_W2.matrix());
+  // (FCL's triangle distance is 0 for triangles that cross)
+  fcl::DistanceRequestd request;
+  fcl::DistanceResultd result;
+  result.min_distance = limit;  // FCL prunes by the best so far: nothing beyond the limit is searched
+  fcl::distance(&fcl_->model, X1, &other.fcl_->model, X2, request, result);
+  return std::min(limit, std::max(0.0, result.min_distance));
 }
 
 double MeshTree::distance(const Pose& X_W, const Triangle& t_W, double limit) const {
   if (empty()) return limit;
   const Triangle t = moved(X_W.inverse(), t_W);
   const Vector3 c = centroid(t);
-  const double r = std::max({(t.a - c).norm(), (t.b - c).norm(), (t.c - c).norm()});
+  const double r = ball_radius(t, c);
   double best = limit;
   std::vector<int> stack{0};
   while (!stack.empty()) {
@@ -103,7 +109,11 @@ double MeshTree::distance(const Pose& X_W, const Triangle& t_W, double limit) co
     stack.pop_back();
     if ((n.centre - c).norm() - n.radius - r >= best) continue;
     if (n.count > 0) {
-      for (int i = n.first; i < n.first + n.count; ++i) best = std::min(best, triangle_triangle_distance(triangles_[static_cast<std::size_t>(i)], t));
+      for (int i = n.first; i < n.first + n.count; ++i) {
+        const Ball& bi = balls_[static_cast<std::size_t>(i)];
+        if ((bi.centre - c).norm() - bi.radius - r >= best) continue;
+        best = std::min(best, triangle_triangle_distance(triangles_[static_cast<std::size_t>(i)], t));
+      }
       if (best == 0.0) return 0.0;
       continue;
     }
@@ -124,12 +134,40 @@ double MeshTree::distance(const Pose& X_W, const Vector3& a_W, const Vector3& b_
     stack.pop_back();
     if (point_segment_distance(n.centre, a, b) - n.radius >= best) continue;
     if (n.count > 0) {
-      for (int i = n.first; i < n.first + n.count; ++i) best = std::min(best, segment_triangle_distance(a, b, triangles_[static_cast<std::size_t>(i)]));
+      for (int i = n.first; i < n.first + n.count; ++i) {
+        const Ball& bi = balls_[static_cast<std::size_t>(i)];
+        if (point_segment_distance(bi.centre, a, b) - bi.radius >= best) continue;
+        best = std::min(best, segment_triangle_distance(a, b, triangles_[static_cast<std::size_t>(i)]));
+      }
       if (best == 0.0) return 0.0;
       continue;
     }
     stack.push_back(n.left);
     stack.push_back(n.right);
+  }
+  return best;
+}
+
+double MeshTree::height(const Pose& X_W, const Vector3& n_W, const Vector3& p_W, double limit) const {
+  if (empty()) return limit;
+  // the plane in the mesh frame
+  const Vector3 n = X_W.linear().transpose() * n_W;
+  const double offset = n_W.dot(p_W - X_W.translation());
+  double best = limit;
+  std::vector<int> stack{0};
+  while (!stack.empty()) {
+    const Node& node = nodes_[static_cast<std::size_t>(stack.back())];
+    stack.pop_back();
+    if (n.dot(node.centre) - offset - node.radius >= best) continue;
+    if (node.count > 0) {
+      for (int i = node.first; i < node.first + node.count; ++i) {
+        const Triangle& t = triangles_[static_cast<std::size_t>(i)];
+        best = std::min({best, n.dot(t.a) - offset, n.dot(t.b) - offset, n.dot(t.c) - offset});
+      }
+      continue;
+    }
+    stack.push_back(node.left);
+    stack.push_back(node.right);
   }
   return best;
 }

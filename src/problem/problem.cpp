@@ -167,6 +167,13 @@ std::unique_ptr<PreparedProblem> prepare_problem(const StudySpec& study, const s
       Cell cell = build_cell(study.cell, p.diagnostics);
       RobotShapes shapes = make_robot_shapes(p.model, study.tool.capsules, tool.tool_frame, study.cell.collision, p.diagnostics);
       p.world = std::make_unique<CollisionWorld>(p.model, cell, std::move(shapes));
+      for (const std::string& what : zero_pose_collisions(p.model, *p.world))
+        p.diagnostics.warn({study.file, 0, 0, "robot"},
+                           fmt::format("at its zero joint pose (each joint's 0 within its limits) the robot collides: {}. If the real arm stands so, the pair never "
+                                       "touches: give the MoveIt SRDF of its description as robot.srdf, or list the pair in "
+                                       "cell.allowed_self_collisions; a link that stands on its mount by design goes in the mount's "
+                                       "touch_links",
+                                       what));
     });
   if (!problems.empty()) throw InputError(std::move(problems));
   check_stop();

@@ -170,15 +170,22 @@ TEST(RealRobots, TheMountCarriesTheLinksThatStandOnIt) {
   write_text(dir.file("study.yaml"), study_of(ur5));
   const testing::CommandResult v = run("validate " + dir.file("study.yaml") + " --no-estimate");
   ASSERT_EQ(v.exit_code, 0) << v.err;
-  EXPECT_NE(v.out.find("may touch it: base_link, shoulder_link"), std::string::npos) << v.out;
-  EXPECT_NE(v.out.find("(touching in every sampled pose)"), std::string::npos) << v.out;
-  // only the root link, as before: every candidate collides with the stand
+  // the base casting stands in the stand; the shoulder's mesh never reaches it (its capsule did, in
+  // every pose, and took the shoulder off the stand's list)
+  EXPECT_NE(v.out.find("may touch it: base_link (touching in every sampled pose)"), std::string::npos) << v.out;
+  // the root link alone, given: the same, and the search finds valid locations
   std::string root_only = study_of(ur5);
   root_only.replace(root_only.find("follows_base: true}"), 19, "follows_base: true, touch_links: [base_link]}");
   write_text(dir.file("root_only.yaml"), root_only);
   const testing::CommandResult r = run("run " + dir.file("root_only.yaml") + " --out " + dir.file("out") + " -q --no-report --threads 2");
-  EXPECT_EQ(r.exit_code, 3) << r.out << r.err;
-  EXPECT_NE(r.out.find("A1: no valid location"), std::string::npos) << r.out;
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  // no link at all may touch it: the base casting collides with the stand at every candidate
+  std::string none = study_of(ur5);
+  none.replace(none.find("follows_base: true}"), 19, "follows_base: true, touch_links: []}");
+  write_text(dir.file("none.yaml"), none);
+  const testing::CommandResult n = run("run " + dir.file("none.yaml") + " --out " + dir.file("out_none") + " -q --no-report --threads 2");
+  EXPECT_EQ(n.exit_code, 3) << n.out << n.err;
+  EXPECT_NE(n.out.find("A1: no valid location"), std::string::npos) << n.out;
   std::string wrong = study_of(ur5);
   wrong.replace(wrong.find("follows_base: true}"), 19, "follows_base: true, touch_links: [shoulder]}");
   write_text(dir.file("wrong.yaml"), wrong);

@@ -271,6 +271,112 @@ TEST(RobotShapes, NoRealArmCollidesWithItselfAtHomeAndTheMeshesDecideEveryRandom
   EXPECT_GT(collisions, 20) << collisions << " of " << poses;
 }
 
+// A box set 4 mm beside each moving link's mesh (its face across the mesh's farthest vertex along x of
+// the cell) at the home pose: the capsules mostly reach into the box, the mesh does not, so the pose is
+// clear at a 1 mm margin (the link's clearance 4 mm exactly where its capsules came within the margin,
+// else their lower bound) and collides at a 5 mm margin.
+TEST(RobotShapes, AnObstacleBesideALinksMeshIsJudgedByTheMeshNotItsCapsules) {
+  int links = 0, capsules_inside = 0, exact = 0;
+  for (const auto& arm : real_arms()) {
+    const RobotModel model = load_robot(real_robot(arm.urdf), real_arm_options(arm));
+    KinematicsData fk(model);
+    calc_forward_kinematics(model, VectorX::Zero(model.dof()), fk);
+    CollisionSettings no_self;
+    no_self.self_collision = false;
+    Diagnostics fitted;
+    const RobotShapes shapes = make_robot_shapes(model, {}, model.tip_index, no_self, fitted);
+    for (int b = 1; b <= model.dof(); ++b) {
+      const std::vector<Triangle> tris = body_triangles(model.bodies[static_cast<std::size_t>(b)]);
+      if (tris.empty()) continue;
+      double x_max = -INFINITY;
+      for (const Triangle& t : tris)
+        for (const Vector3& v : {t.a, t.b, t.c}) x_max = std::max(x_max, (fk.X_RB[static_cast<std::size_t>(b)] * v).x());
+      for (const double margin : {0.001, 0.005}) {
+        CellSpec spec;
+        spec.collision.margin = margin;
+        spec.collision.self_collision = false;
+        CellObjectSpec box;
+        box.name = "block";
+        box.shape = ShapeKind::kBox;
+        box.size = Vector3(1.0, 4.0, 4.0);
+        box.X_PO = make_pose(Vector3(x_max + 0.004 + 0.5, 0.0, 0.0));
+        spec.objects.push_back(box);
+        Diagnostics notes;
+        const Cell cell = build_cell(spec, notes);
+        const CollisionWorld world(model, cell, shapes);
+        const std::unique_ptr<ClearanceData> data = world.make_data();
+        const PoseClearance pc = world.check_pose(fk, Pose::Identity(), *data);
+        const double d = pc.group_clearance[static_cast<std::size_t>(b)];
+        if (margin == 0.001) {
+          // other links may reach the box too: this link's clearance is its own
+          EXPECT_GE(d, margin) << arm.name << " " << model.bodies[static_cast<std::size_t>(b)].name;
+          EXPECT_LE(d, 0.004 + 1e-9) << arm.name << " " << model.bodies[static_cast<std::size_t>(b)].name;
+          exact += std::abs(d - 0.004) < 1e-9;
+          ++links;
+          for (const auto& c : world.shapes().capsules)
+            if (c.body == b && std::max((fk.X_RB[static_cast<std::size_t>(b)] * c.a).x(), (fk.X_RB[static_cast<std::size_t>(b)] * c.b).x()) + c.radius > x_max + 0.004) {
+              ++capsules_inside;
+              break;
+            }
+        } else {
+          EXPECT_TRUE(pc.collision) << arm.name << " " << model.bodies[static_cast<std::size_t>(b)].name;
+        }
+      }
+    }
+  }
+  EXPECT_GE(links, 70);
+  EXPECT_GE(capsules_inside, links / 2);  // the capsules alone would have called most of them collisions
+  EXPECT_GE(exact, capsules_inside * 3 / 4);
+}
+
+// Every arm standing on a floor that follows its base is clear of itself at its zero pose, and of the
+// floor exactly when its meshes are (the links that may touch the floor aside: the UR5's wrist hangs
+// 4 cm below its base plane at q = 0); a mount raised into the arm is named, with the link.
+TEST(RobotShapes, EveryRealArmIsClearAtItsZeroPoseWhereItsMeshesAreAndAMountRaisedIntoItIsNamed) {
+  for (const auto& arm : real_arms()) {
+    const RobotModel model = load_robot(real_robot(arm.urdf), real_arm_options(arm));
+    for (const double height : {0.0, 0.3}) {
+      CellSpec spec;
+      CellObjectSpec floor;
+      floor.name = "stand";
+      floor.shape = ShapeKind::kPlane;
+      floor.role = ObjectRole::kMount;
+      floor.follows_base = true;
+      floor.X_PO = make_pose(Vector3(0, 0, height));
+      spec.objects.push_back(floor);
+      Diagnostics notes;
+      const Cell cell = build_cell(spec, notes);
+      const CollisionWorld world(model, cell, make_robot_shapes(model, {}, model.tip_index, spec.collision, notes));
+      const std::vector<std::string> found = zero_pose_collisions(model, world);
+      if (height == 0.0) {
+        // the oracle: the lowest vertex of the links that must keep clear of the floor
+        const std::vector<std::string> touching = world.touch_links(0);
+        KinematicsData fk(model);
+        calc_forward_kinematics(model, zero_pose(model), fk);
+        double lowest = INFINITY;
+        for (int b = 0; b <= model.dof(); ++b) {
+          const Body& body = model.bodies[static_cast<std::size_t>(b)];
+          if (std::any_of(body.links.begin(), body.links.end(),
+                          [&](const std::string& l) { return std::find(touching.begin(), touching.end(), l) != touching.end(); }))
+            continue;
+          for (const Triangle& t : body_triangles(body))
+            for (const Vector3& v : {t.a, t.b, t.c}) lowest = std::min(lowest, (fk.X_RB[static_cast<std::size_t>(b)] * v).z());
+        }
+        // (the cell comes first in what a pose reports: a self-collision there means the floor is clear; the
+        // Panda's link 5 and hand cross at q6 = 0 by their collision meshes)
+        const bool floor = !found.empty() && found.front().find("'stand'") != std::string::npos;
+        EXPECT_EQ(floor, lowest < spec.collision.margin) << arm.name << ": lowest " << lowest << " m; " << (found.empty() ? "" : found.front());
+        if (arm.name == "UR5") {
+          EXPECT_FALSE(found.empty());
+        }
+      } else if (arm.name == "UR3e") {
+        ASSERT_EQ(found.size(), 1u);
+        EXPECT_NE(found.front().find("with 'stand'"), std::string::npos) << found.front();
+      }
+    }
+  }
+}
+
 // The joint angles a real UR3e went through (tests/data/rtde/ur3e-rad, actual_q at 25 Hz): none of them is a
 // self-collision of its own description (ur_description's ur3e.urdf and meshes, its MoveIt SRDF).
 TEST(RobotShapes, EveryPoseARealUr3eWasRecordedInIsClearOfItself) {
