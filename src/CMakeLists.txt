@@ -57,7 +57,7 @@ wearplace_module(study
 
 # the prepared problem: robot, tool, sampled trajectories and their dynamics layouts, cell, limits, grid
 wearplace_module(problem
-  SOURCES problem/grid.cpp problem/dynamics_layout.cpp problem/trajectories.cpp problem/arms.cpp problem/problem.cpp
+  SOURCES problem/grid.cpp problem/dynamics_layout.cpp problem/trajectories.cpp problem/arms.cpp problem/problem.cpp problem/robot_checks.cpp
   PUBLIC wearplace_core wearplace_study wearplace_kinematics wearplace_cell wearplace_dynamics wearplace_path)
 
 # the placement search: candidate evaluation, wear criterion, ranking, refinement past the grid (NLopt,

@@ -745,12 +745,11 @@ VectorX zero_pose(const RobotModel& model) {
 }
 
 std::vector<std::string> zero_pose_collisions(const RobotModel& model, const CollisionWorld& world) {
-  // a world of the mounts that follow the base alone: the rest of the cell depends on where the robot stands
-  Cell mounts;
-  mounts.collision = world.cell().collision;
-  for (const CellObject& o : world.cell().objects)
-    if (o.spec.follows_base) mounts.objects.push_back(o);
-  const CollisionWorld alone(model, mounts, world.shapes());
+  // the robot alone: the cell depends on where it stands (a link that stands in its mount by design is
+  // found when the world is made: CollisionWorld::touch_links)
+  Cell nothing;
+  nothing.collision = world.cell().collision;
+  const CollisionWorld alone(model, nothing, world.shapes());
   const std::unique_ptr<ClearanceData> data = alone.make_data();
   KinematicsData fk(model);
   calc_forward_kinematics(model, zero_pose(model), fk);

@@ -98,9 +98,8 @@ class CollisionWorld {
 // The zero joint pose, each joint's 0 brought within its limits.
 VectorX zero_pose(const RobotModel& model);
 
-// What the robot collides with at its zero pose (zero_pose), among what stands with it wherever it is placed:
-// its own links, and the mounts that follow the base. Empty when clear. Each entry names the pair or the
-// link and the mount with their clearance, for a warning that says what to do.
+// The pairs of the robot's own links that collide at its zero pose (zero_pose): empty when clear. Each
+// entry names the pair and their clearance, for a warning that says what to do.
 std::vector<std::string> zero_pose_collisions(const RobotModel& model, const CollisionWorld& world);
 
 }  // namespace wearplace

@@ -97,99 +97,63 @@ double MeshTree::distance(const Pose& X_W1, const MeshTree& other, const Pose& X
   return std::min(limit, std::max(0.0, result.min_distance));
 }
 
-double MeshTree::distance(const Pose& X_W, const Triangle& t_W, double limit) const {
+// The smallest `exact(triangle)` over the tree, below `limit`: a node (and a triangle's ball) is opened
+// only where `bound(centre, radius)`, a lower bound of `exact` within that sphere, is below the best so
+// far. A distance stops at 0 (touching: nothing is nearer); a height goes on below it.
+template <class Bound, class Exact>
+double MeshTree::smallest(double limit, bool distance, const Bound& bound, const Exact& exact) const {
   if (empty()) return limit;
+  double best = limit;
+  std::vector<int> stack{0};
+  while (!stack.empty()) {
+    const Node& n = nodes_[static_cast<std::size_t>(stack.back())];
+    stack.pop_back();
+    if (bound(n.centre, n.radius) >= best) continue;
+    if (n.count == 0) {
+      stack.push_back(n.left);
+      stack.push_back(n.right);
+      continue;
+    }
+    for (int i = n.first; i < n.first + n.count; ++i) {
+      const Ball& ball = balls_[static_cast<std::size_t>(i)];
+      if (bound(ball.centre, ball.radius) < best) best = std::min(best, exact(triangles_[static_cast<std::size_t>(i)]));
+    }
+    if (distance && best <= 0.0) return 0.0;
+  }
+  return best;
+}
+
+double MeshTree::distance(const Pose& X_W, const Triangle& t_W, double limit) const {
   const Triangle t = moved(X_W.inverse(), t_W);
   const Vector3 c = centroid(t);
   const double r = ball_radius(t, c);
-  double best = limit;
-  std::vector<int> stack{0};
-  while (!stack.empty()) {
-    const Node& n = nodes_[static_cast<std::size_t>(stack.back())];
-    stack.pop_back();
-    if ((n.centre - c).norm() - n.radius - r >= best) continue;
-    if (n.count > 0) {
-      for (int i = n.first; i < n.first + n.count; ++i) {
-        const Ball& bi = balls_[static_cast<std::size_t>(i)];
-        if ((bi.centre - c).norm() - bi.radius - r >= best) continue;
-        best = std::min(best, triangle_triangle_distance(triangles_[static_cast<std::size_t>(i)], t));
-      }
-      if (best == 0.0) return 0.0;
-      continue;
-    }
-    stack.push_back(n.left);
-    stack.push_back(n.right);
-  }
-  return best;
+  return smallest(
+      limit, true, [&](const Vector3& centre, double radius) { return (centre - c).norm() - radius - r; },
+      [&](const Triangle& mine) { return triangle_triangle_distance(mine, t); });
 }
 
 double MeshTree::distance(const Pose& X_W, const Vector3& a_W, const Vector3& b_W, double limit) const {
-  if (empty()) return limit;
   const Pose X_MW = X_W.inverse();
   const Vector3 a = X_MW * a_W, b = X_MW * b_W;
-  double best = limit;
-  std::vector<int> stack{0};
-  while (!stack.empty()) {
-    const Node& n = nodes_[static_cast<std::size_t>(stack.back())];
-    stack.pop_back();
-    if (point_segment_distance(n.centre, a, b) - n.radius >= best) continue;
-    if (n.count > 0) {
-      for (int i = n.first; i < n.first + n.count; ++i) {
-        const Ball& bi = balls_[static_cast<std::size_t>(i)];
-        if (point_segment_distance(bi.centre, a, b) - bi.radius >= best) continue;
-        best = std::min(best, segment_triangle_distance(a, b, triangles_[static_cast<std::size_t>(i)]));
-      }
-      if (best == 0.0) return 0.0;
-      continue;
-    }
-    stack.push_back(n.left);
-    stack.push_back(n.right);
-  }
-  return best;
+  return smallest(
+      limit, true, [&](const Vector3& centre, double radius) { return point_segment_distance(centre, a, b) - radius; },
+      [&](const Triangle& mine) { return segment_triangle_distance(a, b, mine); });
 }
 
 double MeshTree::height(const Pose& X_W, const Vector3& n_W, const Vector3& p_W, double limit) const {
-  if (empty()) return limit;
   // the plane in the mesh frame
   const Vector3 n = X_W.linear().transpose() * n_W;
   const double offset = n_W.dot(p_W - X_W.translation());
-  double best = limit;
-  std::vector<int> stack{0};
-  while (!stack.empty()) {
-    const Node& node = nodes_[static_cast<std::size_t>(stack.back())];
-    stack.pop_back();
-    if (n.dot(node.centre) - offset - node.radius >= best) continue;
-    if (node.count > 0) {
-      for (int i = node.first; i < node.first + node.count; ++i) {
-        const Triangle& t = triangles_[static_cast<std::size_t>(i)];
-        best = std::min({best, n.dot(t.a) - offset, n.dot(t.b) - offset, n.dot(t.c) - offset});
-      }
-      continue;
-    }
-    stack.push_back(node.left);
-    stack.push_back(node.right);
-  }
-  return best;
+  return smallest(
+      limit, false, [&](const Vector3& centre, double radius) { return n.dot(centre) - offset - radius; },
+      [&](const Triangle& t) { return std::min({n.dot(t.a), n.dot(t.b), n.dot(t.c)}) - offset; });
 }
 
 double MeshTree::distance(const Pose& X_W, const Vector3& p_W, double limit) const {
-  if (empty()) return limit;
   const Vector3 p = X_W.inverse() * p_W;
-  double best = limit;
-  std::vector<int> stack{0};
-  while (!stack.empty()) {
-    const Node& n = nodes_[static_cast<std::size_t>(stack.back())];
-    stack.pop_back();
-    if ((n.centre - p).norm() - n.radius >= best) continue;
-    if (n.count > 0) {
-      for (int i = n.first; i < n.first + n.count; ++i)
-        best = std::min(best, (closest_point_on_triangle(p, triangles_[static_cast<std::size_t>(i)]) - p).norm());
-      continue;
-    }
-    stack.push_back(n.left);
-    stack.push_back(n.right);
-  }
-  return best;
+  return smallest(
+      limit, true, [&](const Vector3& centre, double radius) { return (centre - p).norm() - radius; },
+      [&](const Triangle& t) { return (closest_point_on_triangle(p, t) - p).norm(); });
 }
 
 }  // namespace wearplace

@@ -43,6 +43,8 @@ class MeshTree {
     int left, right;   // an inner node's children
   };
   int build(int first, int count);
+  template <class Bound, class Exact>
+  double smallest(double limit, bool distance, const Bound& bound, const Exact& exact) const;
 
   std::vector<Vector3> vertices_;
   std::vector<Triangle> triangles_;  // reordered as the tree's leaves take them

@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "problem/robot_checks.hpp"
+
 #include "core/text.hpp"
 #include "problem/arms.hpp"
 
@@ -169,13 +171,19 @@ std::unique_ptr<PreparedProblem> prepare_problem(const StudySpec& study, const s
       p.world = std::make_unique<CollisionWorld>(p.model, cell, std::move(shapes));
       for (const std::string& what : zero_pose_collisions(p.model, *p.world))
         p.diagnostics.warn({study.file, 0, 0, "robot"},
-                           fmt::format("at its zero joint pose (each joint's 0 within its limits) the robot collides: {}. If the real arm stands so, the pair never "
-                                       "touches: give the MoveIt SRDF of its description as robot.srdf, or list the pair in "
-                                       "cell.allowed_self_collisions; a link that stands on its mount by design goes in the mount's "
-                                       "touch_links",
+                           fmt::format("at its zero joint pose (each joint's 0 within its limits) the robot collides with itself: {}. If "
+                                       "the real arm stands so, the pair never touches: give the MoveIt SRDF of its description as "
+                                       "robot.srdf, or list the pair in cell.allowed_self_collisions",
                                        what));
     });
   if (!problems.empty()) throw InputError(std::move(problems));
+  std::vector<std::string> tau_given, omega_given;
+  for (const auto& [joint, value] : study.robot_options.tau_max) tau_given.push_back(joint);
+  for (const auto& [joint, value] : study.robot_options.omega_max) omega_given.push_back(joint);
+  for (RobotDataWarning& w : check_robot_data(p.model, p.world ? &p.world->shapes() : nullptr, tau_given, omega_given)) {
+    p.diagnostics.warn(w.where, w.message);
+    p.robot_warnings.push_back(std::move(w.message));
+  }
   check_stop();
   make_dynamics_models(study, tool.X_TipTool0, p);
 

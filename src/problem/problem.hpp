@@ -60,6 +60,7 @@ struct PreparedProblem {
   VectorX tau_max, omega_max;
   Grid grid;
   Diagnostics diagnostics;  // from loading: units assumed, meshes, paths
+  std::vector<std::string> robot_warnings;  // robot data that cannot be true (problem/robot_checks.hpp), for results.json
 
   std::size_t candidate_count() const { return grid.points.size() * study.search.mountings.size() * study.search.yaw.size(); }
   std::size_t dynamics_slot(int mounting, int yaw) const {

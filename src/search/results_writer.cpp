@@ -199,6 +199,9 @@ std::string results_json(const SearchResults& r) {
   }
   j.end_object();
   if (p.world) write_robot_collision(j, p, study);
+  j.key("warnings").begin_array();
+  for (const std::string& w : p.robot_warnings) j.value(w);
+  j.end_array();
   j.end_object();
 
   j.key("gravity").values({study.gravity.x(), study.gravity.y(), study.gravity.z()});

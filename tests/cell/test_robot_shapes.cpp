@@ -329,50 +329,39 @@ TEST(RobotShapes, AnObstacleBesideALinksMeshIsJudgedByTheMeshNotItsCapsules) {
   EXPECT_GE(exact, capsules_inside * 3 / 4);
 }
 
-// Every arm standing on a floor that follows its base is clear of itself at its zero pose, and of the
-// floor exactly when its meshes are (the links that may touch the floor aside: the UR5's wrist hangs
-// 4 cm below its base plane at q = 0); a mount raised into the arm is named, with the link.
-TEST(RobotShapes, EveryRealArmIsClearAtItsZeroPoseWhereItsMeshesAreAndAMountRaisedIntoItIsNamed) {
+// Every arm is clear of itself at its zero pose where its meshes are (the Panda's link 5 and hand cross at
+// q6 = 0 by their collision meshes), and the warning names the pair; a link that stands in a mount that
+// follows the base by design (the base casting) is found when the world is made, the rest are not.
+TEST(RobotShapes, TheZeroPoseSelfCollisionsAreTheMeshesAndTheMountsTouchingLinksAreFoundAtLoad) {
   for (const auto& arm : real_arms()) {
     const RobotModel model = load_robot(real_robot(arm.urdf), real_arm_options(arm));
-    for (const double height : {0.0, 0.3}) {
-      CellSpec spec;
-      CellObjectSpec floor;
-      floor.name = "stand";
-      floor.shape = ShapeKind::kPlane;
-      floor.role = ObjectRole::kMount;
-      floor.follows_base = true;
-      floor.X_PO = make_pose(Vector3(0, 0, height));
-      spec.objects.push_back(floor);
-      Diagnostics notes;
-      const Cell cell = build_cell(spec, notes);
-      const CollisionWorld world(model, cell, make_robot_shapes(model, {}, model.tip_index, spec.collision, notes));
-      const std::vector<std::string> found = zero_pose_collisions(model, world);
-      if (height == 0.0) {
-        // the oracle: the lowest vertex of the links that must keep clear of the floor
-        const std::vector<std::string> touching = world.touch_links(0);
-        KinematicsData fk(model);
-        calc_forward_kinematics(model, zero_pose(model), fk);
-        double lowest = INFINITY;
-        for (int b = 0; b <= model.dof(); ++b) {
-          const Body& body = model.bodies[static_cast<std::size_t>(b)];
-          if (std::any_of(body.links.begin(), body.links.end(),
-                          [&](const std::string& l) { return std::find(touching.begin(), touching.end(), l) != touching.end(); }))
-            continue;
-          for (const Triangle& t : body_triangles(body))
-            for (const Vector3& v : {t.a, t.b, t.c}) lowest = std::min(lowest, (fk.X_RB[static_cast<std::size_t>(b)] * v).z());
-        }
-        // (the cell comes first in what a pose reports: a self-collision there means the floor is clear; the
-        // Panda's link 5 and hand cross at q6 = 0 by their collision meshes)
-        const bool floor = !found.empty() && found.front().find("'stand'") != std::string::npos;
-        EXPECT_EQ(floor, lowest < spec.collision.margin) << arm.name << ": lowest " << lowest << " m; " << (found.empty() ? "" : found.front());
-        if (arm.name == "UR5") {
-          EXPECT_FALSE(found.empty());
-        }
-      } else if (arm.name == "UR3e") {
-        ASSERT_EQ(found.size(), 1u);
-        EXPECT_NE(found.front().find("with 'stand'"), std::string::npos) << found.front();
-      }
+    CellSpec spec;
+    CellObjectSpec floor;
+    floor.name = "stand";
+    floor.shape = ShapeKind::kPlane;
+    floor.role = ObjectRole::kMount;
+    floor.follows_base = true;
+    spec.objects.push_back(floor);
+    Diagnostics notes;
+    const Cell cell = build_cell(spec, notes);
+    const CollisionWorld world(model, cell, make_robot_shapes(model, {}, model.tip_index, spec.collision, notes));
+    const std::vector<std::string> found = zero_pose_collisions(model, world);
+    if (arm.name == "Franka Panda") {
+      ASSERT_EQ(found.size(), 1u);
+      EXPECT_NE(found.front().find("panda_link5 with panda_link7 (self-collision"), std::string::npos) << found.front();
+    } else {
+      EXPECT_TRUE(found.empty()) << arm.name << ": " << found.front();
+    }
+    // the root link stands in the floor; a moving link only where all of its sampled poses reach it
+    const std::vector<std::string> touching = world.touch_links(0);
+    EXPECT_TRUE(std::any_of(model.bodies[0].links.begin(), model.bodies[0].links.end(), [&](const std::string& l) {
+      return std::find(touching.begin(), touching.end(), l) != touching.end();
+    })) << arm.name;
+    for (const std::string& link : touching) {
+      const auto body = std::find_if(model.bodies.begin(), model.bodies.end(), [&](const Body& b) {
+        return std::find(b.links.begin(), b.links.end(), link) != b.links.end();
+      });
+      EXPECT_TRUE(body - model.bodies.begin() <= 1) << arm.name << ": " << link;  // the root or the first link's housing
     }
   }
 }
