@@ -43,8 +43,12 @@ if(WEARPLACE_BUILD_TESTS)
     kinematics/test_arm_lanes.cpp kinematics/test_wrist_ik.cpp
     LIBS wearplace_kinematics wearplace_oracles wearplace_path)
   wearplace_test(test_cell LABEL unit SOURCES cell/test_mesh.cpp cell/test_file_checks.cpp cell/test_distance.cpp cell/test_clearance.cpp cell/test_cell_file.cpp cell/test_cad.cpp
-    cell/test_robot_shapes.cpp cell/test_mesh_tree.cpp LIBS wearplace_cell wearplace_kinematics)
-  wearplace_test(test_problem LABEL unit SOURCES problem/test_problem.cpp problem/test_redundancy.cpp problem/test_robot_checks.cpp LIBS wearplace_problem)
+    cell/test_mesh_tree.cpp LIBS wearplace_cell wearplace_kinematics)
+  # the 13 real arms' bodies against a brute-force oracle and their data checks: integration (tens of
+  # seconds; too slow under the sanitizers)
+  wearplace_test(test_robot_shapes LABEL integration SOURCES cell/test_robot_shapes.cpp problem/test_robot_checks.cpp
+    LIBS wearplace_problem)
+  wearplace_test(test_problem LABEL unit SOURCES problem/test_problem.cpp problem/test_redundancy.cpp LIBS wearplace_problem)
   wearplace_test(test_wear LABEL unit SOURCES search/test_wear.cpp LIBS wearplace_search)
   # whole searches of small studies: labelled integration (seconds each; too slow under the sanitizers)
   wearplace_test(test_search LABEL integration SOURCES search/test_search.cpp search/test_recorded_path.cpp
