@@ -174,6 +174,23 @@ void check_run_request(const RunRequest& request, const distributed::Cluster& cl
 
 }  // namespace
 
+namespace {
+
+// When most of a trajectory's candidates collide with the same thing, which, and what to do about it
+std::string collision_cause_text(const SearchResults& results, std::size_t trajectory) {
+  const CollisionCauses c = collision_causes(results, trajectory);
+  if (c.causes.empty() || 2 * c.causes.front().count < c.evaluated) return {};
+  const CollisionCause& top = c.causes.front();
+  const bool self = top.what.find("self-collision") != std::string::npos;
+  return fmt::format("    {} of {} candidates rejected for a collision (evaluated again, of {}) collide the same way: {}; {}\n",
+                     top.count, c.evaluated, c.rejected, top.what,
+                     self ? "if the real arm never does, give its MoveIt SRDF as robot.srdf or list the pair in cell.allowed_self_collisions"
+                          : "if the link stands on that object by design, list it in the object's touch_links; else move or resize "
+                            "the object, or the search region");
+}
+
+}  // namespace
+
 int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, Diagnostics& diagnostics, const distributed::Cluster& cluster) {
   const RunStart start = RunStart::now();
   check_run_request(request, cluster);
@@ -280,6 +297,7 @@ int publish_results(const RunRequest& request, const RunDestination& where, Sear
     if (!s.best) {
       all_valid = false;
       out << fmt::format("  {}: no valid location ({} screened out by reach)\n", s.name, s.screened);
+      out << collision_cause_text(results, static_cast<std::size_t>(&s - results.trajectories.data()));
       continue;
     }
     out << fmt::format("  {}: {} valid, best ff {:.4g} at {} {}{}, imp_WB {:.1f} %, imp_AB {:.1f} %\n", s.name, s.valid,

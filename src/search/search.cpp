@@ -419,4 +419,31 @@ std::vector<LocationSeries> best_and_worst_series(const SearchResults& results) 
   return out;
 }
 
+CollisionCauses collision_causes(const SearchResults& results, std::size_t trajectory, int most) {
+  const PreparedProblem& p = *results.problem;
+  CollisionCauses out;
+  std::vector<long> rejected;
+  for (long c = 0; c < static_cast<long>(p.candidate_count()); ++c)
+    if (results.candidates->status(c, trajectory) == Rejection::kCollision) rejected.push_back(c);
+  out.rejected = static_cast<long>(rejected.size());
+  if (rejected.empty()) return out;
+  EvaluationScratch scratch(p);
+  std::map<std::string, int> count;
+  const std::size_t n = std::min(rejected.size(), static_cast<std::size_t>(most));
+  for (std::size_t i = 0; i < n; ++i) {
+    const Outcome o = evaluate_candidate(p, results.candidate(rejected[(2 * i + 1) * rejected.size() / (2 * n)]), trajectory, scratch);
+    const BranchOutcome* b = o.chosen();
+    if (!b || b->status != Rejection::kCollision) continue;
+    // the cause without its clearance: "A with B (self-collision" or "A with 'object'"
+    std::string what = b->detail.substr(0, b->detail.find(" (clearance"));
+    what = what.substr(0, what.find(", clearance"));
+    if (what.find("(self-collision") != std::string::npos && what.back() != ')') what += ")";
+    ++count[what];
+    ++out.evaluated;
+  }
+  for (const auto& [what, k] : count) out.causes.push_back({what, k});
+  std::stable_sort(out.causes.begin(), out.causes.end(), [](const CollisionCause& a, const CollisionCause& b) { return a.count > b.count; });
+  return out;
+}
+
 }  // namespace wearplace

@@ -135,6 +135,21 @@ struct CandidateDetail {
 };
 CandidateDetail evaluate_in_full(const PreparedProblem& problem, long candidate, EvaluationScratch& scratch);
 
+// What the candidates of one trajectory rejected for a collision collided with: up to `most` of them,
+// spread evenly over the grid, evaluated again; each cause (a pair of links, or a link and an object)
+// with how many of those hit it, most first.
+struct CollisionCause {
+  std::string what;  // "wrist_1_link with wrist_3_link (self-collision)", "base_link with 'stand'"
+  int count = 0;
+};
+struct CollisionCauses {
+  int evaluated = 0;  // candidates evaluated again
+  long rejected = 0;  // candidates rejected for a collision in all
+  std::vector<CollisionCause> causes;
+};
+struct SearchResults;
+CollisionCauses collision_causes(const SearchResults& results, std::size_t trajectory, int most = 64);
+
 struct SearchResults {
   std::unique_ptr<PreparedProblem> problem;
   std::unique_ptr<CandidateResults> candidates;  // every candidate's status, ff and rows

@@ -186,6 +186,12 @@ TEST(RealRobots, TheMountCarriesTheLinksThatStandOnIt) {
   const testing::CommandResult n = run("run " + dir.file("none.yaml") + " --out " + dir.file("out_none") + " -q --no-report --threads 2");
   EXPECT_EQ(n.exit_code, 3) << n.out << n.err;
   EXPECT_NE(n.out.find("A1: no valid location"), std::string::npos) << n.out;
+  // and the run says which link, with what to do
+  EXPECT_NE(n.out.find("candidates rejected for a collision"), std::string::npos) << n.out;
+  EXPECT_NE(n.out.find("collide the same way: base_link with 'stand'; if the link stands on that object by design, list it in the "
+                       "object's touch_links"),
+            std::string::npos)
+      << n.out;
   std::string wrong = study_of(ur5);
   wrong.replace(wrong.find("follows_base: true}"), 19, "follows_base: true, touch_links: [shoulder]}");
   write_text(dir.file("wrong.yaml"), wrong);
