@@ -189,6 +189,25 @@ std::string collision_cause_text(const SearchResults& results, std::size_t traje
                             "the object, or the search region");
 }
 
+// A joint asked for more than its tau_max at most valid locations: the rating or the masses are off
+void warn_of_torque_excess(const SearchResults& results, Diagnostics& diagnostics) {
+  const PreparedProblem& p = *results.problem;
+  if (p.study.simulation.torque_limits) return;  // they reject such locations themselves
+  for (std::size_t t = 0; t < p.trajectories.size(); ++t) {
+    const TorqueExcess e = torque_excess(results, t);
+    for (int j = 0; j < p.model.dof(); ++j) {
+      const int over = e.over[static_cast<std::size_t>(j)];
+      if (e.evaluated == 0 || 2 * over <= e.evaluated) continue;
+      const Joint& joint = p.model.joints[static_cast<std::size_t>(j)];
+      diagnostics.warn({p.study.file, 0, 0, "robot.limits.tau_max." + joint.name},
+                       fmt::format("{}: joint {}'s peak torque is above its tau_max ({:.4g} N m) at {} of {} valid locations evaluated "
+                                   "again: its rating is below what the path needs, or the links' masses are too large; check "
+                                   "robot.limits.tau_max against the datasheet, and the masses (robot.links)",
+                                   p.trajectories[t].name, joint.name, joint.tau_max, over, e.evaluated));
+    }
+  }
+}
+
 }  // namespace
 
 int run_study(const RunRequest& request, std::ostream& out, std::ostream& err, Diagnostics& diagnostics, const distributed::Cluster& cluster) {
@@ -224,6 +243,7 @@ int publish_results(const RunRequest& request, const RunDestination& where, Sear
   };
   diagnostics.append(results.problem->diagnostics);
   const PreparedProblem& p = *results.problem;
+  warn_of_torque_excess(results, diagnostics);
 
   folder.write("results.json", results_json(results));
   folder.write_with("task.csv", [&](std::ostream& o) { write_task_csv(results, o); });

@@ -446,4 +446,24 @@ CollisionCauses collision_causes(const SearchResults& results, std::size_t traje
   return out;
 }
 
+TorqueExcess torque_excess(const SearchResults& results, std::size_t trajectory, int most) {
+  const PreparedProblem& p = *results.problem;
+  TorqueExcess out;
+  out.over.assign(static_cast<std::size_t>(p.model.dof()), 0);
+  std::vector<long> valid;
+  for (long c = 0; c < static_cast<long>(p.candidate_count()); ++c)
+    if (results.candidates->valid(c, trajectory)) valid.push_back(c);
+  if (valid.empty()) return out;
+  EvaluationScratch scratch(p);
+  const std::size_t n = std::min(valid.size(), static_cast<std::size_t>(most));
+  for (std::size_t i = 0; i < n; ++i) {
+    const Outcome o = evaluate_candidate(p, results.candidate(valid[(2 * i + 1) * valid.size() / (2 * n)]), trajectory, scratch);
+    const BranchOutcome* b = o.chosen();
+    if (!b || b->status != Rejection::kValid || b->wear.peak_tau_ratio.size() != p.model.dof()) continue;
+    ++out.evaluated;
+    for (int j = 0; j < p.model.dof(); ++j) out.over[static_cast<std::size_t>(j)] += b->wear.peak_tau_ratio[j] > 1.0;
+  }
+  return out;
+}
+
 }  // namespace wearplace

@@ -150,6 +150,14 @@ struct CollisionCauses {
 struct SearchResults;
 CollisionCauses collision_causes(const SearchResults& results, std::size_t trajectory, int most = 64);
 
+// How often a trajectory's valid locations ask a joint for more than its tau_max: up to `most` of them,
+// spread evenly, evaluated again; per joint, how many of those peak above it.
+struct TorqueExcess {
+  int evaluated = 0;
+  std::vector<int> over;  // per joint
+};
+TorqueExcess torque_excess(const SearchResults& results, std::size_t trajectory, int most = 64);
+
 struct SearchResults {
   std::unique_ptr<PreparedProblem> problem;
   std::unique_ptr<CandidateResults> candidates;  // every candidate's status, ff and rows

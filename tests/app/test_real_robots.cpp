@@ -200,6 +200,26 @@ TEST(RealRobots, TheMountCarriesTheLinksThatStandOnIt) {
   EXPECT_NE(w.err.find("touch_links: no link 'shoulder' on the robot (did you mean 'shoulder_link'?)"), std::string::npos) << w.err;
 }
 
+// A rating far below what the path needs (the UR5's shoulder lift at 1 N m) is named after the search,
+// with the joint and how many valid locations peak above it; the robot's data checks are in results.json
+TEST(RealRobots, ATauMaxBelowWhatThePathNeedsIsAWarningAndTheDataChecksAreInTheResults) {
+  RobotCase weak = cases()[0];
+  weak.robot += "\n  limits: {tau_max: {shoulder_lift_joint: 1}}";
+  TempDir dir("weak");
+  write_text(dir.file("study.yaml"), study_of(weak));
+  const testing::CommandResult r = run("run " + dir.file("study.yaml") + " --out " + dir.file("out") + " -q --no-report --threads 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("'robot.limits.tau_max.shoulder_lift_joint': A1: joint shoulder_lift_joint's peak torque is above its tau_max "
+                       "(1 N m) at 64 of 64 valid locations"),
+            std::string::npos)
+      << r.err;
+  const nlohmann::json results = nlohmann::json::parse(testing::read_text(dir.file("out/results.json")));
+  bool wrist = false;
+  for (const auto& w : results["robot"]["warnings"]) wrist = wrist || w.get<std::string>().find("link 'wrist_1_link': its inertia") != std::string::npos;
+  EXPECT_TRUE(wrist) << results["robot"]["warnings"].dump();
+  EXPECT_FALSE(results["robot"]["collision"]["unchecked_pairs"].empty());
+}
+
 // A robot file as ROS-Industrial ships it (no masses, effort="0", no meshes found): every problem in
 // one run, each with the URDF's line; a chain of 8 joints is refused with the way to lock one
 TEST(RealRobots, WhatARobotLacksIsListedAtOnceAndAnEightAxisChainIsRefusedCleanly) {
