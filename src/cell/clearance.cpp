@@ -284,11 +284,17 @@ struct CollisionWorld::Impl {
     int best_object;
   };
 
+  // the cell object of a point query's candidate triangle, or -1 when capsule c need not keep clear of it
+  int object_for(const RTCPointQueryFunctionArguments* args, const EmbreeScene& scene, int c) const {
+    if (args->geomID >= scene.object_of_geometry.size()) return -1;
+    const int o = scene.object_of_geometry[args->geomID];
+    return o >= 0 && applies[static_cast<std::size_t>(c)][static_cast<std::size_t>(o)] ? o : -1;
+  }
+
   static bool on_candidate(RTCPointQueryFunctionArguments* args) {
     Query& q = *static_cast<Query*>(args->userPtr);
-    if (args->geomID >= q.scene->object_of_geometry.size()) return false;
-    const int o = q.scene->object_of_geometry[args->geomID];
-    if (o < 0 || !q.impl->applies[static_cast<std::size_t>(q.capsule)][static_cast<std::size_t>(o)]) return false;
+    const int o = q.impl->object_for(args, *q.scene, q.capsule);
+    if (o < 0) return false;
     // cheap lower bounds first: the piece's distance to the triangle's plane, then to its bounding sphere
     // (a tessellated object's distances are less its tessellation bound: the surface may lie that far out)
     const double inflate = q.impl->cell.objects[static_cast<std::size_t>(o)].inflate;
@@ -349,9 +355,8 @@ struct CollisionWorld::Impl {
 
   static bool on_gather(RTCPointQueryFunctionArguments* args) {
     Gather& g = *static_cast<Gather*>(args->userPtr);
-    if (args->geomID >= g.scene->object_of_geometry.size()) return false;
-    const int o = g.scene->object_of_geometry[args->geomID];
-    if (o < 0 || !g.impl->applies[static_cast<std::size_t>(g.capsule)][static_cast<std::size_t>(o)]) return false;
+    const int o = g.impl->object_for(args, *g.scene, g.capsule);
+    if (o < 0) return false;
     const double inflate = g.impl->cell.objects[static_cast<std::size_t>(o)].inflate;
     const Triangle& t = g.impl->triangles[static_cast<std::size_t>(o)][args->primID];
     if (segment_triangle_distance(g.p0, g.p1, t) - inflate < g.reach) g.near->push_back({o, args->primID});
