@@ -190,7 +190,7 @@ std::string collision_cause_text(const SearchResults& results, std::size_t traje
 }
 
 // A joint asked for more than its tau_max at most valid locations: the rating or the masses are off
-void warn_of_torque_excess(const SearchResults& results, Diagnostics& diagnostics) {
+void warn_of_torque_excess(SearchResults& results, Diagnostics& diagnostics) {
   const PreparedProblem& p = *results.problem;
   if (p.study.simulation.torque_limits) return;  // they reject such locations themselves
   for (std::size_t t = 0; t < p.trajectories.size(); ++t) {
@@ -199,11 +199,12 @@ void warn_of_torque_excess(const SearchResults& results, Diagnostics& diagnostic
       const int over = e.over[static_cast<std::size_t>(j)];
       if (e.evaluated == 0 || 2 * over <= e.evaluated) continue;
       const Joint& joint = p.model.joints[static_cast<std::size_t>(j)];
-      diagnostics.warn({p.study.file, 0, 0, "robot.limits.tau_max." + joint.name},
-                       fmt::format("{}: joint {}'s peak torque is above its tau_max ({:.4g} N m) at {} of {} valid locations evaluated "
-                                   "again: its rating is below what the path needs, or the links' masses are too large; check "
-                                   "robot.limits.tau_max against the datasheet, and the masses (robot.links)",
-                                   p.trajectories[t].name, joint.name, joint.tau_max, over, e.evaluated));
+      std::string message = fmt::format("{}: joint {}'s peak torque is above its tau_max ({:.4g} N m) at {} of {} valid locations "
+                                        "evaluated again: its rating is below what the path needs, or the links' masses are too "
+                                        "large; check robot.limits.tau_max against the datasheet, and the masses (robot.links)",
+                                        p.trajectories[t].name, joint.name, joint.tau_max, over, e.evaluated);
+      diagnostics.warn({p.study.file, 0, 0, "robot.limits.tau_max." + joint.name}, message);
+      results.robot_warnings.push_back(std::move(message));
     }
   }
 }

@@ -201,6 +201,7 @@ std::string results_json(const SearchResults& r) {
   if (p.world) write_robot_collision(j, p, study);
   j.key("warnings").begin_array();
   for (const std::string& w : p.robot_warnings) j.value(w);
+  for (const std::string& w : r.robot_warnings) j.value(w);
   j.end_array();
   j.end_object();
 

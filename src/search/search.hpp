@@ -163,6 +163,7 @@ struct SearchResults {
   std::unique_ptr<CandidateResults> candidates;  // every candidate's status, ff and rows
   std::vector<Statistics> trajectories;
   Statistics task;
+  std::vector<std::string> robot_warnings;  // what the results show of the robot's data (a rating below the path's needs)
   StageTimes times;
   int threads = 1;
 

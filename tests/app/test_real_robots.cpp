@@ -214,9 +214,13 @@ TEST(RealRobots, ATauMaxBelowWhatThePathNeedsIsAWarningAndTheDataChecksAreInTheR
             std::string::npos)
       << r.err;
   const nlohmann::json results = nlohmann::json::parse(testing::read_text(dir.file("out/results.json")));
-  bool wrist = false;
-  for (const auto& w : results["robot"]["warnings"]) wrist = wrist || w.get<std::string>().find("link 'wrist_1_link': its inertia") != std::string::npos;
+  bool wrist = false, torque = false;
+  for (const auto& w : results["robot"]["warnings"]) {
+    wrist = wrist || w.get<std::string>().find("link 'wrist_1_link': its inertia") != std::string::npos;
+    torque = torque || w.get<std::string>().find("joint shoulder_lift_joint's peak torque is above its tau_max") != std::string::npos;
+  }
   EXPECT_TRUE(wrist) << results["robot"]["warnings"].dump();
+  EXPECT_TRUE(torque) << results["robot"]["warnings"].dump();
   EXPECT_FALSE(results["robot"]["collision"]["unchecked_pairs"].empty());
 }
 
