@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <ostream>
 #include <thread>
 
@@ -103,10 +104,18 @@ int run_validate(const ValidateRequest& request, std::ostream& out, Diagnostics&
     EvaluationScratch scratch(p);
     const auto t0 = std::chrono::steady_clock::now();
     long evaluated = 0;
+    // what the candidates' collisions hit, to name a cause most of them share
+    std::map<std::string, int> causes;
+    int collided = 0;
     for (long i = 0; i < want; ++i) {
       const Candidate cand = candidate_at(p, (2 * i + 1) * n / (2 * want));
       std::vector<Outcome> outcomes;
       for (std::size_t g = 0; g < p.groups.size(); ++g) evaluate_group(p, cand, g, scratch, outcomes);  // as the search does
+      for (const Outcome& o : outcomes)
+        if (const BranchOutcome* b = o.chosen(); b && b->status == Rejection::kCollision) {
+          ++causes[b->detail.substr(0, b->detail.find(" (clearance"))];
+          ++collided;
+        }
       ++evaluated;
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -115,6 +124,12 @@ int run_validate(const ValidateRequest& request, std::ostream& out, Diagnostics&
     out << fmt::format("estimate: about {} for the search on {} (measured on {} candidates spread over the grid; the report adds a "
                        "few seconds)\n",
                        format_duration(estimate), count_of(threads, "thread"), evaluated);
+    const auto top = std::max_element(causes.begin(), causes.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+    if (top != causes.end() && 2 * top->second > collided && 4 * collided > static_cast<int>(evaluated * p.trajectories.size()))
+      out << fmt::format("  of the {} rejected for a collision, {} collide the same way: {}; if the real arm never does, give its "
+                         "MoveIt SRDF as robot.srdf or list the pair in cell.allowed_self_collisions (a link that stands on an object "
+                         "by design goes in its touch_links)\n",
+                         count_of(collided, "trajectory of those candidates", "trajectories of those candidates"), top->second, top->first);
     if (estimate > 1800)
       out << "  that is long for one machine: `mpirun -np N wearplace run` shares it among N processes, or `run --shard i/N` and\n"
              "  `wearplace merge` split it over a scheduler's jobs (docs/scale-out.md)\n";

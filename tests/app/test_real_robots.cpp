@@ -192,6 +192,9 @@ TEST(RealRobots, TheMountCarriesTheLinksThatStandOnIt) {
                        "object's touch_links"),
             std::string::npos)
       << n.out;
+  // validate says so too, from the candidates of its estimate
+  const testing::CommandResult nv = run("validate " + dir.file("none.yaml"));
+  EXPECT_NE(nv.out.find("rejected for a collision, 115 collide the same way: base_link with 'stand'"), std::string::npos) << nv.out;
   std::string wrong = study_of(ur5);
   wrong.replace(wrong.find("follows_base: true}"), 19, "follows_base: true, touch_links: [shoulder]}");
   write_text(dir.file("wrong.yaml"), wrong);
