@@ -164,6 +164,8 @@ struct CollisionWorld::Impl {
   std::vector<int> analytic;                         // spheres and planes
 
   Impl(const RobotModel& m, const Cell& cell_in, RobotShapes s) : model(m), cell(cell_in), shapes(std::move(s)) {
+    // later imports (a report's visual meshes, another cell) fork no child once Embree's threads run
+    start_mesh_importer();
     // no "threads=N" here: Embree would hold a process-wide TBB limit of N threads for the device's
     // lifetime and serialise the search around it
     device = rtcNewDevice(nullptr);

@@ -287,6 +287,11 @@ class ImporterProcess {
     static ImporterProcess process;
     return process;
   }
+  // the child forked now, if it is not running (false when it cannot be)
+  bool ensure_started() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return pid_ >= 0 || start();
+  }
   Imported import(const MeshImport& import) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (pid_ < 0 && !start()) return import_scene(import);  // (no fork: in this process)
@@ -518,6 +523,8 @@ bool is_watertight(const TriangleMesh& mesh) {
 }
 
 void set_import_limits(const ImportLimits& limits) { ImporterProcess::instance().set_limits(limits); }
+
+void start_mesh_importer() { ImporterProcess::instance().ensure_started(); }
 
 namespace {
 

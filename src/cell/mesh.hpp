@@ -65,6 +65,11 @@ struct ImportLimits {
 };
 void set_import_limits(const ImportLimits& limits);  // for every later import (tests and fuzzing take smaller ones)
 
+// Forks the importer's child now if it is not running. Call it before other threads start (Embree's and
+// TBB's workers): a fork while another thread holds an allocator lock leaves the child waiting on it for
+// ever (seen under AddressSanitizer, whose allocator takes no lock around a fork).
+void start_mesh_importer();
+
 // Metres per unit for a `units` value ("m", "mm", "cm", "in"); nullopt for anything else.
 std::optional<double> parse_length_unit(const std::string& unit);
 
