@@ -1,4 +1,4 @@
-# One static library per stage (DESIGN.md, Layout); the command is a thin main on top.
+# One static library per stage (docs/architecture.md); the command is a thin main on top.
 wearplace_module(core
   SOURCES core/error.cpp core/diagnostics.cpp core/text.cpp core/spatial.cpp core/simd.cpp core/host.cpp core/fault.cpp
   PUBLIC Eigen3::Eigen fmt::fmt)
@@ -32,7 +32,7 @@ wearplace_module(path
 
 # assimp (mesh.cpp), OpenCASCADE (cad_import.cpp) and Embree (clearance.cpp) stay inside this module
 wearplace_module(cell
-  SOURCES cell/distance.cpp cell/mesh.cpp cell/file_checks.cpp cell/cad_import.cpp cell/cell.cpp cell/capsule_fit.cpp cell/mesh_tree.cpp cell/collision_shapes.cpp cell/clearance.cpp cell/displacement_due_avx2.cpp
+  SOURCES cell/distance.cpp cell/mesh.cpp cell/file_checks.cpp cell/cad_import.cpp cell/cell.cpp cell/capsule_fit.cpp cell/mesh_tree.cpp cell/pair_cells.cpp cell/collision_shapes.cpp cell/clearance.cpp cell/displacement_due_avx2.cpp
   PUBLIC wearplace_core wearplace_io wearplace_robot wearplace_kinematics
   PRIVATE assimp::assimp embree fcl TKXDESTEP TKXDEIGES TKXCAF TKLCAF TKMesh TKBRep TKTopAlgo TKernel TKMath)
 # OpenCASCADE's headers are third-party: no warnings of ours for them
@@ -46,7 +46,7 @@ wearplace_module(dynamics
   SOURCES dynamics/inverse_dynamics.cpp dynamics/newton_euler.cpp
   PUBLIC wearplace_robot
   PRIVATE SimTKsimbody)
-# Debian's Simbody is built without NDEBUG and its State layout depends on it (DESIGN.md, traps):
+# Debian's Simbody is built without NDEBUG and its State layout depends on it (docs/dependencies.md):
 # every translation unit that includes Simbody headers is compiled with NDEBUG undefined.
 set_source_files_properties(dynamics/inverse_dynamics.cpp PROPERTIES COMPILE_OPTIONS "-UNDEBUG")
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <random>
 
 #include <embree3/rtcore.h>
@@ -12,6 +13,7 @@
 #include "cell/displacement_due.hpp"
 #include "cell/distance.hpp"
 #include "cell/mesh_tree.hpp"
+#include "cell/pair_cells.hpp"
 #include "core/simd.hpp"
 #include "core/text.hpp"
 
@@ -73,6 +75,7 @@ struct CollisionWorld::Impl {
   due::Items due_items;             // the two above, the padded count and the joints, for the due test
   std::vector<std::vector<char>> touching;  // [object][capsule]: a mount the capsule may touch
   std::vector<MeshTree> trees;               // per body: its mesh where the capsules are only the broad phase
+  std::optional<PairCells> cells;            // bounds of the meshes' clearance by joint cells (with skipping)
 
   // Per mount, the capsules that may touch it: those of touch_links where given; else, for a mount
   // that follows the base, those that touch it (closer than the margin) in every one of kMountSamples
@@ -217,6 +220,7 @@ struct CollisionWorld::Impl {
     const int n = model.dof();
     for (const TriangleMesh& body_mesh : shapes.body_meshes) trees.emplace_back(body_mesh);
     trees.resize(model.bodies.size());
+    if (cell.collision.skip_by_displacement) cells.emplace(model, trees, cell.collision.self_margin);
     touching = mount_touches();
     for (std::size_t ci = 0; ci < shapes.capsules.size(); ++ci) {
       const Capsule& c = shapes.capsules[ci];
@@ -454,7 +458,7 @@ struct CollisionWorld::Impl {
       rh.ray.mask = 0xFFFFFFFFu;
       rh.ray.flags = 0;
       rh.ray.time = 0.0f;
-      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;  // reset before each ray (DESIGN.md, traps)
+      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;  // reset before each ray (docs/dependencies.md)
       rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
       rtcIntersect1(scene.scene, &context, &rh);
       if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) break;
@@ -540,8 +544,9 @@ struct CollisionWorld::Impl {
   }
 
   // the clearance of checked pair p: its capsules', and below the self margin its bodies' meshes'
-  // (a tool capsule against the other body's mesh), exact up to self_margin + kNarrowReach
-  double pair_clearance(std::size_t p, const ClearanceData& data, const KinematicsData& fk, ClearanceTrack* track) const {
+  // (a tool capsule against the other body's mesh), exact up to self_margin + kNarrowReach; along a
+  // trajectory (q given) a lower bound where the memo or the joint cells show the meshes clear
+  double pair_clearance(std::size_t p, ClearanceData& data, const KinematicsData& fk, ClearanceTrack* track, const JointVector* q) const {
     const auto [i, k] = shapes.checked[p];
     const Capsule& ci = shapes.capsules[static_cast<std::size_t>(i)];
     const Capsule& ck = shapes.capsules[static_cast<std::size_t>(k)];
@@ -558,6 +563,10 @@ struct CollisionWorld::Impl {
     const Pose& Xk = fk.X_RB[static_cast<std::size_t>(ck.body)];
     double exact;
     if (ti && tk) {
+      if (cells && q) {
+        const double bound = cells->bound(ci.body, ck.body, *q, data.cells);
+        if (bound >= cell.collision.self_margin) return bound;
+      }
       if (!track) {
         exact = ti->distance(Xi, *tk, Xk, limit);
       } else {
@@ -635,7 +644,7 @@ PoseClearance CollisionWorld::check_pose(const KinematicsData& fk, const Pose& X
     const double bound = (0.5 * (data.a[a] + data.b[a] - data.a[b] - data.b[b])).norm() - 0.5 * (data.b[a] - data.a[a]).norm() -
                          0.5 * (data.b[b] - data.a[b]).norm() - w.shapes.capsules[a].radius - w.shapes.capsules[b].radius;
     if (bound >= out.min_self_clearance && bound >= w.cell.collision.self_margin) continue;
-    const double d = w.pair_clearance(p, data, fk, nullptr);
+    const double d = w.pair_clearance(p, data, fk, nullptr, nullptr);
     out.min_self_clearance = std::min(out.min_self_clearance, d);
     if (d < w.cell.collision.self_margin && !out.collision) {
       out.collision = true;
@@ -718,7 +727,7 @@ bool CollisionWorld::step(ClearanceTrack& t, const JointVector& q, const Kinemat
         const std::size_t p = i - nc;
         place(static_cast<std::size_t>(w.shapes.checked[p].first));
         place(static_cast<std::size_t>(w.shapes.checked[p].second));
-        d = w.pair_clearance(p, data, fk, &t);
+        d = w.pair_clearance(p, data, fk, &t, &q);
         if (d < self_margin) {
           out.first_collision = static_cast<int>(k);
           out.what = w.describe_pair(p, d);

@@ -13,6 +13,7 @@
 
 #include "cell/cell.hpp"
 #include "cell/collision_shapes.hpp"
+#include "cell/pair_cells.hpp"
 #include "kinematics/forward_kinematics.hpp"
 
 namespace wearplace {
@@ -21,6 +22,7 @@ namespace wearplace {
 struct ClearanceData {
   KinematicsData fk;
   std::vector<Vector3> a, b;  // capsule ends in the base frame
+  PairCellCache cells;        // the narrow phase's joint cells this thread has computed
   explicit ClearanceData(const RobotModel& model) : fk(model) {}
 };
 

@@ -16,6 +16,8 @@
 #include "cell/capsule_fit.hpp"
 #include "cell/clearance.hpp"
 #include "cell/distance.hpp"
+#include "cell/mesh_tree.hpp"
+#include "cell/pair_cells.hpp"
 #include "io/csv.hpp"
 #include "io/read_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
@@ -399,6 +401,106 @@ TEST(RobotShapes, EveryPoseARealUr3eWasRecordedInIsClearOfItself) {
     }
     EXPECT_EQ(rows, 225);
   }
+}
+
+// The joint cells' bounds of two bodies' mesh clearance (cell/pair_cells.hpp) on every pair of the real
+// arms, at random joint values: never above the meshes' distance (the brute-force oracle), and within
+// the stated fall of it: at least margin + kReach wherever the meshes are kSlack past the searched limit.
+TEST(PairCells, EveryBoundIsBelowTheMeshesDistanceAndUsefulWhereTheyAreApart) {
+  constexpr double margin = 0.0;
+  const double limit = margin + PairCells::kSlack + PairCells::kReach;
+  int bounds = 0, useful = 0, apart = 0;
+  double worst_fall = 0.0;
+  for (const auto& arm : real_arms()) {
+    const RobotModel model = load_robot(real_robot(arm.urdf), real_arm_options(arm));
+    Diagnostics notes;
+    const RobotShapes shapes = make_robot_shapes(model, {}, model.tip_index, CollisionSettings{}, notes);
+    std::vector<MeshTree> trees;
+    for (const TriangleMesh& mesh : shapes.body_meshes) trees.emplace_back(mesh);
+    trees.resize(model.bodies.size());
+    const PairCells cells(model, trees, margin);
+    PairCellCache cache;
+    std::vector<std::vector<Triangle>> tris;
+    for (const Body& b : model.bodies) tris.push_back(body_triangles(b));
+    KinematicsData fk(model);
+    std::mt19937_64 rng(44);
+    for (int pose = 0; pose < 12; ++pose) {
+      VectorX q(model.dof());
+      for (int j = 0; j < model.dof(); ++j) {
+        const Joint& joint = model.joints[static_cast<std::size_t>(j)];
+        q[j] = std::uniform_real_distribution<double>(std::isfinite(joint.q_min) ? std::max(joint.q_min, -M_PI) : -M_PI,
+                                                      std::isfinite(joint.q_max) ? std::min(joint.q_max, M_PI) : M_PI)(rng);
+      }
+      calc_forward_kinematics(model, q, fk);
+      for (int a = 0; a < static_cast<int>(model.bodies.size()); ++a) {
+        for (int b = a + 2; b < static_cast<int>(model.bodies.size()); ++b) {
+          const double bound = cells.bound(a, b, q, cache);
+          if (trees[static_cast<std::size_t>(a)].empty() || trees[static_cast<std::size_t>(b)].empty()) {
+            EXPECT_EQ(bound, -INFINITY);
+            continue;
+          }
+          const double cap = limit + 2.0 * PairCells::kSlack;
+          const double d = mesh_distance(placed(tris[static_cast<std::size_t>(a)], fk.X_RB[static_cast<std::size_t>(a)]),
+                                         placed(tris[static_cast<std::size_t>(b)], fk.X_RB[static_cast<std::size_t>(b)]), cap);
+          ++bounds;
+          EXPECT_LE(bound, d + 1e-12) << arm.name << " bodies " << a << ", " << b << " pose " << pose;
+          EXPECT_LE(bound, limit);
+          EXPECT_EQ(cells.bound(b, a, q, cache), bound);  // either order, the same cell
+          if (d >= limit + PairCells::kSlack) {
+            ++apart;
+            useful += bound >= margin + PairCells::kReach - 1e-9;
+            EXPECT_GE(bound, margin + PairCells::kReach - 1e-9) << arm.name << " bodies " << a << ", " << b << " pose " << pose;
+          } else {
+            worst_fall = std::max(worst_fall, std::min(d, limit) - bound);
+          }
+        }
+      }
+    }
+  }
+  std::cout << fmt::format("{} bounds; {} of {} pairs apart by the limit and kSlack were shown clear; largest fall below the distance "
+                           "(nearer pairs) {:.4g} m\n",
+                           bounds, useful, apart, worst_fall);
+  EXPECT_GT(bounds, 1000);
+  EXPECT_LE(worst_fall, 2.0 * PairCells::kSlack + 1e-9);
+}
+
+// A real mesh arm's random smooth motions, reaching self-collisions, checked with skipping (the memo
+// and the joint cells) and with every sample checked exactly: the same first collision and pair.
+TEST(PairCells, TrajectoriesOfRealArmsCollideAtTheSameSampleWithAndWithoutSkipping) {
+  int collided = 0, motions = 0;
+  for (const auto& arm : real_arms()) {
+    const RobotModel model = load_robot(real_robot(arm.urdf), real_arm_options(arm));
+    Cell skipping, every;
+    every.collision.skip_by_displacement = false;
+    Diagnostics notes;
+    const CollisionWorld a(model, skipping, make_robot_shapes(model, {}, model.tip_index, skipping.collision, notes));
+    const CollisionWorld b(model, every, make_robot_shapes(model, {}, model.tip_index, every.collision, notes));
+    const std::unique_ptr<ClearanceData> da = a.make_data(), db = b.make_data();
+    std::mt19937_64 rng(45);
+    auto u = [&](double from, double to) { return std::uniform_real_distribution<double>(from, to)(rng); };
+    for (int t = 0; t < 6; ++t, ++motions) {
+      const int n = model.dof();
+      VectorX q0(n), amp(n), f(n);
+      for (int j = 0; j < n; ++j) q0[j] = u(-1.5, 1.5), amp[j] = u(0, 1.2), f[j] = u(0.5, 2.0);
+      std::vector<JointVector> q;
+      for (int k = 0; k < 400; ++k) {
+        VectorX qk = q0 + amp.cwiseProduct((f * (k * 0.008)).array().sin().matrix());
+        for (int j = 0; j < n; ++j) {
+          const Joint& joint = model.joints[static_cast<std::size_t>(j)];
+          qk[j] = std::clamp(qk[j], std::isfinite(joint.q_min) ? joint.q_min : -10.0, std::isfinite(joint.q_max) ? joint.q_max : 10.0);
+        }
+        q.push_back(qk);
+      }
+      const TrajectoryClearance ra = a.check_trajectory(q, Pose::Identity(), *da);
+      const TrajectoryClearance rb = b.check_trajectory(q, Pose::Identity(), *db);
+      EXPECT_EQ(ra.first_collision, rb.first_collision) << arm.name << " motion " << t << ": " << ra.what << " / " << rb.what;
+      EXPECT_EQ(ra.what, rb.what) << arm.name << " motion " << t;
+      collided += rb.first_collision >= 0;
+    }
+  }
+  std::cout << fmt::format("{} of {} motions of the real arms collide\n", collided, motions);
+  EXPECT_GT(collided, 10);
+  EXPECT_LT(collided, motions - 10);
 }
 
 }  // namespace
