@@ -5,7 +5,7 @@
 
 namespace wearplace::app {
 
-// Runs the command; returns the process exit code (DESIGN.md, Outputs and exit codes).
+// Runs the command; returns the process exit code (docs/conventions.md, Outputs and exit codes).
 int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err);
 
 }  // namespace wearplace::app

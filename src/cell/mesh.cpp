@@ -198,7 +198,7 @@ Imported import_scene(const MeshImport& import) {
   Assimp::Importer importer;
   // the up axis of a DAE file is applied by assimp (to y up) unless the study gives its own
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, import.up_axis.has_value());
-  // no JoinIdenticalVertices: it dominates the load time (DESIGN.md, traps), and collision needs no shared vertices
+  // no JoinIdenticalVertices: it dominates the load time (docs/dependencies.md), and collision needs no shared vertices
   const aiScene* scene = importer.ReadFile(import.file, aiProcess_Triangulate);
   if (!scene || !scene->mRootNode) {
     r.error = importer.GetErrorString();

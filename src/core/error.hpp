@@ -1,5 +1,5 @@
 #pragma once
-// Error types of wearplace and the exit code each one maps to (DESIGN.md, Outputs and exit codes).
+// Error types of wearplace and the exit code each one maps to (docs/conventions.md, Outputs and exit codes).
 //
 // User input errors are exceptions thrown at the boundary (loading files, parsing arguments) and carry
 // the file, line, column and key of the problem plus a hint on how to fix it. Rejections inside the

@@ -1,5 +1,5 @@
 #pragma once
-// Facts of the machine and the clock that run.json records (never results.json: DESIGN.md, Outputs).
+// Facts of the machine and the clock that run.json records (never results.json: docs/conventions.md, Outputs).
 
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// An output folder written all at once (DESIGN.md, Outputs): files go to a fresh sibling folder, which
+// An output folder written all at once (docs/conventions.md, Outputs): files go to a fresh sibling folder, which
 // replaces the target only when everything is written, so a failed or interrupted run leaves the
 // previous output as it was. Only a folder this tool created (it holds a marker file) is replaced; a
 // non-empty folder without the marker is refused. While one run writes a folder, a second one is

@@ -2,7 +2,7 @@
 // Inverse kinematics of the tip frame: the closed form of the UR family (all 8 branches) and a generic
 // numeric solver (Levenberg-Marquardt) for any other 6-axis arm, which also cross-checks the closed form.
 //
-// Branch names (DESIGN.md): three letters, shoulder L/R, elbow U/D, wrist F/N, e.g. "LUF"; numeric
+// Branch names (docs/conventions.md): three letters, shoulder L/R, elbow U/D, wrist F/N, e.g. "LUF"; numeric
 // solutions are "n0", "n1", ... in the order they are found.
 
 #include <array>

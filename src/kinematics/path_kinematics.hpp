@@ -1,6 +1,6 @@
 #pragma once
 // Kinematics along a path for one base pose: every IK branch followed sample to sample, joint speeds
-// and accelerations, and why a branch fails when it does (DESIGN.md, Conventions: branch names and the
+// and accelerations, and why a branch fails when it does (docs/conventions.md: branch names and the
 // order of rejection reasons).
 
 #include <memory>
@@ -14,7 +14,7 @@
 
 namespace wearplace {
 
-// Why a (base pose, branch) pair is invalid; declared in the tie-break order of DESIGN.md.
+// Why a (base pose, branch) pair is invalid; declared in the tie-break order of docs/conventions.md.
 enum class Rejection { kValid, kUnreachable, kPositionLimit, kJump, kSpeedLimit, kSingularity, kCollision, kTorqueLimit };
 const char* to_string(Rejection reason);
 
@@ -52,7 +52,7 @@ ReachScreen make_reach_screen(const RobotModel& model);
 // The shared form: the TCP path against a parameter u (the arc length, shared by every speed of one
 // path; or the time itself), followed once for several trajectories (timings) along it. q(u) is the same
 // for all of them; joint speeds and accelerations of trajectory i are q' u_dot_i and q' u_ddot_i +
-// q'' u_dot_i^2 (DESIGN.md, Numerics).
+// q'' u_dot_i^2 (docs/conventions.md, Numerics).
 struct PathPoint {
   double u = 0.0;
   Pose X_BaseTcp = Pose::Identity();

@@ -47,7 +47,7 @@ struct GeometricPoint {
 };
 
 // Whether two paths have the same geometry and orientation (everything but their timing): their
-// trajectories then share q(s), and the search follows them together (DESIGN.md, Numerics).
+// trajectories then share q(s), and the search follows them together (docs/conventions.md, Numerics).
 bool same_geometry(const PathSpec& a, const PathSpec& b);
 
 // Below this share of the speed asked, a path whose reorientation limits hold it back is warned of.

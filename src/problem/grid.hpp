@@ -1,7 +1,7 @@
 #pragma once
 // Candidate base locations: grid points at integer multiples of the spacing from the anchor (so a grid
 // never shifts when a path changes), inside the region and outside every keep-out box, times the
-// mountings and base yaws of the study (DESIGN.md, Conventions).
+// mountings and base yaws of the study (docs/conventions.md, Frames and poses).
 
 #include <array>
 #include <vector>

@@ -91,7 +91,7 @@ struct BaseOrientation {
 };
 
 // Whether a base yaw is an offset of joint 1 for this arm: its first joint turns about the base's z
-// axis through the base origin (DESIGN.md, Conventions).
+// axis through the base origin (docs/conventions.md, Frames and poses).
 bool yaw_is_q1_offset(const RobotModel& model);
 
 struct Candidate {

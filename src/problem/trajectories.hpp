@@ -1,6 +1,6 @@
 #pragma once
 // The study's trajectories as the search follows them: grouped by path geometry (the speeds of one path
-// share their samples' arc lengths, so q(s) is solved once for all of them; DESIGN.md, Numerics), each
+// share their samples' arc lengths, so q(s) is solved once for all of them; docs/conventions.md, Numerics), each
 // sampled every dt in the cell frame, with the samples where the dynamics are computed exactly.
 
 #include <array>

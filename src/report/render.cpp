@@ -151,7 +151,7 @@ Image render_scene(const Scene3d& scene, const Camera& camera, int width, int he
     throw Error(ExitCode::kUnexpected, fmt::format("OSMesa could not bind a {} x {} buffer", W, H));
   OSMesaPixelStore(OSMESA_Y_UP, 0);
   if (!glGetString(GL_VERSION))
-    throw Error(ExitCode::kUnexpected, "GL calls do nothing: a libGL is linked beside libOSMesa (DESIGN.md, traps)");
+    throw Error(ExitCode::kUnexpected, "GL calls do nothing: a libGL is linked beside libOSMesa (docs/dependencies.md)");
 
   // the view frame: d from the eye into the scene, r to the right, u up on the screen
   const Vector3 d = camera.view_direction.normalized();

@@ -1,7 +1,7 @@
 #pragma once
 // One candidate base pose evaluated along one trajectory: the reach screen, IK along the path on every
 // branch, limits, jumps and singularity at every kinematic sample, clearance, inverse dynamics and the
-// wear criterion. One function serves `run` and `inspect` (DESIGN.md, Data flow). Model/data split: a
+// wear criterion. One function serves `run` and `inspect` (docs/architecture.md, The data flow). Model/data split: a
 // PreparedProblem is built once and shared by threads; each thread owns an EvaluationScratch.
 
 #include <array>

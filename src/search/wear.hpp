@@ -1,5 +1,5 @@
 #pragma once
-// The joint-wear criterion of Kot et al. (2021), DESIGN.md "The method":
+// The joint-wear criterion of Kot et al. (2021), docs/conventions.md, The criterion:
 //
 //   W_j   = integral of |tau_j omega_j| dt            mechanical work of joint j, absolute value (J)
 //   w_j   = W_j / (tau_mj omega_mj)                   relative wear factor (s)

@@ -95,7 +95,7 @@ void BM_SimbodyBare_PathDynamicsTerms(benchmark::State& state) {
 }
 BENCHMARK(BM_SimbodyBare_PathDynamicsTerms);
 
-// the bare Simbody recipe (DESIGN.md): Q, U into one state, realize Velocity, residual with gravity
+// the bare Simbody recipe (docs/dependencies.md): Q, U into one state, realize Velocity, residual with gravity
 void BM_SimbodyBare_InverseDynamics(benchmark::State& state) {
   const DynamicsModel model(ur3());
   DynamicsData data(model);

@@ -50,7 +50,7 @@ double worst_difference_to_kdl(const DynamicsModel& model, const KdlOracle& kdl,
   return worst;
 }
 
-// ---- hand-derived values (../shared/robots/ur3-cb3.md) ---------------------------------------------
+// ---- hand-derived values (docs/ur3.md) ---------------------------------------------
 
 TEST(InverseDynamics, Ur3HandDerivedValues) {
   const RobotModel ur3 = load_robot("ur3");

@@ -22,7 +22,7 @@ TEST(ForwardKinematics, Ur3AtZeroMatchesTheHandDerivedFlangePosition) {
   const RobotModel model = load_robot("ur3");
   KinematicsData data(model);
   calc_forward_kinematics(model, VectorX::Zero(6), data);
-  // ../shared/robots/ur3-cb3.md: tool0 at (+0.4569, +0.19425, 0.06655) m in base_link
+  // docs/ur3.md: tool0 at (+0.4569, +0.19425, 0.06655) m in base_link
   EXPECT_TRUE(data.X_RTip.translation().isApprox(Vector3(0.4569, 0.19425, 0.06655), 1e-14))
       << data.X_RTip.translation().transpose();
   // straight up: the flange is above the shoulder, at height d1 + a2 + a3 + d5

@@ -393,7 +393,7 @@ TEST(Search, RobustnessCountsBsGridNeighboursByBruteForce) {
         [&](long c) { return r.task_wear(c).ff; });
 }
 
-// A base yaw of the UR is an offset of q1 (DESIGN.md, Conventions): with collisions off, every location
+// A base yaw of the UR is an offset of q1 (docs/conventions.md, Frames and poses): with collisions off, every location
 // valid at both yaws has the same wear at both, to rounding
 TEST(Search, ABaseYawIsAnOffsetOfJointOne) {
   const SearchResults r = run_search(study("  spacing: 0.05\n  region: {min: [-0.2, -0.45, -0.45], max: [0.2, -0.05, -0.25]}\n  yaw_deg: [0, 40, -75]",
