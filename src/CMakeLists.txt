@@ -11,7 +11,7 @@ wearplace_module(io
 set(_ur3 ${PROJECT_SOURCE_DIR}/assets/robots/ur3/ur3.urdf)
 embed_text_file(${PROJECT_BINARY_DIR}/generated/builtin_ur3.cpp builtin_ur3_urdf ${_ur3})
 wearplace_module(robot
-  SOURCES robot/robot_model.cpp robot/urdf_loader.cpp robot/srdf.cpp robot/builtin_robots.cpp
+  SOURCES robot/robot_model.cpp robot/urdf_loader.cpp robot/srdf.cpp robot/xacro_expression.cpp robot/xacro.cpp robot/builtin_robots.cpp
           ${PROJECT_BINARY_DIR}/generated/builtin_ur3.cpp
   PUBLIC wearplace_core
   PRIVATE wearplace_io wearplace_urdfdom wearplace_tinyxml)
@@ -114,7 +114,7 @@ foreach(_f study path cell)
   list(APPEND _default_sources ${PROJECT_BINARY_DIR}/generated/init_${_f}.cpp)
 endforeach()
 wearplace_module(app
-  SOURCES app/cli.cpp app/default_study.cpp app/init_command.cpp ${_default_sources} app/torques_command.cpp app/path_command.cpp app/cell_command.cpp app/run_command.cpp app/inspect_command.cpp app/report_command.cpp app/progress.cpp app/validate_command.cpp app/compare_command.cpp app/merge_command.cpp
+  SOURCES app/cli.cpp app/default_study.cpp app/init_command.cpp ${_default_sources} app/torques_command.cpp app/robot_command.cpp app/path_command.cpp app/cell_command.cpp app/run_command.cpp app/inspect_command.cpp app/report_command.cpp app/progress.cpp app/validate_command.cpp app/compare_command.cpp app/merge_command.cpp
   PUBLIC wearplace_core
   PRIVATE wearplace_io wearplace_path wearplace_robot wearplace_kinematics wearplace_cell wearplace_dynamics wearplace_study wearplace_problem wearplace_search wearplace_measure wearplace_distributed wearplace_report wearplace_pdf CLI11::CLI11 spdlog::spdlog)
 

@@ -35,7 +35,7 @@ if(WEARPLACE_BUILD_TESTS)
   wearplace_test(test_core LABEL unit SOURCES core/test_text.cpp core/test_error.cpp core/test_spatial.cpp
     LIBS wearplace_core)
   wearplace_test(test_io LABEL unit SOURCES io/test_yaml.cpp io/test_csv.cpp io/test_json_reader.cpp io/test_base64.cpp LIBS wearplace_io)
-  wearplace_test(test_robot LABEL unit SOURCES robot/test_urdf_loader.cpp LIBS wearplace_robot wearplace_kinematics)
+  wearplace_test(test_robot LABEL unit SOURCES robot/test_urdf_loader.cpp robot/test_xacro.cpp LIBS wearplace_robot wearplace_kinematics)
   wearplace_test(test_path LABEL unit SOURCES path/test_profile.cpp path/test_timed_path.cpp path/test_path_file.cpp
     path/test_pose_csv.cpp path/test_urscript.cpp LIBS wearplace_path)
   wearplace_test(test_kinematics LABEL unit SOURCES kinematics/test_forward_kinematics.cpp

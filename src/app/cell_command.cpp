@@ -48,6 +48,7 @@ bool run_cell(const CellRequest& request, std::ostream& out, Diagnostics& diagno
   RobotLoadOptions options;
   options.tip = request.tip;
   options.package_paths = request.package_paths;
+  options.xacro_args = request.xacro_args;
   options.srdf = request.srdf;
   const RobotModel model = load_robot(request.robot, options);
   RobotShapes shapes = make_robot_shapes(model, {}, model.tip_index, spec.collision, diagnostics);

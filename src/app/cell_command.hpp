@@ -3,6 +3,7 @@
 // optionally check one robot pose in the cell.
 
 #include <iosfwd>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@ struct CellRequest {
   std::string robot = "ur3";            // URDF or built-in name
   std::string tip = "tool0";
   std::vector<std::string> package_paths;
+  std::map<std::string, std::string> xacro_args;  // --xacro-arg NAME:=VALUE
   std::string srdf;                     // MoveIt SRDF (optional)
   std::vector<double> q;                // joint angles (rad); empty: no pose check
   Vector3 base_xyz = Vector3::Zero();   // base origin in the cell frame (m)

@@ -18,6 +18,7 @@
 #include "app/path_command.hpp"
 #include "app/report_command.hpp"
 #include "app/run_command.hpp"
+#include "app/robot_command.hpp"
 #include "app/validate_command.hpp"
 #include "app/torques_command.hpp"
 #include "core/error.hpp"
@@ -171,10 +172,25 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   torques_cmd->add_option("--package-path", torques.package_paths,
                           "Directory searched for package:// mesh URIs (repeatable; ROS_PACKAGE_PATH is searched too)")
       ->type_name("DIR");
+  std::vector<std::string> torques_xacro_args;
+  torques_cmd->add_option("--xacro-arg", torques_xacro_args, "A xacro argument of the robot, as ROS's xacro takes it (repeatable)")->type_name("NAME:=VALUE");
   torques_cmd->add_option("--gravity", gravity_text, "Gravity in the robot's root frame, m/s^2 (default 0,0,-9.81)")->type_name("GX,GY,GZ");
   torques_cmd->add_option("--payload-mass", torques.payload_mass, "Payload mass at the tip, kg (default 0)")->type_name("KG");
   torques_cmd->add_option("--payload-com", com_text, "Payload centre of mass in the tip frame, m (default 0,0,0)")->type_name("X,Y,Z");
   torques_cmd->add_option("--states", torques.states_csv, "CSV of joint states, radians and SI units")->required()->type_name("CSV");
+
+  // robot
+  RobotRequest robot_request;
+  std::vector<std::string> robot_xacro_args;
+  CLI::App* robot_cmd = cli.add_subcommand("robot", "Print what wearplace loads from a URDF or xacro file: the chain, limits, masses, collision geometry.");
+  robot_cmd->footer(
+      "Example: wearplace robot ur_description/urdf/ur.urdf.xacro --xacro-arg ur_type:=ur5e --xacro-arg name:=ur5e --package-path . --urdf ur5e.urdf");
+  robot_cmd->add_option("file", robot_request.robot, "URDF or xacro file, or a built-in robot name")->required()->type_name("URDF");
+  robot_cmd->add_option("--tip", robot_request.tip, "Tip frame (a URDF link) ending the chain")->capture_default_str()->type_name("FRAME");
+  robot_cmd->add_option("--package-path", robot_request.package_paths, "Directory searched for packages: $(find PKG), package:// URIs (repeatable)")
+      ->type_name("DIR");
+  robot_cmd->add_option("--xacro-arg", robot_xacro_args, "A xacro argument, as ROS's xacro takes it (repeatable)")->type_name("NAME:=VALUE");
+  robot_cmd->add_option("--urdf", robot_request.urdf_out, "Write the URDF (expanded from xacro) to this file")->type_name("OUT");
 
   // path
   PathRequest path;
@@ -202,6 +218,8 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   cell_cmd->add_option("--robot", cell.robot, "URDF file, or a built-in robot name")->capture_default_str()->type_name("URDF");
   cell_cmd->add_option("--tip", cell.tip, "Tip frame (a URDF link) ending the chain")->capture_default_str()->type_name("FRAME");
   cell_cmd->add_option("--package-path", cell.package_paths, "Directory searched for package:// mesh URIs (repeatable)")->type_name("DIR");
+  std::vector<std::string> cell_xacro_args;
+  cell_cmd->add_option("--xacro-arg", cell_xacro_args, "A xacro argument of the robot, as ROS's xacro takes it (repeatable)")->type_name("NAME:=VALUE");
   cell_cmd->add_option("--srdf", cell.srdf, "A MoveIt SRDF: its <disable_collisions> pairs are never checked")->type_name("SRDF");
   cell_cmd->add_option("--q", cell.q, "Joint angles to check, rad, comma separated")->delimiter(',')->type_name("Q1,...,QN");
   cell_cmd->add_option("--base", base_text, "Base origin in the cell frame, m (default 0,0,0)")->type_name("X,Y,Z");
@@ -281,6 +299,8 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   init_cmd->footer("Example: wearplace init my-cell && wearplace run my-cell/study.yaml");
   init_cmd->add_option("dir", init.dir, "Folder for study.yaml, path.yaml and cell.yaml (made if missing)")->required()->type_name("DIR");
   init_cmd->add_option("--robot", init.robot, "URDF file or built-in robot written into the study")->capture_default_str()->type_name("URDF");
+  std::vector<std::string> init_xacro_args;
+  init_cmd->add_option("--xacro-arg", init_xacro_args, "A xacro argument of the robot, written into robot.xacro_args (repeatable)")->type_name("NAME:=VALUE");
   init_cmd->add_flag("--force", init.force, "Overwrite starter files that exist already");
 
   // validate
@@ -363,7 +383,12 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
               : log_level == "warn"         ? LogLevel::kWarn
                                             : LogLevel::kInfo;
     run.verbose = g_level == LogLevel::kDebug;
+    if (robot_cmd->parsed()) {
+      robot_request.xacro_args = parse_xacro_args(robot_xacro_args);
+      run_robot(robot_request, out);
+    }
     if (torques_cmd->parsed()) {
+      torques.xacro_args = parse_xacro_args(torques_xacro_args);
       if (!gravity_text.empty()) torques.gravity = parse_vector3(gravity_text, "--gravity");
       if (!com_text.empty()) torques.payload_com = parse_vector3(com_text, "--payload-com");
       run_torques(torques, out, diagnostics);
@@ -398,7 +423,10 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
       return code;
     }
     if (report_cmd->parsed()) return run_report(report_request, out, err);
-    if (init_cmd->parsed()) return run_init(init, out);
+    if (init_cmd->parsed()) {
+      init.xacro_args = parse_xacro_args(init_xacro_args);
+      return run_init(init, out);
+    }
     if (diff_cmd->parsed()) {
       if (diff_fail >= 0) {
         diff.threshold_pct = diff_fail;
@@ -454,6 +482,7 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
       return code;
     }
     if (cell_cmd->parsed()) {
+      cell.xacro_args = parse_xacro_args(cell_xacro_args);
       if (!base_text.empty()) cell.base_xyz = parse_vector3(base_text, "--base");
       if (!base_rpy_text.empty()) cell.base_rpy = parse_vector3(base_rpy_text, "--base-rpy-deg") * (M_PI / 180.0);
       const bool clear = run_cell(cell, out, diagnostics);

@@ -21,7 +21,12 @@ int run_init(const InitRequest& request, std::ostream& out) {
   const std::string builtin = "  urdf: ur3                   # a URDF file, or a built-in robot: ur3";
   if (request.robot != "ur3") {
     const std::size_t at = study.find(builtin);
-    if (at != std::string::npos) study.replace(at, builtin.size(), fmt::format("  urdf: {}   # a URDF file, or a built-in robot: ur3", request.robot));
+    std::string line = fmt::format("  urdf: {}   # a URDF file, or a built-in robot: ur3", request.robot);
+    if (!request.xacro_args.empty()) {
+      line += "\n  xacro_args:";
+      for (const auto& [name, value] : request.xacro_args) line += fmt::format("\n    {}: \"{}\"", name, value);
+    }
+    if (at != std::string::npos) study.replace(at, builtin.size(), line);
   }
   const std::pair<std::string, std::string> files[] = {{"study.yaml", study}, {"path.yaml", embedded::init_path}, {"cell.yaml", embedded::init_cell}};
   std::error_code ec;

@@ -2,6 +2,7 @@
 // `wearplace init DIR [--robot R]`: a commented starter study, path and cell that run as is.
 
 #include <iosfwd>
+#include <map>
 #include <string>
 
 namespace wearplace::app {
@@ -10,6 +11,7 @@ struct InitRequest {
   std::string dir;
   std::string robot = "ur3";  // written as robot.urdf
   bool force = false;         // overwrite existing files
+  std::map<std::string, std::string> xacro_args;  // written as robot.xacro_args
 };
 
 int run_init(const InitRequest& request, std::ostream& out);

@@ -37,6 +37,7 @@ void run_torques(const TorquesRequest& request, std::ostream& out, Diagnostics& 
   RobotLoadOptions load;
   load.tip = request.tip;
   load.package_paths = request.package_paths;
+  load.xacro_args = request.xacro_args;
   const RobotModel robot = load_robot(request.robot, load, &diagnostics);
   // torques of a robot without masses would be the payload's alone: refused (the torques command has
   // no robot.links; a study does)

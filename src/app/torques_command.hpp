@@ -2,6 +2,7 @@
 // `wearplace torques`: joint torques by inverse dynamics for a CSV of joint states.
 
 #include <iosfwd>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@ struct TorquesRequest {
   std::string robot = "ur3";  // URDF path or built-in name
   std::string tip = "tool0";
   std::vector<std::string> package_paths;
+  std::map<std::string, std::string> xacro_args;  // --xacro-arg NAME:=VALUE
   Vector3 gravity = Vector3(0.0, 0.0, -9.81);  // in the robot's root frame (m/s^2)
   double payload_mass = 0.0;                   // kg
   Vector3 payload_com = Vector3::Zero();       // in the tip frame (m)

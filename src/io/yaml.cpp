@@ -207,6 +207,8 @@ std::string YamlNode::as_string() const {
   return impl_->node.Scalar();
 }
 
+std::string YamlNode::tag() const { return impl_->node.Tag(); }
+
 std::vector<double> YamlNode::as_doubles() const {
   std::vector<double> out;
   const std::size_t n = size();

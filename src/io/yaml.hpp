@@ -50,6 +50,9 @@ class YamlNode {
   long as_int() const;
   bool as_bool() const;
   std::string as_string() const;
+  // the node's tag as written ("!degrees"), "?" for a plain scalar or any untagged collection, "!" for a
+  // quoted scalar (a scalar's type is the reader's to decide from these)
+  std::string tag() const;
   std::vector<double> as_doubles() const;                // a sequence of numbers
   std::vector<double> as_doubles(std::size_t n) const;   // exactly n numbers
   Vector3 as_vector3() const;

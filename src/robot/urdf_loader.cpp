@@ -1,5 +1,7 @@
 #include "robot/urdf_loader.hpp"
 
+#include "robot/xacro.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -17,6 +19,7 @@
 
 #include "core/text.hpp"
 #include "io/read_file.hpp"
+#include "robot/xacro.hpp"
 
 namespace wearplace {
 
@@ -338,15 +341,14 @@ std::string resolve_mesh_uri(const std::string& uri, const std::string& base_dir
   return existing(p.is_absolute() ? p : fs::path(base_dir) / p);
 }
 
-RobotModel load_robot_from_string(const std::string& xml, const std::string& source, const std::string& base_dir,
-                                  const RobotLoadOptions& options, Diagnostics* diagnostics) {
+namespace {
+
+// URDF text (no xacro left) into the model
+RobotModel load_urdf_text(const std::string& xml, const std::string& source, const std::string& base_dir,
+                          const RobotLoadOptions& options, Diagnostics* diagnostics) {
   auto fail = [&](const std::string& what, const std::string& hint) {
     throw InputError(Problem{{source, 0, 0, {}}, what, hint});
   };
-  if (looks_like_xacro(source, xml))
-    fail("this is a xacro file, not a plain URDF",
-         "expand it first: `xacro robot.urdf.xacro > robot.urdf` (ROS 2: `ros2 run xacro xacro ...`); Debian 12 ships "
-         "no xacro, so expand it on a ROS machine or in a ROS container and pass the .urdf");
 
   // a robot description is a few levels deep: far deeper is no URDF (and would overflow the parser)
   if (const auto [depth, line] = xml_depth(xml); depth > kMaxUrdfDepth)
@@ -572,6 +574,21 @@ RobotModel load_robot_from_string(const std::string& xml, const std::string& sou
   return model;
 }
 
+}  // namespace
+
+RobotModel load_robot_from_string(const std::string& xml, const std::string& source, const std::string& base_dir,
+                                  const RobotLoadOptions& options, Diagnostics* diagnostics) {
+  if (!looks_like_xacro(source, xml)) return load_urdf_text(xml, source, base_dir, options, diagnostics);
+  // expanded here, then read as the URDF it gives (its lines are the expansion's, said in messages)
+  XacroOptions xacro_options;
+  xacro_options.args = options.xacro_args;
+  xacro_options.package_dirs = search_dirs(options);
+  const XacroExpansion expansion = expand_xacro(source, xml, xacro_options);
+  if (diagnostics)
+    for (const std::string& m : expansion.messages) diagnostics->note({source, 0, 0, {}}, "xacro: " + m);
+  return load_urdf_text(expansion.urdf, source + " (as expanded)", base_dir, options, diagnostics);
+}
+
 RobotModel load_robot(const std::string& urdf, const RobotLoadOptions& options, Diagnostics* diagnostics) {
   const bool plain_name = urdf.find('/') == std::string::npos && fs::path(urdf).extension().empty();
   if (plain_name && is_builtin_robot(urdf))
@@ -590,6 +607,18 @@ RobotModel load_robot(const std::string& urdf, const RobotLoadOptions& options, 
   if (text.empty()) throw InputError(Problem{{urdf, 0, 0, {}}, "the file is empty or cannot be read", "check the file"});
   const std::string base_dir = fs::path(urdf).parent_path().string();
   return load_robot_from_string(text, urdf, base_dir.empty() ? "." : base_dir, options, diagnostics);
+}
+
+std::string robot_description_text(const std::string& urdf, const RobotLoadOptions& options) {
+  const bool plain_name = urdf.find('/') == std::string::npos && fs::path(urdf).extension().empty();
+  if (plain_name && is_builtin_robot(urdf)) return builtin_robot_urdf(urdf);
+  const std::optional<std::string> text = io::read_file(urdf);
+  if (!text || text->empty()) throw InputError(Problem{{urdf, 0, 0, {}}, "the file is missing, empty or cannot be read", "give the path of the .urdf or .xacro file"});
+  if (!looks_like_xacro(urdf, *text)) return *text;
+  XacroOptions xacro_options;
+  xacro_options.args = options.xacro_args;
+  xacro_options.package_dirs = search_dirs(options);
+  return expand_xacro(urdf, *text, xacro_options).urdf;
 }
 
 }  // namespace wearplace

@@ -15,6 +15,7 @@ struct RobotLoadOptions {
   std::vector<std::string> package_paths;  // directories searched for package://NAME/... mesh URIs
   bool use_ros_package_path = true;        // also search $ROS_PACKAGE_PATH
   std::string srdf;                        // a MoveIt SRDF whose <disable_collisions> pairs are never checked
+  std::map<std::string, std::string> xacro_args;  // a xacro file's NAME:=VALUE arguments (robot/xacro.hpp)
   // wear normalisation overrides by joint name (N m or N; rad/s or m/s); default: URDF effort, velocity
   std::map<std::string, double> tau_max;
   std::map<std::string, double> omega_max;
@@ -56,6 +57,10 @@ RobotModel load_robot(const std::string& urdf, const RobotLoadOptions& options =
 // Load from URDF text; `source` names it in messages, `base_dir` resolves relative mesh paths.
 RobotModel load_robot_from_string(const std::string& xml, const std::string& source, const std::string& base_dir,
                                   const RobotLoadOptions& options = {}, Diagnostics* diagnostics = nullptr);
+
+// The URDF text `urdf` stands for: a built-in's, a file's, or a xacro file expanded (options.xacro_args,
+// options.package_paths for $(find)).
+std::string robot_description_text(const std::string& urdf, const RobotLoadOptions& options = {});
 
 // Built-in robots, compiled into the binary.
 std::vector<std::string> builtin_robot_names();

@@ -81,15 +81,20 @@ void read_redundancy(const YamlNode& node, RedundancySpec& r) {
 }
 
 void read_robot(const YamlNode& node, StudySpec& s) {
-  node.check_keys({"urdf", "tip", "package_paths", "srdf", "limits", "locked_joints", "links", "redundancy", "tool"});
+  node.check_keys({"urdf", "tip", "package_paths", "srdf", "xacro_args", "limits", "locked_joints", "links", "redundancy", "tool"});
   s.robot_options.options_file = s.file;
   s.robot_urdf = node.get_string("urdf", "ur3");
   // a file path (not a built-in name) resolves against the study's folder
-  if (s.robot_urdf.find('/') != std::string::npos || ends_with(s.robot_urdf, ".urdf"))
+  if (s.robot_urdf.find('/') != std::string::npos || ends_with(s.robot_urdf, ".urdf") || ends_with(s.robot_urdf, ".xacro"))
     s.robot_urdf = resolve(s.base_dir, s.robot_urdf);
   s.robot_options.tip = node.get_string("tip", "tool0");
   if (const auto pp = node.find("package_paths"))
     for (std::size_t i = 0; i < pp->size(); ++i) s.robot_options.package_paths.push_back(resolve(s.base_dir, pp->at(i).as_string()));
+  if (const auto args = node.find("xacro_args")) {
+    if (!args->is_map()) args->fail("robot.xacro_args must be a map of NAME: VALUE", "e.g. xacro_args: {ur_type: ur5e, name: ur5e}");
+    for (const std::string& key : args->keys()) s.robot_options.xacro_args[key] = args->at(key).as_string();
+    s.robot_options.where["robot.xacro_args"] = args->location();
+  }
   if (const auto srdf = node.find("srdf")) {
     s.robot_options.srdf = resolve(s.base_dir, srdf->as_string());
     s.robot_options.where["robot.srdf"] = srdf->location();

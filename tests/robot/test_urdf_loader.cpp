@@ -160,13 +160,12 @@ TEST(UrdfLoader, MalformedUrdfNamesTheFileAndWhy) {
   EXPECT_NE(message_of([&] { load_robot(dir.path().string()); }).find("is a directory"), std::string::npos);
 }
 
-TEST(UrdfLoader, XacroGetsAnExpansionHint) {
+TEST(UrdfLoader, AXacroFileIsExpandedAndItsErrorsNameTheConstruct) {
   testing::TempDir dir("xacro");
   testing::write_text(dir.file("ur.urdf.xacro"),
-                      "<robot name=\"ur\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\"><xacro:include filename=\"x\"/></robot>");
+                      "<robot name=\"ur\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">\n<xacro:include filename=\"x\"/></robot>");
   const std::string msg = message_of([&] { load_robot(dir.file("ur.urdf.xacro")); });
-  EXPECT_NE(msg.find("xacro file"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("xacro robot.urdf.xacro > robot.urdf"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("ur.urdf.xacro:2: xacro:include: no file '" + dir.file("x") + "'"), std::string::npos) << msg;
 }
 
 TEST(UrdfLoader, TipNotInTheModelListsTheFrames) {
@@ -314,11 +313,10 @@ TEST(UrdfLoader, OnlyXacroElementsOrSubstitutionsMakeAFileXacro) {
   std::string with_ns = ns;
   with_ns.replace(with_ns.find("<robot name=\"small\">"), 20, "<robot name=\"small\" xmlns:xacro=\"http://ros.org/wiki/xacro\">");
   EXPECT_NO_THROW(load_robot_from_string(with_ns, "expanded.urdf", "."));
-  for (const std::string& xacro : {std::string("<xacro:property name=\"a\" value=\"1\"/>"), std::string("<link name=\"${prefix}x\"/>"),
-                                   std::string("<link name=\"$(arg name)\"/>")}) {
-    const std::string msg = load_error(small_arm(xacro));
-    EXPECT_NE(msg.find("this is a xacro file"), std::string::npos) << xacro << ": " << msg;
-  }
+  // a xacro element or substitution is expanded (here, or refused by what it names)
+  EXPECT_NO_THROW(load_robot_from_string(small_arm("<xacro:property name=\"a\" value=\"1\"/>"), "arm.urdf", "."));
+  EXPECT_NE(load_error(small_arm("<link name=\"${prefix}x\"/>")).find("name 'prefix' is not defined"), std::string::npos);
+  EXPECT_NE(load_error(small_arm("<link name=\"$(arg name)\"/>")).find("the argument 'name' is not defined"), std::string::npos);
 }
 
 // every problem of the file at once, each with its line

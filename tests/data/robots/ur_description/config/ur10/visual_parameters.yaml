@@ -1,0 +1,97 @@
+# Visualisation
+
+mesh_files:
+  base:
+    visual:
+      mesh:
+        package: ur_description
+        path: meshes/ur10/visual/base/model.gltf
+      material:
+        name: "LightGrey"
+        color: "0.7 0.7 0.7 1.0"
+    collision:
+      mesh:
+        package: ur_description
+        path: meshes/ur10/collision/base.obj
+
+  shoulder:
+    visual:
+      mesh:
+        package: ur_description
+        path: meshes/ur10/visual/shoulder/model.gltf
+      material:
+        name: "LightGrey"
+        color: "0.7 0.7 0.7 1.0"
+    collision:
+      mesh:
+        package: ur_description
+        path: meshes/ur10/collision/shoulder.obj
+
+  upper_arm:
+    visual:
+      mesh:
+        package: ur_description
+        path: meshes/ur10/visual/upperarm/model.gltf
+      material:
+        name: "LightGrey"
+        color: "0.7 0.7 0.7 1.0"
+    collision:
+      mesh:
+        package: ur_description
+        path: meshes/ur10/collision/upperarm.obj
+      mesh_files:
+
+  forearm:
+    visual:
+      mesh:
+        package: ur_description
+        path: meshes/ur10/visual/forearm/model.gltf
+      material:
+        name: "LightGrey"
+        color: "0.7 0.7 0.7 1.0"
+    collision:
+      mesh:
+        package: ur_description
+        path: meshes/ur10/collision/forearm.obj
+
+  wrist_1:
+    visual:
+      mesh:
+        package: ur_description
+        path: meshes/ur10/visual/wrist1/model.gltf
+      material:
+        name: "LightGrey"
+        color: "0.7 0.7 0.7 1.0"
+    collision:
+      mesh:
+        package: ur_description
+        path: meshes/ur10/collision/wrist1.obj
+    visual_offset: -0.1149
+
+  wrist_2:
+    visual:
+      mesh:
+        package: ur_description
+        path: meshes/ur10/visual/wrist2/model.gltf
+      material:
+        name: "LightGrey"
+        color: "0.7 0.7 0.7 1.0"
+    collision:
+      mesh:
+        package: ur_description
+        path: meshes/ur10/collision/wrist2.obj
+    visual_offset: -0.1158
+
+  wrist_3:
+    visual:
+      mesh:
+        package: ur_description
+        path: meshes/ur10/visual/wrist3/model.gltf
+      material:
+        name: "LightGrey"
+        color: "0.7 0.7 0.7 1.0"
+    collision:
+      mesh:
+        package: ur_description
+        path: meshes/ur10/collision/wrist3.obj
+    visual_offset: -0.0922
