@@ -59,7 +59,7 @@ if(WEARPLACE_BUILD_TESTS)
   wearplace_test(test_dynamics LABEL unit SOURCES dynamics/test_inverse_dynamics.cpp support/allocation_counter.cpp
     LIBS wearplace_dynamics wearplace_kinematics wearplace_oracles)
   wearplace_test(test_app LABEL integration SOURCES app/test_torques_command.cpp app/test_path_command.cpp app/test_cell_command.cpp app/test_run_command.cpp
-    app/test_report_command.cpp app/test_command_ux.cpp app/test_real_robots.cpp app/test_hostile_inputs.cpp app/test_cad_cell.cpp
+    app/test_report_command.cpp app/test_command_ux.cpp app/test_real_robots.cpp app/test_hostile_inputs.cpp app/test_cad_cell.cpp app/test_robot_command.cpp
     LIBS wearplace_io wearplace_robot wearplace_dynamics wearplace_path wearplace_report)
   add_dependencies(test_app wearplace)
   wearplace_test(test_compare_command LABEL integration SOURCES app/test_compare_command.cpp LIBS wearplace_measure wearplace_io)

@@ -607,7 +607,7 @@ class Expander {
     Value v = lazy ? literal(Value(text)) : literal(eval_text(text, table, e));
     if (lazy && v.is_string()) {
       s.lazy = true;
-      s.raw = text;
+      s.raw = v.str();  // (a quoted literal's quotes are gone before it is evaluated)
     }
     s.value = std::move(v);
     target->symbols[name] = std::move(s);
@@ -659,8 +659,7 @@ class Expander {
             ++i;
           }
         }
-        if (!d.empty() || !p.forward) p.fallback = d;
-        if (p.fallback && d.size() >= 2 && d.front() == '\'' && d.back() == '\'') p.fallback = d;  // (kept: literal() unquotes it)
+        if (!d.empty()) p.fallback = d;  // (`name:=` with nothing after it is no default, as in ROS's xacro)
       }
       m->params.push_back(std::move(p));
     }
@@ -701,11 +700,11 @@ class Expander {
         fail(e, fmt::format("the macro '{}' has no parameter '{}'", m->name, name), fmt::format("its parameters: {}", describe_params(*m)));
       params.erase(p);
       Symbol s;
-      s.value = literal(eval_text(value, symbols, e));
+      s.value = literal(eval_text(value, scope, e));
       local->symbols[name] = std::move(s);
       e->RemoveAttribute(name.c_str());
     }
-    eval_all(e, macros, symbols);  // the blocks, in the caller's scope
+    eval_all(e, where, scope);  // the blocks, in the caller's scope (the macro's name space for ns.macro)
     TiXmlElement* block = e->FirstChildElement();
     for (auto p = params.begin(); p != params.end();) {
       if (p->name[0] != '*') {
@@ -723,15 +722,15 @@ class Expander {
     for (auto p = params.begin(); p != params.end();) {
       Symbol s;
       if (p->forward) {
-        if (symbols->holder(p->name)) {
-          s.value = literal(*lookup(p->name, symbols, e));
+        if (scope->holder(p->name)) {
+          s.value = literal(*lookup(p->name, scope, e));
         } else if (p->fallback) {
-          s.value = literal(eval_text(*p->fallback, symbols, e));
+          s.value = literal(eval_text(*p->fallback, scope, e));
         } else {
           fail(e, fmt::format("the macro '{}' forwards '{}' (^) and the caller has no property of that name", m->name, p->name));
         }
       } else if (p->fallback) {
-        s.value = literal(eval_text(*p->fallback, symbols, e));
+        s.value = literal(eval_text(*p->fallback, scope, e));
       } else {
         ++p;
         continue;

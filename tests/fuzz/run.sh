@@ -10,7 +10,7 @@ build=$(cd "${1:?usage: tests/fuzz/run.sh BUILD_DIR SECONDS [TARGET ...]}" && pw
 seconds=${2:?usage: tests/fuzz/run.sh BUILD_DIR SECONDS [TARGET ...]}
 shift 2
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_path fuzz_study fuzz_cell fuzz_urdf fuzz_csv fuzz_mesh fuzz_part)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_path fuzz_study fuzz_cell fuzz_urdf fuzz_xacro fuzz_csv fuzz_mesh fuzz_part)
 src="$(cd "$(dirname "$0")/../.." && pwd)"
 work="$build/fuzz-work"
 mkdir -p "$work"
@@ -25,6 +25,10 @@ seed() {
     fuzz_cell) cp "$src"/assets/cells/workcell/cell.yaml "$dir"/ ;;
     fuzz_urdf) cp "$src"/assets/robots/ur3/ur3.urdf "$src"/tests/data/*.urdf "$dir"/
                find "$src"/tests/data/robots -name '*.urdf' -exec cp {} "$dir"/ \; ;;
+    fuzz_xacro) # the real packages' xacro files (their includes and $(find)s resolve: the target's package path)
+               find "$src"/tests/data/robots/ur_description/urdf "$src"/tests/data/xacro -name '*.xacro' | while read -r f; do
+                 cp "$f" "$dir/$(basename "$(dirname "$(dirname "$f")")")_$(basename "$f")"
+               done ;;
     fuzz_csv) { printf '\0'; cat "$src"/examples/torques/ur3_states.csv; } > "$dir/states"
               { printf '\1'; printf 't,x,y,z,roll_deg,pitch_deg,yaw_deg\n0,0,0,0,180,0,0\n0.1,0.01,0,0,180,0,10\n0.2,0.02,0,0,180,0,20\n'; } > "$dir/poses_rpy"
               { printf '\1'; printf 't,x,y,z,qx,qy,qz,qw\n0,0.3,0,0.2,0,0,0,1\n0.1,0.31,0,0.2,0,0,0,1\n'; } > "$dir/poses_quat"
