@@ -178,6 +178,11 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   torques_cmd->add_option("--payload-mass", torques.payload_mass, "Payload mass at the tip, kg (default 0)")->type_name("KG");
   torques_cmd->add_option("--payload-com", com_text, "Payload centre of mass in the tip frame, m (default 0,0,0)")->type_name("X,Y,Z");
   torques_cmd->add_option("--states", torques.states_csv, "CSV of joint states, radians and SI units")->required()->type_name("CSV");
+  std::string torque_kind = "gear";
+  torques_cmd->add_option("--torque", torque_kind, "gear: the links' torque (default); motor: with the drives' armature and friction")
+      ->check(CLI::IsMember({"gear", "motor"}))
+      ->type_name("gear|motor");
+  torques_cmd->add_option("--drives", torques.drives_file, "The drives, as robot.drives: {JOINT: {armature, viscous, coulomb, offset}}")->type_name("FILE.yaml");
 
   // robot
   RobotRequest robot_request;
@@ -389,6 +394,7 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
     }
     if (torques_cmd->parsed()) {
       torques.xacro_args = parse_xacro_args(torques_xacro_args);
+      torques.motor = torque_kind == "motor";
       if (!gravity_text.empty()) torques.gravity = parse_vector3(gravity_text, "--gravity");
       if (!com_text.empty()) torques.payload_com = parse_vector3(com_text, "--payload-com");
       run_torques(torques, out, diagnostics);

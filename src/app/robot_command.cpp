@@ -30,8 +30,11 @@ std::map<std::string, std::string> parse_xacro_args(const std::vector<std::strin
   std::map<std::string, std::string> out;
   for (const std::string& a : given) {
     const std::size_t at = a.find(":=");
-    if (at == std::string::npos || at == 0)
-      throw InputError(Problem{{{}, 0, 0, "--xacro-arg"}, fmt::format("'{}' is not NAME:=VALUE", a), "write it as ROS's xacro takes it, e.g. --xacro-arg ur_type:=ur5e"});
+    if (at == std::string::npos || at == 0) {
+      SourceLocation where;
+      where.key = "--xacro-arg";
+      throw InputError(Problem{where, fmt::format("'{}' is not NAME:=VALUE", a), "write it as ROS's xacro takes it, e.g. --xacro-arg ur_type:=ur5e"});
+    }
     out[a.substr(0, at)] = a.substr(at + 2);
   }
   return out;

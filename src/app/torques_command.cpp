@@ -1,5 +1,6 @@
 #include "app/torques_command.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <ostream>
@@ -11,6 +12,7 @@
 #include "dynamics/inverse_dynamics.hpp"
 #include "io/csv.hpp"
 #include "robot/urdf_loader.hpp"
+#include "study/study.hpp"
 
 namespace wearplace::app {
 
@@ -38,7 +40,14 @@ void run_torques(const TorquesRequest& request, std::ostream& out, Diagnostics& 
   load.tip = request.tip;
   load.package_paths = request.package_paths;
   load.xacro_args = request.xacro_args;
+  if (!request.drives_file.empty()) load.drives = load_drive_file(request.drives_file);
   const RobotModel robot = load_robot(request.robot, load, &diagnostics);
+  if (request.motor && std::none_of(robot.joints.begin(), robot.joints.end(), [](const Joint& j) { return j.drive.given(); })) {
+    SourceLocation where;
+    where.key = "--torque";
+    throw InputError(Problem{where, fmt::format("the motor's torque, but no joint of robot '{}' has a drive (no <dynamics> in its URDF, no --drives)", robot.name),
+                             "give --drives FILE.yaml ({JOINT: {armature, viscous, coulomb}}), or --torque gear"});
+  }
   // torques of a robot without masses would be the payload's alone: refused (the torques command has
   // no robot.links; a study does)
   if (std::vector<Problem> problems = missing_mass_problems(robot); !problems.empty() && !(request.payload_mass > 0)) throw InputError(std::move(problems));
@@ -66,6 +75,7 @@ void run_torques(const TorquesRequest& request, std::ostream& out, Diagnostics& 
   options.gravity_R = request.gravity;
   options.payload.mass = request.payload_mass;
   options.payload.p_TipCom = request.payload_com;
+  options.torque = request.motor ? JointTorque::kMotor : JointTorque::kGear;
   const DynamicsModel dynamics(robot, options);
   DynamicsData data(dynamics);
 

@@ -20,6 +20,8 @@ struct TorquesRequest {
   double payload_mass = 0.0;                   // kg
   Vector3 payload_com = Vector3::Zero();       // in the tip frame (m)
   std::string states_csv;                      // q1..qN, qd1..qdN, qdd1..qddN
+  bool motor = false;                          // the motor's torque: with the drives (--torque motor)
+  std::string drives_file;                     // robot.drives as a file (--drives)
 };
 
 // Reads the states, computes tau for every row and writes the CSV `tau1..tauN` (17 significant digits)

@@ -117,6 +117,8 @@ DynamicsModel::DynamicsModel(const RobotModel& robot, const DynamicsOptions& opt
     parent = m.mobods.back();
   }
   m.tool_index = m.mobods[static_cast<std::size_t>(tip.body) - 1].getMobilizedBodyIndex();
+  m.motor = options.torque == JointTorque::kMotor;
+  for (const Joint& joint : robot.joints) m.drives.push_back(joint.drive);
   m.X_ToolTcp = to_simtk(tip.X_BF * options.X_TipTcp);
   m.system.realizeTopology();
   m.default_state = m.system.getDefaultState();
@@ -276,6 +278,32 @@ void calc_inverse_dynamics(const DynamicsModel& model, DynamicsData& data, const
   // residual = M qdd + c - applied: the joint forces that produce qdd
   m.matter.calcResidualForceIgnoringConstraints(d.state, d.no_mobility_forces, d.body_forces, d.udot, d.tau);
   for (int i = 0; i < m.dof; ++i) tau[i] = d.tau[i];
+  if (m.motor)
+    for (int i = 0; i < m.dof; ++i) {
+      const Drive& drive = m.drives[static_cast<std::size_t>(i)];
+      tau[i] += drive.armature * qdd[i] + friction_force(drive, qd[i]);
+    }
+}
+
+namespace {
+
+// the drives' armature in the path terms: J_a qdd = J_a q_s s_ddot + J_a q_ss s_dot^2
+void add_armature(const DynamicsModel::Impl& m, const Eigen::Ref<const VectorX>& q_s, const Eigen::Ref<const VectorX>& q_ss,
+                  Eigen::Ref<VectorX> a, Eigen::Ref<VectorX> b, bool with_a) {
+  if (!m.motor) return;
+  for (int i = 0; i < m.dof; ++i) {
+    const double J = m.drives[static_cast<std::size_t>(i)].armature;
+    if (J == 0.0) continue;
+    if (with_a) a[i] += J * q_s[i];
+    b[i] += J * q_ss[i];
+  }
+}
+
+}  // namespace
+
+void calc_drive_friction(const DynamicsModel& model, const Eigen::Ref<const VectorX>& qd, Eigen::Ref<VectorX> f) {
+  const DynamicsModel::Impl& m = model.impl();
+  for (int i = 0; i < m.dof; ++i) f[i] = m.motor ? friction_force(m.drives[static_cast<std::size_t>(i)], qd[i]) : 0.0;
 }
 
 void calc_path_dynamics_terms(const DynamicsModel& model, DynamicsData& data, const Eigen::Ref<const VectorX>& q,
@@ -285,15 +313,16 @@ void calc_path_dynamics_terms(const DynamicsModel& model, DynamicsData& data, co
   DynamicsData::Impl& d = data.impl();
   if (m.options.engine == DynamicsEngine::kNewtonEuler) {
     m.newton_euler->path_terms(*d.newton_euler, q, q_s, q_ss, a, b, g, with_a);
-    return;
+  } else {
+    d.terms[0] = q;
+    d.terms[1] = q_s;
+    d.terms[2] = q_ss;
+    simbody_path_terms(m, d, d.terms[0], d.terms[1], d.terms[2], d.terms[3], d.terms[4], d.terms[5]);
+    a = with_a ? d.terms[3] : VectorX::Zero(m.dof);
+    b = d.terms[4];
+    g = d.terms[5];
   }
-  d.terms[0] = q;
-  d.terms[1] = q_s;
-  d.terms[2] = q_ss;
-  simbody_path_terms(m, d, d.terms[0], d.terms[1], d.terms[2], d.terms[3], d.terms[4], d.terms[5]);
-  a = with_a ? d.terms[3] : VectorX::Zero(m.dof);
-  b = d.terms[4];
-  g = d.terms[5];
+  add_armature(m, q_s, q_ss, a, b, with_a);
 }
 
 void calc_wrench_term(const DynamicsModel& model, DynamicsData& data, const Wrench& W_Tcp, Eigen::Ref<VectorX> w) {

@@ -29,6 +29,9 @@ enum class DynamicsEngine { kNewtonEuler, kSimbody };
 
 struct DynamicsOptions {
   Vector3 gravity_R = Vector3(0.0, 0.0, -9.81);  // gravity in the root frame (m/s^2)
+  // kMotor: every torque below is the motor's, the links' plus each joint's drive (Joint::drive):
+  // armature qdd + friction_force(qd). kGear: the links' alone.
+  JointTorque torque = JointTorque::kGear;
   DynamicsEngine engine = DynamicsEngine::kNewtonEuler;
   Payload payload;
   Pose X_TipTcp = Pose::Identity();  // where a process wrench acts
@@ -90,6 +93,13 @@ void calc_inverse_dynamics(const DynamicsModel& model, DynamicsData& data, const
 void calc_path_dynamics_terms(const DynamicsModel& model, DynamicsData& data, const Eigen::Ref<const VectorX>& q,
                               const Eigen::Ref<const VectorX>& q_s, const Eigen::Ref<const VectorX>& q_ss,
                               Eigen::Ref<VectorX> a, Eigen::Ref<VectorX> b, Eigen::Ref<VectorX> g, bool with_a = true);
+// With JointTorque::kMotor the drives' armature is in a and b (a += J_a q_s, b += J_a q_ss); their friction,
+// which is not quadratic in s_dot, is calc_drive_friction's.
+
+// The drives' friction at speeds qd (friction_force of each joint's drive) with JointTorque::kMotor,
+// zero with kGear: what a motor's torque adds to a, b and g's.
+void calc_drive_friction(const DynamicsModel& model, const Eigen::Ref<const VectorX>& qd, Eigen::Ref<VectorX> f);
+
 // After calc_path_dynamics_terms at q: the joint forces that hold the wrench W_Tcp (TCP frame, moment
 // about the TCP) acting on the tool, to add to g.
 void calc_wrench_term(const DynamicsModel& model, DynamicsData& data, const Wrench& W_Tcp, Eigen::Ref<VectorX> w);

@@ -28,6 +28,8 @@ struct DynamicsModel::Impl {
   SimTK::State default_state;
   // the path terms of the search, checked against this Simbody system when the model is built
   std::optional<NewtonEuler> newton_euler;
+  std::vector<Drive> drives;  // per joint; added to either engine's torques with JointTorque::kMotor
+  bool motor = false;
 };
 
 struct DynamicsData::Impl {

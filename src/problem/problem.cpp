@@ -37,6 +37,14 @@ ToolFrames tool_frames(const RobotModel& model) {
 void make_dynamics_models(const StudySpec& study, const Pose& X_TipTool0, PreparedProblem& p) {
   DynamicsOptions& options = p.dynamics_options;
   options.engine = study.simulation.simbody_dynamics ? DynamicsEngine::kSimbody : DynamicsEngine::kNewtonEuler;
+  options.torque = study.criterion.torque;
+  // a motor's torque without a drive is the gear's: the answer would claim what it does not hold
+  if (options.torque == JointTorque::kMotor &&
+      std::none_of(p.model.joints.begin(), p.model.joints.end(), [](const Joint& j) { return j.drive.given(); }))
+    throw InputError(Problem{study.criterion.where,
+                             fmt::format("criterion.torque: motor, but no joint of robot '{}' has a drive (its URDF gives no <dynamics>, the study no robot.drives)",
+                                         p.model.name),
+                             "give robot.drives: {JOINT: {armature, viscous, coulomb}} (wearplace calibrate fits them from a recording), or leave criterion.torque at gear"});
   options.X_TipTcp = p.X_TipTcp;
   options.payload.mass = study.tool.mass;
   options.payload.p_TipCom = X_TipTool0 * study.tool.com;

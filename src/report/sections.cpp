@@ -95,6 +95,8 @@ void ReportSections::header(Data& d) const {
   d.set("robot_urdf", robot_["urdf"].str());
   d.set("robot_hash", robot_["urdf_hash"].str());
   d.set("robot_tip", robot_["tip"].str());
+  // (results.json has robot.criterion only when the motor's torque is scored)
+  d.set("motor_torque", robot_.has("criterion") && robot_["criterion"]["torque"].str() == "motor");
   d.set("candidates", std::to_string(candidates_));
   d.set("trajectory_count", std::to_string(trajectories_.size()));
 }

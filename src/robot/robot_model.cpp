@@ -1,5 +1,7 @@
 #include "robot/robot_model.hpp"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 namespace wearplace {
@@ -50,6 +52,13 @@ std::vector<Problem> missing_mass_problems(const RobotModel& model) {
                         fmt::format("give its mass properties in the study: robot.links.{}: {{mass, com, inertia}} (docs/robot-model.md)", b.name)});
   }
   return problems;
+}
+
+double friction_force(const Drive& drive, double qd) {
+  double f = drive.offset;
+  if (drive.viscous != 0.0) f += drive.viscous * qd;
+  if (drive.coulomb != 0.0) f += drive.coulomb * std::tanh(qd / kCoulombSmoothingSpeed);
+  return f;
 }
 
 }  // namespace wearplace

@@ -23,6 +23,26 @@ enum class JointType { kRevolute, kContinuous, kPrismatic };
 
 const char* to_string(JointType type);
 
+// A joint's drive, its motor and gear seen at the joint: what the motor's torque carries besides the
+// links' (docs/robot-model.md, "Drives"). All zero: no drive.
+struct Drive {
+  double armature = 0.0;  // reflected rotor inertia, N^2 J_rotor (kg m^2; kg for a prismatic joint)
+  double viscous = 0.0;   // N m s/rad (N s/m)
+  double coulomb = 0.0;   // N m (N), smoothed through zero speed (friction_force)
+  double offset = 0.0;    // N m (N), a constant the drive adds
+  bool given() const { return armature != 0.0 || viscous != 0.0 || coulomb != 0.0 || offset != 0.0; }
+};
+
+// Which joint torque wears the joint: the one the gear transmits (the links' alone, as in Kot et al.),
+// or the motor's (the links' plus the drive's armature and friction).
+enum class JointTorque { kGear, kMotor };
+
+// The speed (rad/s, m/s) over which Coulomb friction turns from -coulomb to +coulomb: tanh(qd / it).
+inline constexpr double kCoulombSmoothingSpeed = 0.01;
+
+// The drive's friction at speed qd: viscous qd + coulomb tanh(qd / kCoulombSmoothingSpeed) + offset.
+double friction_force(const Drive& drive, double qd);
+
 struct Joint {
   std::string name;
   JointType type = JointType::kRevolute;
@@ -37,6 +57,7 @@ struct Joint {
   // wear normalisation (Kot et al., Table 1): default to the URDF effort and velocity limits
   double tau_max = 0.0;
   double omega_max = 0.0;
+  Drive drive;  // from the URDF's <dynamics damping friction> (viscous, coulomb) or robot.drives
 
   bool is_revolute() const { return type != JointType::kPrismatic; }
 };

@@ -295,6 +295,17 @@ void apply_limit_overrides(RobotModel& model, const RobotLoadOptions& options, s
   };
   apply(options.tau_max, "tau_max", &Joint::tau_max);
   apply(options.omega_max, "omega_max", &Joint::omega_max);
+  for (const auto& [name, drive] : options.drives) {
+    const std::string key = "robot.drives." + name;
+    Joint* joint = joint_of(name, key);
+    if (!joint) continue;
+    const bool finite = std::isfinite(drive.armature) && std::isfinite(drive.viscous) && std::isfinite(drive.coulomb) && std::isfinite(drive.offset);
+    if (!finite || drive.armature < 0.0 || drive.viscous < 0.0 || drive.coulomb < 0.0)
+      problems.push_back({option_location(options, key), "armature, viscous and coulomb must be numbers >= 0 (offset any number)",
+                          "give e.g. {armature: 0.5, viscous: 2.0, coulomb: 1.5}"});
+    else
+      joint->drive = drive;
+  }
   for (const auto& [name, range] : options.position) {
     Joint* joint = joint_of(name, "robot.limits.position." + name);
     if (!joint) continue;
@@ -557,6 +568,14 @@ RobotModel load_urdf_text(const std::string& xml, const std::string& source, con
       }
       joint.tau_max = joint.effort_limit;
       joint.omega_max = joint.velocity_limit;
+      if (j.dynamics) {
+        joint.drive.viscous = j.dynamics->damping;
+        joint.drive.coulomb = j.dynamics->friction;
+        if (!std::isfinite(joint.drive.viscous) || !std::isfinite(joint.drive.coulomb) || joint.drive.viscous < 0.0 || joint.drive.coulomb < 0.0)
+          problems.push_back({model.where("joint", j.name, j.name + " <dynamics>"),
+                              fmt::format("damping {} and friction {} must be numbers >= 0", joint.drive.viscous, joint.drive.coulomb),
+                              "fix the <dynamics> element, or give the drive with robot.drives"});
+      }
       model.joints.push_back(joint);
       model.bodies.push_back(Body{child->name, {}, {}, {}, {}});
       visit(*child, static_cast<int>(model.bodies.size()) - 1, Pose::Identity());

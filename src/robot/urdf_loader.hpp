@@ -36,6 +36,8 @@ struct RobotLoadOptions {
     Matrix3 inertia = Matrix3::Zero();
   };
   std::map<std::string, LinkInertia> links;
+  // a joint's drive, replacing what the URDF's <dynamics> gives (robot.drives)
+  std::map<std::string, Drive> drives;
   // where these came from, for messages: the study file, and each key's place in it ("robot.links.NAME",
   // "robot.locked_joints.NAME", "robot.limits.tau_max.NAME", ...)
   std::string options_file;

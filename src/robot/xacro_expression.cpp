@@ -469,9 +469,9 @@ bool equal(const Value& a, const Value& b) {
   }
   if (a.is_dict()) {
     if (a.entries().size() != b.entries().size()) return false;
-    for (const auto& [k, v] : a.entries()) {
-      const auto it = std::find_if(b.entries().begin(), b.entries().end(), [&](const auto& e) { return equal(e.first, k); });
-      if (it == b.entries().end() || !equal(it->second, v)) return false;
+    for (const auto& entry : a.entries()) {
+      const auto it = std::find_if(b.entries().begin(), b.entries().end(), [&](const auto& e) { return equal(e.first, entry.first); });
+      if (it == b.entries().end() || !equal(it->second, entry.second)) return false;
     }
     return true;
   }

@@ -148,6 +148,16 @@ void evaluate_branch_dynamics(const PreparedProblem& problem, const PreparedTraj
   if (taus.size() < M) taus.resize(M, JointVector::Zero(n));
   std::size_t done = 0;  // dynamics samples with this trajectory's torques
   VectorX w(n);
+  // a motor's torque adds its drive's friction, exact at every sample (it is not quadratic in s_dot, so
+  // not in the terms; the armature is): the torques below stay the links' and armature's
+  const bool motor = model.options().torque == JointTorque::kMotor;
+  JointVector qd_k(n), friction_k(n), motor_k(n);
+  auto with_friction = [&](std::size_t k, const JointVector& tau) -> const JointVector& {
+    for (int j = 0; j < n; ++j) qd_k[j] = b.dq[k][j] * timing.ud[k];
+    calc_drive_friction(model, qd_k, friction_k);
+    motor_k = tau + friction_k;
+    return motor_k;
+  };
   // the terms (shared by the group) and this trajectory's torques at dynamics samples 0..m
   auto compute_through = [&](std::size_t m) {
     for (; terms.computed <= m && terms.computed < M; ++terms.computed) {
@@ -174,13 +184,15 @@ void evaluate_branch_dynamics(const PreparedProblem& problem, const PreparedTraj
       const double sdd = timing.udd[d], sd2 = timing.ud[d] * timing.ud[d];
       JointVector& tau = taus[done];
       for (int j = 0; j < n; ++j) tau[j] = terms.a[done][j] * sdd + terms.b[done][j] * sd2 + g[done][j];
-      if (!within_limits(tau, d)) return false;
+      if (!within_limits(motor ? with_friction(d, tau) : tau, d)) return false;
     }
     return true;
   };
   if (!compute_through(0)) return;
   // (omega = q' s_dot, as SharedBranchResult::qd makes it)
-  auto add = [&](std::size_t k, const JointVector& tau) { integ.add_path(timing.t[k], tau.data(), b.dq[k].data(), timing.ud[k]); };
+  auto add = [&](std::size_t k, const JointVector& tau) {
+    integ.add_path(timing.t[k], motor ? with_friction(k, tau).data() : tau.data(), b.dq[k].data(), timing.ud[k]);
+  };
   add(static_cast<std::size_t>(D[0]), taus[0]);
   JointVector tau_k(n);
   for (std::size_t m = 0; m + 1 < M; ++m) {

@@ -199,6 +199,17 @@ std::string results_json(const SearchResults& r) {
   }
   j.end_object();
   if (p.world) write_robot_collision(j, p, study);
+  if (study.criterion.torque == JointTorque::kMotor) {
+    // which torque wears the joints, and the drives it carries (absent: the gear's, the paper's)
+    j.key("criterion").begin_object().field("torque", "motor");
+    j.field("coulomb_smoothing_speed", kCoulombSmoothingSpeed);
+    j.key("drives").begin_array();
+    for (const Joint& joint : p.model.joints) {
+      j.begin_object().field("joint", joint.name).field("armature", joint.drive.armature).field("viscous", joint.drive.viscous);
+      j.field("coulomb", joint.drive.coulomb).field("offset", joint.drive.offset).end_object();
+    }
+    j.end_array().end_object();
+  }
   j.key("warnings").begin_array();
   for (const std::string& w : p.robot_warnings) j.value(w);
   for (const std::string& w : r.robot_warnings) j.value(w);

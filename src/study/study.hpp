@@ -112,6 +112,12 @@ struct SimulationSpec {
   bool simbody_dynamics = false;  // the search's torques by Simbody itself, not our checked Newton-Euler
 };
 
+// What the wear criterion reads (criterion:): which torque.
+struct CriterionSpec {
+  JointTorque torque = JointTorque::kGear;
+  SourceLocation where;  // criterion.torque, for messages
+};
+
 // A 7-axis arm's redundancy (robot.redundancy): its free joint held along the path at each of a few
 // values, each value a 6-joint arm of its own (docs/robot-model.md, "7-axis arms").
 struct RedundancySpec {
@@ -148,6 +154,7 @@ struct StudySpec {
   std::vector<TrajectorySpec> trajectories;
   SearchSpec search;
   SimulationSpec simulation;
+  CriterionSpec criterion;
   MeasurementSpec measurement;
 };
 
@@ -157,6 +164,8 @@ std::string slug(const std::string& name);
 // Reads a study file; every problem is an InputError (exit code 2) naming file, line and key, with every
 // unknown key listed with a suggestion.
 StudySpec load_study_file(const std::string& file);
+// A drives file (robot.drives: FILE): a map of joint name to {armature, viscous, coulomb, offset}.
+std::map<std::string, Drive> load_drive_file(const std::string& file);
 StudySpec parse_study(const std::string& text, const std::string& name, const std::string& base_dir);
 
 }  // namespace wearplace

@@ -80,8 +80,46 @@ void read_redundancy(const YamlNode& node, RedundancySpec& r) {
   }
 }
 
+// robot.drives: {JOINT: {armature, viscous, coulomb, offset}}, or a file holding that map (what
+// `wearplace calibrate` writes)
+void read_drive_map(const YamlNode& map, std::map<std::string, Drive>& drives, std::map<std::string, SourceLocation>& where) {
+  if (!map.is_map()) map.fail("a map of joint name to {armature, viscous, coulomb, offset}", "e.g. drives: {shoulder_pan_joint: {armature: 0.6, viscous: 4.0, coulomb: 2.5}}");
+  for (const std::string& joint : map.keys()) {
+    const YamlNode d = map.at(joint);
+    d.check_keys({"armature", "viscous", "coulomb", "offset"});
+    Drive drive;
+    drive.armature = d.has("armature") ? non_negative(d.at("armature"), "kg m^2") : 0.0;
+    drive.viscous = d.has("viscous") ? non_negative(d.at("viscous"), "N m s/rad") : 0.0;
+    drive.coulomb = d.has("coulomb") ? non_negative(d.at("coulomb"), "N m") : 0.0;
+    drive.offset = d.get_double("offset", 0.0);
+    drives[joint] = drive;
+    where["robot.drives." + joint] = d.location();
+  }
+}
+
+void read_drives(const YamlNode& node, StudySpec& s) {
+  if (!node.is_scalar()) return read_drive_map(node, s.robot_options.drives, s.robot_options.where);
+  try {
+    s.robot_options.drives = load_drive_file(resolve(s.base_dir, node.as_string()));
+  } catch (const InputError& e) {
+    node.fail(e);
+  }
+}
+
+void read_criterion(const YamlNode& node, StudySpec& s) {
+  node.check_keys({"torque"});
+  if (const auto torque = node.find("torque")) {
+    const std::string t = torque->as_string();
+    if (t == "gear") s.criterion.torque = JointTorque::kGear;
+    else if (t == "motor") s.criterion.torque = JointTorque::kMotor;
+    else torque->fail(fmt::format("'{}' is not a torque the criterion reads", t),
+                      "gear (the links' torque the gear transmits, the paper's; the default) or motor (with the drives' armature and friction: robot.drives)");
+    s.criterion.where = torque->location();
+  }
+}
+
 void read_robot(const YamlNode& node, StudySpec& s) {
-  node.check_keys({"urdf", "tip", "package_paths", "srdf", "xacro_args", "limits", "locked_joints", "links", "redundancy", "tool"});
+  node.check_keys({"urdf", "tip", "package_paths", "srdf", "xacro_args", "limits", "locked_joints", "links", "drives", "redundancy", "tool"});
   s.robot_options.options_file = s.file;
   s.robot_urdf = node.get_string("urdf", "ur3");
   // a file path (not a built-in name) resolves against the study's folder
@@ -155,6 +193,7 @@ void read_robot(const YamlNode& node, StudySpec& s) {
       s.robot_options.where["robot.links." + link] = l.location();
     }
   }
+  if (const auto drives = node.find("drives")) read_drives(*drives, s);
   if (const auto tool = node.find("tool")) {
     tool->check_keys({"tcp_xyz", "tcp_rpy_deg", "mass", "com", "inertia", "capsules", "roll"});
     ToolSpec& t = s.tool;
@@ -560,7 +599,7 @@ void read_measurement(const YamlNode& node, MeasurementSpec& m) {
 StudySpec read_study(const io::YamlDocument& doc, const std::string& base_dir) {
   const YamlNode root = doc.root();
   if (!root.is_map()) root.fail("a study is a mapping of keys", "start from `wearplace init DIR` or examples/ur3-paper/study.yaml");
-  root.check_keys({"name", "robot", "gravity", "cell", "trajectories", "search", "simulation", "measurement"});
+  root.check_keys({"name", "robot", "gravity", "cell", "trajectories", "search", "simulation", "criterion", "measurement"});
   StudySpec s;
   s.file = doc.file();
   s.base_dir = base_dir;
@@ -585,11 +624,21 @@ StudySpec read_study(const io::YamlDocument& doc, const std::string& base_dir) {
   if (s.search.mountings.empty()) s.search.mountings.push_back(Mounting{"floor", Matrix3::Identity()});
   if (s.search.yaw.empty()) s.search.yaw.push_back(0.0);
   if (const auto sim = root.find("simulation")) read_simulation(*sim, s);
+  if (const auto criterion = root.find("criterion")) read_criterion(*criterion, s);
   doc.finish();
   return s;
 }
 
 }  // namespace
+
+std::map<std::string, Drive> load_drive_file(const std::string& file) {
+  const io::YamlDocument doc = io::YamlDocument::load_file(file);
+  std::map<std::string, Drive> drives;
+  std::map<std::string, SourceLocation> where;
+  read_drive_map(doc.root(), drives, where);
+  doc.finish();
+  return drives;
+}
 
 StudySpec load_study_file(const std::string& file) {
   const io::YamlDocument doc = io::YamlDocument::load_file(file);

@@ -1,5 +1,8 @@
-// `wearplace robot`, --xacro-arg and robot.xacro_args through the real binary, on UR's ROS 2 description.
+// `wearplace robot`, --xacro-arg and robot.xacro_args through the real binary, on UR's ROS 2 description;
+// the drives' criterion (criterion.torque) through `run` and `inspect`.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "app/run_binary.hpp"
 #include "io/csv.hpp"
@@ -81,6 +84,59 @@ TEST(RobotCommand, AStudyNamingAXacroRuns) {
   EXPECT_NE(testing::read_text(dir.file("out/results.json")).find("\"ur5e\""), std::string::npos);
   const CommandResult wrong = run("validate " + dir.file("study.yaml") + " --no-estimate", "");
   EXPECT_EQ(wrong.exit_code, 0) << wrong.err;
+}
+
+
+// criterion.torque: motor scores the wear with the drives' torque: refused without a drive; with the
+// UR3's drives (armature and friction) its ff differs from the gear's and inspect's exact dynamics at
+// the best location give the search's ff; with the drives given but the gear's criterion, the bytes of
+// results.json and candidates.csv are those of no drives at all
+TEST(DriveCriterion, TheMotorsTorqueIsScoredOnlyWhenAsked) {
+  testing::TempDir dir("motor");
+  const std::string base = "name: drives\nrobot:\n  urdf: ur3\n{}trajectories:\n  - {{name: A1, path: " + testing::source_path("examples/paths/A.yaml") +
+                           ", speed: 0.1}}\nsearch:\n  spacing: 0.1\n  region: {{min: [-0.3, -0.4, -0.2], max: [0.0, -0.1, 0.1]}}\n{}";
+  const std::string drives =
+      "  drives:\n    shoulder_pan_joint: {armature: 0.35, viscous: 3.0, coulomb: 1.2}\n    shoulder_lift_joint: {armature: 0.35, viscous: 3.0, coulomb: 1.5}\n"
+      "    elbow_joint: {armature: 0.2, viscous: 2.0, coulomb: 1.0}\n    wrist_1_joint: {armature: 0.05, viscous: 0.5, coulomb: 0.4}\n"
+      "    wrist_2_joint: {armature: 0.05, viscous: 0.5, coulomb: 0.4}\n    wrist_3_joint: {armature: 0.05, viscous: 0.5, coulomb: 0.4}\n";
+  auto study = [&](const std::string& robot_extra, const std::string& tail) {
+    std::string text = base;
+    text.replace(text.find("{}"), 2, robot_extra);
+    text.replace(text.find("{}"), 2, tail);
+    for (std::size_t at; (at = text.find("{{")) != std::string::npos;) text.replace(at, 2, "{");
+    for (std::size_t at; (at = text.find("}}")) != std::string::npos;) text.replace(at, 2, "}");
+    return text;
+  };
+  auto run_study = [&](const std::string& name, const std::string& text) {
+    testing::write_text(dir.file(name + ".yaml"), text);
+    return run("run " + dir.file(name + ".yaml") + " --out " + dir.file(name) + " -q --no-report --threads 2");
+  };
+  const CommandResult none = run_study("none", study("", "criterion: {torque: motor}\n"));
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_NE(none.err.find("criterion.torque: motor, but no joint of robot 'ur3' has a drive"), std::string::npos) << none.err;
+
+  ASSERT_EQ(run_study("plain", study("", "")).exit_code, 0);
+  ASSERT_EQ(run_study("gear", study(drives, "criterion: {torque: gear}\n")).exit_code, 0);
+  EXPECT_EQ(testing::read_text(dir.file("gear/results.json")), testing::read_text(dir.file("plain/results.json")));
+  EXPECT_EQ(testing::read_text(dir.file("gear/candidates.csv")), testing::read_text(dir.file("plain/candidates.csv")));
+
+  const CommandResult motor = run_study("motor", study(drives, "criterion: {torque: motor}\n"));
+  ASSERT_EQ(motor.exit_code, 0) << motor.err;
+  const nlohmann::json m = nlohmann::json::parse(testing::read_text(dir.file("motor/results.json")));
+  const nlohmann::json g = nlohmann::json::parse(testing::read_text(dir.file("plain/results.json")));
+  EXPECT_EQ(m["robot"]["criterion"]["torque"], "motor");
+  EXPECT_EQ(m["robot"]["criterion"]["drives"][0]["armature"].get<double>(), 0.35);
+  EXPECT_FALSE(g["robot"].contains("criterion"));
+  const nlohmann::json& best = m["trajectories"][0]["best"];
+  const double ff = best["ff"].get<double>(), ff_gear = g["trajectories"][0]["best"]["ff"].get<double>();
+  EXPECT_GT(ff, 1.05 * ff_gear);  // friction and armature only add work here
+  const std::vector<double> p = best["position_m"].get<std::vector<double>>();
+  const CommandResult inspected = run(fmt::format("inspect {} --trajectory A1 --at {},{},{} --branch {}", dir.file("motor.yaml"), p[0], p[1], p[2],
+                                                  best["branch"].get<std::string>()));
+  ASSERT_EQ(inspected.exit_code, 0) << inspected.err;
+  const std::size_t at = inspected.err.find(", ff ");
+  ASSERT_NE(at, std::string::npos) << inspected.err;
+  EXPECT_NEAR(std::stod(inspected.err.substr(at + 5)), ff, 0.005 * ff) << inspected.err;
 }
 
 }  // namespace

@@ -125,6 +125,80 @@ TEST(InverseDynamics, AgreesWithMujocoOnRandomStates) {
   }
 }
 
+// The drive (JointTorque::kMotor): armature and viscous friction against MuJoCo's own (dof_armature in its
+// mass matrix, dof_damping as a passive force); Coulomb friction and the offset against their formula;
+// the search's path terms with the armature and calc_drive_friction against the inverse dynamics, both
+// engines; the gear's torque unchanged by the drives.
+TEST(InverseDynamics, TheDrivesTermsAgreeWithMujocoAndThePathTerms) {
+  Arm arm = ur3_arm();
+  const int n = arm.model.dof();
+  VectorX armature(n), viscous(n);
+  for (int j = 0; j < n; ++j) {
+    Drive& d = arm.model.joints[static_cast<std::size_t>(j)].drive;
+    d.armature = 0.05 * (j + 1);
+    d.viscous = 0.7 + 0.3 * j;
+    armature[j] = d.armature;
+    viscous[j] = d.viscous;
+  }
+  testing::MujocoOracle mujoco(arm.urdf_text, joint_names(arm.model));
+  mujoco.set_drives(armature, viscous);
+  const Vector3 g(0.4, -1.3, -9.7);
+  DynamicsOptions gear, motor;
+  gear.gravity_R = motor.gravity_R = g;
+  motor.torque = JointTorque::kMotor;
+  const DynamicsModel gear_model(arm.model, gear), motor_model(arm.model, motor), plain(load_robot("ur3"), gear);
+  DynamicsData gear_data(gear_model), motor_data(motor_model), plain_data(plain);
+  VectorX tau_gear(n), tau_motor(n), tau_plain(n);
+  RandomStates random(41);
+  double worst = 0.0;
+  for (int s = 0; s < 500; ++s) {
+    const VectorX q = random.uniform(n, M_PI), qd = random.uniform(n, 3.0), qdd = random.uniform(n, 10.0);
+    calc_inverse_dynamics(motor_model, motor_data, q, qd, qdd, tau_motor);
+    worst = std::max(worst, relative_error(tau_motor, mujoco.inverse_dynamics(q, qd, qdd, g), 1e-3));
+    calc_inverse_dynamics(gear_model, gear_data, q, qd, qdd, tau_gear);
+    calc_inverse_dynamics(plain, plain_data, q, qd, qdd, tau_plain);
+    for (int j = 0; j < n; ++j) EXPECT_EQ(tau_gear[j], tau_plain[j]);  // the gear's torque: the drives change nothing
+  }
+  std::printf("[ figures  ] UR3 with drives: worst relative difference to MuJoCo over 500 states: %.3g\n", worst);
+  EXPECT_LT(worst, 1e-12);
+
+  // Coulomb and offset: their formula, smooth through zero speed
+  Arm coulomb = ur3_arm();
+  for (Joint& joint : coulomb.model.joints) joint.drive.coulomb = 2.0, joint.drive.offset = -0.25;
+  const DynamicsModel cm(coulomb.model, motor);
+  DynamicsData cd(cm);
+  const VectorX q = VectorX::Constant(n, 0.3), qdd = VectorX::Zero(n);
+  for (const double speed : {-1.0, -0.01, -0.001, 0.0, 0.002, 0.05, 2.0}) {
+    const VectorX qd = VectorX::Constant(n, speed);
+    calc_inverse_dynamics(cm, cd, q, qd, qdd, tau_motor);
+    calc_inverse_dynamics(gear_model, gear_data, q, qd, qdd, tau_gear);
+    for (int j = 0; j < n; ++j) EXPECT_NEAR(tau_motor[j] - tau_gear[j], 2.0 * std::tanh(speed / kCoulombSmoothingSpeed) - 0.25, 1e-12) << speed;
+  }
+
+  // the path terms (armature in a and b) plus the friction are the inverse dynamics, either engine
+  for (const DynamicsEngine engine : {DynamicsEngine::kNewtonEuler, DynamicsEngine::kSimbody}) {
+    DynamicsOptions o = motor;
+    o.engine = engine;
+    Arm both = ur3_arm();
+    for (int j = 0; j < n; ++j) {
+      Drive& d = both.model.joints[static_cast<std::size_t>(j)].drive;
+      d.armature = armature[j], d.viscous = viscous[j], d.coulomb = 1.5, d.offset = 0.1;
+    }
+    const DynamicsModel m(both.model, o);
+    DynamicsData d(m);
+    VectorX a(n), b(n), gg(n), f(n);
+    for (int s = 0; s < 100; ++s) {
+      const VectorX q_at = random.uniform(n, M_PI), q_s = random.uniform(n, 2.0), q_ss = random.uniform(n, 5.0);
+      const double sd = 0.7, sdd = -1.3;
+      calc_path_dynamics_terms(m, d, q_at, q_s, q_ss, a, b, gg);
+      calc_drive_friction(m, q_s * sd, f);
+      calc_inverse_dynamics(m, d, q_at, q_s * sd, q_s * sdd + q_ss * sd * sd, tau_motor);
+      const VectorX from_terms = a * sdd + b * sd * sd + gg + f;
+      EXPECT_LT(relative_error(from_terms, tau_motor, 1e-3), 1e-11) << (engine == DynamicsEngine::kSimbody ? "Simbody" : "Newton-Euler");
+    }
+  }
+}
+
 TEST(InverseDynamics, ProcessWrenchAgreesWithKdlAndWithTheJacobianTranspose) {
   for (const Arm& arm : {ur3_arm(), tilted_arm()}) {
     const int n = arm.model.dof();

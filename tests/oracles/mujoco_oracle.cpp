@@ -57,6 +57,15 @@ MujocoOracle::MujocoOracle(const std::string& urdf_text, const std::vector<std::
   }
 }
 
+void MujocoOracle::set_drives(const Eigen::VectorXd& armature, const Eigen::VectorXd& damping) {
+  mjModel* m = impl_->model;
+  for (std::size_t i = 0; i < impl_->dof.size(); ++i) {
+    m->dof_armature[impl_->dof[i]] = armature[static_cast<Eigen::Index>(i)];
+    m->dof_damping[impl_->dof[i]] = damping[static_cast<Eigen::Index>(i)];
+  }
+  m->opt.disableflags &= ~mjDSBL_PASSIVE;
+}
+
 MujocoOracle::~MujocoOracle() {
   if (impl_->data) mj_deleteData(impl_->data);
   if (impl_->model) mj_deleteModel(impl_->model);

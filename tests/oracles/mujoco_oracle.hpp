@@ -20,6 +20,10 @@ class MujocoOracle {
   MujocoOracle(const MujocoOracle&) = delete;
   MujocoOracle& operator=(const MujocoOracle&) = delete;
 
+  // Each joint's armature (MuJoCo's dof_armature, in its mass matrix) and viscous damping (dof_damping, a
+  // passive force), in the caller's joint order; passive forces are then on (MuJoCo's springs stay zero).
+  void set_drives(const Eigen::VectorXd& armature, const Eigen::VectorXd& damping);
+
   // tau for (q, qd, qdd) under gravity g (root frame)
   Eigen::VectorXd inverse_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                                    const Eigen::Vector3d& gravity) const;
