@@ -170,10 +170,19 @@ std::pair<int, int> xml_depth(const std::string& xml) {
   return {deepest, deepest_line};
 }
 
-// xacro's output keeps xmlns:xacro on <robot>: only xacro elements or substitutions make a file xacro
+// xacro's output keeps xmlns:xacro on <robot>: only xacro elements or substitutions outside comments
+// make a file xacro (a generated URDF's comments may quote the command that made it)
 bool looks_like_xacro(const std::string& name, const std::string& text) {
-  return ends_with(name, ".xacro") || text.find("<xacro:") != std::string::npos || text.find("${") != std::string::npos ||
-         text.find("$(") != std::string::npos;
+  if (ends_with(name, ".xacro")) return true;
+  std::string outside;
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t open = text.find("<!--", i);
+    outside.append(text, i, open == std::string::npos ? std::string::npos : open - i);
+    if (open == std::string::npos) break;
+    const std::size_t close = text.find("-->", open + 4);
+    i = close == std::string::npos ? text.size() : close + 3;
+  }
+  return outside.find("<xacro:") != std::string::npos || outside.find("${") != std::string::npos || outside.find("$(") != std::string::npos;
 }
 
 // the line of every <joint name=...> and <link name=...> of the text: "joint NAME" -> line (1-based)
