@@ -313,6 +313,9 @@ TEST(UrdfLoader, OnlyXacroElementsOrSubstitutionsMakeAFileXacro) {
   std::string with_ns = ns;
   with_ns.replace(with_ns.find("<robot name=\"small\">"), 20, "<robot name=\"small\" xmlns:xacro=\"http://ros.org/wiki/xacro\">");
   EXPECT_NO_THROW(load_robot_from_string(with_ns, "expanded.urdf", "."));
+  // a generated URDF's comment that quotes the command that made it keeps it a plain URDF
+  const RobotModel quoted = load_robot_from_string(small_arm("<!-- made by: xacro $(find pkg)/r.xacro prefix:=${p} -->"), "made.urdf", ".");
+  EXPECT_EQ(quoted.source, "made.urdf");
   // a xacro element or substitution is expanded (here, or refused by what it names)
   EXPECT_NO_THROW(load_robot_from_string(small_arm("<xacro:property name=\"a\" value=\"1\"/>"), "arm.urdf", "."));
   EXPECT_NE(load_error(small_arm("<link name=\"${prefix}x\"/>")).find("name 'prefix' is not defined"), std::string::npos);
