@@ -31,9 +31,17 @@ int run_validate(const ValidateRequest& request, std::ostream& out, Diagnostics&
 
   out << fmt::format("study '{}' ({}): understood as follows\n", study.name, request.study);
   out << fmt::format("robot: {} ({}), {} joints, tip {}\n", p.model.name, p.model.source, p.model.dof(), p.model.tip_frame);
-  for (const Joint& j : p.model.joints)
-    out << fmt::format("  {:<22} tau_max {:7.4g} N m  omega_max {:6.4g} rad/s  q {}\n", j.name, j.tau_max, j.omega_max,
+  const bool motor = study.criterion.torque == JointTorque::kMotor;
+  for (const Joint& j : p.model.joints) {
+    out << fmt::format("  {:<22} tau_max {:7.4g} N m  omega_max {:6.4g} rad/s  q {}", j.name, j.tau_max, j.omega_max,
                        std::isfinite(j.q_min) ? fmt::format("[{:.4g}, {:.4g}] rad", j.q_min, j.q_max) : std::string("continuous"));
+    if (motor && j.drive.given())
+      out << fmt::format("  drive: armature {:.4g}, viscous {:.4g}, coulomb {:.4g}, offset {:.4g}", j.drive.armature, j.drive.viscous, j.drive.coulomb,
+                         j.drive.offset);
+    out << '\n';
+  }
+  out << (motor ? "criterion: the motor's torque (the links' with each joint's drive: armature and friction)\n"
+                : "criterion: the gear's torque (the links' alone, the paper's)\n");
   for (const auto& [name, value] : p.model.locked) {
     out << fmt::format("  {:<22} locked at {:.4g} (robot.locked_joints)\n", name, value);
   }

@@ -122,6 +122,10 @@ TEST(DriveCriterion, TheMotorsTorqueIsScoredOnlyWhenAsked) {
 
   const CommandResult motor = run_study("motor", study(drives, "criterion: {torque: motor}\n"));
   ASSERT_EQ(motor.exit_code, 0) << motor.err;
+  const CommandResult understood = run("validate " + dir.file("motor.yaml") + " --no-estimate");
+  ASSERT_EQ(understood.exit_code, 0) << understood.err;
+  EXPECT_NE(understood.out.find("criterion: the motor's torque"), std::string::npos) << understood.out;
+  EXPECT_NE(understood.out.find("drive: armature 0.35, viscous 3, coulomb 1.2, offset 0"), std::string::npos) << understood.out;
   const nlohmann::json m = nlohmann::json::parse(testing::read_text(dir.file("motor/results.json")));
   const nlohmann::json g = nlohmann::json::parse(testing::read_text(dir.file("plain/results.json")));
   EXPECT_EQ(m["robot"]["criterion"]["torque"], "motor");
