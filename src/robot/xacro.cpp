@@ -811,13 +811,17 @@ class Expander {
     replace(e, root, true);
   }
 
-  // an include's name space as a value: ns.property
+  // an include's name space as a value: ns.property (weakly: the including table holds this value and
+  // is the name space's parent, so a strong pointer would be a cycle that is never freed)
   struct TableScope : xacro::Scope {
-    TableScope(Expander* x, std::shared_ptr<Table> t, std::string n) : expander(x), table(std::move(t)), name(std::move(n)) {}
-    std::optional<Value> member(const std::string& m) const override { return expander->lookup(m, table, nullptr); }
+    TableScope(Expander* x, const std::shared_ptr<Table>& t, std::string n) : expander(x), table(t), name(std::move(n)) {}
+    std::optional<Value> member(const std::string& m) const override {
+      const std::shared_ptr<Table> t = table.lock();
+      return t ? expander->lookup(m, t, nullptr) : std::nullopt;
+    }
     std::string describe() const override { return "the name space '" + name + "'"; }
     Expander* expander;
-    std::shared_ptr<Table> table;
+    std::weak_ptr<Table> table;
     std::string name;
   };
 
