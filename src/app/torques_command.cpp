@@ -42,7 +42,7 @@ void run_torques(const TorquesRequest& request, std::ostream& out, Diagnostics& 
   load.xacro_args = request.xacro_args;
   if (!request.drives_file.empty()) load.drives = load_drive_file(request.drives_file);
   const RobotModel robot = load_robot(request.robot, load, &diagnostics);
-  if (request.motor && std::none_of(robot.joints.begin(), robot.joints.end(), [](const Joint& j) { return j.drive.given(); })) {
+  if (request.motor && !any_drive_given(robot)) {
     SourceLocation where;
     where.key = "--torque";
     throw InputError(Problem{where, fmt::format("the motor's torque, but no joint of robot '{}' has a drive (no <dynamics> in its URDF, no --drives)", robot.name),

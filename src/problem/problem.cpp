@@ -39,8 +39,7 @@ void make_dynamics_models(const StudySpec& study, const Pose& X_TipTool0, Prepar
   options.engine = study.simulation.simbody_dynamics ? DynamicsEngine::kSimbody : DynamicsEngine::kNewtonEuler;
   options.torque = study.criterion.torque;
   // a motor's torque without a drive is the gear's: the answer would claim what it does not hold
-  if (options.torque == JointTorque::kMotor &&
-      std::none_of(p.model.joints.begin(), p.model.joints.end(), [](const Joint& j) { return j.drive.given(); }))
+  if (options.torque == JointTorque::kMotor && !any_drive_given(p.model))
     throw InputError(Problem{study.criterion.where,
                              fmt::format("criterion.torque: motor, but no joint of robot '{}' has a drive (its URDF gives no <dynamics>, the study no robot.drives)",
                                          p.model.name),

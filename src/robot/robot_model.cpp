@@ -1,5 +1,6 @@
 #include "robot/robot_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -52,6 +53,10 @@ std::vector<Problem> missing_mass_problems(const RobotModel& model) {
                         fmt::format("give its mass properties in the study: robot.links.{}: {{mass, com, inertia}} (docs/robot-model.md)", b.name)});
   }
   return problems;
+}
+
+bool any_drive_given(const RobotModel& model) {
+  return std::any_of(model.joints.begin(), model.joints.end(), [](const Joint& j) { return j.drive.given(); });
 }
 
 double friction_force(const Drive& drive, double qd) {

@@ -115,6 +115,9 @@ struct RobotModel {
   SourceLocation where(const std::string& element, const std::string& element_name, const std::string& key) const;
 };
 
+// Some joint of the chain has a drive (Joint::drive): without one a motor's torque is the gear's.
+bool any_drive_given(const RobotModel& model);
+
 // A robot whose moving links carry no mass at all has no joint torques but its payload's: one problem
 // per moving body, naming its links and how to give their masses. Empty when some moving body has mass.
 std::vector<Problem> missing_mass_problems(const RobotModel& model);

@@ -363,6 +363,19 @@ std::string resolve_mesh_uri(const std::string& uri, const std::string& base_dir
 
 namespace {
 
+// a name with no '/' and no extension that a built-in robot has means that robot (load_robot)
+bool names_builtin(const std::string& urdf) {
+  return urdf.find('/') == std::string::npos && fs::path(urdf).extension().empty() && is_builtin_robot(urdf);
+}
+
+// a xacro text expanded with the load's arguments and package paths
+XacroExpansion expand(const std::string& source, const std::string& text, const RobotLoadOptions& options) {
+  XacroOptions xacro_options;
+  xacro_options.args = options.xacro_args;
+  xacro_options.package_dirs = search_dirs(options);
+  return expand_xacro(source, text, xacro_options);
+}
+
 // URDF text (no xacro left) into the model
 RobotModel load_urdf_text(const std::string& xml, const std::string& source, const std::string& base_dir,
                           const RobotLoadOptions& options, Diagnostics* diagnostics) {
@@ -608,10 +621,7 @@ RobotModel load_robot_from_string(const std::string& xml, const std::string& sou
                                   const RobotLoadOptions& options, Diagnostics* diagnostics) {
   if (!looks_like_xacro(source, xml)) return load_urdf_text(xml, source, base_dir, options, diagnostics);
   // expanded here, then read as the URDF it gives (its lines are the expansion's, said in messages)
-  XacroOptions xacro_options;
-  xacro_options.args = options.xacro_args;
-  xacro_options.package_dirs = search_dirs(options);
-  const XacroExpansion expansion = expand_xacro(source, xml, xacro_options);
+  const XacroExpansion expansion = expand(source, xml, options);
   if (diagnostics)
     for (const std::string& m : expansion.messages) diagnostics->note({source, 0, 0, {}}, "xacro: " + m);
   return load_urdf_text(expansion.urdf, source + " (as expanded)", base_dir, options, diagnostics);
@@ -619,7 +629,7 @@ RobotModel load_robot_from_string(const std::string& xml, const std::string& sou
 
 RobotModel load_robot(const std::string& urdf, const RobotLoadOptions& options, Diagnostics* diagnostics) {
   const bool plain_name = urdf.find('/') == std::string::npos && fs::path(urdf).extension().empty();
-  if (plain_name && is_builtin_robot(urdf))
+  if (names_builtin(urdf))
     return load_robot_from_string(builtin_robot_urdf(urdf), "builtin:" + urdf, ".", options, diagnostics);
   std::error_code ec;
   if (!fs::exists(urdf, ec)) {
@@ -638,15 +648,11 @@ RobotModel load_robot(const std::string& urdf, const RobotLoadOptions& options, 
 }
 
 std::string robot_description_text(const std::string& urdf, const RobotLoadOptions& options) {
-  const bool plain_name = urdf.find('/') == std::string::npos && fs::path(urdf).extension().empty();
-  if (plain_name && is_builtin_robot(urdf)) return builtin_robot_urdf(urdf);
+  if (names_builtin(urdf)) return builtin_robot_urdf(urdf);
   const std::optional<std::string> text = io::read_file(urdf);
   if (!text || text->empty()) throw InputError(Problem{{urdf, 0, 0, {}}, "the file is missing, empty or cannot be read", "give the path of the .urdf or .xacro file"});
   if (!looks_like_xacro(urdf, *text)) return *text;
-  XacroOptions xacro_options;
-  xacro_options.args = options.xacro_args;
-  xacro_options.package_dirs = search_dirs(options);
-  return expand_xacro(urdf, *text, xacro_options).urdf;
+  return expand(urdf, *text, options).urdf;
 }
 
 }  // namespace wearplace

@@ -372,18 +372,7 @@ class Expander {
   }
 
   std::string find_package(const std::string& pkg, const TiXmlNode* node) const {
-    std::vector<std::string> dirs = options_.package_dirs;
-    if (const char* env = std::getenv("ROS_PACKAGE_PATH")) {
-      std::string list = env, dir;
-      for (std::size_t i = 0; i <= list.size(); ++i) {
-        if (i == list.size() || list[i] == ':') {
-          if (!dir.empty()) dirs.push_back(dir);
-          dir.clear();
-        } else {
-          dir += list[i];
-        }
-      }
-    }
+    const std::vector<std::string>& dirs = options_.package_dirs;
     std::error_code ec;
     for (const std::string& dir : dirs) {
       const fs::path d(dir);

@@ -14,7 +14,9 @@ namespace wearplace {
 
 struct XacroOptions {
   std::map<std::string, std::string> args;  // NAME:=VALUE, as `xacro FILE NAME:=VALUE` takes them
-  std::vector<std::string> package_dirs;    // where $(find PKG) looks: DIR/PKG, DIR/share/PKG, DIR named PKG
+  // where $(find PKG) looks: DIR/PKG, DIR/share/PKG, DIR named PKG (the robot loader's package paths,
+  // ROS_PACKAGE_PATH among them where its options say so)
+  std::vector<std::string> package_dirs;
 };
 
 struct XacroExpansion {
