@@ -908,13 +908,9 @@ Value call_builtin(const Function& f, const List& args, const Context& context) 
     if (args.empty()) return Value(0.0);
     if (args[0].is_number()) return Value(args[0].number());
     if (!args[0].is_string()) fail("float() of " + args[0].type_name());
-    std::string s = args[0].str();
-    s.erase(0, s.find_first_not_of(" \t\n\r"));
-    s.erase(s.find_last_not_of(" \t\n\r") + 1);
-    char* end = nullptr;
-    const double d = std::strtod(s.c_str(), &end);
-    if (s.empty() || *end != '\0' || s.find_first_of("xXpP") != std::string::npos) fail("could not convert string to float: " + string_repr(args[0].str()));
-    return Value(d);
+    const std::optional<double> d = python_float(args[0].str());
+    if (!d) fail("could not convert string to float: " + string_repr(args[0].str()));
+    return Value(*d);
   }
   if (fn == "int") {
     arity(fn, args, 0, 1);
@@ -926,14 +922,9 @@ Value call_builtin(const Function& f, const List& args, const Context& context) 
       return Value(static_cast<long long>(t));
     }
     if (!args[0].is_string()) fail("int() of " + args[0].type_name());
-    std::string s = args[0].str();
-    s.erase(0, s.find_first_not_of(" \t\n\r"));
-    s.erase(s.find_last_not_of(" \t\n\r") + 1);
-    char* end = nullptr;
-    errno = 0;
-    const long long v = std::strtoll(s.c_str(), &end, 10);
-    if (s.empty() || *end != '\0' || errno == ERANGE) fail("invalid literal for int(): " + string_repr(args[0].str()));
-    return Value(v);
+    const std::optional<long long> v = python_int(args[0].str());
+    if (!v) fail("invalid literal for int(): " + string_repr(args[0].str()));
+    return Value(*v);
   }
   if (fn == "abs") {
     arity(fn, args, 1, 1);
@@ -1244,6 +1235,34 @@ std::string to_str(const Value& value) {
     case 7: return "<" + std::get<std::shared_ptr<const Scope>>(value.v)->describe() + ">";
     default: return "<built-in function " + std::get<Function>(value.v).name + ">";
   }
+}
+
+namespace {
+
+std::string without_blanks(const std::string& text) {
+  const char* blanks = " \t\n\r\f\v";
+  const std::size_t b = text.find_first_not_of(blanks);
+  return b == std::string::npos ? std::string() : text.substr(b, text.find_last_not_of(blanks) - b + 1);
+}
+
+}  // namespace
+
+std::optional<long long> python_int(const std::string& text) {
+  const std::string t = without_blanks(text);
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(t.c_str(), &end, 10);
+  if (t.empty() || *end != '\0' || errno == ERANGE) return std::nullopt;
+  return v;
+}
+
+std::optional<double> python_float(const std::string& text) {
+  const std::string t = without_blanks(text);
+  char* end = nullptr;
+  const double d = std::strtod(t.c_str(), &end);
+  // (strtod also reads C's hexadecimal floats, which Python's float() does not)
+  if (t.empty() || *end != '\0' || t.find_first_of("xXpP") != std::string::npos) return std::nullopt;
+  return d;
 }
 
 bool truth(const Value& value) {

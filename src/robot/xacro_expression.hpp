@@ -66,6 +66,10 @@ std::string to_str(const Value& value);
 std::string to_repr(const Value& value);
 // Python's truth of a value.
 bool truth(const Value& value);
+// Python's int(text) and float(text) of a string (surrounding blanks allowed): nothing where Python
+// raises ValueError.
+std::optional<long long> python_int(const std::string& text);
+std::optional<double> python_float(const std::string& text);
 
 // What an evaluation may call on: name lookup, and the built-ins that need the outside (load_yaml, arg).
 struct Context {
